@@ -1,0 +1,32 @@
+// ForceBasedFlux: the segregation velocity of Tripathi, Kumar, Nema & Khakhar,
+// PRE 103, L031301 (2021), Eq. 5 with a concentration-dependent alpha(f):
+//   v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L),   alpha0 = m_N / m_L - 1,
+// for grains of equal density, m_L = r^3 m_S and d_L = r d_S, so that in the paper's units
+//   v_L = alpha(f) r^2 cos(theta) / (c pi eta).
+#pragma once
+
+#include "segrheo/closures/alpha_profile.hpp"
+#include "segrheo/closures/segregation_flux.hpp"
+
+namespace segrheo {
+
+class ForceBasedFlux final : public SegregationFlux {
+ public:
+  ForceBasedFlux(const ParameterSet& parameters, const CaseContext& context);
+  static ClosureSpec spec();
+
+  [[nodiscard]] ValueDerivative velocity(double f, const FlowConditions& flow) const override;
+
+  [[nodiscard]] const AlphaProfile& alpha() const { return alpha_; }
+  [[nodiscard]] double drag_coefficient() const { return drag_coefficient_; }
+  [[nodiscard]] double neutral_mass() const { return neutral_mass_; }
+  [[nodiscard]] double size_ratio() const { return size_ratio_; }
+
+ private:
+  double neutral_mass_;
+  double drag_coefficient_;
+  double size_ratio_;
+  AlphaProfile alpha_;
+};
+
+}  // namespace segrheo

@@ -1,0 +1,34 @@
+// MixtureMuI: the mu(I) law of Jop, Forterre & Pouliquen (Nature 441, 727, 2006) with a linear
+// dilatancy law, applied to a binary mixture through a local mean diameter (Tripathi & Khakhar,
+// Phys. Fluids 23, 113302, 2011):
+//   mu(I)  = mu_s + (mu_2 - mu_s) / (1 + I_0 / I)           (physics.md section 2)
+//   phi(I) = phi_max - a I                                   (a = rheology.phi_slope)
+//   d_mix  = f d_L + (1 - f) d_S          (mean_diameter: volume, the default)
+//   d_mix  = 1 / (f / d_L + (1 - f) / d_S) (mean_diameter: sauter, surface-weighted)
+// Which mean the 2011 paper used is not confirmed, hence the option.
+#pragma once
+
+#include "segrheo/closures/rheology.hpp"
+
+namespace segrheo {
+
+class MixtureMuI final : public Rheology {
+ public:
+  enum class MeanDiameter { volume, sauter };
+
+  MixtureMuI(const ParameterSet& parameters, const CaseContext& context);
+  static ClosureSpec spec();
+
+  [[nodiscard]] ValueDerivative friction(double inertial_number) const override;
+  [[nodiscard]] double inertial_number_at(double mu) const override;
+  [[nodiscard]] ValueDerivative packing_fraction(double inertial_number) const override;
+  [[nodiscard]] double static_friction() const override { return mu_s_; }
+  [[nodiscard]] double limiting_friction() const override { return mu_2_; }
+  [[nodiscard]] ValueDerivative inertial_diameter(double f, double size_ratio) const override;
+
+ private:
+  double mu_s_, mu_2_, i_0_, phi_max_, phi_slope_;
+  MeanDiameter mean_diameter_;
+};
+
+}  // namespace segrheo

@@ -1,0 +1,76 @@
+// Typed parameters of a closure, and the specification a closure publishes for them.
+// The case loader validates a YAML section against a ClosureSpec and hands the closure a
+// ParameterSet; closures never see YAML (the numerical core is free of I/O).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace segrheo {
+
+struct ParameterSet {
+  std::map<std::string, double> reals;
+  std::map<std::string, std::string> choices;
+
+  [[nodiscard]] double real(const std::string& key) const;            // throws std::out_of_range
+  [[nodiscard]] const std::string& choice(const std::string& key) const;
+  [[nodiscard]] bool has(const std::string& key) const;
+};
+
+// A bound on a real parameter: value > limit (strict) or value >= limit.
+struct Bound {
+  double limit = 0.0;
+  bool strict = true;
+};
+
+struct ParameterSpec {
+  enum class Kind { real, choice };
+  std::string key;  // key inside the closure's section, e.g. "neutral_mass"
+  Kind kind = Kind::real;
+  bool required = true;
+  std::optional<double> default_real;           // used when not required
+  std::vector<std::string> allowed;             // for choices
+  std::string default_choice;                   // for choices that are not required
+  std::optional<Bound> lower;                   // for reals
+  std::optional<Bound> upper;                   // for reals
+  std::vector<std::string> only_with;           // "alpha=quadratic": parameter used only then
+  std::string unit;                             // e.g. "m_S", "d_S", "1"
+  std::string description;
+};
+
+// Builders for the two kinds (aggregate initialisation of the spec is too easy to get wrong).
+ParameterSpec real_parameter(std::string key, std::string unit, std::string description,
+                             std::optional<Bound> lower = std::nullopt,
+                             std::optional<Bound> upper = std::nullopt);
+ParameterSpec choice_parameter(std::string key, std::vector<std::string> allowed,
+                               std::string default_choice, std::string description);
+
+// What a closure's cross-parameter check may need from the rest of the case.
+struct CaseContext {
+  double size_ratio = 1.0;       // r = d_L/d_S
+  double inclination_rad = 0.0;  // theta
+};
+
+struct ParameterProblem {
+  std::string key;  // key inside the section
+  std::string message;
+};
+
+struct ClosureSpec {
+  std::string name;     // the name the case file uses, e.g. "force_based"
+  std::string summary;  // one line, with the source of the formula
+  std::vector<ParameterSpec> parameters;
+  // Checks that need several parameters or the rest of the case (e.g. alpha(f) >= 0 on [0, 1]).
+  std::function<std::vector<ParameterProblem>(const ParameterSet&, const CaseContext&)> check;
+};
+
+// Value and first derivative, returned together so the analytic Jacobian can use them.
+struct ValueDerivative {
+  double value = 0.0;
+  double derivative = 0.0;
+};
+
+}  // namespace segrheo

@@ -1,0 +1,33 @@
+// CaseRunner: runs a loaded case with the solver it names and writes the output directory
+// (profile.csv, case.resolved.yaml, summary.yaml, plots) all at once, or nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "segrheo/model/case.hpp"
+#include "segrheo/model/profile.hpp"
+
+namespace segrheo {
+
+struct RunOptions {
+  std::optional<std::string> output_directory;  // overrides output.directory
+  std::optional<bool> plot;                     // overrides output.plot
+};
+
+struct RunReport {
+  SolverResult result;
+  std::string output_directory;
+  double run_seconds = 0.0;          // the solve alone
+  std::vector<std::string> notices;  // e.g. "gnuplot not found: no plots"
+};
+
+// Solves without writing anything (the library entry point for scripts and tests).
+SolverResult solve_case(const Case& c);
+
+// Solves and writes. Throws SolverError or std::runtime_error; on a throw the output directory is
+// left as it was before the run.
+RunReport run_case(const Case& c, const RunOptions& options);
+
+}  // namespace segrheo

@@ -1,0 +1,21 @@
+// Plots of a profile through gnuplot, when it is installed: f_L(y) and u(y) as PNG. The script
+// (plot.gp) is kept next to the data so that a user can edit and re-run it.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace segrheo {
+
+// The gnuplot script that turns profile.csv (in the current directory) into f_L.png and u.png.
+std::string profile_plot_script(const std::string& title);
+
+// The gnuplot executable on PATH, if any.
+std::optional<std::filesystem::path> find_gnuplot();
+
+// Runs `gnuplot script` inside `directory`. Returns an empty string on success, else a one-line
+// notice saying why there are no plots (the run itself does not fail).
+std::string render_plots(const std::filesystem::path& directory, const std::string& script_name);
+
+}  // namespace segrheo

@@ -1,0 +1,28 @@
+add_library(segrheo_lib
+  errors.cpp
+  format.cpp
+  closures/parameters.cpp
+  closures/alpha_profile.cpp
+  closures/force_based_flux.cpp
+  closures/shear_scaled_diffusivity.cpp
+  closures/mixture_mu_i.cpp
+  closures/registry.cpp
+  model/case.cpp
+  model/profile.cpp
+  analytic/quadrature.cpp
+  analytic/steady_concentration.cpp
+  analytic/steady_velocity.cpp
+  analytic/closed_form_solver.cpp
+  io/case_loader.cpp
+  io/staged_output.cpp
+  io/result_writer.cpp
+  io/gnuplot_plot.cpp
+  io/case_runner.cpp
+)
+add_library(segrheo::segrheo ALIAS segrheo_lib)
+set_target_properties(segrheo_lib PROPERTIES OUTPUT_NAME segrheo)
+target_include_directories(segrheo_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(segrheo_lib
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp SUNDIALS::ida_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsolband_shared
+          segrheo_warnings)

@@ -1,0 +1,68 @@
+#include "segrheo/closures/force_based_flux.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "segrheo/format.hpp"
+
+namespace segrheo {
+
+namespace {
+double alpha0_of(double neutral_mass, double size_ratio) {
+  return neutral_mass / (size_ratio * size_ratio * size_ratio) - 1.0;
+}
+}  // namespace
+
+ForceBasedFlux::ForceBasedFlux(const ParameterSet& p, const CaseContext& context)
+    : neutral_mass_(p.real("neutral_mass")),
+      drag_coefficient_(p.real("drag_coefficient")),
+      size_ratio_(context.size_ratio),
+      alpha_(AlphaProfile::parse(p.choice("alpha")), alpha0_of(neutral_mass_, size_ratio_),
+             p.has("k") ? p.real("k") : 0.0) {}
+
+ClosureSpec ForceBasedFlux::spec() {
+  ClosureSpec s;
+  s.name = "force_based";
+  s.summary = "v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L) (Tripathi et al. 2021, Eq. 5)";
+  ParameterSpec k = real_parameter("k", "1", "k in alpha = alpha0 (1 - f)(1 + k f)");
+  k.only_with = {"alpha=quadratic"};
+  s.parameters = {
+      real_parameter("neutral_mass", "m_S", "m_N, mass of the neutrally buoyant intruder",
+                     Bound{0.0, true}),
+      choice_parameter("alpha", {"constant", "linear", "quadratic"}, "quadratic",
+                       "concentration dependence of alpha(f)"),
+      k,
+      real_parameter("drag_coefficient", "1", "c in the modified Stokes drag c pi eta d_L v_L",
+                     Bound{0.0, true}),
+  };
+  s.check = [](const ParameterSet& p, const CaseContext& context) {
+    std::vector<ParameterProblem> out;
+    const double r = context.size_ratio;
+    if (p.has("neutral_mass") && r >= 1.0) {
+      const double m_l = r * r * r;
+      const double alpha0 = alpha0_of(p.real("neutral_mass"), r);
+      if (!(alpha0 > 0.0)) {
+        out.push_back({"neutral_mass",
+                       "m_N = " + fmt_g(p.real("neutral_mass")) + " gives alpha0 = m_N/m_L - 1 = " +
+                           fmt_g(alpha0) + " with m_L = r^3 = " + fmt_g(m_l) +
+                           ": the large grains would not rise; need m_N > m_L"});
+      }
+    }
+    if (p.has("k") && p.has("alpha") && p.choice("alpha") == "quadratic" && p.real("k") < -1.0) {
+      out.push_back({"k", "k = " + fmt_g(p.real("k")) +
+                              " makes alpha(f) = alpha0 (1 - f)(1 + k f) negative for f > " +
+                              fmt_g(-1.0 / p.real("k")) + "; need k >= -1"});
+    }
+    return out;
+  };
+  return s;
+}
+
+ValueDerivative ForceBasedFlux::velocity(double f, const FlowConditions& flow) const {
+  const double scale = size_ratio_ * size_ratio_ * flow.cos_theta /
+                       (drag_coefficient_ * std::numbers::pi * flow.viscosity);
+  const ValueDerivative a = alpha_(f);
+  return {a.value * scale, a.derivative * scale};
+}
+
+}  // namespace segrheo

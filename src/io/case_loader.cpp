@@ -1,0 +1,518 @@
+#include "segrheo/io/case_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "segrheo/closures/registry.hpp"
+#include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
+
+namespace segrheo {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+int line_of(const YAML::Node& node) {
+  // yaml-cpp marks are 0-based; a default (null) mark has line -1.
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::string join(const std::vector<std::string>& words, const std::string& sep = ", ") {
+  std::string out;
+  for (const auto& w : words) {
+    if (!out.empty()) out += sep;
+    out += w;
+  }
+  return out;
+}
+
+std::string bound_text(const ParameterSpec& spec) {
+  std::string lo, hi;
+  if (spec.lower) lo = (spec.lower->strict ? "> " : ">= ") + fmt_g(spec.lower->limit);
+  if (spec.upper) hi = (spec.upper->strict ? "< " : "<= ") + fmt_g(spec.upper->limit);
+  if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
+  return lo + hi;
+}
+
+bool within(double v, const ParameterSpec& spec) {
+  if (spec.lower && (spec.lower->strict ? !(v > spec.lower->limit) : !(v >= spec.lower->limit)))
+    return false;
+  if (spec.upper && (spec.upper->strict ? !(v < spec.upper->limit) : !(v <= spec.upper->limit)))
+    return false;
+  return true;
+}
+
+// Collects issues for one file and reads typed values from map sections, remembering which keys
+// each section used so that the rest can be reported as unknown.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  void issue(const std::string& key, int line, const std::string& message) {
+    issues_.push_back({file_, key, line, message});
+  }
+  [[nodiscard]] const std::vector<ConfigIssue>& issues() const { return issues_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+  // A map section at `key` of `parent`; absent -> null node; not a map -> issue, null node.
+  YAML::Node section(const YAML::Node& parent, const std::string& key, bool required) {
+    const YAML::Node node = parent[key];
+    if (!node.IsDefined() || node.IsNull()) {
+      if (required)
+        issue(key, line_of(parent), "missing required section '" + key + "'");
+      return YAML::Node();
+    }
+    if (!node.IsMap()) {
+      issue(key, line_of(node), "must be a mapping of keys to values");
+      return YAML::Node();
+    }
+    return node;
+  }
+
+  std::optional<double> real(const YAML::Node& sec, const std::string& prefix,
+                             const std::string& key, bool required, int section_line) {
+    const YAML::Node node = present(sec, key);
+    const std::string dotted = prefix + "." + key;
+    if (!node) {
+      if (required) issue(dotted, section_line, "missing required key");
+      return std::nullopt;
+    }
+    if (!node.IsScalar()) {
+      issue(dotted, line_of(node), "must be a number");
+      return std::nullopt;
+    }
+    double v = 0.0;
+    const std::string text = node.Scalar();
+    if (!YAML::convert<double>::decode(node, v) || text.empty()) {
+      issue(dotted, line_of(node), "must be a number, got '" + text + "'");
+      return std::nullopt;
+    }
+    if (!std::isfinite(v)) {
+      issue(dotted, line_of(node), "must be a finite number, got '" + text + "'");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<std::string> text(const YAML::Node& sec, const std::string& prefix,
+                                  const std::string& key, bool required, int section_line) {
+    const YAML::Node node = present(sec, key);
+    const std::string dotted = prefix + "." + key;
+    if (!node) {
+      if (required) issue(dotted, section_line, "missing required key");
+      return std::nullopt;
+    }
+    if (!node.IsScalar()) {
+      issue(dotted, line_of(node), "must be a single value (a string)");
+      return std::nullopt;
+    }
+    return node.Scalar();
+  }
+
+  std::optional<std::string> choice(const YAML::Node& sec, const std::string& prefix,
+                                    const std::string& key, const std::vector<std::string>& allowed,
+                                    bool required, int section_line) {
+    auto value = text(sec, prefix, key, required, section_line);
+    if (!value) return std::nullopt;
+    if (std::find(allowed.begin(), allowed.end(), *value) == allowed.end()) {
+      std::string msg = "'" + *value + "' is not allowed; allowed: " + join(allowed);
+      const std::string near = nearest_key(*value, allowed);
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      issue(prefix + "." + key, line_of(sec[key]), msg);
+      return std::nullopt;
+    }
+    return value;
+  }
+
+  std::optional<bool> boolean(const YAML::Node& sec, const std::string& prefix,
+                              const std::string& key) {
+    const YAML::Node node = present(sec, key);
+    if (!node) return std::nullopt;
+    bool v = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) {
+      issue(prefix + "." + key, line_of(node), "must be true or false");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<long> integer(const YAML::Node& sec, const std::string& prefix,
+                              const std::string& key) {
+    const YAML::Node node = present(sec, key);
+    if (!node) return std::nullopt;
+    long v = 0;
+    const std::string s = node.IsScalar() ? node.Scalar() : std::string();
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (!node.IsScalar() || ec != std::errc() || end != s.data() + s.size() || s.empty()) {
+      issue(prefix + "." + key, line_of(node), "must be an integer, got '" + s + "'");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  // Reports every key of `sec` that was not read, with the nearest known key.
+  void unknown_keys(const YAML::Node& sec, const std::string& prefix,
+                    const std::vector<std::string>& known) {
+    if (!sec || !sec.IsMap()) return;
+    for (const auto& kv : sec) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      std::string msg = "unknown key";
+      const std::string near = nearest_key(key, known);
+      if (!near.empty()) msg += "; did you mean '" + near + "'?";
+      msg += " Known keys here: " + join(known);
+      issue(prefix.empty() ? key : prefix + "." + key, line_of(kv.first), msg);
+    }
+  }
+
+ private:
+  static YAML::Node present(const YAML::Node& sec, const std::string& key) {
+    if (!sec || !sec.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node node = sec[key];
+    if (!node.IsDefined() || node.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
+    return node;
+  }
+
+  std::string file_;
+  std::vector<ConfigIssue> issues_;
+};
+
+// Does a parameter's "only_with" condition ("alpha=quadratic") hold for these choices?
+bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
+  for (const auto& cond : spec.only_with) {
+    const auto eq = cond.find('=');
+    const std::string key = cond.substr(0, eq);
+    const std::string value = cond.substr(eq + 1);
+    if (!set.choices.contains(key) || set.choices.at(key) != value) return false;
+  }
+  return true;
+}
+
+// Reads a closure section: `model` (a registry name) and the chosen closure's parameters.
+template <class Interface>
+std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
+                                          const std::string& name,
+                                          const ClosureRegistry<Interface>& registry,
+                                          const std::string& default_model,
+                                          std::vector<std::string>& warnings) {
+  const YAML::Node sec = rd.section(root, name, true);
+  if (!sec) return std::nullopt;
+  const int sec_line = line_of(sec);
+  auto model = rd.choice(sec, name, "model", registry.names(), false, sec_line);
+  if (!model) {
+    if (sec["model"].IsDefined() && !sec["model"].IsNull()) return std::nullopt;  // reported
+    model = default_model;
+  }
+  const ClosureEntry<Interface>* entry = registry.find(*model);
+  ClosureChoice choice{*model, {}};
+  std::vector<std::string> known{"model"};
+  bool ok = true;
+  // Choices first, so that "only_with" conditions can be evaluated for the reals.
+  for (const auto& p : entry->spec.parameters) {
+    known.push_back(p.key);
+    if (p.kind != ParameterSpec::Kind::choice) continue;
+    auto v = rd.choice(sec, name, p.key, p.allowed, p.required, sec_line);
+    if (v)
+      choice.parameters.choices[p.key] = *v;
+    else if (!p.required && !(sec[p.key].IsDefined() && !sec[p.key].IsNull()))
+      choice.parameters.choices[p.key] = p.default_choice;
+    else
+      ok = false;
+  }
+  for (const auto& p : entry->spec.parameters) {
+    if (p.kind != ParameterSpec::Kind::real) continue;
+    const bool used = condition_holds(p, choice.parameters);
+    const bool given = sec[p.key].IsDefined() && !sec[p.key].IsNull();
+    if (!used) {
+      if (given)
+        warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec[p.key])) + ": '" + name +
+                           "." + p.key + "' is ignored: it is used only with " +
+                           join(p.only_with));
+      continue;
+    }
+    auto v = rd.real(sec, name, p.key, p.required && !p.default_real, sec_line);
+    if (!v) {
+      if (given || (p.required && !p.default_real)) {
+        ok = false;
+        continue;
+      }
+      v = p.default_real;
+    }
+    if (!within(*v, p)) {
+      rd.issue(name + "." + p.key, line_of(sec[p.key]),
+               p.key + " = " + fmt_g(*v) + " is not allowed; need " + bound_text(p) +
+                   (p.description.empty() ? "" : " (" + p.description + ")"));
+      ok = false;
+      continue;
+    }
+    choice.parameters.reals[p.key] = *v;
+  }
+  rd.unknown_keys(sec, name, known);
+  if (!ok) return std::nullopt;
+  return choice;
+}
+
+template <class Interface>
+bool check_closure(Reader& rd, const YAML::Node& root, const std::string& name,
+                   const ClosureRegistry<Interface>& registry, const ClosureChoice& choice,
+                   const CaseContext& context) {
+  const auto& spec = registry.find(choice.model)->spec;
+  if (!spec.check) return true;
+  const auto problems = spec.check(choice.parameters, context);
+  for (const auto& pr : problems) {
+    const YAML::Node sec = root[name];
+    const YAML::Node node = sec[pr.key];
+    rd.issue(name + "." + pr.key, node.IsDefined() ? line_of(node) : line_of(sec), pr.message);
+  }
+  return problems.empty();
+}
+
+LoadedCase parse(const std::string& text, const std::string& source) {
+  Reader rd(source);
+  YAML::Node loaded;
+  try {
+    loaded = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({{source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                        "malformed YAML: " + e.msg}});
+  }
+  // Read through a const node: yaml-cpp's non-const operator[] may add keys.
+  const YAML::Node& root = loaded;
+  if (!root.IsMap()) {
+    throw ConfigError({{source, "", line_of(root),
+                        "a case file must be a YAML mapping with sections mixture, flow, "
+                        "segregation, diffusion, rheology, solver, output"}});
+  }
+
+  LoadedCase out;
+  Case& c = out.value;
+  c.source = source;
+  rd.unknown_keys(root, "",
+                  {"description", "mixture", "flow", "segregation", "diffusion", "rheology",
+                   "solver", "output"});
+  if (root["description"].IsDefined() && !root["description"].IsScalar() &&
+      !root["description"].IsNull())
+    rd.issue("description", line_of(root["description"]), "must be a string");
+
+  // mixture
+  bool mixture_ok = false;
+  if (const YAML::Node sec = rd.section(root, "mixture", true)) {
+    const int l = line_of(sec);
+    auto r = rd.real(sec, "mixture", "size_ratio", true, l);
+    auto ft = rd.real(sec, "mixture", "large_fraction", true, l);
+    if (r && !(*r >= 1.0))
+      rd.issue("mixture.size_ratio", line_of(sec["size_ratio"]),
+               "r = d_L/d_S = " + fmt_g(*r) + " must be >= 1 (the large grains are species L)");
+    if (ft && !(*ft > 0.0 && *ft < 1.0))
+      rd.issue("mixture.large_fraction", line_of(sec["large_fraction"]),
+               "f_T = " + fmt_g(*ft) + " must lie strictly between 0 and 1");
+    if (r) c.mixture.size_ratio = *r;
+    if (ft) c.mixture.large_fraction = *ft;
+    mixture_ok = r && ft && *r >= 1.0;
+    rd.unknown_keys(sec, "mixture", {"size_ratio", "large_fraction"});
+  }
+
+  // flow
+  bool angle_ok = false;
+  if (const YAML::Node sec = rd.section(root, "flow", true)) {
+    const int l = line_of(sec);
+    auto th = rd.real(sec, "flow", "inclination_deg", true, l);
+    auto h = rd.real(sec, "flow", "height", true, l);
+    auto slip = rd.real(sec, "flow", "base_slip", false, l);
+    if (th && !(*th > 0.0 && *th < 90.0))
+      rd.issue("flow.inclination_deg", line_of(sec["inclination_deg"]),
+               "theta = " + fmt_g(*th) + " deg must lie strictly between 0 and 90");
+    if (h && !(*h > 0.0))
+      rd.issue("flow.height", line_of(sec["height"]), "h = " + fmt_g(*h) + " must be > 0 (in d_S)");
+    if (slip && !(*slip >= 0.0))
+      rd.issue("flow.base_slip", line_of(sec["base_slip"]),
+               "u(0) = " + fmt_g(*slip) + " must be >= 0 (in sqrt(g d_S))");
+    if (th) c.flow.inclination_deg = *th;
+    if (h) c.flow.height = *h;
+    if (slip) c.flow.base_slip = *slip;
+    angle_ok = th && *th > 0.0 && *th < 90.0;
+    rd.unknown_keys(sec, "flow", {"inclination_deg", "height", "base_slip"});
+  }
+
+  auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
+                          out.warnings);
+  auto dif = read_closure(rd, root, "diffusion", diffusivities(), "shear_scaled", out.warnings);
+  auto rhe = read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings);
+  if (seg) c.segregation = *seg;
+  if (dif) c.diffusion = *dif;
+  if (rhe) c.rheology = *rhe;
+
+  // solver
+  if (const YAML::Node sec = rd.section(root, "solver", false)) {
+    const int l = line_of(sec);
+    if (auto m = rd.choice(sec, "solver", "method", {"closed_form"}, false, l)) c.solver.method = *m;
+    if (auto n = rd.integer(sec, "solver", "points")) {
+      if (*n < 2 || *n > 1000000)
+        rd.issue("solver.points", line_of(sec["points"]),
+                 "points = " + std::to_string(*n) + " must lie in [2, 1000000]");
+      else
+        c.solver.points = static_cast<int>(*n);
+    }
+    rd.unknown_keys(sec, "solver", {"method", "points"});
+  }
+
+  // output
+  if (const YAML::Node sec = rd.section(root, "output", false)) {
+    const int l = line_of(sec);
+    if (auto d = rd.text(sec, "output", "directory", false, l)) {
+      if (d->empty())
+        rd.issue("output.directory", line_of(sec["directory"]), "must not be empty");
+      else
+        c.output.directory = *d;
+    }
+    if (auto p = rd.boolean(sec, "output", "plot")) c.output.plot = *p;
+    rd.unknown_keys(sec, "output", {"directory", "plot"});
+  }
+
+  // Checks across sections, only on values that parsed.
+  const CaseContext context = c.context();
+  bool seg_ok = seg && mixture_ok && check_closure(rd, root, "segregation", segregation_fluxes(),
+                                                   *seg, context);
+  bool rhe_ok = rhe && check_closure(rd, root, "rheology", rheologies(), *rhe, context);
+  if (dif) check_closure(rd, root, "diffusion", diffusivities(), *dif, context);
+  (void)seg_ok;
+
+  if (rhe_ok && angle_ok) {
+    const auto rheology = rheologies().find(rhe->model)->make(rhe->parameters, context);
+    const double tan_theta = std::tan(c.flow.inclination_rad());
+    const double mu_s = rheology->static_friction();
+    const double mu_2 = rheology->limiting_friction();
+    const std::string range = "steady flow needs tan(theta) in (mu_s, mu_2) = (" + fmt_g(mu_s) +
+                              ", " + fmt_g(mu_2) + "), i.e. theta in (" +
+                              fmt_g(std::atan(mu_s) * 180.0 / kPi, 5) + ", " +
+                              fmt_g(std::atan(mu_2) * 180.0 / kPi, 5) + ") deg";
+    const int l = line_of(root["flow"]["inclination_deg"]);
+    if (!(tan_theta > mu_s)) {
+      rd.issue("flow.inclination_deg", l,
+               "no flow: tan(theta) = " + fmt_g(tan_theta) + " <= mu_s; " + range);
+    } else if (!(tan_theta < mu_2)) {
+      rd.issue("flow.inclination_deg", l,
+               "accelerating flow: tan(theta) = " + fmt_g(tan_theta) + " >= mu_2; " + range);
+    } else {
+      const double i_steady = rheology->inertial_number_at(tan_theta);
+      const double phi = rheology->packing_fraction(i_steady).value;
+      if (!(phi > 0.0 && phi <= 1.0))
+        rd.issue("rheology.phi_slope", line_of(root["rheology"]),
+                 "phi = phi_max - a I = " + fmt_g(phi) + " at the steady I = " + fmt_g(i_steady) +
+                     " must lie in (0, 1]");
+    }
+  }
+  if (c.solver.method == "closed_form" && seg && dif &&
+      (seg->model != "force_based" || dif->model != "shear_scaled")) {
+    rd.issue("solver.method", line_of(root["solver"]),
+             "closed_form (Eq. 7) needs segregation.model: force_based and diffusion.model: "
+             "shear_scaled");
+  }
+
+  if (!rd.issues().empty()) throw ConfigError(rd.issues());
+  return out;
+}
+
+// Shortest text that reads back as the same double.
+std::string exact(double v) {
+  char buf[40];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice& choice) {
+  e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "model" << YAML::Value << choice.model;
+  for (const auto& [k, v] : choice.parameters.choices) e << YAML::Key << k << YAML::Value << v;
+  for (const auto& [k, v] : choice.parameters.reals) e << YAML::Key << k << YAML::Value << exact(v);
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+LoadedCase load_case_text(const std::string& text, const std::string& source) {
+  try {
+    return parse(text, source);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Anything yaml-cpp or a closure throws on odd input becomes a located ConfigError.
+    throw ConfigError({{source, "", 0, std::string("cannot read case: ") + e.what()}});
+  }
+}
+
+LoadedCase load_case_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError({{path, "", 0, "cannot open the case file"}});
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw ConfigError({{path, "", 0, "cannot read the case file"}});
+  return load_case_text(buffer.str(), path);
+}
+
+std::string resolved_case_yaml(const Case& c) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "mixture" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "size_ratio" << YAML::Value << exact(c.mixture.size_ratio);
+  e << YAML::Key << "large_fraction" << YAML::Value << exact(c.mixture.large_fraction);
+  e << YAML::EndMap;
+  e << YAML::Key << "flow" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "inclination_deg" << YAML::Value << exact(c.flow.inclination_deg);
+  e << YAML::Key << "height" << YAML::Value << exact(c.flow.height);
+  e << YAML::Key << "base_slip" << YAML::Value << exact(c.flow.base_slip);
+  e << YAML::EndMap;
+  emit_closure(e, "segregation", c.segregation);
+  emit_closure(e, "diffusion", c.diffusion);
+  emit_closure(e, "rheology", c.rheology);
+  e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "method" << YAML::Value << c.solver.method;
+  e << YAML::Key << "points" << YAML::Value << c.solver.points;
+  e << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "directory" << YAML::Value << YAML::DoubleQuoted << c.output.directory;
+  e << YAML::Key << "plot" << YAML::Value << c.output.plot;
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+  return std::string("# Resolved from ") + c.source + ": every default filled in.\n" + e.c_str() +
+         "\n";
+}
+
+std::string nearest_key(const std::string& word, const std::vector<std::string>& candidates) {
+  // Levenshtein distance, case-insensitive.
+  auto lower = [](std::string s) {
+    for (auto& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return s;
+  };
+  const std::string a = lower(word);
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& cand : candidates) {
+    const std::string b = lower(cand);
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+      std::swap(prev, cur);
+    }
+    if (prev[b.size()] < best_d) {
+      best_d = prev[b.size()];
+      best = cand;
+    }
+  }
+  const std::size_t allowed = std::max<std::size_t>(2, a.size() / 3);
+  return best_d <= allowed ? best : std::string();
+}
+
+}  // namespace segrheo

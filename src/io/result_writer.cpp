@@ -1,0 +1,62 @@
+#include "segrheo/io/result_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "segrheo/format.hpp"
+
+namespace segrheo {
+
+namespace {
+std::string number(double v) {
+  if (std::isnan(v)) return "nan";
+  return fmt_g(v, 12);
+}
+}  // namespace
+
+std::string profile_csv(const Profile& profile, const Case& c) {
+  std::ostringstream out;
+  const auto& cols = profile_columns();
+  out << "# segrheo profile: case " << c.source << ", solver " << c.solver.method << "\n";
+  out << "# units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g))\n";
+  for (const auto& col : cols)
+    out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
+  out << "# the last row is the free surface y = h: P, tau, gammadot, eta and D vanish there and\n"
+         "# v_L is not defined (nan); the segregation flux is zero on the surface\n";
+  for (std::size_t j = 0; j < cols.size(); ++j) out << (j ? "," : "") << cols[j].name;
+  out << "\n";
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    for (std::size_t j = 0; j < cols.size(); ++j)
+      out << (j ? "," : "") << number(profile.column(j)[i]);
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string summary_yaml(const SolverResult& result, const Case& c, double run_seconds) {
+  std::ostringstream out;
+  out << "# segrheo summary: case " << c.source << ", solver " << c.solver.method << "\n";
+  for (const auto& s : result.summary)
+    out << s.key << ": " << number(s.value) << "  # [" << s.unit << "] " << s.meaning << "\n";
+  out << "run_time: " << fmt_g(run_seconds, 4) << "  # [s] wall time of the solve\n";
+  for (const auto& note : result.notes) out << "# note: " << note << "\n";
+  return out.str();
+}
+
+std::string summary_text(const SolverResult& result, double run_seconds) {
+  std::ostringstream out;
+  for (const auto& s : result.summary) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-22s %-14s %s\n", s.key.c_str(), number(s.value).c_str(),
+                  s.unit == "1" ? "" : s.unit.c_str());
+    out << line;
+  }
+  char line[160];
+  std::snprintf(line, sizeof line, "  %-22s %-14s s\n", "run_time", fmt_g(run_seconds, 4).c_str());
+  out << line;
+  for (const auto& note : result.notes) out << "  note: " << note << "\n";
+  return out.str();
+}
+
+}  // namespace segrheo

@@ -1,0 +1,61 @@
+#include "segrheo/io/staged_output.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace segrheo {
+
+namespace fs = std::filesystem;
+
+StagedOutput::StagedOutput(fs::path directory) : directory_(std::move(directory)) {
+  if (directory_.filename().empty()) directory_ = directory_.parent_path();
+  staging_ = directory_;
+  staging_ += ".incomplete";
+  std::error_code ec;
+  fs::remove_all(staging_, ec);  // left by a run that was killed
+  fs::create_directories(staging_, ec);
+  if (ec)
+    throw std::runtime_error("cannot create output directory " + staging_.string() + ": " +
+                             ec.message());
+}
+
+StagedOutput::~StagedOutput() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+fs::path StagedOutput::staged(const std::string& name) const { return staging_ / name; }
+
+void StagedOutput::write(const std::string& name, const std::string& text) const {
+  std::ofstream out(staged(name), std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + staged(name).string());
+}
+
+void StagedOutput::commit() {
+  std::error_code ec;
+  fs::create_directories(directory_, ec);
+  if (ec)
+    throw std::runtime_error("cannot create output directory " + directory_.string() + ": " +
+                             ec.message());
+  // The summary moves last: its presence marks a complete set.
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(staging_)) files.push_back(entry.path());
+  std::stable_partition(files.begin(), files.end(),
+                        [](const fs::path& f) { return f.filename() != "summary.yaml"; });
+  for (const auto& file : files) {
+    fs::rename(file, directory_ / file.filename(), ec);
+    if (ec)
+      throw std::runtime_error("cannot move " + file.string() + " into " + directory_.string() +
+                               ": " + ec.message());
+  }
+  fs::remove_all(staging_, ec);
+  committed_ = true;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,30 @@
+#include "segrheo/model/case.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+#include "segrheo/closures/registry.hpp"
+
+namespace segrheo {
+
+double Flow::inclination_rad() const { return inclination_deg * std::numbers::pi / 180.0; }
+
+CaseContext Case::context() const { return {mixture.size_ratio, flow.inclination_rad()}; }
+
+namespace {
+template <class Interface>
+std::unique_ptr<Interface> make(const ClosureRegistry<Interface>& registry,
+                                const ClosureChoice& choice, const CaseContext& context) {
+  const auto* entry = registry.find(choice.model);
+  if (entry == nullptr) throw std::invalid_argument("unknown closure '" + choice.model + "'");
+  return entry->make(choice.parameters, context);
+}
+}  // namespace
+
+Closures build_closures(const Case& c) {
+  const CaseContext context = c.context();
+  return {make(segregation_fluxes(), c.segregation, context),
+          make(diffusivities(), c.diffusion, context), make(rheologies(), c.rheology, context)};
+}
+
+}  // namespace segrheo

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(segrheo_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE segrheo::segrheo GTest::gtest_main yaml-cpp segrheo_warnings)
+  target_compile_definitions(${name} PRIVATE SEGRHEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SEGRHEO_CLI="$<TARGET_FILE:segrheo>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+segrheo_test(test_steady_concentration unit unit/test_steady_concentration.cpp)
