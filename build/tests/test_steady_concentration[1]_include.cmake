@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/tests/test_steady_concentration[1]_tests.cmake")
-  include("/work/main/build/tests/test_steady_concentration[1]_tests.cmake")
-else()
-  add_test(test_steady_concentration_NOT_BUILT test_steady_concentration_NOT_BUILT)
-endif()
