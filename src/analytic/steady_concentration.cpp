@@ -38,9 +38,9 @@ SteadyConcentration::SteadyConcentration(AlphaProfile::Kind kind, double k, doub
   if (kind_ == AlphaProfile::Kind::quadratic && k_ < -1.0)
     throw std::invalid_argument("SteadyConcentration: k must be >= -1");
 
-  // mean_fraction_for(f0) increases from 0 (f0 -> 0) to 1 (f0 -> 1) and exceeds f0: the root
+  // mass_balance(f0) increases from 0 (f0 -> 0) to 1 (f0 -> 1) and exceeds f0: the root
   // lies below f_T. Bracket on x = ln f0, then bisect/secant (Illinois) to full precision.
-  auto residual = [&](double x) { return mean_fraction_for(std::exp(x)) - f_t_; };
+  auto residual = [&](double x) { return mass_balance(std::exp(x)) - f_t_; };
   double x_hi = std::log(f_t_);
   double r_hi = residual(x_hi);
   double x_lo = x_hi;
@@ -145,11 +145,9 @@ double SteadyConcentration::integral_of_w(double f0, int power) const {
   return total;
 }
 
-double SteadyConcentration::mean_fraction_for(double f0) const {
+double SteadyConcentration::mass_balance(double f0) const {
   return f0 + integral_of_w(f0, 1);
 }
-
-double SteadyConcentration::mean_fraction() const { return mean_fraction_for(f0_); }
 
 double SteadyConcentration::large_centre_of_mass() const {
   // int_0^1 xi f dxi = 1/2 - (1/2) int_{f0}^1 Y^2 df with Y = 1 - w (integration by parts).

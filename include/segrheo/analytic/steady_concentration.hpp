@@ -42,8 +42,10 @@ class SteadyConcentration {
   [[nodiscard]] double height_fraction(double f) const;
   // f at y/h = xi in [0, 1], by safeguarded Newton iteration on logit(f) inside a bracket.
   [[nodiscard]] FractionPair fraction_at(double xi) const;
-  // The mass balance residual's ingredients, for checks: f_0L + int w df (should equal f_T).
-  [[nodiscard]] double mean_fraction() const;
+  // The depth-averaged fraction of the profile with base fraction f0: f0 + int_{f0}^1 w df.
+  // Increasing in f0; f_0L is its root at f_T. mean_fraction() is its value at f_0L.
+  [[nodiscard]] double mass_balance(double f0) const;
+  [[nodiscard]] double mean_fraction() const { return mass_balance(f0_); }
   // Centre of mass of the large grains, y_cm / h = int xi f dxi / f_T.
   [[nodiscard]] double large_centre_of_mass() const;
 
@@ -52,7 +54,6 @@ class SteadyConcentration {
   [[nodiscard]] double potential_slope(const FractionPair& p) const;
 
  private:
-  [[nodiscard]] double mean_fraction_for(double f0) const;
   [[nodiscard]] double integral_of_w(double f0, int power) const;  // int_{f0}^1 w^power df
 
   AlphaProfile::Kind kind_;
