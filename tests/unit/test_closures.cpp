@@ -1,0 +1,118 @@
+// Walks the closure registry: every closure is built from its own spec (values inside the
+// published bounds), and every derivative it returns is checked against central differences.
+// A new closure registered in src/closures/registry.cpp is tested here without a new test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "segrheo/closures/registry.hpp"
+
+namespace {
+
+using segrheo::CaseContext;
+using segrheo::ClosureSpec;
+using segrheo::ParameterSet;
+using segrheo::ParameterSpec;
+
+// Realistic values where the name is known; otherwise a value inside the spec's bounds.
+ParameterSet example_parameters(const ClosureSpec& spec, const std::string& choice_override = "") {
+  static const std::map<std::string, double> known{
+      {"neutral_mass", 4.85}, {"k", 1.5},       {"drag_coefficient", 3.0}, {"b", 0.042},
+      {"mu_s", 0.382},        {"mu_2", 0.643},  {"I_0", 0.279},           {"phi_max", 0.6},
+      {"phi_slope", 0.31}};
+  ParameterSet p;
+  for (const ParameterSpec& s : spec.parameters) {
+    if (s.kind == ParameterSpec::Kind::choice) {
+      p.choices[s.key] = choice_override.empty() ? s.default_choice : choice_override;
+      bool allowed = false;
+      for (const auto& a : s.allowed) allowed = allowed || a == p.choices[s.key];
+      if (!allowed) p.choices[s.key] = s.default_choice;
+      continue;
+    }
+    double v = s.lower ? s.lower->limit + 0.5 : 0.5;
+    if (s.upper && v >= s.upper->limit) v = 0.5 * ((s.lower ? s.lower->limit : 0.0) + s.upper->limit);
+    if (known.contains(s.key)) v = known.at(s.key);
+    p.reals[s.key] = v;
+  }
+  return p;
+}
+
+double central_difference(const std::function<double(double)>& g, double x, double h = 1e-6) {
+  return (g(x + h) - g(x - h)) / (2.0 * h);
+}
+
+void expect_derivative(const std::function<segrheo::ValueDerivative(double)>& g, double x,
+                       const std::string& what) {
+  const double fd = central_difference([&](double t) { return g(t).value; }, x);
+  EXPECT_NEAR(g(x).derivative, fd, 1e-6 * (1.0 + std::abs(fd))) << what << " at " << x;
+}
+
+const CaseContext kContext{1.5, 25.0 * 3.14159265358979 / 180.0};
+
+TEST(ClosureRegistry, SegregationFluxDerivatives) {
+  for (const auto& entry : segrheo::segregation_fluxes().entries()) {
+    for (const std::string alpha : {"constant", "linear", "quadratic"}) {
+      const auto p = example_parameters(entry.spec, alpha);
+      ASSERT_TRUE(!entry.spec.check || entry.spec.check(p, kContext).empty()) << entry.spec.name;
+      const auto closure = entry.make(p, kContext);
+      const segrheo::FlowConditions flow{0.9, 12.0, 0.3};
+      for (double f : {0.05, 0.3, 0.5, 0.8, 0.95}) {
+        expect_derivative([&](double x) { return closure->velocity(x, flow); }, f,
+                          entry.spec.name + "/" + alpha);
+        EXPECT_GE(closure->velocity(f, flow).value, 0.0);  // the large grains rise
+      }
+    }
+  }
+}
+
+TEST(ClosureRegistry, DiffusivityDerivatives) {
+  for (const auto& entry : segrheo::diffusivities().entries()) {
+    const auto closure = entry.make(example_parameters(entry.spec), kContext);
+    for (double f : {0.05, 0.5, 0.95}) {
+      expect_derivative([&](double x) { return closure->diffusivity(x, 0.4); }, f, entry.spec.name);
+      EXPECT_GT(closure->diffusivity(f, 0.4).value, 0.0);
+      EXPECT_EQ(closure->diffusivity(f, 0.0).value, 0.0);  // no shear, no diffusion
+    }
+  }
+}
+
+TEST(ClosureRegistry, RheologyDerivativesLimitsAndInverse) {
+  for (const auto& entry : segrheo::rheologies().entries()) {
+    for (const std::string mean : {"volume", "sauter"}) {
+      const auto closure = entry.make(example_parameters(entry.spec, mean), kContext);
+      for (double i : {1e-3, 0.05, 0.3, 1.0}) {
+        expect_derivative([&](double x) { return closure->friction(x); }, i, entry.spec.name);
+        expect_derivative([&](double x) { return closure->packing_fraction(x); }, i,
+                          entry.spec.name);
+        EXPECT_GT(closure->friction(i).derivative, 0.0);  // mu'(I) > 0: well-posed in 1D
+      }
+      for (double f : {0.0, 0.3, 1.0}) {
+        expect_derivative([&](double x) { return closure->inertial_diameter(x, 1.5); }, f,
+                          entry.spec.name + "/" + mean);
+      }
+      EXPECT_DOUBLE_EQ(closure->inertial_diameter(0.0, 1.5).value, 1.0);
+      EXPECT_DOUBLE_EQ(closure->inertial_diameter(1.0, 1.5).value, 1.5);
+      EXPECT_DOUBLE_EQ(closure->friction(0.0).value, closure->static_friction());
+      EXPECT_NEAR(closure->friction(1e12).value, closure->limiting_friction(), 1e-9);
+      for (double mu : {0.4, 0.466, 0.6}) {
+        EXPECT_NEAR(closure->friction(closure->inertial_number_at(mu)).value, mu, 1e-14);
+      }
+      EXPECT_THROW((void)closure->inertial_number_at(closure->static_friction()),
+                   std::domain_error);
+      EXPECT_THROW((void)closure->inertial_number_at(closure->limiting_friction()),
+                   std::domain_error);
+    }
+  }
+}
+
+TEST(ClosureRegistry, NamesAreUniqueAndFindable) {
+  for (const auto& name : segrheo::segregation_fluxes().names())
+    EXPECT_NE(segrheo::segregation_fluxes().find(name), nullptr);
+  EXPECT_EQ(segrheo::segregation_fluxes().find("no_such_model"), nullptr);
+  EXPECT_NE(segrheo::rheologies().find("mu_I"), nullptr);
+  EXPECT_NE(segrheo::diffusivities().find("shear_scaled"), nullptr);
+}
+
+}  // namespace
