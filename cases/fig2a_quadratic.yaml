@@ -26,16 +26,19 @@ segregation:
 
 diffusion:
   model: shear_scaled
-  b: 0.042               # D = b d_mix^2 gammadot [lit: Fan et al., PRL 115, 088001 (2015); to calibrate]
+  b: 0.042               # D = b d_mix^2 gammadot, b dimensionless
+                         # [lit: Fan et al., PRL 115, 088001 (2015); to calibrate]
 
 rheology:
   model: mu_I
-  mu_s: 0.382            # [lit: Jop, Forterre & Pouliquen, Nature 441, 727 (2006), glass beads; to calibrate]
+  mu_s: 0.382            # [lit: Jop, Forterre & Pouliquen, Nature 441, 727 (2006), glass beads;
+                         # to calibrate]
   mu_2: 0.643            # [lit: Jop et al. 2006; to calibrate]
   I_0: 0.279             # [lit: Jop et al. 2006; to calibrate]
   phi_max: 0.60          # [lit: da Cruz et al., PRE 72, 021309 (2005); to calibrate]
   phi_slope: 0.31        # a in phi = phi_max - a I [lit: da Cruz et al. 2005; to calibrate]
-  mean_diameter: volume  # d_mix in I: volume-weighted [assumed; Tripathi & Khakhar 2011 not confirmed]
+  mean_diameter: volume  # d_mix in I: volume-weighted
+                         # [assumed; Tripathi & Khakhar 2011 not confirmed]
 
 solver:
   method: closed_form

@@ -10,3 +10,8 @@ function(segrheo_test name label)
 endfunction()
 
 segrheo_test(test_steady_concentration unit unit/test_steady_concentration.cpp)
+segrheo_test(test_closed_form_solver unit unit/test_closed_form_solver.cpp)
+segrheo_test(test_closures unit unit/test_closures.cpp)
+segrheo_test(test_case_loader unit unit/test_case_loader.cpp)
+segrheo_test(test_cli cli cli/test_cli.cpp)
+add_dependencies(test_cli segrheo)

@@ -63,17 +63,18 @@ class Reader {
   [[nodiscard]] const std::vector<ConfigIssue>& issues() const { return issues_; }
   [[nodiscard]] const std::string& file() const { return file_; }
 
-  // A map section at `key` of `parent`; absent -> null node; not a map -> issue, null node.
+  // A map section at `key` of `parent`; absent -> undefined node (false in a condition); not a
+  // map -> issue, undefined node. (A default YAML::Node() is a defined null node, which is true.)
   YAML::Node section(const YAML::Node& parent, const std::string& key, bool required) {
     const YAML::Node node = parent[key];
     if (!node.IsDefined() || node.IsNull()) {
       if (required)
         issue(key, line_of(parent), "missing required section '" + key + "'");
-      return YAML::Node();
+      return YAML::Node(YAML::NodeType::Undefined);
     }
     if (!node.IsMap()) {
       issue(key, line_of(node), "must be a mapping of keys to values");
-      return YAML::Node();
+      return YAML::Node(YAML::NodeType::Undefined);
     }
     return node;
   }
@@ -406,7 +407,7 @@ LoadedCase parse(const std::string& text, const std::string& source) {
       const double i_steady = rheology->inertial_number_at(tan_theta);
       const double phi = rheology->packing_fraction(i_steady).value;
       if (!(phi > 0.0 && phi <= 1.0))
-        rd.issue("rheology.phi_slope", line_of(root["rheology"]),
+        rd.issue("rheology.phi_slope", line_of(root["rheology"]["phi_slope"]),
                  "phi = phi_max - a I = " + fmt_g(phi) + " at the steady I = " + fmt_g(i_steady) +
                      " must lie in (0, 1]");
     }

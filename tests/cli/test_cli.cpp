@@ -1,0 +1,383 @@
+// The segrheo executable end to end: each test runs it through the shell (std::system) inside a
+// fresh directory under the system temp directory, and checks exit status, stdout/stderr and the
+// files it leaves behind.
+// - `check` of a good case exits 0; of a bad case exits non-zero naming file:line and key.
+// - `run` of a bad case fails before touching the disk: no output directory appears.
+// - `run --out DIR --no-plot` writes profile.csv (fixed columns with unit comments),
+//   case.resolved.yaml (which loads again to the same case) and summary.yaml, all at once;
+//   a rerun replaces those files and leaves any other file in DIR alone.
+// - Without gnuplot on PATH a plotting run still succeeds with a one-line notice; with gnuplot the
+//   plots f_L.png and u.png appear (skipped when gnuplot is not installed).
+// - Unknown subcommands and bad usage exit non-zero.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "segrheo/errors.hpp"
+#include "segrheo/io/case_loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kCli = SEGRHEO_CLI;
+const fs::path kCases = fs::path(SEGRHEO_SOURCE_DIR) / "cases";
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Names of the entries of `dir`, sorted.
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return "[" + out + "]";
+}
+
+struct Result {
+  int status = -1;  // exit status; -1 when the program did not exit normally
+  std::string out, err;
+};
+
+// A fresh working directory, and a separate one for captured stdout/stderr (so that the working
+// directory holds only what the program and the test put there).
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path base = fs::temp_directory_path();
+    for (int i = 0;; ++i) {
+      root_ = base / ("segrheo_test_cli_" + std::to_string(::getpid()) + "_" + name + "_" +
+                      std::to_string(i));
+      if (fs::create_directory(root_)) break;
+    }
+    work_ = root_ / "work";
+    fs::create_directory(work_);
+    fs::create_directory(root_ / "capture");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  // Runs `segrheo ARGS` in work(); `env` (e.g. "PATH=/nonexistent") goes through env(1).
+  Result segrheo(const std::string& args, const std::string& env = "") const {
+    const fs::path out = root_ / "capture" / "stdout";
+    const fs::path err = root_ / "capture" / "stderr";
+    std::string command = "cd " + quote(work_.string()) + " && ";
+    if (!env.empty()) command += "env " + env + " ";
+    command += quote(kCli.string()) + " " + args + " >" + quote(out.string()) + " 2>" +
+               quote(err.string()) + " </dev/null";
+    const int raw = std::system(command.c_str());
+    Result r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+
+  [[nodiscard]] const fs::path& work() const { return work_; }
+
+ private:
+  fs::path root_, work_;
+};
+
+std::string shown(const Result& r) {
+  return "exit " + std::to_string(r.status) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
+}
+
+const std::string kQuadratic = (kCases / "fig2a_quadratic.yaml").string();
+
+// fig2a_quadratic.yaml with `old_line` replaced by `new_line` (which must be a whole line there).
+std::string edited_case(const std::string& old_line, const std::string& new_line) {
+  std::string text = read_text(kQuadratic);
+  const auto at = text.find("\n" + old_line + "\n");
+  EXPECT_NE(at, std::string::npos) << old_line;
+  if (at != std::string::npos) text.replace(at + 1, old_line.size(), new_line);
+  return text;
+}
+
+int line_number(const std::string& text, const std::string& line) {
+  const auto lines = lines_of(text);
+  const auto it = std::find(lines.begin(), lines.end(), line);
+  EXPECT_NE(it, lines.end()) << line;
+  return static_cast<int>(it - lines.begin()) + 1;
+}
+
+// A case file with two errors, at known lines.
+struct BadCase {
+  std::string text;
+  int height_line, unknown_line;
+};
+
+BadCase bad_case() {
+  const std::string height = "  height: 0";
+  const std::string unknown = "  larg_fraction: 0.5";
+  std::string text = edited_case(
+      "  height: 25             # h in d_S: layer depth at rest in the "
+      "mixture runs [paper]; the flowing",
+      height);
+  const auto at = text.find("\n  large_fraction: 0.5");
+  EXPECT_NE(at, std::string::npos);
+  text.insert(at + 1, unknown + "\n");
+  return {text, line_number(text, height), line_number(text, unknown)};
+}
+
+std::optional<fs::path> gnuplot_on_path() {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return std::nullopt;
+  std::istringstream dirs(path);
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    if (dir.empty()) continue;
+    const fs::path candidate = fs::path(dir) / "gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------- check
+
+TEST_F(CliTest, CheckGoodCaseExitsZero) {
+  const Result r = segrheo("check " + quote(kQuadratic));
+  EXPECT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, kQuadratic + ": ok")) << shown(r);
+  EXPECT_EQ(r.err, "") << shown(r);
+  EXPECT_TRUE(listing(work()).empty()) << joined(listing(work()));  // check writes nothing
+}
+
+TEST_F(CliTest, CheckBadCaseNamesFileLineAndKey) {
+  const BadCase bad = bad_case();
+  write_text(work() / "bad.yaml", bad.text);
+  const Result r = segrheo("check bad.yaml");
+  EXPECT_NE(r.status, 0) << shown(r);
+  EXPECT_EQ(r.status, 1) << shown(r);  // documented: 1 = bad case file
+  EXPECT_TRUE(contains(r.err, "bad.yaml:" + std::to_string(bad.height_line) + ": 'flow.height': "))
+      << shown(r);
+  EXPECT_TRUE(contains(r.err, "bad.yaml:" + std::to_string(bad.unknown_line) +
+                                  ": 'mixture.larg_fraction': unknown key; did you mean "
+                                  "'large_fraction'?"))
+      << shown(r);
+  // Every issue is reported, one a line, each prefixed "error: ".
+  for (const auto& line : lines_of(r.err)) EXPECT_EQ(line.rfind("error: bad.yaml:", 0), 0u) << line;
+  EXPECT_EQ(lines_of(r.err).size(), 2u) << shown(r);  // the height and the unknown key
+}
+
+TEST_F(CliTest, CheckMissingFileFails) {
+  const Result r = segrheo("check no_such_case.yaml");
+  EXPECT_NE(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.err, "no_such_case.yaml")) << shown(r);
+}
+
+// ---------------------------------------------------------------- run
+
+TEST_F(CliTest, RunBadCaseCreatesNoOutputDirectory) {
+  const BadCase bad = bad_case();
+  write_text(work() / "bad.yaml", bad.text);
+  for (const std::string& args :
+       {std::string("run bad.yaml --out results --no-plot"), std::string("run bad.yaml"),
+        std::string("run bad.yaml --out "
+                    "deep/er/results")}) {
+    SCOPED_TRACE(args);
+    const Result r = segrheo(args);
+    EXPECT_NE(r.status, 0) << shown(r);
+    EXPECT_TRUE(contains(r.err, "bad.yaml:" + std::to_string(bad.height_line) + ": 'flow.height'"))
+        << shown(r);
+    EXPECT_EQ(listing(work()), std::vector<std::string>{"bad.yaml"}) << joined(listing(work()));
+  }
+}
+
+// The header and unit comments of profile.csv, and its rows.
+void expect_profile_csv(const fs::path& path, int points) {
+  ASSERT_TRUE(fs::is_regular_file(path)) << path;
+  const std::vector<std::string> columns = {"y",   "f_L", "u", "gammadot", "P",  "tau",
+                                            "eta", "phi", "I", "D",        "v_L"};
+  const auto lines = lines_of(read_text(path));
+  std::size_t i = 0;
+  std::vector<std::string> comments;
+  while (i < lines.size() && lines[i].rfind("#", 0) == 0) comments.push_back(lines[i++]);
+  ASSERT_LT(i, lines.size()) << "no header line";
+  EXPECT_EQ(lines[i], "y,f_L,u,gammadot,P,tau,eta,phi,I,D,v_L");
+  // A comment for each column gives its unit: "# NAME [UNIT]: meaning".
+  for (const auto& col : columns) {
+    const bool found = std::any_of(comments.begin(), comments.end(), [&](const std::string& c) {
+      return c.rfind("# " + col + " [", 0) == 0 && contains(c, "]: ");
+    });
+    EXPECT_TRUE(found) << "no unit comment for column " << col;
+  }
+  EXPECT_TRUE(std::any_of(comments.begin(), comments.end(),
+                          [](const std::string& c) { return contains(c, "units: length d_S"); }));
+  // One row per output point, each with a value in every column.
+  const std::vector<std::string> rows(lines.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                                      lines.end());
+  EXPECT_EQ(rows.size(), static_cast<std::size_t>(points));
+  for (const auto& row : rows) {
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 10) << row;
+    EXPECT_EQ(row.find(",,"), std::string::npos) << row;
+  }
+}
+
+TEST_F(CliTest, RunWritesProfileResolvedCaseAndSummary) {
+  const Result r = segrheo("run " + quote(kQuadratic) + " --out results --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "output: results/")) << shown(r);
+  EXPECT_EQ(r.err, "") << shown(r);
+  EXPECT_EQ(listing(work()), std::vector<std::string>{"results"}) << joined(listing(work()));
+  const fs::path dir = work() / "results";
+  EXPECT_EQ(listing(dir),
+            (std::vector<std::string>{"case.resolved.yaml", "profile.csv", "summary.yaml"}))
+      << joined(listing(dir));
+
+  const segrheo::Case original = segrheo::load_case_file(kQuadratic).value;
+  expect_profile_csv(dir / "profile.csv", original.solver.points);
+
+  // case.resolved.yaml is the case as run: the original values, with --out and --no-plot.
+  const segrheo::Case resolved =
+      segrheo::load_case_file((dir / "case.resolved.yaml").string()).value;
+  EXPECT_EQ(resolved.mixture.size_ratio, original.mixture.size_ratio);
+  EXPECT_EQ(resolved.mixture.large_fraction, original.mixture.large_fraction);
+  EXPECT_EQ(resolved.flow.inclination_deg, original.flow.inclination_deg);
+  EXPECT_EQ(resolved.flow.height, original.flow.height);
+  EXPECT_EQ(resolved.segregation.parameters.reals, original.segregation.parameters.reals);
+  EXPECT_EQ(resolved.segregation.parameters.choices, original.segregation.parameters.choices);
+  EXPECT_EQ(resolved.diffusion.parameters.reals, original.diffusion.parameters.reals);
+  EXPECT_EQ(resolved.rheology.parameters.reals, original.rheology.parameters.reals);
+  EXPECT_EQ(resolved.solver.points, original.solver.points);
+  EXPECT_EQ(resolved.output.directory, "results");
+  EXPECT_FALSE(resolved.output.plot);
+
+  // summary.yaml is a YAML mapping of finite numbers with the documented keys.
+  const YAML::Node summary = YAML::LoadFile((dir / "summary.yaml").string());
+  ASSERT_TRUE(summary.IsMap());
+  for (const auto& key : {"f_0L", "A", "alpha0", "I", "phi", "mean_f_L", "surface_velocity",
+                          "mean_velocity", "large_centre_of_mass", "run_time"}) {
+    ASSERT_TRUE(summary[key].IsDefined()) << key;
+    EXPECT_TRUE(std::isfinite(summary[key].as<double>())) << key;
+  }
+}
+
+TEST_F(CliTest, RerunReplacesItsFilesAndKeepsOthers) {
+  const fs::path dir = work() / "results";
+  fs::create_directory(dir);
+  write_text(dir / "notes.txt", "my notes\n");
+  write_text(dir / "profile.csv", "stale\n");
+  for (int pass = 0; pass < 2; ++pass) {
+    SCOPED_TRACE("pass " + std::to_string(pass));
+    const Result r = segrheo("run " + quote(kQuadratic) + " --out results --no-plot");
+    ASSERT_EQ(r.status, 0) << shown(r);
+    EXPECT_EQ(read_text(dir / "notes.txt"), "my notes\n");
+    EXPECT_NE(read_text(dir / "profile.csv"), "stale\n");
+    expect_profile_csv(dir / "profile.csv", 201);
+    EXPECT_TRUE(fs::exists(dir / "summary.yaml"));
+    EXPECT_FALSE(fs::exists(work() / "results.incomplete"));
+  }
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"case.resolved.yaml", "notes.txt",
+                                                    "profile.csv", "summary.yaml"}))
+      << joined(listing(dir));
+}
+
+TEST_F(CliTest, OutputDirectoryFromTheCaseFile) {
+  // Without --out, output.directory of the case is used, relative to the working directory.
+  write_text(work() / "case.yaml",
+             edited_case("  directory: out/fig2a_quadratic", "  directory: here/there"));
+  const Result r = segrheo("run case.yaml --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(fs::is_regular_file(work() / "here" / "there" / "profile.csv"));
+  EXPECT_TRUE(fs::is_regular_file(work() / "here" / "there" / "summary.yaml"));
+}
+
+TEST_F(CliTest, WithoutGnuplotAPlottingRunSucceedsWithOneNotice) {
+  // The case asks for plots (output.plot: true) and no --no-plot is given.
+  ASSERT_TRUE(segrheo::load_case_file(kQuadratic).value.output.plot);
+  const Result r = segrheo("run " + quote(kQuadratic) + " --out results", "PATH=/nonexistent");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  std::vector<std::string> mentions;
+  for (const auto& line : lines_of(r.out + r.err))
+    if (contains(line, "gnuplot")) mentions.push_back(line);
+  ASSERT_EQ(mentions.size(), 1u) << shown(r);
+  EXPECT_EQ(mentions[0].rfind("notice: ", 0), 0u) << mentions[0];
+  EXPECT_TRUE(contains(mentions[0], "not found")) << mentions[0];
+  const fs::path dir = work() / "results";
+  EXPECT_TRUE(fs::is_regular_file(dir / "profile.csv"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "summary.yaml"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "plot.gp"));  // to plot later, by hand
+  EXPECT_FALSE(fs::exists(dir / "f_L.png"));
+  EXPECT_FALSE(fs::exists(dir / "u.png"));
+}
+
+TEST_F(CliTest, WithGnuplotThePlotsAppear) {
+  if (!gnuplot_on_path()) GTEST_SKIP() << "gnuplot is not on PATH";
+  const Result r = segrheo("run " + quote(kQuadratic) + " --out results");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_FALSE(contains(r.out, "notice:")) << shown(r);
+  const fs::path dir = work() / "results";
+  for (const auto& png : {"f_L.png", "u.png"}) {
+    ASSERT_TRUE(fs::is_regular_file(dir / png)) << png << " in " << joined(listing(dir));
+    EXPECT_EQ(read_text(dir / png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+  }
+  EXPECT_FALSE(fs::exists(dir / "gnuplot.log"));
+  EXPECT_FALSE(fs::exists(work() / "results.incomplete"));
+}
+
+// ---------------------------------------------------------------- usage
+
+TEST_F(CliTest, UnknownSubcommandOrBadUsageFails) {
+  for (const std::string& args : {std::string("frobnicate"), std::string(""), std::string("run"),
+                                  std::string("check"), std::string("run x.yaml --bogus")}) {
+    SCOPED_TRACE("segrheo " + args);
+    const Result r = segrheo(args);
+    EXPECT_NE(r.status, 0) << shown(r);
+    EXPECT_NE(r.status, -1) << shown(r);  // an exit, not a crash
+  }
+  const Result help = segrheo("--help");
+  EXPECT_EQ(help.status, 0) << shown(help);
+  EXPECT_TRUE(contains(help.out, "check")) << shown(help);
+  EXPECT_TRUE(contains(help.out, "run")) << shown(help);
+  EXPECT_TRUE(listing(work()).empty()) << joined(listing(work()));
+}
+
+}  // namespace

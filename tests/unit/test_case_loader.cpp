@@ -1,0 +1,946 @@
+// The case loader (src/io/case_loader.cpp) on good and bad input.
+// - One test per class of bad input: each asserts the ConfigError's issue names the dotted key, the
+//   file and the line (computed from the test's own YAML text, or from yaml-cpp for malformed
+//   YAML), and that the message says what is allowed.
+// - Several errors in one file are all reported at once; a setting the chosen model ignores is a
+//   warning, not an error.
+// - Every case in cases/ loads cleanly and carries the parameters of its figure of the paper.
+// - resolved_case_yaml() reads back to the same Case (round trip); nearest_key() suggestions.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "segrheo/errors.hpp"
+#include "segrheo/io/case_loader.hpp"
+
+namespace fs = std::filesystem;
+using segrheo::Case;
+using segrheo::ConfigError;
+using segrheo::ConfigIssue;
+using segrheo::load_case_file;
+using segrheo::load_case_text;
+using segrheo::LoadedCase;
+using segrheo::nearest_key;
+using segrheo::resolved_case_yaml;
+
+namespace {
+
+// A valid case (the values of cases/fig2a_quadratic.yaml), written here so that the line of every
+// key is known to the test. Every line is unique, so tests edit it line by line.
+const std::string kBase = R"(description: "unit-test case"
+mixture:
+  size_ratio: 1.5
+  large_fraction: 0.5
+flow:
+  inclination_deg: 25
+  height: 25
+  base_slip: 0
+segregation:
+  model: force_based
+  neutral_mass: 4.85
+  alpha: quadratic
+  k: 1.5
+  drag_coefficient: 3.0
+diffusion:
+  model: shear_scaled
+  b: 0.042
+rheology:
+  model: mu_I
+  mu_s: 0.382
+  mu_2: 0.643
+  I_0: 0.279
+  phi_max: 0.60
+  phi_slope: 0.31
+  mean_diameter: volume
+solver:
+  method: closed_form
+  points: 51
+output:
+  directory: out/unit
+  plot: false
+)";
+
+const std::string kSource = "inline/case.yaml";
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// `text` with the line equal to `old_line` replaced by `new_line` (which may hold several lines);
+// std::nullopt deletes it. Fails the test when `old_line` is not a line of `text`.
+std::string edit(const std::string& text, const std::string& old_line,
+                 const std::optional<std::string>& new_line) {
+  std::string out;
+  bool found = false;
+  for (const auto& line : split_lines(text)) {
+    if (line == old_line && !found) {
+      found = true;
+      if (new_line) out += *new_line + "\n";
+      continue;
+    }
+    out += line + "\n";
+  }
+  EXPECT_TRUE(found) << "no line '" << old_line << "' in the test case";
+  return out;
+}
+
+// 1-based number of the first line of `text` equal to `line`; 0 (and a failure) when absent.
+int line_number(const std::string& text, const std::string& line) {
+  const auto lines = split_lines(text);
+  const auto it = std::find(lines.begin(), lines.end(), line);
+  EXPECT_NE(it, lines.end()) << "no line '" << line << "' in the test case";
+  return it == lines.end() ? 0 : static_cast<int>(it - lines.begin()) + 1;
+}
+
+std::string describe(const std::vector<ConfigIssue>& issues) {
+  std::string out;
+  for (const auto& i : issues) out += "\n  " + i.to_string();
+  return out.empty() ? "\n  (no issues)" : out;
+}
+
+// The issues of a text that must not load; empty (and a failure) when it loads.
+std::vector<ConfigIssue> issues_of(const std::string& text) {
+  try {
+    const LoadedCase loaded = load_case_text(text, kSource);
+    ADD_FAILURE() << "the case loaded, but should not have:\n" << text;
+  } catch (const ConfigError& e) {
+    EXPECT_FALSE(e.issues().empty());
+    return e.issues();
+  }
+  return {};
+}
+
+std::vector<const ConfigIssue*> with_key(const std::vector<ConfigIssue>& issues,
+                                         const std::string& key) {
+  std::vector<const ConfigIssue*> out;
+  for (const auto& i : issues)
+    if (i.key == key) out.push_back(&i);
+  return out;
+}
+
+// Exactly one issue with `key`, in kSource at `line`, whose message contains every one of `parts`.
+void expect_issue(const std::vector<ConfigIssue>& issues, const std::string& key, int line,
+                  const std::vector<std::string>& parts) {
+  const auto found = with_key(issues, key);
+  ASSERT_EQ(found.size(), 1u) << "issues with key '" << key << "':" << describe(issues);
+  const ConfigIssue& issue = *found.front();
+  EXPECT_EQ(issue.file, kSource);
+  EXPECT_EQ(issue.line, line) << issue.to_string();
+  for (const auto& part : parts)
+    EXPECT_NE(issue.message.find(part), std::string::npos)
+        << "message of '" << key << "' lacks \"" << part << "\": " << issue.message;
+  // The printed form names file, line and key, as the CLI shows it.
+  const std::string printed = issue.to_string();
+  EXPECT_EQ(printed.rfind(kSource + ":" + std::to_string(line) + ": '" + key + "': ", 0), 0u)
+      << printed;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Loads and expects no error (the issues are printed when there is one).
+LoadedCase load_ok(const std::string& text, const std::string& source = kSource) {
+  try {
+    return load_case_text(text, source);
+  } catch (const ConfigError& e) {
+    ADD_FAILURE() << "the case should load:" << describe(e.issues()) << "\n" << text;
+  }
+  return {};
+}
+
+std::string fmt5(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.5g", v);
+  return buf;
+}
+
+// ---------------------------------------------------------------- the base case
+
+TEST(CaseLoader, BaseCaseLoadsWithItsValues) {
+  const LoadedCase loaded = load_ok(kBase);
+  EXPECT_TRUE(loaded.warnings.empty());
+  const Case& c = loaded.value;
+  EXPECT_EQ(c.source, kSource);
+  EXPECT_EQ(c.mixture.size_ratio, 1.5);
+  EXPECT_EQ(c.mixture.large_fraction, 0.5);
+  EXPECT_EQ(c.flow.inclination_deg, 25.0);
+  EXPECT_EQ(c.flow.height, 25.0);
+  EXPECT_EQ(c.segregation.model, "force_based");
+  EXPECT_EQ(c.segregation.parameters.real("neutral_mass"), 4.85);
+  EXPECT_EQ(c.segregation.parameters.choice("alpha"), "quadratic");
+  EXPECT_EQ(c.segregation.parameters.real("k"), 1.5);
+  EXPECT_EQ(c.diffusion.parameters.real("b"), 0.042);
+  EXPECT_EQ(c.rheology.parameters.real("mu_2"), 0.643);
+  EXPECT_EQ(c.solver.points, 51);
+  EXPECT_EQ(c.output.directory, "out/unit");
+  EXPECT_FALSE(c.output.plot);
+}
+
+// ---------------------------------------------------------------- malformed YAML
+
+// The line yaml-cpp itself reports for `text` (1-based), or -1 when it parses.
+int yaml_cpp_error_line(const std::string& text) {
+  try {
+    YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return e.mark.line + 1;
+  }
+  return -1;
+}
+
+TEST(CaseLoader, MalformedYamlIsReportedWithTheLineYamlCppGives) {
+  struct Bad {
+    std::string old_line, new_line;
+  };
+  for (const Bad& bad : {Bad{"  size_ratio: 1.5", "  size_ratio: [1.5"}, Bad{"flow:", "flow: : x"},
+                         Bad{"  b: 0.042", "  b: 0.042\n b2: 1"}, Bad{"  k: 1.5", "  - k: 1.5"}}) {
+    SCOPED_TRACE(bad.new_line);
+    const std::string text = edit(kBase, bad.old_line, bad.new_line);
+    const int expected = yaml_cpp_error_line(text);
+    ASSERT_GT(expected, 0) << "yaml-cpp parsed the malformed text";
+    const auto issues = issues_of(text);
+    ASSERT_EQ(issues.size(), 1u) << describe(issues);
+    EXPECT_EQ(issues[0].file, kSource);
+    EXPECT_EQ(issues[0].key, "");
+    EXPECT_EQ(issues[0].line, expected);
+    // yaml-cpp notices the error at or just after the edited line.
+    const int edited = line_number(text, split_lines(bad.new_line).front());
+    EXPECT_GE(issues[0].line, edited);
+    EXPECT_LE(issues[0].line, edited + 2);
+    EXPECT_TRUE(contains(issues[0].message, "malformed YAML")) << issues[0].message;
+  }
+}
+
+TEST(CaseLoader, DocumentThatIsNotAMappingNamesTheSections) {
+  for (const std::string& text : {std::string(""), std::string("just words\n"),
+                                  std::string("- mixture\n- flow\n"), std::string("42\n")}) {
+    SCOPED_TRACE("text: '" + text + "'");
+    const auto issues = issues_of(text);
+    ASSERT_EQ(issues.size(), 1u) << describe(issues);
+    EXPECT_EQ(issues[0].file, kSource);
+    EXPECT_EQ(issues[0].key, "");
+    EXPECT_TRUE(contains(issues[0].message, "must be a YAML mapping")) << issues[0].message;
+    EXPECT_TRUE(contains(issues[0].message, "mixture, flow, segregation")) << issues[0].message;
+  }
+}
+
+// The loader promises never to crash: odd bytes give a ConfigError, never another exception.
+TEST(CaseLoader, OddBytesGiveConfigErrorsOnly) {
+  const std::vector<std::string> inputs = {
+      std::string("\0\x01\x02\xff\xfe", 5),
+      "\t\t",
+      "[",
+      "{{{",
+      "&a [*a]",
+      "? [a, b]\n: c\n",
+      "mixture: &m {size_ratio: 1.5, large_fraction: 0.5}\nflow: *m\n",
+      "mixture:\n  ? [size_ratio]\n  : 1\n",
+      "mixture: {size_ratio: !!binary aGVsbG8=}\n",
+      std::string(2000, '[') + std::string(2000, ']'),
+      "mixture:\n  size_ratio: 1e999999\n"};
+  for (const auto& text : inputs) {
+    SCOPED_TRACE(text.substr(0, 60));
+    try {
+      load_case_text(text, kSource);
+    } catch (const ConfigError& e) {
+      for (const auto& issue : e.issues()) EXPECT_EQ(issue.file, kSource);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a ConfigError: " << e.what();
+    } catch (...) {
+      ADD_FAILURE() << "not a ConfigError";
+    }
+  }
+}
+
+// ---------------------------------------------------------------- unknown keys
+
+TEST(CaseLoader, UnknownTopLevelKeySuggestsTheNearestSection) {
+  const std::string text = edit(kBase, "solver:", "solvr:");
+  const auto issues = issues_of(text);
+  EXPECT_EQ(issues.size(), 1u) << describe(issues);  // solver is optional: nothing else is wrong
+  expect_issue(issues, "solvr", line_number(text, "solvr:"),
+               {"unknown key", "did you mean 'solver'?", "Known keys here: description, mixture"});
+}
+
+TEST(CaseLoader, UnknownKeyInsideASectionSuggestsTheNearestKey) {
+  const std::string text = edit(kBase, "  large_fraction: 0.5", "  larg_fraction: 0.5");
+  const auto issues = issues_of(text);
+  EXPECT_EQ(issues.size(), 2u) << describe(issues);
+  expect_issue(issues, "mixture.larg_fraction", line_number(text, "  larg_fraction: 0.5"),
+               {"unknown key", "did you mean 'large_fraction'?",
+                "Known keys here: size_ratio, large_fraction"});
+  // ... and the key it should have been is missing.
+  ASSERT_EQ(with_key(issues, "mixture.large_fraction").size(), 1u) << describe(issues);
+  EXPECT_TRUE(contains(with_key(issues, "mixture.large_fraction")[0]->message, "missing"));
+}
+
+TEST(CaseLoader, UnknownKeyInAClosureSectionListsThatModelsKeys) {
+  const std::string text =
+      edit(kBase, "  mean_diameter: volume", "  mean_diameter: volume\n  mu_S: 0.4\n  colour: red");
+  const auto issues = issues_of(text);
+  EXPECT_EQ(issues.size(), 2u) << describe(issues);
+  // Near a key that exists only in another case: nearest_key is case-insensitive.
+  expect_issue(issues, "rheology.mu_S", line_number(text, "  mu_S: 0.4"),
+               {"unknown key", "did you mean 'mu_s'?", "mu_s, mu_2, I_0, phi_max"});
+  // Nothing near: no suggestion, but the allowed keys are listed.
+  expect_issue(issues, "rheology.colour", line_number(text, "  colour: red"),
+               {"unknown key", "Known keys here: model, mu_s"});
+  EXPECT_FALSE(contains(with_key(issues, "rheology.colour")[0]->message, "did you mean"));
+}
+
+TEST(CaseLoader, UnknownModelOrChoiceListsWhatIsAllowed) {
+  {
+    const std::string text = edit(kBase, "  alpha: quadratic", "  alpha: quadratc");
+    expect_issue(issues_of(text), "segregation.alpha", line_number(text, "  alpha: quadratc"),
+                 {"'quadratc' is not allowed", "allowed: constant, linear, quadratic",
+                  "did you mean 'quadratic'?"});
+  }
+  {
+    const std::string text = edit(kBase, "  model: shear_scaled", "  model: fick");
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "diffusion.model", line_number(text, "  model: fick"),
+                 {"'fick' is not allowed", "allowed: shear_scaled"});
+  }
+  {
+    const std::string text = edit(kBase, "  method: closed_form", "  method: newton");
+    expect_issue(issues_of(text), "solver.method", line_number(text, "  method: newton"),
+                 {"'newton' is not allowed", "allowed: closed_form"});
+  }
+}
+
+// ---------------------------------------------------------------- missing keys and sections
+
+TEST(CaseLoader, MissingRequiredKeyIsNamedWithinItsSection) {
+  struct Missing {
+    std::string line, key, section, next_section;
+  };
+  for (const Missing& m :
+       {Missing{"  height: 25", "flow.height", "flow:", "segregation:"},
+        Missing{"  size_ratio: 1.5", "mixture.size_ratio", "mixture:", "flow:"},
+        Missing{"  neutral_mass: 4.85", "segregation.neutral_mass", "segregation:", "diffusion:"},
+        Missing{"  b: 0.042", "diffusion.b", "diffusion:", "rheology:"},
+        Missing{"  mu_2: 0.643", "rheology.mu_2", "rheology:", "solver:"}}) {
+    SCOPED_TRACE(m.key);
+    const std::string text = edit(kBase, m.line, std::nullopt);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    const auto found = with_key(issues, m.key);
+    ASSERT_EQ(found.size(), 1u) << describe(issues);
+    EXPECT_EQ(found[0]->file, kSource);
+    EXPECT_TRUE(contains(found[0]->message, "missing required key")) << found[0]->message;
+    // There is no line for an absent key: the issue points into its section.
+    EXPECT_GT(found[0]->line, line_number(text, m.section));
+    EXPECT_LT(found[0]->line, line_number(text, m.next_section));
+  }
+}
+
+// Only the section is reported, not each of its keys once more (and without a line).
+TEST(CaseLoader, MissingSectionIsOneIssue) {
+  struct Section {
+    std::string first, last, name;
+  };
+  for (const Section& s : {Section{"mixture:", "  large_fraction: 0.5", "mixture"},
+                           Section{"flow:", "  base_slip: 0", "flow"},
+                           Section{"segregation:", "  drag_coefficient: 3.0", "segregation"},
+                           Section{"diffusion:", "  b: 0.042", "diffusion"},
+                           Section{"rheology:", "  mean_diameter: volume", "rheology"}}) {
+    SCOPED_TRACE(s.name);
+    std::string text;
+    bool inside = false;
+    for (const auto& line : split_lines(kBase)) {
+      if (line == s.first) inside = true;
+      if (!inside) text += line + "\n";
+      if (line == s.last) inside = false;
+    }
+    const auto issues = issues_of(text);
+    ASSERT_EQ(issues.size(), 1u) << describe(issues);
+    EXPECT_EQ(issues[0].file, kSource);
+    EXPECT_EQ(issues[0].key, s.name);
+    EXPECT_TRUE(contains(issues[0].message, "missing required section '" + s.name + "'"))
+        << issues[0].message;
+  }
+}
+
+TEST(CaseLoader, SectionThatIsNotAMappingIsOneIssue) {
+  for (const std::string& value : {std::string("3"), std::string("[1, 2]"), std::string("on")}) {
+    SCOPED_TRACE(value);
+    std::string text = kBase;
+    for (const auto& line : {"  inclination_deg: 25", "  height: 25", "  base_slip: 0"})
+      text = edit(text, line, std::nullopt);
+    text = edit(text, "flow:", "flow: " + value);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "flow", line_number(text, "flow: " + value),
+                 {"must be a mapping of keys to values"});
+  }
+}
+
+// ---------------------------------------------------------------- wrong types
+
+TEST(CaseLoader, WrongTypeForANumber) {
+  struct Wrong {
+    std::string value, said;  // `said`: what the message must quote ("" for non-scalars)
+  };
+  const std::vector<Wrong> wrongs = {{"abc", "got 'abc'"}, {"\"1.5x\"", "got '1.5x'"},
+                                     {"yes", "got 'yes'"}, {"[1, 2]", ""},
+                                     {"{a: 1}", ""},       {"'0x'", "got '0x'"}};
+  struct Place {
+    std::string line, key;
+  };
+  const std::vector<Place> places = {{"  size_ratio: 1.5", "mixture.size_ratio"},
+                                     {"  height: 25", "flow.height"},
+                                     {"  k: 1.5", "segregation.k"},
+                                     {"  b: 0.042", "diffusion.b"},
+                                     {"  I_0: 0.279", "rheology.I_0"}};
+  for (const auto& place : places) {
+    const std::string name = place.key.substr(place.key.find('.') + 1);
+    for (const auto& wrong : wrongs) {
+      SCOPED_TRACE(place.key + ": " + wrong.value);
+      const std::string new_line = "  " + name + ": " + wrong.value;
+      const std::string text = edit(kBase, place.line, new_line);
+      const auto issues = issues_of(text);
+      EXPECT_EQ(issues.size(), 1u) << describe(issues);
+      std::vector<std::string> parts = {"must be a number"};
+      if (!wrong.said.empty()) parts.push_back(wrong.said);
+      expect_issue(issues, place.key, line_number(text, new_line), parts);
+    }
+  }
+}
+
+TEST(CaseLoader, NonFiniteNumbersAreRejected) {
+  for (const std::string& value :
+       {std::string(".nan"), std::string(".inf"), std::string("-.inf"), std::string(".NaN")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  height: " + value;
+    const std::string text = edit(kBase, "  height: 25", new_line);
+    expect_issue(issues_of(text), "flow.height", line_number(text, new_line),
+                 {"must be a finite number"});
+  }
+}
+
+TEST(CaseLoader, WrongTypeForAnIntegerABooleanOrAString) {
+  for (const std::string& value :
+       {std::string("2.5"), std::string("lots"), std::string("[3]"), std::string("1e3")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  points: " + value;
+    const std::string text = edit(kBase, "  points: 51", new_line);
+    expect_issue(issues_of(text), "solver.points", line_number(text, new_line),
+                 {"must be an integer"});
+  }
+  {
+    const std::string text = edit(kBase, "  points: 51", "  points: 1");
+    expect_issue(issues_of(text), "solver.points", line_number(text, "  points: 1"),
+                 {"must lie in [2, 1000000]"});
+  }
+  for (const std::string& value : {std::string("maybe"), std::string("2"), std::string("[true]")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  plot: " + value;
+    const std::string text = edit(kBase, "  plot: false", new_line);
+    expect_issue(issues_of(text), "output.plot", line_number(text, new_line),
+                 {"must be true or false"});
+  }
+  {
+    const std::string new_line = "  directory: [a, b]";
+    const std::string text = edit(kBase, "  directory: out/unit", new_line);
+    expect_issue(issues_of(text), "output.directory", line_number(text, new_line),
+                 {"must be a single value"});
+  }
+  {
+    const std::string new_line = "  directory: \"\"";
+    const std::string text = edit(kBase, "  directory: out/unit", new_line);
+    expect_issue(issues_of(text), "output.directory", line_number(text, new_line),
+                 {"must not be empty"});
+  }
+}
+
+// ---------------------------------------------------------------- values out of range
+
+TEST(CaseLoader, LargeFractionMustLieStrictlyBetweenZeroAndOne) {
+  for (const std::string& value : {std::string("0"), std::string("1"), std::string("-0.1"),
+                                   std::string("1.5"), std::string("0.0"), std::string("1.0")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  large_fraction: " + value;
+    const std::string text = edit(kBase, "  large_fraction: 0.5", new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "mixture.large_fraction", line_number(text, new_line),
+                 {"f_T = ", "must lie strictly between 0 and 1"});
+  }
+  for (const std::string& value : {std::string("0.001"), std::string("0.999")})
+    load_ok(edit(kBase, "  large_fraction: 0.5", "  large_fraction: " + value));
+}
+
+TEST(CaseLoader, SizeRatioMustBeAtLeastOne) {
+  for (const std::string& value : {std::string("0.99"), std::string("0"), std::string("-2")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  size_ratio: " + value;
+    const std::string text = edit(kBase, "  size_ratio: 1.5", new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "mixture.size_ratio", line_number(text, new_line),
+                 {"r = d_L/d_S = " + value, "must be >= 1"});
+  }
+  load_ok(edit(kBase, "  size_ratio: 1.5", "  size_ratio: 1"));  // m_L = 1 < m_N: still rises
+}
+
+TEST(CaseLoader, HeightMustBePositive) {
+  for (const std::string& value : {std::string("0"), std::string("-25"), std::string("-1e-9")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  height: " + value;
+    const std::string text = edit(kBase, "  height: 25", new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "flow.height", line_number(text, new_line), {"h = ", "must be > 0"});
+  }
+}
+
+TEST(CaseLoader, ClosureParametersMustBePositive) {
+  struct Place {
+    std::string line, key;
+  };
+  for (const Place& place : {Place{"  neutral_mass: 4.85", "segregation.neutral_mass"},
+                             Place{"  drag_coefficient: 3.0", "segregation.drag_coefficient"},
+                             Place{"  b: 0.042", "diffusion.b"}}) {
+    const std::string name = place.key.substr(place.key.find('.') + 1);
+    for (const std::string& value : {std::string("0"), std::string("-1.5")}) {
+      SCOPED_TRACE(place.key + " = " + value);
+      const std::string new_line = "  " + name + ": " + value;
+      const std::string text = edit(kBase, place.line, new_line);
+      const auto issues = issues_of(text);
+      EXPECT_EQ(issues.size(), 1u) << describe(issues);
+      expect_issue(issues, place.key, line_number(text, new_line),
+                   {name + " = " + value + " is not allowed", "need > 0"});
+    }
+  }
+}
+
+// alpha0 = m_N/m_L - 1 with m_L = r^3 must be positive, or the large grains would sink.
+TEST(CaseLoader, NeutralMassMustExceedTheLargeMass) {
+  struct Pair {
+    std::string r, m_n;
+  };
+  for (const Pair& p :
+       {Pair{"1.5", "3.375"}, Pair{"1.5", "2"}, Pair{"2", "4.85"}, Pair{"2", "8"}}) {
+    SCOPED_TRACE("r = " + p.r + ", m_N = " + p.m_n);
+    std::string text = edit(kBase, "  size_ratio: 1.5", "  size_ratio: " + p.r);
+    text = edit(text, "  neutral_mass: 4.85", "  neutral_mass: " + p.m_n);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    const double r = std::stod(p.r);
+    char m_l[32];
+    std::snprintf(m_l, sizeof m_l, "%g", r * r * r);
+    expect_issue(issues, "segregation.neutral_mass", line_number(text, "  neutral_mass: " + p.m_n),
+                 {"alpha0 = m_N/m_L - 1", std::string("m_L = r^3 = ") + m_l, "need m_N > m_L"});
+  }
+  // Just above m_L is allowed.
+  load_ok(edit(kBase, "  neutral_mass: 4.85", "  neutral_mass: 3.38"));
+}
+
+TEST(CaseLoader, QuadraticAlphaNeedsKAtLeastMinusOne) {
+  for (const std::string& value :
+       {std::string("-1.5"), std::string("-1.0001"), std::string("-7")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  k: " + value;
+    const std::string text = edit(kBase, "  k: 1.5", new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "segregation.k", line_number(text, new_line),
+                 {"k = " + value, "negative", "need k >= -1"});
+  }
+  for (const std::string& value : {std::string("-1"), std::string("-0.5"), std::string("0")}) {
+    SCOPED_TRACE(value);
+    const LoadedCase loaded = load_ok(edit(kBase, "  k: 1.5", "  k: " + value));
+    EXPECT_TRUE(loaded.warnings.empty());
+    EXPECT_EQ(loaded.value.segregation.parameters.real("k"), std::stod(value));
+  }
+}
+
+// k belongs to the quadratic alpha only: with another alpha it is ignored, with a warning.
+TEST(CaseLoader, KWithAnotherAlphaIsAWarningNotAnError) {
+  for (const std::string& alpha : {std::string("linear"), std::string("constant")}) {
+    SCOPED_TRACE(alpha);
+    const std::string text = edit(kBase, "  alpha: quadratic", "  alpha: " + alpha);
+    const LoadedCase loaded = load_ok(text);
+    ASSERT_EQ(loaded.warnings.size(), 1u);
+    const std::string& w = loaded.warnings[0];
+    EXPECT_EQ(w.rfind(kSource + ":" + std::to_string(line_number(text, "  k: 1.5")) + ": ", 0), 0u)
+        << w;
+    EXPECT_TRUE(contains(w, "'segregation.k' is ignored")) << w;
+    EXPECT_TRUE(contains(w, "alpha=quadratic")) << w;
+    EXPECT_EQ(loaded.value.segregation.parameters.choice("alpha"), alpha);
+    EXPECT_FALSE(loaded.value.segregation.parameters.has("k"));
+    // Without the k there is nothing to warn about; and a bad k is not checked when unused.
+    EXPECT_TRUE(load_ok(edit(text, "  k: 1.5", std::nullopt)).warnings.empty());
+    EXPECT_EQ(load_ok(edit(text, "  k: 1.5", "  k: -5")).warnings.size(), 1u);
+  }
+  // Quadratic needs its k.
+  const auto issues = issues_of(edit(kBase, "  k: 1.5", std::nullopt));
+  ASSERT_EQ(with_key(issues, "segregation.k").size(), 1u) << describe(issues);
+  EXPECT_TRUE(contains(with_key(issues, "segregation.k")[0]->message, "missing required key"));
+}
+
+// Steady flow needs mu_s < tan(theta) < mu_2: theta in (atan mu_s, atan mu_2).
+std::string admissible_range(double mu_s, double mu_2) {
+  const double deg = 180.0 / std::numbers::pi;
+  return "theta in (" + fmt5(std::atan(mu_s) * deg) + ", " + fmt5(std::atan(mu_2) * deg) + ") deg";
+}
+
+TEST(CaseLoader, ShallowInclinationMeansNoFlow) {
+  for (const std::string& value : {std::string("20"), std::string("5"), std::string("20.9")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  inclination_deg: " + value;
+    const std::string text = edit(kBase, "  inclination_deg: 25", new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(
+        issues, "flow.inclination_deg", line_number(text, new_line),
+        {"no flow", "<= mu_s", "(mu_s, mu_2) = (0.382, 0.643)", admissible_range(0.382, 0.643)});
+  }
+  // The range follows the rheology given in the case.
+  std::string text = edit(kBase, "  inclination_deg: 25", "  inclination_deg: 15");
+  const auto issues = issues_of(text);
+  expect_issue(issues, "flow.inclination_deg", line_number(text, "  inclination_deg: 15"),
+               {"no flow", admissible_range(0.382, 0.643)});
+  text = edit(text, "  mu_s: 0.382", "  mu_s: 0.2");
+  load_ok(text);
+}
+
+TEST(CaseLoader, SteepInclinationMeansAcceleratingFlow) {
+  for (const std::string& value : {std::string("35"), std::string("32.75"), std::string("60")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  inclination_deg: " + value;
+    const std::string text = edit(kBase, "  inclination_deg: 25", new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "flow.inclination_deg", line_number(text, new_line),
+                 {"accelerating flow", ">= mu_2", admissible_range(0.382, 0.643)});
+  }
+  // Inside the range, close to either end, is accepted.
+  load_ok(edit(kBase, "  inclination_deg: 25", "  inclination_deg: 21"));
+  load_ok(edit(kBase, "  inclination_deg: 25", "  inclination_deg: 31"));
+}
+
+// Just below mu_2 the steady I is so large that phi = phi_max - a I would be negative.
+TEST(CaseLoader, SteadyPackingFractionMustBePositive) {
+  const std::string text = edit(kBase, "  inclination_deg: 25", "  inclination_deg: 32.5");
+  const auto issues = issues_of(text);
+  EXPECT_EQ(issues.size(), 1u) << describe(issues);
+  expect_issue(issues, "rheology.phi_slope", line_number(text, "  phi_slope: 0.31"),
+               {"phi = phi_max - a I = ", "must lie in (0, 1]"});
+  // A weaker dilatancy makes the same angle admissible.
+  load_ok(edit(text, "  phi_slope: 0.31", "  phi_slope: 0.001"));
+}
+
+TEST(CaseLoader, InclinationMustBeAnAngleOfAChute) {
+  for (const std::string& value : {std::string("0"), std::string("90"), std::string("-25")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  inclination_deg: " + value;
+    const std::string text = edit(kBase, "  inclination_deg: 25", new_line);
+    expect_issue(issues_of(text), "flow.inclination_deg", line_number(text, new_line),
+                 {"must lie strictly between 0 and 90"});
+  }
+}
+
+// ---------------------------------------------------------------- several errors at once
+
+TEST(CaseLoader, EveryErrorOfAFileIsReportedAtOnce) {
+  std::string text = kBase;
+  text = edit(text, "  size_ratio: 1.5", "  size_ratio: 0.5");
+  text = edit(text, "  large_fraction: 0.5", "  large_fraction: 1.5");
+  text = edit(text, "  height: 25", "  height: -1");
+  text = edit(text, "  drag_coefficient: 3.0", "  drag_coefficient: abc");
+  text = edit(text, "  b: 0.042", "  b: 0");
+  text = edit(text, "  phi_max: 0.60", "  phi_mx: 0.60");
+  text = edit(text, "  points: 51", "  points: many");
+  text = edit(text, "output:", "outptu:");
+  const auto issues = issues_of(text);
+  const std::map<std::string, std::string> expected = {
+      {"mixture.size_ratio", "  size_ratio: 0.5"},
+      {"mixture.large_fraction", "  large_fraction: 1.5"},
+      {"flow.height", "  height: -1"},
+      {"segregation.drag_coefficient", "  drag_coefficient: abc"},
+      {"diffusion.b", "  b: 0"},
+      {"rheology.phi_mx", "  phi_mx: 0.60"},
+      {"solver.points", "  points: many"},
+      {"outptu", "outptu:"}};
+  for (const auto& [key, line] : expected) {
+    const auto found = with_key(issues, key);
+    ASSERT_EQ(found.size(), 1u) << key << describe(issues);
+    EXPECT_EQ(found[0]->file, kSource);
+    EXPECT_EQ(found[0]->line, line_number(text, line)) << found[0]->to_string();
+  }
+  // The missing phi_max is reported too; nothing else.
+  EXPECT_EQ(with_key(issues, "rheology.phi_max").size(), 1u) << describe(issues);
+  EXPECT_EQ(issues.size(), expected.size() + 1) << describe(issues);
+  // The exception's text lists them all, one a line.
+  try {
+    load_case_text(text, kSource);
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(static_cast<std::size_t>(std::count(what.begin(), what.end(), '\n')),
+              issues.size() - 1);
+  }
+}
+
+// ---------------------------------------------------------------- files
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto base = fs::temp_directory_path();
+    for (int i = 0;; ++i) {
+      path_ = base /
+              ("segrheo_test_case_loader_" + std::to_string(::getpid()) + "_" + std::to_string(i));
+      if (fs::create_directory(path_)) break;
+    }
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+TEST(CaseLoader, FileIssuesNameThePathAsGiven) {
+  TempDir dir;
+  const fs::path path = dir.path() / "bad case.yaml";
+  const std::string text = edit(kBase, "  height: 25", "  height: 0");
+  write_file(path, text);
+  try {
+    load_case_file(path.string());
+    ADD_FAILURE() << "loaded";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << describe(e.issues());
+    EXPECT_EQ(e.issues()[0].file, path.string());
+    EXPECT_EQ(e.issues()[0].key, "flow.height");
+    EXPECT_EQ(e.issues()[0].line, line_number(text, "  height: 0"));
+  }
+  const std::string missing = (dir.path() / "no such case.yaml").string();
+  try {
+    load_case_file(missing);
+    ADD_FAILURE() << "loaded";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].file, missing);
+    EXPECT_TRUE(contains(e.issues()[0].message, "cannot open")) << e.issues()[0].message;
+  }
+  // A good file loads and remembers its path.
+  write_file(path, kBase);
+  EXPECT_EQ(load_case_file(path.string()).value.source, path.string());
+}
+
+// ---------------------------------------------------------------- the shipped cases
+
+fs::path cases_dir() { return fs::path(SEGRHEO_SOURCE_DIR) / "cases"; }
+
+std::vector<fs::path> shipped_cases() {
+  std::vector<fs::path> out;
+  for (const auto& entry : fs::directory_iterator(cases_dir()))
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ShippedCases, EveryCaseLoadsCleanlyAndWritesToItsOwnDirectory) {
+  const auto files = shipped_cases();
+  ASSERT_FALSE(files.empty()) << cases_dir();
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    try {
+      const LoadedCase loaded = load_case_file(file.string());
+      EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+      EXPECT_EQ(loaded.value.output.directory, "out/" + file.stem().string());
+    } catch (const ConfigError& e) {
+      ADD_FAILURE() << describe(e.issues());
+    }
+  }
+}
+
+// Each theory curve of Figs. 2-4 of the paper has a case with the figure's parameters.
+TEST(ShippedCases, EachFigureCurveHasItsParameters) {
+  struct Curve {
+    std::string name;
+    double r, f_t, theta;
+    std::string alpha;
+    double k;  // NaN: no k (constant and linear alpha)
+    double m_n;
+  };
+  const double no_k = std::nan("");
+  const std::vector<Curve> curves = {
+      {"fig2a_constant", 1.5, 0.5, 25, "constant", no_k, 4.85},
+      {"fig2a_linear", 1.5, 0.5, 25, "linear", no_k, 4.85},
+      {"fig2a_quadratic", 1.5, 0.5, 25, "quadratic", 1.5, 4.85},
+      {"fig2b_theta23", 1.5, 0.5, 23, "quadratic", 1.5, 4.85},
+      {"fig2b_theta29", 1.5, 0.5, 29, "quadratic", 1.5, 4.85},
+      {"fig3a_fT020", 1.5, 0.2, 25, "quadratic", 1.5, 4.85},
+      {"fig3a_fT080", 1.5, 0.8, 25, "quadratic", 1.5, 4.85},
+      {"fig3b_fT020", 2.0, 0.2, 25, "quadratic", 2.0, 11.57},
+      {"fig3b_fT050", 2.0, 0.5, 25, "quadratic", 2.0, 11.57},
+      {"fig3b_fT080", 2.0, 0.8, 25, "quadratic", 2.0, 11.57},
+      {"fig4a_theta23", 1.5, 0.5, 23, "quadratic", 1.5, 4.85},
+      {"fig4a_theta25", 1.5, 0.5, 25, "quadratic", 1.5, 4.85},
+      {"fig4a_theta29", 1.5, 0.5, 29, "quadratic", 1.5, 4.85},
+      {"fig4b_fT020", 1.5, 0.2, 25, "quadratic", 1.5, 4.85},
+      {"fig4b_fT080", 1.5, 0.8, 25, "quadratic", 1.5, 4.85},
+  };
+  const LoadedCase reference = load_case_file((cases_dir() / "fig2a_quadratic.yaml").string());
+  for (const auto& curve : curves) {
+    SCOPED_TRACE(curve.name);
+    const fs::path file = cases_dir() / (curve.name + ".yaml");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const Case c = load_case_file(file.string()).value;
+    EXPECT_EQ(c.mixture.size_ratio, curve.r);
+    EXPECT_EQ(c.mixture.large_fraction, curve.f_t);
+    EXPECT_EQ(c.flow.inclination_deg, curve.theta);
+    EXPECT_EQ(c.flow.height, 25.0);  // mixture runs [paper]
+    const auto& seg = c.segregation.parameters;
+    EXPECT_EQ(c.segregation.model, "force_based");
+    EXPECT_EQ(seg.choice("alpha"), curve.alpha);
+    if (std::isnan(curve.k))
+      EXPECT_FALSE(seg.has("k"));
+    else
+      EXPECT_EQ(seg.real("k"), curve.k);
+    EXPECT_EQ(seg.real("neutral_mass"), curve.m_n);
+    // The fallback closures are those of fig2a_quadratic.yaml in every case.
+    EXPECT_EQ(seg.real("drag_coefficient"),
+              reference.value.segregation.parameters.real("drag_coefficient"));
+    EXPECT_EQ(c.diffusion.model, reference.value.diffusion.model);
+    EXPECT_EQ(c.diffusion.parameters.reals, reference.value.diffusion.parameters.reals);
+    EXPECT_EQ(c.rheology.model, reference.value.rheology.model);
+    EXPECT_EQ(c.rheology.parameters.reals, reference.value.rheology.parameters.reals);
+    EXPECT_EQ(c.rheology.parameters.choices, reference.value.rheology.parameters.choices);
+    EXPECT_EQ(c.solver.method, "closed_form");
+  }
+}
+
+// ---------------------------------------------------------------- round trip
+
+void expect_same_case(const Case& a, const Case& b) {
+  EXPECT_EQ(a.mixture.size_ratio, b.mixture.size_ratio);
+  EXPECT_EQ(a.mixture.large_fraction, b.mixture.large_fraction);
+  EXPECT_EQ(a.flow.inclination_deg, b.flow.inclination_deg);
+  EXPECT_EQ(a.flow.height, b.flow.height);
+  EXPECT_EQ(a.flow.base_slip, b.flow.base_slip);
+  for (const auto& [x, y] :
+       {std::pair{&a.segregation, &b.segregation}, std::pair{&a.diffusion, &b.diffusion},
+        std::pair{&a.rheology, &b.rheology}}) {
+    EXPECT_EQ(x->model, y->model);
+    EXPECT_EQ(x->parameters.reals, y->parameters.reals) << x->model;
+    EXPECT_EQ(x->parameters.choices, y->parameters.choices) << x->model;
+  }
+  EXPECT_EQ(a.solver.method, b.solver.method);
+  EXPECT_EQ(a.solver.points, b.solver.points);
+  EXPECT_EQ(a.output.directory, b.output.directory);
+  EXPECT_EQ(a.output.plot, b.output.plot);
+}
+
+// resolved_case_yaml(c) loads again to the same values, and resolving that gives the same text.
+void expect_round_trip(const Case& c) {
+  const std::string yaml = resolved_case_yaml(c);
+  LoadedCase again;
+  try {
+    again = load_case_text(yaml, "resolved.yaml");
+  } catch (const ConfigError& e) {
+    FAIL() << "the resolved case does not load:" << describe(e.issues()) << "\n" << yaml;
+  }
+  EXPECT_TRUE(again.warnings.empty());
+  expect_same_case(c, again.value);
+  again.value.source = c.source;
+  EXPECT_EQ(resolved_case_yaml(again.value), yaml);
+}
+
+TEST(RoundTrip, EveryShippedCase) {
+  for (const auto& file : shipped_cases()) {
+    SCOPED_TRACE(file.string());
+    expect_round_trip(load_case_file(file.string()).value);
+  }
+}
+
+TEST(RoundTrip, DefaultsAreFilledInAndSurvive) {
+  // No models, no alpha, no mean_diameter, no base_slip, no solver and output sections.
+  std::string text = kBase;
+  for (const auto& line :
+       {"  base_slip: 0", "  model: force_based", "  alpha: quadratic", "  model: shear_scaled",
+        "  model: mu_I", "  mean_diameter: volume", "solver:", "  method: closed_form",
+        "  points: 51", "output:", "  directory: out/unit", "  plot: false"})
+    text = edit(text, line, std::nullopt);
+  const Case c = load_ok(text).value;
+  EXPECT_EQ(c.segregation.model, "force_based");
+  EXPECT_EQ(c.segregation.parameters.choice("alpha"), "quadratic");
+  EXPECT_EQ(c.rheology.parameters.choice("mean_diameter"), "volume");
+  const std::string yaml = resolved_case_yaml(c);
+  for (const auto& part : {"base_slip: 0", "model: force_based", "alpha: quadratic",
+                           "model: shear_scaled", "model: mu_I", "mean_diameter: volume",
+                           "method: closed_form", "points: ", "directory: ", "plot: "})
+    EXPECT_TRUE(contains(yaml, part)) << part << "\n" << yaml;
+  expect_round_trip(c);
+}
+
+TEST(RoundTrip, AwkwardValuesSurviveExactly) {
+  std::string text = kBase;
+  text = edit(text, "  large_fraction: 0.5", "  large_fraction: 0.30000000000000004");
+  text = edit(text, "  size_ratio: 1.5", "  size_ratio: 1.0000000000000002");
+  text = edit(text, "  b: 0.042", "  b: 4.2e-2");
+  text = edit(text, "  base_slip: 0", "  base_slip: 1e-300");
+  text = edit(text, "  directory: out/unit", "  directory: \"out dir: #1 'q' \\\"x\\\"\"");
+  text = edit(text, "  plot: false", "  plot: true");
+  const Case c = load_ok(text).value;
+  EXPECT_EQ(c.mixture.large_fraction, 0.1 + 0.2);
+  EXPECT_EQ(c.output.directory, "out dir: #1 'q' \"x\"");
+  expect_round_trip(c);
+}
+
+// ---------------------------------------------------------------- nearest_key
+
+TEST(NearestKey, SuggestsTheClosestCandidate) {
+  const std::vector<std::string> mixture = {"size_ratio", "large_fraction"};
+  EXPECT_EQ(nearest_key("larg_fraction", mixture), "large_fraction");
+  EXPECT_EQ(nearest_key("large_fracton", mixture), "large_fraction");
+  EXPECT_EQ(nearest_key("size_raito", mixture), "size_ratio");
+  EXPECT_EQ(nearest_key("Size_Ratio", mixture), "size_ratio");  // case-insensitive
+  EXPECT_EQ(nearest_key("large_fraction", mixture), "large_fraction");
+  const std::vector<std::string> sections = {"description", "mixture",  "flow",   "segregation",
+                                             "diffusion",   "rheology", "solver", "output"};
+  EXPECT_EQ(nearest_key("solvr", sections), "solver");
+  EXPECT_EQ(nearest_key("segregaton", sections), "segregation");
+  EXPECT_EQ(nearest_key("rheolgy", sections), "rheology");
+  EXPECT_EQ(nearest_key("heigth", {"height", "weight"}), "height");
+}
+
+TEST(NearestKey, NothingWhenNoCandidateIsClose) {
+  const std::vector<std::string> mixture = {"size_ratio", "large_fraction"};
+  EXPECT_EQ(nearest_key("temperature", mixture), "");
+  EXPECT_EQ(nearest_key("colour", {"model", "mu_s", "mu_2", "I_0", "phi_max"}), "");
+  EXPECT_EQ(nearest_key("anything", {}), "");
+}
+
+}  // namespace
