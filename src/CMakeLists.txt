@@ -18,6 +18,11 @@ add_library(segrheo_lib
   io/result_writer.cpp
   io/gnuplot_plot.cpp
   io/case_runner.cpp
+  fv/grid.cpp
+  fv/face_flux.cpp
+  dae/segregation_dae.cpp
+  dae/ida_stepper.cpp
+  dae/transient_solver.cpp
 )
 add_library(segrheo::segrheo ALIAS segrheo_lib)
 set_target_properties(segrheo_lib PROPERTIES OUTPUT_NAME segrheo)

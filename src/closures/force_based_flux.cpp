@@ -58,11 +58,21 @@ ClosureSpec ForceBasedFlux::spec() {
   return s;
 }
 
-ValueDerivative ForceBasedFlux::velocity(double f, const FlowConditions& flow) const {
-  const double scale = size_ratio_ * size_ratio_ * flow.cos_theta /
-                       (drag_coefficient_ * std::numbers::pi * flow.viscosity);
-  const ValueDerivative a = alpha_(f);
-  return {a.value * scale, a.derivative * scale};
+double ForceBasedFlux::speed(const FlowConditions& flow) const {
+  return alpha_.alpha0() * size_ratio_ * size_ratio_ * flow.cos_theta /
+         (drag_coefficient_ * std::numbers::pi * flow.viscosity);
+}
+
+MobilityFactors ForceBasedFlux::mobility(double f) const {
+  switch (alpha_.kind()) {
+    case AlphaProfile::Kind::constant:
+      return {{1.0, 0.0}, {1.0, 0.0}};
+    case AlphaProfile::Kind::linear:
+      return {{1.0, 0.0}, {1.0 - f, -1.0}};
+    case AlphaProfile::Kind::quadratic:
+      return {{1.0 + alpha_.k() * f, alpha_.k()}, {1.0 - f, -1.0}};
+  }
+  return {{1.0, 0.0}, {1.0, 0.0}};
 }
 
 }  // namespace segrheo

@@ -15,7 +15,10 @@ class ForceBasedFlux final : public SegregationFlux {
   ForceBasedFlux(const ParameterSet& parameters, const CaseContext& context);
   static ClosureSpec spec();
 
-  [[nodiscard]] ValueDerivative velocity(double f, const FlowConditions& flow) const override;
+  // speed = alpha0 r^2 cos(theta) / (c pi eta); mobility: donor 1 + k f (quadratic) or 1,
+  // acceptor 1 - f (linear, quadratic) or 1 (constant alpha: the flux does not vanish at f = 1).
+  [[nodiscard]] double speed(const FlowConditions& flow) const override;
+  [[nodiscard]] MobilityFactors mobility(double f) const override;
 
   [[nodiscard]] const AlphaProfile& alpha() const { return alpha_; }
   [[nodiscard]] double drag_coefficient() const { return drag_coefficient_; }

@@ -13,11 +13,29 @@ struct FlowConditions {
   double shear_rate = 0.0;  // gammadot, in sqrt(g / d_S)
 };
 
+// The factors of v_L = speed(flow) * donor(f) * acceptor(f). Finite-volume schemes take the donor
+// factor from the cell the grains leave and the acceptor factor from the cell they enter; an
+// acceptor that vanishes at f = 1 makes the flux vanish into a cell of pure large grains, which
+// is what keeps a scheme's f <= 1 (physics.md section 6).
+struct MobilityFactors {
+  ValueDerivative donor;
+  ValueDerivative acceptor;
+};
+
 class SegregationFlux {
  public:
   virtual ~SegregationFlux() = default;
+  // The flow-dependent part of v_L, in sqrt(g d_S) (may be negative for sinking large grains).
+  [[nodiscard]] virtual double speed(const FlowConditions& flow) const = 0;
+  // The composition-dependent factors; donor(0) and acceptor(0) are finite.
+  [[nodiscard]] virtual MobilityFactors mobility(double f) const = 0;
   // v_L (in sqrt(g d_S), positive upwards) and dv_L/df at fixed flow conditions.
-  [[nodiscard]] virtual ValueDerivative velocity(double f, const FlowConditions& flow) const = 0;
+  [[nodiscard]] ValueDerivative velocity(double f, const FlowConditions& flow) const {
+    const double s = speed(flow);
+    const MobilityFactors m = mobility(f);
+    return {s * m.donor.value * m.acceptor.value,
+            s * (m.donor.derivative * m.acceptor.value + m.donor.value * m.acceptor.derivative)};
+  }
 };
 
 }  // namespace segrheo

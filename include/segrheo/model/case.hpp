@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "segrheo/closures/diffusivity.hpp"
 #include "segrheo/closures/parameters.hpp"
@@ -30,13 +31,33 @@ struct ClosureChoice {
 };
 
 struct SolverSettings {
-  std::string method = "closed_form";
-  int points = 201;  // output points on [0, h]
+  std::string method = "closed_form";  // closed_form | transient
+  int points = 201;                    // closed_form: output points on [0, h]
+  // transient (finite volumes + IDA)
+  int cells = 200;
+  std::string grid = "uniform";  // uniform | clustered
+  double stretching = 2.0;       // clustered: base cell / surface cell = cosh^2(stretching)
+  std::string scheme = "sg_harmonic";
+  std::string momentum = "quasi_steady";  // quasi_steady | inertial
+  double rtol = 1e-6;
+  double atol = 1e-10;
+  double t_end = 1e7;              // in sqrt(d_S/g)
+  double steady_tolerance = 1e-9;  // steady when max |df/dt|, |du/dt| fall below it
+  double regularization = 1e-5;    // inertial: gammadot_r of the static-friction term
+  long max_steps = 200000;
+};
+
+struct InitialSettings {
+  std::string composition = "well_mixed";  // well_mixed | small_near_base | large_near_base |
+                                           // from_file
+  std::string file;                        // from_file: CSV with columns y, f_L (u optional)
+  std::string velocity = "rest";           // inertial: rest | steady | from_file
 };
 
 struct OutputSettings {
   std::string directory = "out";
   bool plot = true;
+  std::vector<double> times;  // transient: snapshot times, sqrt(d_S/g)
 };
 
 struct Case {
@@ -47,6 +68,7 @@ struct Case {
   ClosureChoice diffusion;
   ClosureChoice rheology;
   SolverSettings solver;
+  InitialSettings initial;
   OutputSettings output;
 
   [[nodiscard]] CaseContext context() const;

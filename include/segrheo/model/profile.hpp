@@ -32,10 +32,32 @@ struct SummaryItem {
   std::string meaning;
 };
 
+// Scalar histories of a transient run, one row per recorded time.
+struct TimeSeries {
+  std::vector<ProfileColumn> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+struct Snapshot {
+  double time = 0.0;
+  Profile profile;
+};
+
+// f_L(y, t) on the cell centres at a set of times, for space-time maps.
+struct SpaceTimeMap {
+  std::vector<double> y;
+  std::vector<double> times;
+  std::vector<std::vector<double>> f;  // f[time index][cell]
+};
+
 struct SolverResult {
   Profile profile;
   std::vector<SummaryItem> summary;
   std::vector<std::string> notes;  // remarks a user should see (e.g. the constant-alpha cap)
+  // Transient solvers only:
+  TimeSeries series;
+  std::vector<Snapshot> snapshots;
+  SpaceTimeMap map;
 
   [[nodiscard]] double summary_value(const std::string& key) const;  // throws std::out_of_range
 };

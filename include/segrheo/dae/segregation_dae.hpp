@@ -1,0 +1,97 @@
+// SegregationDae: the coupled segregation-rheology problem as a DAE F(t, y, y') = 0 on a
+// cell-centred finite-volume grid (docs/theory.md, "Transient problem").
+//
+// Species transport in every cell i (differential):
+//   f_i' + (J_{i+1/2} - J_{i-1/2}) / dy_i = 0,   J = f v_L - D df/dy by a FaceFluxScheme,
+//   J = 0 on the base face and on the surface face (no closure is evaluated at y = h).
+// Momentum, one of
+//   quasi_steady: the shear rate gammadot_i at each cell centre is algebraic,
+//                   mu(I_i) - tau_i / P_i = 0,   I_i = gammadot_i d_I(f_i) / sqrt(P_i / rho_p),
+//                 with the static stresses tau = rho g sin(theta)(h - y), P = rho g cos(theta)(h - y);
+//   inertial:     the velocity u_i is differential,
+//                   u_i' = (tau_{i+1/2} - tau_{i-1/2}) / (rho dy_i) + g sin(theta),
+//                 tau = P mu_r(gammadot) at faces with gammadot = du/dy, u(0) = u_slip, tau(h) = 0,
+//                 and the static friction regularised at zero shear rate (Bercovier & Engelman
+//                 1980 form):  mu_r = mu_s gammadot / sqrt(gammadot^2 + gammadot_r^2)
+//                                     + (mu(|I|) - mu_s) sign(gammadot).
+// The bulk density rho = phi rho_p uses phi = phi(I) at the steady I of mu(I) = tan(theta), uniform
+// in depth (in steady flow I, hence phi, is uniform; the transient does not couple dilatancy).
+// Unknowns are interleaved per cell, y = (f_0, s_0, f_1, s_1, ...), s = gammadot or u, so that the
+// Jacobian is banded with half-bandwidth 3.
+#pragma once
+
+#include <vector>
+
+#include "segrheo/fv/face_flux.hpp"
+#include "segrheo/fv/grid.hpp"
+#include "segrheo/model/case.hpp"
+#include "segrheo/model/profile.hpp"
+
+namespace segrheo {
+
+class SegregationDae {
+ public:
+  enum class Momentum { quasi_steady, inertial };
+  static Momentum parse_momentum(const std::string& name);  // throws std::invalid_argument
+
+  // References to the closures and scheme are kept: they must outlive the DAE.
+  SegregationDae(const Case& c, const Closures& closures, Grid grid, const FaceFluxScheme& scheme,
+                 Momentum momentum);
+
+  [[nodiscard]] int size() const { return 2 * grid_.cells(); }
+  [[nodiscard]] static int half_bandwidth() { return 3; }
+  [[nodiscard]] static int f_index(int cell) { return 2 * cell; }
+  [[nodiscard]] static int s_index(int cell) { return 2 * cell + 1; }
+  [[nodiscard]] const Grid& grid() const { return grid_; }
+  [[nodiscard]] Momentum momentum() const { return momentum_; }
+
+  // F(t, y, y'); returns 0, or 1 (recoverable: a non-finite value, IDA retries a smaller step).
+  int residual(const double* y, const double* yp, double* r) const;
+  // 1 for differential unknowns, 0 for algebraic (IDASetId).
+  [[nodiscard]] std::vector<double> differential_ids() const;
+
+  // The initial state for compositions f (per cell) and, for inertial momentum, velocities u
+  // (per cell; empty = rest). The algebraic gammadot gets the quasi-steady value, y' = 0;
+  // IDACalcIC then makes them consistent.
+  [[nodiscard]] std::vector<double> initial_state(const std::vector<double>& f,
+                                                  const std::vector<double>& u) const;
+  // The quasi-steady velocity at the cell centres for composition f (used for velocity: steady).
+  [[nodiscard]] std::vector<double> quasi_steady_velocity(const std::vector<double>& f) const;
+
+  // Diagnostics of a state.
+  [[nodiscard]] double mass(const double* y) const;                 // int f dy, d_S
+  [[nodiscard]] double large_centre_of_mass(const double* y) const;  // d_S
+  [[nodiscard]] double segregation_intensity(const double* y) const;  // Danckwerts, 0..1
+  [[nodiscard]] double surface_velocity(const double* y) const;       // top cell centre
+  // Every profile.csv column at the cell centres.
+  [[nodiscard]] Profile profile(const double* y) const;
+  // max |f_i'| and, for inertial momentum, max |u_i'|.
+  [[nodiscard]] double rate_norm(const double* yp) const;
+
+  [[nodiscard]] double density() const { return rho_; }
+  [[nodiscard]] double steady_inertial_number() const { return i_steady_; }
+  [[nodiscard]] double packing_fraction() const { return phi_; }
+
+ private:
+  struct FaceFields {
+    double shear_rate;  // |gammadot|
+    double viscosity;
+    double stress;      // tau (signed, inertial)
+  };
+  [[nodiscard]] double shear_rate_quasi_steady(int cell, double f) const;
+  // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d.
+  [[nodiscard]] FaceFields regularised(double g, double p, double d) const;
+  [[nodiscard]] FaceFields face_fields(const double* y, int face) const;
+  [[nodiscard]] double face_flux(const double* y, int face) const;
+
+  const Closures& closures_;
+  const FaceFluxScheme& scheme_;
+  Grid grid_;
+  Momentum momentum_;
+  double size_ratio_, f_total_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
+  double regularization_;
+  double i_steady_, phi_, rho_;
+  std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;
+};
+
+}  // namespace segrheo

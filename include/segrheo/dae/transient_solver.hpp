@@ -1,0 +1,39 @@
+// TransientSolver: time-steps the SegregationDae with IDA from an initial composition to a
+// detected steady state (a root of max |y'| - steady_tolerance) or to t_end, recording snapshots
+// at the requested times (by IDA's interpolating polynomial), a time series at every step, and a
+// space-time map of f_L. The final profile has the closed form's columns; where a closed form
+// exists for the case, its max deviation from Eq. 7 at the cell centres is in the summary.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "segrheo/model/case.hpp"
+#include "segrheo/model/profile.hpp"
+
+namespace segrheo {
+
+// The initial composition (per cell of the grid, cell averages) for a case's initial.composition;
+// from_file compositions come in as `file_f` (y, f pairs already read by the caller).
+struct InitialProfile {
+  std::vector<double> y;  // heights of the samples, d_S
+  std::vector<double> f;  // f_L at those heights
+  std::vector<double> u;  // optional velocities, sqrt(g d_S)
+};
+
+// Progress callback: (t, t_end, steps); called every few hundred steps.
+using ProgressFn = std::function<void(double, double, long)>;
+
+// Throws SolverError on an IDA failure (the message names the flag, the time and what to try) and
+// std::invalid_argument on settings the transient solver cannot honour.
+SolverResult solve_transient(const Case& c, const Closures& closures,
+                             const InitialProfile& from_file = {},
+                             const ProgressFn& progress = nullptr);
+
+// Cell averages of the named initial composition on the faces given.
+std::vector<double> initial_composition(const std::string& kind, double large_fraction,
+                                        const std::vector<double>& faces,
+                                        const InitialProfile& from_file);
+
+}  // namespace segrheo

@@ -1,0 +1,50 @@
+// Face-flux schemes for the large-species transport J = f v_L(f) - D df/dy across one interior
+// face, from the two cell values either side (a: the cell below, b: the cell above). Like a
+// Riemann solver in Clawpack, a scheme knows nothing of time stepping or of the grid beyond the
+// face: the residual assembly evaluates speed and diffusivity at the face and calls flux().
+//
+//   sg_harmonic  (default) Scharfetter-Gummel exponential fitting,
+//                  J = (D/dy) [B(-Pe) a - B(Pe) b],  B(x) = x / (e^x - 1),  Pe = v dy / D,
+//                with the face velocity v = speed donor((a+b)/2) HM(acceptor(a), acceptor(b)),
+//                HM the harmonic mean. Symmetric in a and b, so second order; exact for the
+//                exponential layers of high cell Peclet number; the acceptor factor (1 - f) makes
+//                v vanish when either side is pure large grains, which keeps 0 <= f <= 1.
+//                At steady state J = 0 reads ln(b/a) = Pe: the midpoint rule for d(ln f)/dy.
+//   upwind       monotone first-order two-point (donor-acceptor) flux,
+//                  J = speed donor(f_d) f_d acceptor(f_r) - D (b - a)/dy,
+//                f_d the cell the grains leave (a if speed > 0), f_r the one they enter.
+//   central      J = speed donor(m) acceptor(m) m - D (b - a)/dy, m = (a + b)/2: second order,
+//                and oscillates/leaves [0, 1] above cell Peclet 2 (a baseline to fail).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "segrheo/closures/segregation_flux.hpp"
+
+namespace segrheo {
+
+struct FaceState {
+  double dy = 1.0;           // distance between the two cell centres, d_S
+  double speed = 0.0;        // SegregationFlux::speed at the face, sqrt(g d_S)
+  double diffusivity = 0.0;  // D at the face, d_S sqrt(g d_S)
+};
+
+class FaceFluxScheme {
+ public:
+  virtual ~FaceFluxScheme() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  // Upward flux of large grains through the face, in sqrt(g d_S) (volume fraction times speed).
+  [[nodiscard]] virtual double flux(double a, double b, const FaceState& face,
+                                    const SegregationFlux& segregation) const = 0;
+};
+
+// The Bernoulli function B(x) = x / (e^x - 1), B(0) = 1, accurate for all x.
+double bernoulli(double x);
+
+// By name: "sg_harmonic", "upwind", "central". Throws std::invalid_argument.
+std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name);
+const std::vector<std::string>& face_flux_scheme_names();
+
+}  // namespace segrheo

@@ -1,0 +1,269 @@
+#include "segrheo/dae/segregation_dae.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "segrheo/analytic/steady_velocity.hpp"
+
+namespace segrheo {
+
+namespace {
+constexpr double kRhoParticle = 6.0 / std::numbers::pi;  // m_S / d_S^3 for unit-mass small grains
+}
+
+SegregationDae::Momentum SegregationDae::parse_momentum(const std::string& name) {
+  if (name == "quasi_steady") return Momentum::quasi_steady;
+  if (name == "inertial") return Momentum::inertial;
+  throw std::invalid_argument("unknown momentum model '" + name + "'");
+}
+
+SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid grid,
+                               const FaceFluxScheme& scheme, Momentum momentum)
+    : closures_(closures),
+      scheme_(scheme),
+      grid_(std::move(grid)),
+      momentum_(momentum),
+      size_ratio_(c.mixture.size_ratio),
+      f_total_(c.mixture.large_fraction),
+      cos_theta_(std::cos(c.flow.inclination_rad())),
+      sin_theta_(std::sin(c.flow.inclination_rad())),
+      tan_theta_(std::tan(c.flow.inclination_rad())),
+      base_slip_(c.flow.base_slip),
+      regularization_(c.solver.regularization) {
+  i_steady_ = closures_.rheology->inertial_number_at(tan_theta_);
+  phi_ = closures_.rheology->packing_fraction(i_steady_).value;
+  rho_ = phi_ * kRhoParticle;
+  const double h = grid_.height();
+  const int n = grid_.cells();
+  p_centre_.resize(n);
+  tau_centre_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double depth = h - grid_.centres()[i];
+    p_centre_[i] = rho_ * cos_theta_ * depth;
+    tau_centre_[i] = rho_ * sin_theta_ * depth;
+  }
+  p_face_.resize(n + 1);
+  tau_face_.resize(n + 1);
+  for (int j = 0; j <= n; ++j) {
+    const double depth = h - grid_.faces()[j];
+    p_face_[j] = rho_ * cos_theta_ * depth;
+    tau_face_[j] = rho_ * sin_theta_ * depth;
+  }
+}
+
+double SegregationDae::shear_rate_quasi_steady(int cell, double f) const {
+  const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
+  return i_steady_ * std::sqrt(p_centre_[cell] / kRhoParticle) / d;
+}
+
+SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
+  const Rheology& rh = *closures_.rheology;
+  const double mu_s = rh.static_friction();
+  const double scale = d / std::sqrt(p / kRhoParticle);  // I = |gammadot| scale
+  const double abs_g = std::abs(g);
+  const double inertial = abs_g * scale;
+  // (mu(I) - mu_s) / I, with its limit mu'(0) at I -> 0.
+  const double rate_part = inertial > 1e-10 ? (rh.friction(inertial).value - mu_s) / inertial
+                                            : rh.friction(0.0).derivative;
+  const double root = std::sqrt(g * g + regularization_ * regularization_);
+  const double viscosity = p * (mu_s / root + rate_part * scale);
+  return {abs_g, viscosity, viscosity * g};
+}
+
+SegregationDae::FaceFields SegregationDae::face_fields(const double* y, int face) const {
+  const int n = grid_.cells();
+  if (momentum_ == Momentum::quasi_steady) {
+    const double g = 0.5 * (y[s_index(face - 1)] + y[s_index(face)]);
+    return {g, tau_face_[face] / g, tau_face_[face]};
+  }
+  // Inertial: gammadot = du/dy across the face; the base face uses u(0) = u_slip.
+  if (face == n) return {0.0, 0.0, 0.0};
+  double g = 0.0;
+  double f = 0.0;
+  if (face == 0) {
+    g = (y[s_index(0)] - base_slip_) / grid_.centres()[0];
+    f = y[f_index(0)];
+  } else {
+    g = (y[s_index(face)] - y[s_index(face - 1)]) / grid_.centre_spacing(face);
+    f = 0.5 * (y[f_index(face - 1)] + y[f_index(face)]);
+  }
+  const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
+  return regularised(g, p_face_[face], d);
+}
+
+double SegregationDae::face_flux(const double* y, int face) const {
+  const double a = y[f_index(face - 1)];
+  const double b = y[f_index(face)];
+  const FaceFields ff = face_fields(y, face);
+  const double m = 0.5 * (a + b);
+  FaceState state;
+  state.dy = grid_.centre_spacing(face);
+  state.speed = closures_.segregation->speed({cos_theta_, ff.viscosity, ff.shear_rate});
+  if (!(ff.viscosity > 0.0)) state.speed = 0.0;
+  state.diffusivity = closures_.diffusion->diffusivity(m, ff.shear_rate).value;
+  return scheme_.flux(a, b, state, *closures_.segregation);
+}
+
+int SegregationDae::residual(const double* y, const double* yp, double* r) const {
+  const int n = grid_.cells();
+  const auto& dy = grid_.widths();
+  double flux_below = 0.0;  // J on the base face
+  for (int i = 0; i < n; ++i) {
+    const double flux_above = (i + 1 < n) ? face_flux(y, i + 1) : 0.0;  // J = 0 on the surface
+    r[f_index(i)] = yp[f_index(i)] + (flux_above - flux_below) / dy[i];
+    flux_below = flux_above;
+  }
+  if (momentum_ == Momentum::quasi_steady) {
+    for (int i = 0; i < n; ++i) {
+      const double f = y[f_index(i)];
+      const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
+      const double inertial = y[s_index(i)] * d / std::sqrt(p_centre_[i] / kRhoParticle);
+      r[s_index(i)] = closures_.rheology->friction(inertial).value - tau_centre_[i] / p_centre_[i];
+    }
+  } else {
+    double stress_below = face_fields(y, 0).stress;
+    for (int i = 0; i < n; ++i) {
+      const double stress_above = face_fields(y, i + 1).stress;
+      r[s_index(i)] =
+          yp[s_index(i)] - (stress_above - stress_below) / (rho_ * dy[i]) - sin_theta_;
+      stress_below = stress_above;
+    }
+  }
+  for (int k = 0; k < size(); ++k)
+    if (!std::isfinite(r[k])) return 1;
+  return 0;
+}
+
+std::vector<double> SegregationDae::differential_ids() const {
+  std::vector<double> id(size(), 1.0);
+  if (momentum_ == Momentum::quasi_steady)
+    for (int i = 0; i < grid_.cells(); ++i) id[s_index(i)] = 0.0;
+  return id;
+}
+
+std::vector<double> SegregationDae::quasi_steady_velocity(const std::vector<double>& f) const {
+  const SteadyVelocity vel(i_steady_, phi_, cos_theta_, grid_.height(), base_slip_);
+  const auto& faces = grid_.faces();
+  auto diameter = [&](double yy) {
+    const auto it = std::upper_bound(faces.begin(), faces.end(), yy);
+    const auto cell = std::clamp<long>(it - faces.begin() - 1, 0, grid_.cells() - 1);
+    return closures_.rheology->inertial_diameter(f[cell], size_ratio_).value;
+  };
+  // Integrate cell by cell so that each quadrature panel sees one composition.
+  std::vector<double> points;
+  for (int i = 0; i < grid_.cells(); ++i) {
+    points.push_back(faces[i] > 0.0 ? faces[i] : 0.0);
+    points.push_back(grid_.centres()[i]);
+  }
+  const auto u_all = vel.velocity(points, diameter);
+  std::vector<double> u(grid_.cells());
+  for (int i = 0; i < grid_.cells(); ++i) u[i] = u_all[2 * i + 1];
+  return u;
+}
+
+std::vector<double> SegregationDae::initial_state(const std::vector<double>& f,
+                                                  const std::vector<double>& u) const {
+  const int n = grid_.cells();
+  if (static_cast<int>(f.size()) != n) throw std::invalid_argument("initial_state: f size");
+  std::vector<double> y(size(), 0.0);
+  for (int i = 0; i < n; ++i) {
+    y[f_index(i)] = f[i];
+    if (momentum_ == Momentum::quasi_steady)
+      y[s_index(i)] = shear_rate_quasi_steady(i, f[i]);
+    else
+      y[s_index(i)] = u.empty() ? base_slip_ : u[i];
+  }
+  return y;
+}
+
+double SegregationDae::mass(const double* y) const {
+  double m = 0.0;
+  for (int i = 0; i < grid_.cells(); ++i) m += y[f_index(i)] * grid_.widths()[i];
+  return m;
+}
+
+double SegregationDae::large_centre_of_mass(const double* y) const {
+  double m = 0.0, my = 0.0;
+  for (int i = 0; i < grid_.cells(); ++i) {
+    const double w = y[f_index(i)] * grid_.widths()[i];
+    m += w;
+    my += w * grid_.centres()[i];
+  }
+  return m > 0.0 ? my / m : 0.0;
+}
+
+double SegregationDae::segregation_intensity(const double* y) const {
+  // Danckwerts (1952): sqrt(<(f - f_mean)^2> / (f_mean (1 - f_mean))): 0 mixed, 1 segregated.
+  const double h = grid_.height();
+  const double mean = mass(y) / h;
+  double var = 0.0;
+  for (int i = 0; i < grid_.cells(); ++i) {
+    const double d = y[f_index(i)] - mean;
+    var += d * d * grid_.widths()[i];
+  }
+  const double denom = mean * (1.0 - mean);
+  return denom > 0.0 ? std::sqrt(var / h / denom) : 0.0;
+}
+
+double SegregationDae::surface_velocity(const double* y) const {
+  const int top = grid_.cells() - 1;
+  if (momentum_ == Momentum::inertial) return y[s_index(top)];
+  std::vector<double> f(grid_.cells());
+  for (int i = 0; i < grid_.cells(); ++i) f[i] = y[f_index(i)];
+  return quasi_steady_velocity(f)[top];
+}
+
+double SegregationDae::rate_norm(const double* yp) const {
+  double norm = 0.0;
+  for (int i = 0; i < grid_.cells(); ++i) {
+    norm = std::max(norm, std::abs(yp[f_index(i)]));
+    if (momentum_ == Momentum::inertial) norm = std::max(norm, std::abs(yp[s_index(i)]));
+  }
+  return norm;
+}
+
+Profile SegregationDae::profile(const double* y) const {
+  const int n = grid_.cells();
+  Profile p;
+  p.resize(n);
+  std::vector<double> f(n);
+  for (int i = 0; i < n; ++i) f[i] = y[f_index(i)];
+  const std::vector<double> u_qs =
+      momentum_ == Momentum::quasi_steady ? quasi_steady_velocity(f) : std::vector<double>();
+  for (int i = 0; i < n; ++i) {
+    p.y[i] = grid_.centres()[i];
+    p.f_L[i] = f[i];
+    p.P[i] = p_centre_[i];
+    p.phi[i] = phi_;
+    const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
+    const double scale = d / std::sqrt(p_centre_[i] / kRhoParticle);
+    if (momentum_ == Momentum::quasi_steady) {
+      p.u[i] = u_qs[i];
+      p.gammadot[i] = y[s_index(i)];
+      p.tau[i] = tau_centre_[i];
+      p.eta[i] = p.tau[i] / p.gammadot[i];
+    } else {
+      p.u[i] = y[s_index(i)];
+      const FaceFields below = face_fields(y, i);
+      const FaceFields above = face_fields(y, i + 1);
+      const double g_below = i == 0 ? (y[s_index(0)] - base_slip_) / grid_.centres()[0]
+                                    : (y[s_index(i)] - y[s_index(i - 1)]) / grid_.centre_spacing(i);
+      const double g_above = i + 1 < n ? (y[s_index(i + 1)] - y[s_index(i)]) /
+                                             grid_.centre_spacing(i + 1)
+                                       : 0.0;
+      p.gammadot[i] = 0.5 * (g_below + g_above);
+      p.tau[i] = 0.5 * (below.stress + above.stress);
+      p.eta[i] = regularised(p.gammadot[i], p_centre_[i], d).viscosity;
+    }
+    p.I[i] = std::abs(p.gammadot[i]) * scale;
+    p.D[i] = closures_.diffusion->diffusivity(f[i], std::abs(p.gammadot[i])).value;
+    p.v_L[i] =
+        closures_.segregation->velocity(f[i], {cos_theta_, p.eta[i], std::abs(p.gammadot[i])})
+            .value;
+  }
+  return p;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,280 @@
+#include "segrheo/dae/transient_solver.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "segrheo/analytic/closed_form_solver.hpp"
+#include "segrheo/analytic/steady_concentration.hpp"
+#include "segrheo/closures/force_based_flux.hpp"
+#include "segrheo/dae/ida_stepper.hpp"
+#include "segrheo/dae/segregation_dae.hpp"
+#include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
+#include "segrheo/fv/face_flux.hpp"
+
+namespace segrheo {
+
+namespace {
+
+// Average over [lo, hi] of the step profile that is `below` under y = cut and `above` over it.
+double step_average(double lo, double hi, double cut, double below, double above) {
+  const double w = hi - lo;
+  const double under = std::clamp(cut, lo, hi) - lo;
+  return (below * under + above * (w - under)) / w;
+}
+
+// Average over [lo, hi] of the piecewise-linear interpolant of (ys, fs), constant beyond the ends.
+double linear_average(double lo, double hi, const std::vector<double>& ys,
+                      const std::vector<double>& fs) {
+  auto value = [&](double y) {
+    if (y <= ys.front()) return fs.front();
+    if (y >= ys.back()) return fs.back();
+    const auto it = std::upper_bound(ys.begin(), ys.end(), y);
+    const std::size_t k = static_cast<std::size_t>(it - ys.begin());
+    const double t = (y - ys[k - 1]) / (ys[k] - ys[k - 1]);
+    return fs[k - 1] + t * (fs[k] - fs[k - 1]);
+  };
+  // Exact for the piecewise-linear interpolant: Simpson on each piece between breakpoints.
+  std::vector<double> breaks{lo};
+  for (double y : ys)
+    if (y > lo && y < hi) breaks.push_back(y);
+  breaks.push_back(hi);
+  double total = 0.0;
+  for (std::size_t k = 1; k < breaks.size(); ++k) {
+    const double a = breaks[k - 1], b = breaks[k];
+    total += (b - a) * (value(a) + 4.0 * value(0.5 * (a + b)) + value(b)) / 6.0;
+  }
+  return total / (hi - lo);
+}
+
+}  // namespace
+
+std::vector<double> initial_composition(const std::string& kind, double large_fraction,
+                                        const std::vector<double>& faces,
+                                        const InitialProfile& from_file) {
+  const std::size_t n = faces.size() - 1;
+  const double h = faces.back();
+  std::vector<double> f(n, large_fraction);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double lo = faces[i], hi = faces[i + 1];
+    if (kind == "well_mixed") {
+      f[i] = large_fraction;
+    } else if (kind == "small_near_base") {
+      f[i] = step_average(lo, hi, (1.0 - large_fraction) * h, 0.0, 1.0);
+    } else if (kind == "large_near_base") {
+      f[i] = step_average(lo, hi, large_fraction * h, 1.0, 0.0);
+    } else if (kind == "from_file") {
+      if (from_file.y.size() < 2) throw std::invalid_argument("from_file: need at least 2 rows");
+      f[i] = linear_average(lo, hi, from_file.y, from_file.f);
+    } else {
+      throw std::invalid_argument("unknown initial composition '" + kind + "'");
+    }
+  }
+  return f;
+}
+
+SolverResult solve_transient(const Case& c, const Closures& closures,
+                             const InitialProfile& from_file, const ProgressFn& progress) {
+  const SolverSettings& s = c.solver;
+  const auto* force_based = dynamic_cast<const ForceBasedFlux*>(closures.segregation.get());
+  if (force_based == nullptr && closures.segregation->mobility(1.0).acceptor.value != 0.0) {
+    throw std::invalid_argument("transient: the segregation flux does not vanish at f = 1");
+  }
+  if (closures.segregation->mobility(1.0).acceptor.value != 0.0) {
+    throw std::invalid_argument(
+        "transient: segregation.alpha: constant gives a flux f alpha0 that does not vanish at "
+        "f = 1, so no scheme can keep f <= 1; use alpha: linear or quadratic");
+  }
+  const auto scheme = make_face_flux_scheme(s.scheme);
+  Grid grid(Grid::parse(s.grid), s.cells, c.flow.height, s.stretching);
+  const SegregationDae dae(c, closures, grid, *scheme,
+                           SegregationDae::parse_momentum(s.momentum));
+  const int n = grid.cells();
+
+  std::vector<double> f0 =
+      initial_composition(c.initial.composition, c.mixture.large_fraction, grid.faces(), from_file);
+  std::vector<double> u0;
+  if (dae.momentum() == SegregationDae::Momentum::inertial) {
+    if (c.initial.velocity == "steady") {
+      u0 = dae.quasi_steady_velocity(f0);
+    } else if (c.initial.velocity == "from_file") {
+      InitialProfile uf{from_file.y, from_file.u, {}};
+      if (from_file.u.size() != from_file.y.size())
+        throw std::invalid_argument("initial.velocity: from_file needs a column u in the file");
+      u0.resize(n);
+      for (int i = 0; i < n; ++i)
+        u0[i] = linear_average(grid.faces()[i], grid.faces()[i + 1], uf.y, uf.f);
+    }
+  }
+  const std::vector<double> y0 = dae.initial_state(f0, u0);
+  const std::vector<double> yp0(y0.size(), 0.0);
+
+  IdaSettings settings;
+  settings.rtol = s.rtol;
+  settings.atol = s.atol;
+  settings.half_bandwidth = SegregationDae::half_bandwidth();
+  settings.max_steps = s.max_steps;
+  settings.t_stop = s.t_end;
+
+  const auto start = std::chrono::steady_clock::now();
+  IdaStepper ida(
+      [&dae](double, const double* y, const double* yp, double* r) {
+        return dae.residual(y, yp, r);
+      },
+      y0, yp0, dae.differential_ids(), settings);
+  ida.set_root([&dae, &s](double, const double*, const double* yp) {
+    return dae.rate_norm(yp) - s.steady_tolerance;
+  });
+  ida.consistent_initial_conditions(std::min(1e-3, s.t_end));
+
+  SolverResult out;
+  const double mass0 = dae.mass(ida.y().data());
+  out.series.columns = {
+      {"t", "sqrt(d_S/g)", "time"},
+      {"y_cm_large", "d_S", "centre of mass of the large grains"},
+      {"segregation_intensity", "1", "Danckwerts intensity sqrt(var f / (f_T (1 - f_T)))"},
+      {"u_surface", "sqrt(g d_S)", "velocity of the top cell"},
+      {"mass_error", "1", "(int f dy - initial) / initial"},
+      {"rate", "1/sqrt(d_S/g)", "max |df/dt| (and |du/dt|, inertial)"},
+      {"ida_steps", "1", "IDA steps so far"},
+  };
+  auto record = [&](double t, const double* y, const double* yp, long steps) {
+    out.series.rows.push_back({t, dae.large_centre_of_mass(y), dae.segregation_intensity(y),
+                               dae.surface_velocity(y), (dae.mass(y) - mass0) / mass0,
+                               yp ? dae.rate_norm(yp) : std::nan(""), static_cast<double>(steps)});
+  };
+  record(0.0, ida.y().data(), ida.yp().data(), 0);
+
+  std::vector<double> outputs = c.output.times;
+  std::sort(outputs.begin(), outputs.end());
+  std::size_t next_output = 0;
+  while (next_output < outputs.size() && outputs[next_output] <= 0.0) {
+    out.snapshots.push_back({outputs[next_output], dae.profile(ida.y().data())});
+    ++next_output;
+  }
+  // Space-time map: log-spaced sample times from 1e-2 to t_end (and t = 0).
+  out.map.y = grid.centres();
+  auto map_row = [&](double t, const std::vector<double>& y) {
+    out.map.times.push_back(t);
+    std::vector<double> f(n);
+    for (int i = 0; i < n; ++i) f[i] = y[SegregationDae::f_index(i)];
+    out.map.f.push_back(std::move(f));
+  };
+  map_row(0.0, ida.y());
+  double next_map = 1e-2;
+  const double map_factor = std::pow(std::max(s.t_end, 1.0) / 1e-2, 1.0 / 150.0);
+
+  std::string stop_reason;
+  double t_steady = std::nan("");
+  long steps = 0;
+  double previous_t = 0.0;
+  std::vector<double> previous_y = ida.y();
+  for (;;) {
+    const IdaStepper::Outcome outcome = ida.step();
+    ++steps;
+    const double t = ida.time();
+    while (next_output < outputs.size() && outputs[next_output] <= t) {
+      const double to = outputs[next_output];
+      const std::vector<double> y_out = to >= previous_t ? ida.interpolate(to) : previous_y;
+      out.snapshots.push_back({to, dae.profile(y_out.data())});
+      ++next_output;
+    }
+    while (next_map <= t) {
+      map_row(next_map, ida.interpolate(std::max(next_map, previous_t)));
+      next_map *= map_factor;
+    }
+    record(t, ida.y().data(), ida.yp().data(), steps);
+    if (std::getenv("SEGRHEO_DEBUG")) { double fm = 0; int im = 0; for (int i = 0; i < n; ++i) if (ida.y()[2*i] > fm) { fm = ida.y()[2*i]; im = i; } if (fm > 1.0) fprintf(stderr, "t=%g step=%ld fmax-1=%g cell=%d\n", t, steps, fm - 1.0, im); }
+    for (double v : ida.y()) {
+      if (!std::isfinite(v))
+        throw SolverError("non-finite state at t = " + fmt_g(t) + "; try the default scheme");
+    }
+    if (progress && steps % 200 == 0) progress(t, s.t_end, steps);
+    previous_t = t;
+    previous_y = ida.y();
+    if (outcome == IdaStepper::Outcome::root) {
+      t_steady = t;
+      stop_reason = "steady state at t = " + fmt_g(t) + " (max rate < " +
+                    fmt_g(s.steady_tolerance) + ")";
+      break;
+    }
+    if (outcome == IdaStepper::Outcome::stop) {
+      stop_reason = "t_end = " + fmt_g(s.t_end) + " reached before steady state (max rate " +
+                    fmt_g(dae.rate_norm(ida.yp().data())) + " > " + fmt_g(s.steady_tolerance) +
+                    ")";
+      break;
+    }
+  }
+  map_row(ida.time(), ida.y());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const double* y = ida.y().data();
+  out.profile = dae.profile(y);
+  double f_min = 1.0, f_max = 0.0;
+  for (const auto& row : out.map.f)
+    for (double v : row) {
+      f_min = std::min(f_min, v);
+      f_max = std::max(f_max, v);
+    }
+  for (const auto& snap : out.snapshots)
+    for (double v : snap.profile.f_L) {
+      f_min = std::min(f_min, v);
+      f_max = std::max(f_max, v);
+    }
+  const IdaStatistics st = ida.statistics();
+  double max_mass_error = 0.0;
+  for (const auto& row : out.series.rows) max_mass_error = std::max(max_mass_error, std::abs(row[4]));
+  out.summary = {
+      {"t_final", ida.time(), "sqrt(d_S/g)", "time at which the run stopped"},
+      {"steady", std::isnan(t_steady) ? 0.0 : 1.0, "1", "1 if a steady state was detected"},
+      {"f_0L", out.profile.f_L.front(), "1", "f_L in the base cell"},
+      {"I", dae.steady_inertial_number(), "1", "inertial number from mu(I) = tan(theta)"},
+      {"phi", dae.packing_fraction(), "1", "packing fraction phi(I) (uniform)"},
+      {"surface_velocity", dae.surface_velocity(y), "sqrt(g d_S)", "u in the top cell"},
+      {"large_centre_of_mass", dae.large_centre_of_mass(y), "d_S",
+       "height of the centre of mass of the large grains"},
+      {"segregation_intensity", dae.segregation_intensity(y), "1", "Danckwerts intensity"},
+      {"max_mass_error", max_mass_error, "1", "max relative change of int f dy over the run"},
+      {"f_min", f_min, "1", "smallest f_L at any recorded time"},
+      {"f_max", f_max, "1", "largest f_L at any recorded time"},
+      {"ida_steps", static_cast<double>(st.steps), "1", "IDA internal steps"},
+      {"ida_residual_evaluations", static_cast<double>(st.residual_evaluations), "1", "IDA"},
+      {"ida_jacobian_evaluations", static_cast<double>(st.jacobian_evaluations), "1", "IDA"},
+      {"ida_nonlinear_iterations", static_cast<double>(st.nonlinear_iterations), "1", "IDA"},
+      {"ida_nonlinear_failures", static_cast<double>(st.nonlinear_failures), "1", "IDA"},
+      {"ida_error_test_failures", static_cast<double>(st.error_test_failures), "1", "IDA"},
+      {"ida_last_order", static_cast<double>(st.last_order), "1", "IDA BDF order at the end"},
+      {"ida_last_step", st.last_step, "sqrt(d_S/g)", "IDA step size at the end"},
+      {"solve_seconds", seconds, "s", "wall time of IDA from the initial state to the stop"},
+  };
+  // Deviation from the closed form (Eq. 7) at the cell centres, where one exists.
+  if (force_based != nullptr && c.diffusion.model == "shear_scaled" &&
+      force_based->alpha().kind() != AlphaProfile::Kind::constant) {
+    const double a_param = segregation_number(c, closures);
+    const SteadyConcentration exact(force_based->alpha().kind(), force_based->alpha().k(),
+                                    c.mixture.size_ratio, a_param, dae.mass(y) / c.flow.height);
+    double max_error = 0.0;
+    for (int i = 0; i < n; ++i)
+      max_error = std::max(max_error, std::abs(out.profile.f_L[i] -
+                                               exact.fraction_at(grid.centres()[i] / c.flow.height).f));
+    out.summary.push_back({"max_error_vs_closed_form", max_error, "1",
+                           "max |f_L - Eq. 7| at the cell centres"});
+  }
+  out.notes.push_back(stop_reason);
+  if (c.initial.composition == "large_near_base")
+    out.notes.push_back(
+        "large_near_base is Rayleigh-Taylor unstable in DEM (the large layer overturns); a 1D "
+        "model can only show its slow 1D rearrangement");
+  if (dae.momentum() == SegregationDae::Momentum::inertial && s.t_end > 1e3)
+    out.notes.push_back(
+        "inertial momentum relaxes in tens of time units while segregation takes thousands: for a "
+        "steady question, solver.momentum: quasi_steady models only what is needed");
+  return out;
+}
+
+}  // namespace segrheo
