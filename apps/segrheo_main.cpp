@@ -4,6 +4,7 @@
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <iostream>
 #include <string>
 
@@ -59,6 +60,17 @@ int main(int argc, char** argv) {
     segrheo::RunOptions options;
     if (!out_dir.empty()) options.output_directory = out_dir;
     if (no_plot) options.plot = false;
+    // Progress of long transients on stderr, at most every 2 s of wall time.
+    auto last = std::chrono::steady_clock::now();
+    const auto started = last;
+    options.progress = [&](double t, double t_end, long steps) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::seconds(2)) return;
+      last = now;
+      const double wall = std::chrono::duration<double>(now - started).count();
+      std::cerr << "progress: t = " << t << " of t_end = " << t_end << ", " << steps
+                << " steps, " << wall << " s\n";
+    };
     const auto report = segrheo::run_case(loaded.value, options);
     std::cout << "segrheo run " << run_path << " (" << loaded.value.solver.method << ")\n"
               << segrheo::summary_text(report.result, report.run_seconds)

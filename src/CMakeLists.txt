@@ -18,6 +18,7 @@ add_library(segrheo_lib
   io/result_writer.cpp
   io/gnuplot_plot.cpp
   io/case_runner.cpp
+  io/profile_reader.cpp
   fv/grid.cpp
   fv/face_flux.cpp
   dae/segregation_dae.cpp

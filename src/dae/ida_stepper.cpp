@@ -79,7 +79,7 @@ std::string advice(int flag) {
     case IDA_ERR_FAIL:
     case IDA_CONV_FAIL:
     case IDA_REP_RES_ERR:
-      return "try the default scheme (sg_harmonic), more cells, or a clustered grid; a scheme that "
+      return "try the default scheme (sg_logmean), more cells, or a clustered grid; a scheme that "
              "leaves [0, 1] makes the closures undefined";
     case IDA_LINIT_FAIL:
     case IDA_LSETUP_FAIL:

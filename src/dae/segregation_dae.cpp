@@ -5,7 +5,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "segrheo/analytic/steady_velocity.hpp"
 
 namespace segrheo {
 
@@ -144,22 +143,20 @@ std::vector<double> SegregationDae::differential_ids() const {
 }
 
 std::vector<double> SegregationDae::quasi_steady_velocity(const std::vector<double>& f) const {
-  const SteadyVelocity vel(i_steady_, phi_, cos_theta_, grid_.height(), base_slip_);
-  const auto& faces = grid_.faces();
-  auto diameter = [&](double yy) {
-    const auto it = std::upper_bound(faces.begin(), faces.end(), yy);
-    const auto cell = std::clamp<long>(it - faces.begin() - 1, 0, grid_.cells() - 1);
-    return closures_.rheology->inertial_diameter(f[cell], size_ratio_).value;
+  // gammadot = C sqrt(h - y) / d_i in cell i (uniform composition in a cell), C = I sqrt(phi g cos):
+  // u rises by (2 C / 3 d_i) [(h - y_lo)^{3/2} - (h - y_hi)^{3/2}] across [y_lo, y_hi], exactly.
+  const double h = grid_.height();
+  const double c = i_steady_ * std::sqrt(phi_ * cos_theta_);
+  auto rise = [&](double lo, double hi, double d) {
+    return 2.0 * c / (3.0 * d) * (std::pow(h - lo, 1.5) - std::pow(h - hi, 1.5));
   };
-  // Integrate cell by cell so that each quadrature panel sees one composition.
-  std::vector<double> points;
-  for (int i = 0; i < grid_.cells(); ++i) {
-    points.push_back(faces[i] > 0.0 ? faces[i] : 0.0);
-    points.push_back(grid_.centres()[i]);
-  }
-  const auto u_all = vel.velocity(points, diameter);
   std::vector<double> u(grid_.cells());
-  for (int i = 0; i < grid_.cells(); ++i) u[i] = u_all[2 * i + 1];
+  double u_face = base_slip_;
+  for (int i = 0; i < grid_.cells(); ++i) {
+    const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
+    u[i] = u_face + rise(grid_.faces()[i], grid_.centres()[i], d);
+    u_face += rise(grid_.faces()[i], grid_.faces()[i + 1], d);
+  }
   return u;
 }
 

@@ -1,8 +1,6 @@
 #include "segrheo/dae/transient_solver.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -188,7 +186,6 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       next_map *= map_factor;
     }
     record(t, ida.y().data(), ida.yp().data(), steps);
-    if (std::getenv("SEGRHEO_DEBUG")) { double fm = 0; int im = 0; for (int i = 0; i < n; ++i) if (ida.y()[2*i] > fm) { fm = ida.y()[2*i]; im = i; } if (fm > 1.0) fprintf(stderr, "t=%g step=%ld fmax-1=%g cell=%d\n", t, steps, fm - 1.0, im); }
     for (double v : ida.y()) {
       if (!std::isfinite(v))
         throw SolverError("non-finite state at t = " + fmt_g(t) + "; try the default scheme");
@@ -259,9 +256,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     const SteadyConcentration exact(force_based->alpha().kind(), force_based->alpha().k(),
                                     c.mixture.size_ratio, a_param, dae.mass(y) / c.flow.height);
     double max_error = 0.0;
-    for (int i = 0; i < n; ++i)
-      max_error = std::max(max_error, std::abs(out.profile.f_L[i] -
-                                               exact.fraction_at(grid.centres()[i] / c.flow.height).f));
+    for (int i = 0; i < n; ++i) {
+      const double e = std::abs(out.profile.f_L[i] - exact.fraction_at(grid.centres()[i] / c.flow.height).f);
+      max_error = std::max(max_error, e);
+    }
     out.summary.push_back({"max_error_vs_closed_form", max_error, "1",
                            "max |f_L - Eq. 7| at the cell centres"});
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -299,7 +300,7 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   c.source = source;
   rd.unknown_keys(root, "",
                   {"description", "mixture", "flow", "segregation", "diffusion", "rheology",
-                   "solver", "output"});
+                   "solver", "initial", "output"});
   if (root["description"].IsDefined() && !root["description"].IsScalar() &&
       !root["description"].IsNull())
     rd.issue("description", line_of(root["description"]), "must be a string");
@@ -355,15 +356,103 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   // solver
   if (const YAML::Node sec = rd.section(root, "solver", false)) {
     const int l = line_of(sec);
-    if (auto m = rd.choice(sec, "solver", "method", {"closed_form"}, false, l)) c.solver.method = *m;
-    if (auto n = rd.integer(sec, "solver", "points")) {
-      if (*n < 2 || *n > 1000000)
-        rd.issue("solver.points", line_of(sec["points"]),
-                 "points = " + std::to_string(*n) + " must lie in [2, 1000000]");
-      else
-        c.solver.points = static_cast<int>(*n);
+    if (auto m = rd.choice(sec, "solver", "method", {"closed_form", "transient"}, false, l))
+      c.solver.method = *m;
+    const bool transient = c.solver.method == "transient";
+    // Keys of the other method are reported as ignored, not refused.
+    auto used = [&](const std::string& key, bool for_transient) {
+      const YAML::Node node = sec[key];
+      if (!node.IsDefined() || node.IsNull()) return false;
+      if (for_transient != transient) {
+        out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(node)) + ": 'solver." +
+                               key + "' is ignored: it is used only with solver.method: " +
+                               (for_transient ? "transient" : "closed_form"));
+        return false;
+      }
+      return true;
+    };
+    auto integer_in = [&](const std::string& key, long lo, long hi, bool for_transient) {
+      std::optional<long> v;
+      if (!used(key, for_transient)) return v;
+      v = rd.integer(sec, "solver", key);
+      if (v && (*v < lo || *v > hi)) {
+        rd.issue("solver." + key, line_of(sec[key]),
+                 key + " = " + std::to_string(*v) + " must lie in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+        v.reset();
+      }
+      return v;
+    };
+    auto positive = [&](const std::string& key) {
+      std::optional<double> v;
+      if (!used(key, true)) return v;
+      v = rd.real(sec, "solver", key, false, l);
+      if (v && !(*v > 0.0)) {
+        rd.issue("solver." + key, line_of(sec[key]), key + " = " + fmt_g(*v) + " must be > 0");
+        v.reset();
+      }
+      return v;
+    };
+    auto choice = [&](const std::string& key, const std::vector<std::string>& allowed) {
+      std::optional<std::string> v;
+      if (used(key, true)) v = rd.choice(sec, "solver", key, allowed, false, l);
+      return v;
+    };
+    if (auto n = integer_in("points", 2, 1000000, false)) c.solver.points = static_cast<int>(*n);
+    if (auto n = integer_in("cells", 4, 1000000, true)) c.solver.cells = static_cast<int>(*n);
+    if (auto n = integer_in("max_steps", 1, 1000000000, true)) c.solver.max_steps = *n;
+    if (auto g = choice("grid", {"uniform", "clustered"})) c.solver.grid = *g;
+    if (auto v = choice("scheme", {"sg_logmean", "sg_harmonic", "upwind", "central"}))
+      c.solver.scheme = *v;
+    if (auto v = choice("momentum", {"quasi_steady", "inertial"})) c.solver.momentum = *v;
+    if (auto v = positive("stretching")) c.solver.stretching = *v;
+    if (auto v = positive("rtol")) c.solver.rtol = *v;
+    if (auto v = positive("atol")) c.solver.atol = *v;
+    if (auto v = positive("t_end")) c.solver.t_end = *v;
+    if (auto v = positive("steady_tolerance")) c.solver.steady_tolerance = *v;
+    if (auto v = positive("regularization")) c.solver.regularization = *v;
+    rd.unknown_keys(sec, "solver",
+                    {"method", "points", "cells", "grid", "stretching", "scheme", "momentum",
+                     "rtol", "atol", "t_end", "steady_tolerance", "regularization", "max_steps"});
+    if (transient && c.solver.grid != "clustered" && sec["stretching"].IsDefined())
+      out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["stretching"])) +
+                             ": 'solver.stretching' is ignored: it is used only with grid: "
+                             "clustered");
+  }
+  const bool transient = c.solver.method == "transient";
+
+  // initial (transient only)
+  if (const YAML::Node sec = rd.section(root, "initial", false)) {
+    const int l = line_of(sec);
+    if (!transient)
+      out.warnings.push_back(rd.file() + ":" + std::to_string(l) +
+                             ": section 'initial' is ignored: it is used only with "
+                             "solver.method: transient");
+    if (auto v = rd.choice(sec, "initial", "composition",
+                           {"well_mixed", "small_near_base", "large_near_base", "from_file"},
+                           false, l))
+      c.initial.composition = *v;
+    if (auto v = rd.choice(sec, "initial", "velocity", {"rest", "steady", "from_file"}, false, l))
+      c.initial.velocity = *v;
+    if (auto v = rd.text(sec, "initial", "file", false, l)) {
+      // Relative to the case file's folder, so that a case and its data travel together.
+      std::filesystem::path file(*v);
+      if (file.is_relative()) file = std::filesystem::path(source).parent_path() / file;
+      std::error_code ec;
+      const auto absolute = std::filesystem::absolute(file, ec);
+      c.initial.file = (ec ? file : absolute).lexically_normal().string();
     }
-    rd.unknown_keys(sec, "solver", {"method", "points"});
+    const bool needs_file =
+        c.initial.composition == "from_file" || c.initial.velocity == "from_file";
+    if (needs_file && c.initial.file.empty())
+      rd.issue("initial.file", l, "missing: initial.composition or velocity 'from_file' needs a "
+                                  "CSV file with columns y, f_L (and u)");
+    if (transient && c.initial.velocity != "rest" && c.solver.momentum != "inertial" &&
+        sec["velocity"].IsDefined())
+      out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["velocity"])) +
+                             ": 'initial.velocity' is ignored: quasi_steady momentum has no "
+                             "velocity state");
+    rd.unknown_keys(sec, "initial", {"composition", "velocity", "file"});
   }
 
   // output
@@ -376,7 +465,36 @@ LoadedCase parse(const std::string& text, const std::string& source) {
         c.output.directory = *d;
     }
     if (auto p = rd.boolean(sec, "output", "plot")) c.output.plot = *p;
-    rd.unknown_keys(sec, "output", {"directory", "plot"});
+    const YAML::Node times = sec["times"];
+    if (times.IsDefined() && !times.IsNull()) {
+      if (!transient)
+        out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(times)) +
+                               ": 'output.times' is ignored: it is used only with "
+                               "solver.method: transient");
+      if (!times.IsSequence()) {
+        rd.issue("output.times", line_of(times),
+                 "must be a list of times, e.g. [0, 100, 1000] (in sqrt(d_S/g))");
+      } else {
+        for (std::size_t k = 0; k < times.size(); ++k) {
+          double t = 0.0;
+          const YAML::Node item = times[k];
+          if (!item.IsScalar() || !YAML::convert<double>::decode(item, t) || !std::isfinite(t) ||
+              t < 0.0) {
+            rd.issue("output.times", line_of(item),
+                     "item " + std::to_string(k + 1) + " must be a time >= 0 (in sqrt(d_S/g))");
+            continue;
+          }
+          c.output.times.push_back(t);
+        }
+        if (transient)
+          for (double t : c.output.times)
+            if (t > c.solver.t_end)
+              out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(times)) +
+                                     ": output time " + fmt_g(t) + " is after solver.t_end = " +
+                                     fmt_g(c.solver.t_end) + " and will not be written");
+      }
+    }
+    rd.unknown_keys(sec, "output", {"directory", "plot", "times"});
   }
 
   // Checks across sections, only on values that parsed.
@@ -411,6 +529,13 @@ LoadedCase parse(const std::string& text, const std::string& source) {
                  "phi = phi_max - a I = " + fmt_g(phi) + " at the steady I = " + fmt_g(i_steady) +
                      " must lie in (0, 1]");
     }
+  }
+  if (transient && seg && seg->model == "force_based" &&
+      seg->parameters.choices.contains("alpha") && seg->parameters.choice("alpha") == "constant") {
+    rd.issue("segregation.alpha", line_of(root["segregation"]),
+             "constant alpha gives a flux f alpha0 that does not vanish at f = 1, so no "
+             "transient scheme can keep f <= 1; solver.method: transient needs alpha: linear or "
+             "quadratic (closed_form handles constant alpha, capped at f = 1)");
   }
   if (c.solver.method == "closed_form" && seg && dif &&
       (seg->model != "force_based" || dif->model != "shear_scaled")) {
@@ -477,11 +602,41 @@ std::string resolved_case_yaml(const Case& c) {
   emit_closure(e, "rheology", c.rheology);
   e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "method" << YAML::Value << c.solver.method;
-  e << YAML::Key << "points" << YAML::Value << c.solver.points;
+  if (c.solver.method == "closed_form") {
+    e << YAML::Key << "points" << YAML::Value << c.solver.points;
+  } else {
+    e << YAML::Key << "cells" << YAML::Value << c.solver.cells;
+    e << YAML::Key << "grid" << YAML::Value << c.solver.grid;
+    if (c.solver.grid == "clustered")
+      e << YAML::Key << "stretching" << YAML::Value << exact(c.solver.stretching);
+    e << YAML::Key << "scheme" << YAML::Value << c.solver.scheme;
+    e << YAML::Key << "momentum" << YAML::Value << c.solver.momentum;
+    e << YAML::Key << "rtol" << YAML::Value << exact(c.solver.rtol);
+    e << YAML::Key << "atol" << YAML::Value << exact(c.solver.atol);
+    e << YAML::Key << "t_end" << YAML::Value << exact(c.solver.t_end);
+    e << YAML::Key << "steady_tolerance" << YAML::Value << exact(c.solver.steady_tolerance);
+    if (c.solver.momentum == "inertial")
+      e << YAML::Key << "regularization" << YAML::Value << exact(c.solver.regularization);
+    e << YAML::Key << "max_steps" << YAML::Value << c.solver.max_steps;
+  }
   e << YAML::EndMap;
+  if (c.solver.method == "transient") {
+    e << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "composition" << YAML::Value << c.initial.composition;
+    if (c.solver.momentum == "inertial")
+      e << YAML::Key << "velocity" << YAML::Value << c.initial.velocity;
+    if (!c.initial.file.empty())
+      e << YAML::Key << "file" << YAML::Value << YAML::DoubleQuoted << c.initial.file;
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "directory" << YAML::Value << YAML::DoubleQuoted << c.output.directory;
   e << YAML::Key << "plot" << YAML::Value << c.output.plot;
+  if (c.solver.method == "transient" && !c.output.times.empty()) {
+    e << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double t : c.output.times) e << exact(t);
+    e << YAML::EndSeq;
+  }
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string("# Resolved from ") + c.source + ": every default filled in.\n" + e.c_str() +

@@ -7,13 +7,28 @@
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/gnuplot_plot.hpp"
 #include "segrheo/io/result_writer.hpp"
+#include "segrheo/io/profile_reader.hpp"
 #include "segrheo/io/staged_output.hpp"
+
+#include <filesystem>
+#include <stdexcept>
 
 namespace segrheo {
 
-SolverResult solve_case(const Case& c) {
+SolverResult solve_case(const Case& c, const ProgressFn& progress) {
   const Closures closures = build_closures(c);
   if (c.solver.method == "closed_form") return solve_closed_form(c, closures);
+  if (c.solver.method == "transient") {
+    const bool needs_file =
+        c.initial.composition == "from_file" ||
+        (c.solver.momentum == "inertial" && c.initial.velocity == "from_file");
+    const InitialProfile from_file = needs_file ? read_profile_csv(c.initial.file) : InitialProfile{};
+    try {
+      return solve_transient(c, closures, from_file, progress);
+    } catch (const std::invalid_argument& e) {
+      throw SolverError(e.what());
+    }
+  }
   throw SolverError("solver.method '" + c.solver.method + "' is not available");
 }
 
@@ -27,15 +42,26 @@ RunReport run_case(const Case& c, const RunOptions& options) {
   StagedOutput out(resolved.output.directory);
 
   const auto start = std::chrono::steady_clock::now();
-  report.result = solve_case(resolved);
+  report.result = solve_case(resolved, options.progress);
   report.run_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   out.write("profile.csv", profile_csv(report.result.profile, resolved));
   out.write("case.resolved.yaml", resolved_case_yaml(resolved));
   out.write("summary.yaml", summary_yaml(report.result, resolved, report.run_seconds));
+  const bool transient = resolved.solver.method == "transient";
+  if (transient) {
+    out.write("timeseries.csv", time_series_csv(report.result.series, resolved));
+    out.write("spacetime.csv", space_time_csv(report.result.map, resolved));
+    if (!report.result.snapshots.empty()) {
+      std::filesystem::create_directories(out.staged("snapshots"));
+      for (const auto& snap : report.result.snapshots)
+        out.write("snapshots/" + snapshot_name(snap.time), profile_csv(snap.profile, resolved));
+    }
+  }
   if (resolved.output.plot) {
-    out.write("plot.gp", profile_plot_script(resolved.source));
+    out.write("plot.gp", transient ? transient_plot_script(resolved.source)
+                                   : profile_plot_script(resolved.source));
     const std::string notice = render_plots(out.staged(""), "plot.gp");
     if (!notice.empty()) report.notices.push_back(notice);
   }

@@ -33,6 +33,36 @@ std::string profile_plot_script(const std::string& title) {
   return s.str();
 }
 
+std::string transient_plot_script(const std::string& title) {
+  std::ostringstream s;
+  s << profile_plot_script(title)
+    << "set output 'spacetime.png'\n"
+    << "set title 'f_L(y, t): " << title << "' noenhanced\n"
+    << "set logscale x\n"
+    << "set xlabel 't / sqrt(d_S/g)'\n"
+    << "set ylabel 'y / d_S'\n"
+    << "set xrange [0.01:*]\n"
+    << "set yrange [*:*]\n"
+    << "set cbrange [0:1]\n"
+    << "set cblabel 'f_L'\n"
+    << "set view map\n"
+    << "unset key\n"
+    << "splot 'spacetime.csv' using ($1 > 0 ? $1 : 1/0):2:3 with pm3d\n"
+    << "unset view\n"
+    << "set output 'timeseries.png'\n"
+    << "set title 'segregation in time: " << title << "' noenhanced\n"
+    << "set key autotitle columnhead top left\n"
+    << "set xrange [0.01:*]\n"
+    << "set ylabel 'segregation intensity'\n"
+    << "set y2label 'y_{cm,L} / d_S'\n"
+    << "set y2tics\n"
+    << "set ytics nomirror\n"
+    << "plot 'timeseries.csv' using 1:3 with lines lw 2 title 'intensity', "
+    << "'' using 1:2 axes x1y2 with lines lw 2 title 'y_{cm,L}'\n"
+    << "unset output\n";
+  return s.str();
+}
+
 std::optional<fs::path> find_gnuplot() {
   const char* path = std::getenv("PATH");
   if (path == nullptr) return std::nullopt;

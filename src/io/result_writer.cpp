@@ -22,8 +22,11 @@ std::string profile_csv(const Profile& profile, const Case& c) {
   out << "# units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g))\n";
   for (const auto& col : cols)
     out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
-  out << "# the last row is the free surface y = h: P, tau, gammadot, eta and D vanish there and\n"
-         "# v_L is not defined (nan); the segregation flux is zero on the surface\n";
+  if (profile.size() > 0 && profile.y.back() == c.flow.height)
+    out << "# the last row is the free surface y = h: P, tau, gammadot, eta and D vanish there and\n"
+           "# v_L is not defined (nan); the segregation flux is zero on the surface\n";
+  else
+    out << "# rows are the finite-volume cell centres (cell averages of f_L)\n";
   for (std::size_t j = 0; j < cols.size(); ++j) out << (j ? "," : "") << cols[j].name;
   out << "\n";
   for (std::size_t i = 0; i < profile.size(); ++i) {
@@ -32,6 +35,41 @@ std::string profile_csv(const Profile& profile, const Case& c) {
     out << "\n";
   }
   return out.str();
+}
+
+std::string time_series_csv(const TimeSeries& series, const Case& c) {
+  std::ostringstream out;
+  out << "# segrheo time series: case " << c.source << "\n";
+  for (const auto& col : series.columns)
+    out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
+  for (std::size_t j = 0; j < series.columns.size(); ++j)
+    out << (j ? "," : "") << series.columns[j].name;
+  out << "\n";
+  for (const auto& row : series.rows) {
+    for (std::size_t j = 0; j < row.size(); ++j) out << (j ? "," : "") << number(row[j]);
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string space_time_csv(const SpaceTimeMap& map, const Case& c) {
+  std::ostringstream out;
+  out << "# segrheo space-time map of f_L: case " << c.source << "\n"
+      << "# t [sqrt(d_S/g)], y [d_S] (cell centres), f_L [1]; one block per time, blank-line\n"
+      << "# separated (gnuplot: splot with pm3d)\n"
+      << "t,y,f_L\n";
+  for (std::size_t k = 0; k < map.times.size(); ++k) {
+    for (std::size_t i = 0; i < map.y.size(); ++i)
+      out << number(map.times[k]) << "," << number(map.y[i]) << "," << number(map.f[k][i]) << "\n";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string snapshot_name(double time) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "profile_t%012.3f.csv", time);
+  return buf;
 }
 
 std::string summary_yaml(const SolverResult& result, const Case& c, double run_seconds) {

@@ -49,7 +49,11 @@ void StagedOutput::commit() {
   std::stable_partition(files.begin(), files.end(),
                         [](const fs::path& f) { return f.filename() != "summary.yaml"; });
   for (const auto& file : files) {
-    fs::rename(file, directory_ / file.filename(), ec);
+    // A folder of ours (snapshots/) replaces the previous run's whole, so that no stale
+    // snapshot survives next to new ones.
+    const fs::path target = directory_ / file.filename();
+    if (fs::is_directory(file) && fs::is_directory(target)) fs::remove_all(target, ec);
+    fs::rename(file, target, ec);
     if (ec)
       throw std::runtime_error("cannot move " + file.string() + " into " + directory_.string() +
                                ": " + ec.message());

@@ -3,13 +3,15 @@
 // Riemann solver in Clawpack, a scheme knows nothing of time stepping or of the grid beyond the
 // face: the residual assembly evaluates speed and diffusivity at the face and calls flux().
 //
-//   sg_harmonic  (default) Scharfetter-Gummel exponential fitting,
+//   sg_logmean   (default) Scharfetter-Gummel exponential fitting,
 //                  J = (D/dy) [B(-Pe) a - B(Pe) b],  B(x) = x / (e^x - 1),  Pe = v dy / D,
-//                with the face velocity v = speed donor((a+b)/2) HM(acceptor(a), acceptor(b)),
-//                HM the harmonic mean. Symmetric in a and b, so second order; exact for the
-//                exponential layers of high cell Peclet number; the acceptor factor (1 - f) makes
-//                v vanish when either side is pure large grains, which keeps 0 <= f <= 1.
+//                with the face velocity v = speed donor((a+b)/2) L(acceptor(a), acceptor(b)),
+//                L the logarithmic mean (exact for an exponential profile of 1 - f). Symmetric in
+//                a and b, so second order; exact for the exponential layers of high cell Peclet
+//                number; L vanishes when either side is pure large grains (acceptor 1 - f = 0),
+//                so no flux enters a full cell and 0 <= f <= 1 is kept.
 //                At steady state J = 0 reads ln(b/a) = Pe: the midpoint rule for d(ln f)/dy.
+//   sg_harmonic  the same with the harmonic mean of the acceptors (about 4x the error of L).
 //   upwind       monotone first-order two-point (donor-acceptor) flux,
 //                  J = speed donor(f_d) f_d acceptor(f_r) - D (b - a)/dy,
 //                f_d the cell the grains leave (a if speed > 0), f_r the one they enter.

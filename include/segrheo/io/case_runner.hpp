@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "segrheo/dae/transient_solver.hpp"
 #include "segrheo/model/case.hpp"
 #include "segrheo/model/profile.hpp"
 
@@ -14,6 +15,7 @@ namespace segrheo {
 struct RunOptions {
   std::optional<std::string> output_directory;  // overrides output.directory
   std::optional<bool> plot;                     // overrides output.plot
+  ProgressFn progress;                          // transient runs: (t, t_end, steps)
 };
 
 struct RunReport {
@@ -24,7 +26,7 @@ struct RunReport {
 };
 
 // Solves without writing anything (the library entry point for scripts and tests).
-SolverResult solve_case(const Case& c);
+SolverResult solve_case(const Case& c, const ProgressFn& progress = nullptr);
 
 // Solves and writes. Throws SolverError or std::runtime_error; on a throw the output directory is
 // left as it was before the run.

@@ -11,6 +11,10 @@ namespace segrheo {
 // The gnuplot script that turns profile.csv (in the current directory) into f_L.png and u.png.
 std::string profile_plot_script(const std::string& title);
 
+// The same for a transient run, plus the space-time map (spacetime.png, from spacetime.csv) and the
+// time series (timeseries.png, from timeseries.csv).
+std::string transient_plot_script(const std::string& title);
+
 // The gnuplot executable on PATH, if any.
 std::optional<std::filesystem::path> find_gnuplot();
 

@@ -34,15 +34,15 @@ struct SolverSettings {
   std::string method = "closed_form";  // closed_form | transient
   int points = 201;                    // closed_form: output points on [0, h]
   // transient (finite volumes + IDA)
-  int cells = 200;
+  int cells = 100;
   std::string grid = "uniform";  // uniform | clustered
   double stretching = 2.0;       // clustered: base cell / surface cell = cosh^2(stretching)
-  std::string scheme = "sg_harmonic";
+  std::string scheme = "sg_logmean";
   std::string momentum = "quasi_steady";  // quasi_steady | inertial
-  double rtol = 1e-6;
+  double rtol = 1e-5;
   double atol = 1e-10;
   double t_end = 1e7;              // in sqrt(d_S/g)
-  double steady_tolerance = 1e-9;  // steady when max |df/dt|, |du/dt| fall below it
+  double steady_tolerance = 1e-8;  // steady when max |df/dt|, |du/dt| fall below it
   double regularization = 1e-5;    // inertial: gammadot_r of the static-friction term
   long max_steps = 200000;
 };
