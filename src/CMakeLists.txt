@@ -7,6 +7,7 @@ add_library(segrheo_lib
   closures/shear_scaled_diffusivity.cpp
   closures/mixture_mu_i.cpp
   closures/registry.cpp
+  closures/regularised_friction.cpp
   model/case.cpp
   model/profile.cpp
   analytic/quadrature.cpp
@@ -24,6 +25,7 @@ add_library(segrheo_lib
   dae/segregation_dae.cpp
   dae/ida_stepper.cpp
   dae/transient_solver.cpp
+  dae/explicit_stepper.cpp
 )
 add_library(segrheo::segrheo ALIAS segrheo_lib)
 set_target_properties(segrheo_lib PROPERTIES OUTPUT_NAME segrheo)

@@ -28,6 +28,7 @@ struct IdaStepper::Impl {
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
   sunindextype n = 0;
+  std::string last_message;  // IDA's own account of its last error (it would print it)
 
   ~Impl() {
     if (ida != nullptr) IDAFree(&ida);
@@ -68,6 +69,11 @@ int root_trampoline(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user
     impl->error = std::current_exception();
     return -1;
   }
+}
+
+void error_handler(int, const char*, const char* function, char* msg, void* user) {
+  auto* impl = static_cast<IdaStepper::Impl*>(user);
+  impl->last_message = std::string(function) + ": " + msg;
 }
 
 std::string advice(int flag) {
@@ -113,6 +119,7 @@ IdaStepper::IdaStepper(Residual residual, const std::vector<double>& y0,
   if (m.ida == nullptr) throw SolverError("IDA: IDACreate failed");
   m.check(IDAInit(m.ida, residual_trampoline, 0.0, m.y, m.yp), "IDAInit");
   m.check(IDASetUserData(m.ida, &m), "IDASetUserData");
+  m.check(IDASetErrHandlerFn(m.ida, error_handler, &m), "IDASetErrHandlerFn");
   m.check(IDASStolerances(m.ida, settings.rtol, settings.atol), "IDASStolerances");
   m.check(IDASetId(m.ida, m.id), "IDASetId");
   m.check(IDASetMaxNumSteps(m.ida, settings.max_steps), "IDASetMaxNumSteps");
@@ -138,7 +145,7 @@ void IdaStepper::consistent_initial_conditions(double t_first_output) {
   if (m.error) std::rethrow_exception(m.error);
   if (flag < 0)
     throw SolverError(std::string("IDACalcIC failed with ") + IDAGetReturnFlagName(flag) +
-                      ": the initial state has no consistent algebraic unknowns; " + advice(flag));
+                      " (" + m.last_message + "): the initial state has no consistent algebraic unknowns; " + advice(flag));
   m.check(IDAGetConsistentIC(m.ida, m.y, m.yp), "IDAGetConsistentIC");
   std::copy_n(N_VGetArrayPointer(m.y), m.n, y_.begin());
   std::copy_n(N_VGetArrayPointer(m.yp), m.n, yp_.begin());
@@ -159,7 +166,7 @@ IdaStepper::Outcome IdaStepper::step() {
   }
   if (flag < 0) {
     throw SolverError("IDASolve failed at t = " + fmt_g(t_reached) + " with " +
-                      IDAGetReturnFlagName(flag) + "; " + advice(flag));
+                      IDAGetReturnFlagName(flag) + " (" + m.last_message + "); " + advice(flag));
   }
   t_ = t_reached;
   std::copy_n(N_VGetArrayPointer(m.y), m.n, y_.begin());

@@ -30,7 +30,7 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       sin_theta_(std::sin(c.flow.inclination_rad())),
       tan_theta_(std::tan(c.flow.inclination_rad())),
       base_slip_(c.flow.base_slip),
-      regularization_(c.solver.regularization) {
+      friction_(*closures.rheology, c.solver.regularization) {
   i_steady_ = closures_.rheology->inertial_number_at(tan_theta_);
   phi_ = closures_.rheology->packing_fraction(i_steady_).value;
   rho_ = phi_ * kRhoParticle;
@@ -58,17 +58,8 @@ double SegregationDae::shear_rate_quasi_steady(int cell, double f) const {
 }
 
 SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
-  const Rheology& rh = *closures_.rheology;
-  const double mu_s = rh.static_friction();
-  const double scale = d / std::sqrt(p / kRhoParticle);  // I = |gammadot| scale
-  const double abs_g = std::abs(g);
-  const double inertial = abs_g * scale;
-  // (mu(I) - mu_s) / I, with its limit mu'(0) at I -> 0.
-  const double rate_part = inertial > 1e-10 ? (rh.friction(inertial).value - mu_s) / inertial
-                                            : rh.friction(0.0).derivative;
-  const double root = std::sqrt(g * g + regularization_ * regularization_);
-  const double viscosity = p * (mu_s / root + rate_part * scale);
-  return {abs_g, viscosity, viscosity * g};
+  const StressViscosity sv = friction_(g, p, d);
+  return {std::abs(g), sv.viscosity, sv.stress};
 }
 
 SegregationDae::FaceFields SegregationDae::face_fields(const double* y, int face) const {
@@ -105,13 +96,14 @@ double SegregationDae::face_flux(const double* y, int face) const {
   return scheme_.flux(a, b, state, *closures_.segregation);
 }
 
-int SegregationDae::residual(const double* y, const double* yp, double* r) const {
+int SegregationDae::residual(double t, const double* y, const double* yp, double* r) const {
   const int n = grid_.cells();
   const auto& dy = grid_.widths();
   double flux_below = 0.0;  // J on the base face
   for (int i = 0; i < n; ++i) {
     const double flux_above = (i + 1 < n) ? face_flux(y, i + 1) : 0.0;  // J = 0 on the surface
     r[f_index(i)] = yp[f_index(i)] + (flux_above - flux_below) / dy[i];
+    if (source_) r[f_index(i)] -= source_(t, i);
     flux_below = flux_above;
   }
   if (momentum_ == Momentum::quasi_steady) {
@@ -133,6 +125,18 @@ int SegregationDae::residual(const double* y, const double* yp, double* r) const
   for (int k = 0; k < size(); ++k)
     if (!std::isfinite(r[k])) return 1;
   return 0;
+}
+
+std::vector<double> SegregationDae::composition_rate(double t, const std::vector<double>& f) const {
+  if (momentum_ != Momentum::quasi_steady)
+    throw std::invalid_argument("composition_rate: quasi_steady momentum only");
+  const std::vector<double> y = initial_state(f, {});
+  const std::vector<double> yp(y.size(), 0.0);
+  std::vector<double> r(y.size());
+  (void)residual(t, y.data(), yp.data(), r.data());
+  std::vector<double> rate(f.size());
+  for (int i = 0; i < grid_.cells(); ++i) rate[i] = -r[f_index(i)];
+  return rate;
 }
 
 std::vector<double> SegregationDae::differential_ids() const {

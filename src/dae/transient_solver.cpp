@@ -120,8 +120,8 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
 
   const auto start = std::chrono::steady_clock::now();
   IdaStepper ida(
-      [&dae](double, const double* y, const double* yp, double* r) {
-        return dae.residual(y, yp, r);
+      [&dae](double t, const double* y, const double* yp, double* r) {
+        return dae.residual(t, y, yp, r);
       },
       y0, yp0, dae.differential_ids(), settings);
   ida.set_root([&dae, &s](double, const double*, const double* yp) {
@@ -172,6 +172,11 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   double previous_t = 0.0;
   std::vector<double> previous_y = ida.y();
   for (;;) {
+    if (steps >= s.max_steps)
+      throw SolverError("stopped after solver.max_steps = " + std::to_string(s.max_steps) +
+                        " IDA steps at t = " + fmt_g(ida.time()) + " (t_end = " +
+                        fmt_g(s.t_end) + ", max rate " + fmt_g(dae.rate_norm(ida.yp().data())) +
+                        "): raise solver.max_steps, loosen solver.rtol, or use fewer cells");
     const IdaStepper::Outcome outcome = ida.step();
     ++steps;
     const double t = ida.time();

@@ -20,8 +20,10 @@
 // Jacobian is banded with half-bandwidth 3.
 #pragma once
 
+#include <functional>
 #include <vector>
 
+#include "segrheo/closures/regularised_friction.hpp"
 #include "segrheo/fv/face_flux.hpp"
 #include "segrheo/fv/grid.hpp"
 #include "segrheo/model/case.hpp"
@@ -46,7 +48,13 @@ class SegregationDae {
   [[nodiscard]] Momentum momentum() const { return momentum_; }
 
   // F(t, y, y'); returns 0, or 1 (recoverable: a non-finite value, IDA retries a smaller step).
-  int residual(const double* y, const double* yp, double* r) const;
+  int residual(double t, const double* y, const double* yp, double* r) const;
+  // A volumetric source S_i(t) added to the transport of cell i (cell average, 1/sqrt(d_S/g)):
+  // f_i' + div J = S_i. For manufactured-solution tests; none by default.
+  void set_source(std::function<double(double t, int cell)> source) { source_ = std::move(source); }
+  // Quasi-steady momentum only: df/dt for compositions f (per cell), with gammadot from its
+  // algebraic equation solved exactly (I = I_steady). For explicit time stepping.
+  [[nodiscard]] std::vector<double> composition_rate(double t, const std::vector<double>& f) const;
   // 1 for differential unknowns, 0 for algebraic (IDASetId).
   [[nodiscard]] std::vector<double> differential_ids() const;
 
@@ -89,9 +97,10 @@ class SegregationDae {
   Grid grid_;
   Momentum momentum_;
   double size_ratio_, f_total_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
-  double regularization_;
+  RegularisedFriction friction_;
   double i_steady_, phi_, rho_;
   std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;
+  std::function<double(double, int)> source_;
 };
 
 }  // namespace segrheo
