@@ -29,6 +29,8 @@ struct IdaStepper::Impl {
   SUNLinearSolver solver = nullptr;
   sunindextype n = 0;
   std::string last_message;  // IDA's own account of its last error (it would print it)
+  double rtol = 0.0, atol = 0.0;
+  std::vector<bool> fractions;
 
   ~Impl() {
     if (ida != nullptr) IDAFree(&ida);
@@ -69,6 +71,19 @@ int root_trampoline(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user
     impl->error = std::current_exception();
     return -1;
   }
+}
+
+int error_weights(N_Vector y, N_Vector ewt, void* user) {
+  const auto* impl = static_cast<const IdaStepper::Impl*>(user);
+  const double* v = N_VGetArrayPointer(y);
+  double* w = N_VGetArrayPointer(ewt);
+  for (sunindextype i = 0; i < impl->n; ++i) {
+    const double size = impl->fractions[static_cast<std::size_t>(i)]
+                            ? std::min(std::abs(v[i]), std::abs(1.0 - v[i]))
+                            : std::abs(v[i]);
+    w[i] = 1.0 / (impl->rtol * size + impl->atol);
+  }
+  return 0;
 }
 
 void error_handler(int, const char*, const char* function, char* msg, void* user) {
@@ -120,7 +135,16 @@ IdaStepper::IdaStepper(Residual residual, const std::vector<double>& y0,
   m.check(IDAInit(m.ida, residual_trampoline, 0.0, m.y, m.yp), "IDAInit");
   m.check(IDASetUserData(m.ida, &m), "IDASetUserData");
   m.check(IDASetErrHandlerFn(m.ida, error_handler, &m), "IDASetErrHandlerFn");
-  m.check(IDASStolerances(m.ida, settings.rtol, settings.atol), "IDASStolerances");
+  m.rtol = settings.rtol;
+  m.atol = settings.atol;
+  m.fractions = settings.fraction_components;
+  if (m.fractions.empty()) {
+    m.check(IDASStolerances(m.ida, settings.rtol, settings.atol), "IDASStolerances");
+  } else {
+    if (static_cast<sunindextype>(m.fractions.size()) != m.n)
+      throw SolverError("IDA: fraction_components has the wrong size");
+    m.check(IDAWFtolerances(m.ida, error_weights), "IDAWFtolerances");
+  }
   m.check(IDASetId(m.ida, m.id), "IDASetId");
   m.check(IDASetMaxNumSteps(m.ida, settings.max_steps), "IDASetMaxNumSteps");
   m.check(IDASetStopTime(m.ida, settings.t_stop), "IDASetStopTime");

@@ -117,6 +117,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   settings.half_bandwidth = SegregationDae::half_bandwidth();
   settings.max_steps = s.max_steps;
   settings.t_stop = s.t_end;
+  // Near the surface 1 - f spans many decades: control its error relatively, as that of f near 0.
+  // (With the usual weights IDA lets a near-full cell drift a few rtol above 1.)
+  settings.fraction_components.assign(y0.size(), false);
+  for (int i = 0; i < n; ++i) settings.fraction_components[SegregationDae::f_index(i)] = true;
 
   const auto start = std::chrono::steady_clock::now();
   IdaStepper ida(
@@ -254,8 +258,19 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       {"ida_last_step", st.last_step, "sqrt(d_S/g)", "IDA step size at the end"},
       {"solve_seconds", seconds, "s", "wall time of IDA from the initial state to the stop"},
   };
-  // Deviation from the closed form (Eq. 7) at the cell centres, where one exists.
-  if (force_based != nullptr && c.diffusion.model == "shear_scaled" &&
+  if (dae.momentum() == SegregationDae::Momentum::inertial) {
+    // How far the velocity is from the quasi-steady mu(I) profile of the current composition.
+    std::vector<double> f(n);
+    for (int i = 0; i < n; ++i) f[i] = y[SegregationDae::f_index(i)];
+    const auto u_qs = dae.quasi_steady_velocity(f);
+    double dev = 0.0;
+    for (int i = 0; i < n; ++i) dev = std::max(dev, std::abs(out.profile.u[i] - u_qs[i]));
+    out.summary.push_back({"velocity_deviation", dev / std::abs(u_qs.back()), "1",
+                           "max |u - u_quasi_steady| / u_quasi_steady(top) at the end"});
+  }
+  // Deviation from the closed form (Eq. 7) at the cell centres, where one exists and the run
+  // reached its steady state (before that the comparison means nothing).
+  if (!std::isnan(t_steady) && force_based != nullptr && c.diffusion.model == "shear_scaled" &&
       force_based->alpha().kind() != AlphaProfile::Kind::constant) {
     const double a_param = segregation_number(c, closures);
     const SteadyConcentration exact(force_based->alpha().kind(), force_based->alpha().k(),

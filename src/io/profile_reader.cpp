@@ -1,5 +1,6 @@
 #include "segrheo/io/profile_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -64,9 +65,14 @@ InitialProfile read_profile_csv(const std::string& path) {
       }
     };
     const double y = number(iy);
-    const double f = number(if_l);
-    if (!(f >= 0.0 && f <= 1.0))
-      throw ConfigError({{path, "initial.file", line_no, "f_L must lie in [0, 1]"}});
+    double f = number(if_l);
+    // A transient run's own output may lie a few solver tolerances outside [0, 1]; that much is
+    // clipped, more is an error.
+    constexpr double kSlack = 1e-3;
+    if (!(f >= -kSlack && f <= 1.0 + kSlack))
+      throw ConfigError({{path, "initial.file", line_no,
+                          "f_L = " + std::to_string(f) + " must lie in [0, 1]"}});
+    f = std::clamp(f, 0.0, 1.0);
     if (!out.y.empty() && !(y > out.y.back()))
       throw ConfigError({{path, "initial.file", line_no, "y must increase down the file"}});
     out.y.push_back(y);

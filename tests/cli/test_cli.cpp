@@ -381,3 +381,83 @@ TEST_F(CliTest, UnknownSubcommandOrBadUsageFails) {
 }
 
 }  // namespace
+
+// ------------------------------------------------------------ transient runs
+namespace {
+
+const std::string kTransient = (kCases / "transient_fig2a_well_mixed.yaml").string();
+
+double summary_number(const fs::path& summary, const std::string& key) {
+  const YAML::Node node = YAML::LoadFile(summary.string());
+  return node[key].as<double>();
+}
+
+}  // namespace
+
+// A transient run writes the closed form's profile columns plus the time series, snapshots at
+// the requested times and the space-time map, and reports the steady state it reached.
+TEST_F(CliTest, TransientRunWritesSeriesSnapshotsAndMap) {
+  const Result r = segrheo("run " + quote(kTransient) + " --out res --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "steady state at t =")) << r.out;
+  const fs::path dir = work() / "res";
+  for (const char* f : {"profile.csv", "timeseries.csv", "spacetime.csv", "summary.yaml",
+                        "case.resolved.yaml"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const auto profile = lines_of(read_text(dir / "profile.csv"));
+  EXPECT_NE(std::find(profile.begin(), profile.end(), "y,f_L,u,gammadot,P,tau,eta,phi,I,D,v_L"),
+            profile.end());
+  EXPECT_EQ(listing(dir / "snapshots").size(), 5u);  // times: [0, 10, 100, 1000, 10000]
+  EXPECT_EQ(summary_number(dir / "summary.yaml", "steady"), 1.0);
+  EXPECT_LE(summary_number(dir / "summary.yaml", "max_error_vs_closed_form"), 1e-4);
+  EXPECT_LE(summary_number(dir / "summary.yaml", "max_mass_error"), 1e-12);
+  const auto series = lines_of(read_text(dir / "timeseries.csv"));
+  EXPECT_NE(std::find(series.begin(), series.end(),
+                      "t,y_cm_large,segregation_intensity,u_surface,mass_error,rate,ida_steps"),
+            series.end());
+  // The resolved case runs again and gives the same answer.
+  const Result again = segrheo("run res/case.resolved.yaml --out res2 --no-plot");
+  ASSERT_EQ(again.status, 0) << shown(again);
+  EXPECT_EQ(summary_number(work() / "res2" / "summary.yaml", "t_final"),
+            summary_number(dir / "summary.yaml", "t_final"));
+}
+
+// A long transient resumes from the profile.csv of a run that stopped at t_end: from there it
+// reaches the same steady state as an uninterrupted run, in fewer steps.
+TEST_F(CliTest, TransientResumesFromItsOwnProfile) {
+  std::string text = read_text(kTransient);
+  const auto at = text.find("  t_end: 1.0e6");
+  ASSERT_NE(at, std::string::npos);
+  write_text(work() / "first.yaml", std::string(text).replace(at, 14, "  t_end: 2000 "));
+  const Result first = segrheo("run first.yaml --out first --no-plot");
+  ASSERT_EQ(first.status, 0) << shown(first);
+  EXPECT_TRUE(contains(first.out, "t_end = 2000 reached before steady state")) << first.out;
+  const auto comp = text.find("  composition: well_mixed");
+  ASSERT_NE(comp, std::string::npos);
+  write_text(work() / "resume.yaml",
+             std::string(text).replace(comp, 25, "  composition: from_file\n  file: first/profile.csv"));
+  const Result resumed = segrheo("run resume.yaml --out resumed --no-plot");
+  ASSERT_EQ(resumed.status, 0) << shown(resumed);
+  const Result whole = segrheo("run " + quote(kTransient) + " --out whole --no-plot");
+  ASSERT_EQ(whole.status, 0) << shown(whole);
+  const auto s_resumed = work() / "resumed" / "summary.yaml";
+  const auto s_whole = work() / "whole" / "summary.yaml";
+  EXPECT_EQ(summary_number(s_resumed, "steady"), 1.0);
+  EXPECT_NEAR(summary_number(s_resumed, "f_0L"), summary_number(s_whole, "f_0L"), 1e-5);
+  EXPECT_LE(summary_number(s_resumed, "max_error_vs_closed_form"), 1e-4);
+  EXPECT_LT(summary_number(s_resumed, "ida_steps"), summary_number(s_whole, "ida_steps"));
+}
+
+TEST_F(CliTest, TransientWithConstantAlphaIsRefusedWithAReason) {
+  std::string text = read_text(kTransient);
+  const auto at = text.find("  alpha: quadratic");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "  alpha: constant ");
+  const auto k = text.find("\n  k: 1.5");
+  text.replace(k, 9, "\n");
+  write_text(work() / "constant.yaml", text);
+  const Result r = segrheo("check constant.yaml");
+  EXPECT_EQ(r.status, 1) << shown(r);
+  EXPECT_TRUE(contains(r.err, "'segregation.alpha'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "does not vanish at f = 1")) << r.err;
+}

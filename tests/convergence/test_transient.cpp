@@ -126,13 +126,21 @@ TEST(TransientRun, MassIsConservedAndBoundsHoldAtEveryOutput) {
   }
 }
 
-TEST(TransientRun, DefaultToleranceKeepsBoundsToTheTolerance) {
-  // At the default rtol = 1e-5, IDA's local error may put a near-full cell a few rtol above 1;
-  // the scheme itself never does (the previous test, at rtol = 1e-8, holds 0 <= f <= 1 exactly).
+TEST(TransientRun, DefaultSettingsKeepBoundsAndMeetTheAccuracyTarget) {
+  // The error weights of f are 1/(rtol min(f, 1 - f) + atol): without them, IDA's local error
+  // let a near-full cell drift a few rtol above 1 at the default rtol = 1e-5.
+  for (const std::string start : {"well_mixed", "small_near_base", "large_near_base"}) {
+    auto c = segrheo::load_case_text(kFig2a, "<fig2a>").value;
+    c.initial.composition = start;
+    c.output.times = {1.0, 10.0, 100.0, 1000.0};
+    const auto r = segrheo::solve_case(c);
+    EXPECT_GE(r.summary_value("f_min"), -c.solver.atol) << start;
+    EXPECT_LE(r.summary_value("f_max"), 1.0) << start;
+    EXPECT_LE(r.summary_value("max_error_vs_closed_form"), 1e-4) << start;
+    EXPECT_LE(r.summary_value("max_mass_error"), 1e-12) << start;
+  }
   auto c = segrheo::load_case_text(kFig2a, "<fig2a>").value;
   const auto r = segrheo::solve_case(c);
-  EXPECT_GE(r.summary_value("f_min"), 0.0);
-  EXPECT_LE(r.summary_value("f_max"), 1.0 + 20.0 * c.solver.rtol);
   EXPECT_LE(r.summary_value("max_error_vs_closed_form"), 1e-4);
   EXPECT_LE(r.summary_value("max_mass_error"), 1e-12);
 }

@@ -15,6 +15,10 @@ namespace segrheo {
 struct IdaSettings {
   double rtol = 1e-6;
   double atol = 1e-10;
+  // Components (by index) that are fractions in [0, 1]: their error weight is
+  // 1 / (rtol min(|y|, |1 - y|) + atol), so that 1 - y is controlled relatively near y = 1 as y is
+  // near 0 (IDAWFtolerances). Empty: the usual 1 / (rtol |y| + atol) everywhere.
+  std::vector<bool> fraction_components;
   int half_bandwidth = 3;  // banded Jacobian by difference quotients with this bandwidth
   long max_steps = 200000;
   double t_stop = 1e7;
