@@ -43,6 +43,10 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
     p_centre_[i] = rho_ * cos_theta_ * depth;
     tau_centre_[i] = rho_ * sin_theta_ * depth;
   }
+  depth15_centre_.resize(n);
+  for (int i = 0; i < n; ++i) depth15_centre_[i] = std::pow(h - grid_.centres()[i], 1.5);
+  depth15_face_.resize(n + 1);
+  for (int j = 0; j <= n; ++j) depth15_face_[j] = std::pow(h - grid_.faces()[j], 1.5);
   p_face_.resize(n + 1);
   tau_face_.resize(n + 1);
   for (int j = 0; j <= n; ++j) {
@@ -149,17 +153,13 @@ std::vector<double> SegregationDae::differential_ids() const {
 std::vector<double> SegregationDae::quasi_steady_velocity(const std::vector<double>& f) const {
   // gammadot = C sqrt(h - y) / d_i in cell i (uniform composition in a cell), C = I sqrt(phi g cos):
   // u rises by (2 C / 3 d_i) [(h - y_lo)^{3/2} - (h - y_hi)^{3/2}] across [y_lo, y_hi], exactly.
-  const double h = grid_.height();
-  const double c = i_steady_ * std::sqrt(phi_ * cos_theta_);
-  auto rise = [&](double lo, double hi, double d) {
-    return 2.0 * c / (3.0 * d) * (std::pow(h - lo, 1.5) - std::pow(h - hi, 1.5));
-  };
+  const double c = 2.0 / 3.0 * i_steady_ * std::sqrt(phi_ * cos_theta_);
   std::vector<double> u(grid_.cells());
   double u_face = base_slip_;
   for (int i = 0; i < grid_.cells(); ++i) {
     const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
-    u[i] = u_face + rise(grid_.faces()[i], grid_.centres()[i], d);
-    u_face += rise(grid_.faces()[i], grid_.faces()[i + 1], d);
+    u[i] = u_face + c / d * (depth15_face_[i] - depth15_centre_[i]);
+    u_face += c / d * (depth15_face_[i] - depth15_face_[i + 1]);
   }
   return u;
 }

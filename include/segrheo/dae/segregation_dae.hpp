@@ -100,6 +100,7 @@ class SegregationDae {
   RegularisedFriction friction_;
   double i_steady_, phi_, rho_;
   std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;
+  std::vector<double> depth15_centre_, depth15_face_;  // (h - y)^{3/2}, for the velocity
   std::function<double(double, int)> source_;
 };
 

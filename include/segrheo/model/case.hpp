@@ -39,7 +39,7 @@ struct SolverSettings {
   double stretching = 2.0;       // clustered: base cell / surface cell = cosh^2(stretching)
   std::string scheme = "sg_logmean";
   std::string momentum = "quasi_steady";  // quasi_steady | inertial
-  double rtol = 1e-5;
+  double rtol = 1e-4;
   double atol = 1e-10;
   double t_end = 1e7;              // in sqrt(d_S/g)
   double steady_tolerance = 1e-8;  // steady when max |df/dt|, |du/dt| fall below it
