@@ -445,7 +445,9 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     const bool needs_file =
         c.initial.composition == "from_file" || c.initial.velocity == "from_file";
     if (needs_file && c.initial.file.empty())
-      rd.issue("initial.file", l, "missing: initial.composition or velocity 'from_file' needs a "
+      rd.issue("initial.file",
+               line_of(sec[c.initial.composition == "from_file" ? "composition" : "velocity"]),
+               "missing: initial.composition or velocity 'from_file' needs a "
                                   "CSV file with columns y, f_L (and u)");
     if (transient && c.initial.velocity != "rest" && c.solver.momentum != "inertial" &&
         sec["velocity"].IsDefined())
@@ -532,7 +534,7 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   }
   if (transient && seg && seg->model == "force_based" &&
       seg->parameters.choices.contains("alpha") && seg->parameters.choice("alpha") == "constant") {
-    rd.issue("segregation.alpha", line_of(root["segregation"]),
+    rd.issue("segregation.alpha", line_of(root["segregation"]["alpha"]),
              "constant alpha gives a flux f alpha0 that does not vanish at f = 1, so no "
              "transient scheme can keep f <= 1; solver.method: transient needs alpha: linear or "
              "quadratic (closed_form handles constant alpha, capped at f = 1)");

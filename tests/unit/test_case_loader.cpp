@@ -859,6 +859,23 @@ void expect_same_case(const Case& a, const Case& b) {
   }
   EXPECT_EQ(a.solver.method, b.solver.method);
   EXPECT_EQ(a.solver.points, b.solver.points);
+  if (a.solver.method == "transient") {
+    EXPECT_EQ(a.solver.cells, b.solver.cells);
+    EXPECT_EQ(a.solver.grid, b.solver.grid);
+    EXPECT_EQ(a.solver.scheme, b.solver.scheme);
+    EXPECT_EQ(a.solver.momentum, b.solver.momentum);
+    EXPECT_EQ(a.solver.rtol, b.solver.rtol);
+    EXPECT_EQ(a.solver.atol, b.solver.atol);
+    EXPECT_EQ(a.solver.t_end, b.solver.t_end);
+    EXPECT_EQ(a.solver.steady_tolerance, b.solver.steady_tolerance);
+    EXPECT_EQ(a.solver.max_steps, b.solver.max_steps);
+    EXPECT_EQ(a.initial.composition, b.initial.composition);
+    EXPECT_EQ(a.output.times, b.output.times);
+    if (a.solver.momentum == "inertial") {
+      EXPECT_EQ(a.solver.regularization, b.solver.regularization);
+      EXPECT_EQ(a.initial.velocity, b.initial.velocity);
+    }
+  }
   EXPECT_EQ(a.output.directory, b.output.directory);
   EXPECT_EQ(a.output.plot, b.output.plot);
 }
@@ -944,3 +961,96 @@ TEST(NearestKey, NothingWhenNoCandidateIsClose) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- transient keys
+
+std::string transient_base() {
+  return edit(edit(kBase, "  method: closed_form", "  method: transient"), "  points: 51",
+              "  cells: 60\n  scheme: sg_logmean\n  momentum: quasi_steady\n  rtol: 1.0e-5\n"
+              "initial:\n  composition: small_near_base") +
+         "  times: [0, 10, 100]\n";
+}
+
+TEST(TransientKeys, ValidTransientCaseLoadsWithItsValues) {
+  const LoadedCase loaded = load_ok(transient_base());
+  EXPECT_TRUE(loaded.warnings.empty());
+  const Case& c = loaded.value;
+  EXPECT_EQ(c.solver.method, "transient");
+  EXPECT_EQ(c.solver.cells, 60);
+  EXPECT_EQ(c.solver.rtol, 1e-5);
+  EXPECT_EQ(c.initial.composition, "small_near_base");
+  EXPECT_EQ(c.output.times, (std::vector<double>{0.0, 10.0, 100.0}));
+  expect_round_trip(c);
+}
+
+TEST(TransientKeys, BadValuesAreLocatedAndExplained) {
+  const std::string base = transient_base();
+  {
+    const std::string t = edit(base, "  cells: 60", "  cells: 2");
+    expect_issue(issues_of(t), "solver.cells", line_number(t, "  cells: 2"), {"[4, 1000000]"});
+  }
+  {
+    const std::string t = edit(base, "  scheme: sg_logmean", "  scheme: sg_logmaen");
+    expect_issue(issues_of(t), "solver.scheme", line_number(t, "  scheme: sg_logmaen"),
+                 {"sg_logmean", "upwind", "central", "did you mean 'sg_logmean'"});
+  }
+  {
+    const std::string t = edit(base, "  rtol: 1.0e-5", "  rtol: -1");
+    expect_issue(issues_of(t), "solver.rtol", line_number(t, "  rtol: -1"), {"must be > 0"});
+  }
+  {
+    const std::string t = edit(base, "  composition: small_near_base", "  composition: layered");
+    expect_issue(issues_of(t), "initial.composition", line_number(t, "  composition: layered"),
+                 {"well_mixed", "small_near_base", "large_near_base", "from_file"});
+  }
+  {
+    const std::string t = edit(base, "  composition: small_near_base", "  composition: from_file");
+    expect_issue(issues_of(t), "initial.file", line_number(t, "  composition: from_file"),
+                 {"CSV"});
+  }
+  {
+    const std::string t = edit(base, "  times: [0, 10, 100]", "  times: [0, -1, abc]");
+    const auto issues = issues_of(t);
+    EXPECT_EQ(with_key(issues, "output.times").size(), 2u) << describe(issues);
+  }
+  {
+    const std::string t = edit(base, "  times: [0, 10, 100]", "  times: 10");
+    expect_issue(issues_of(t), "output.times", line_number(t, "  times: 10"), {"list"});
+  }
+  {
+    const std::string t = edit(edit(base, "  alpha: quadratic", "  alpha: constant"), "  k: 1.5",
+                               std::nullopt);
+    expect_issue(issues_of(t), "segregation.alpha", line_number(t, "  alpha: constant"),
+                 {"does not vanish at f = 1", "linear or quadratic"});
+  }
+}
+
+TEST(TransientKeys, KeysOfTheOtherMethodAreWarnings) {
+  // closed_form with transient keys, an initial section and output times.
+  const std::string t = edit(
+      edit(transient_base(), "  method: transient", "  method: closed_form"), "  cells: 60",
+      "  cells: 60\n  points: 31");
+  const LoadedCase loaded = load_ok(t);
+  std::string all;
+  for (const auto& w : loaded.warnings) all += w + "\n";
+  for (const char* key : {"'solver.cells'", "'solver.scheme'", "'solver.momentum'",
+                          "'solver.rtol'", "section 'initial'", "'output.times'"})
+    EXPECT_TRUE(contains(all, key)) << key << " not warned about:\n" << all;
+  EXPECT_EQ(loaded.value.solver.points, 31);
+  // And transient with closed_form's points.
+  const LoadedCase t2 = load_ok(edit(transient_base(), "  cells: 60", "  cells: 60\n  points: 31"));
+  ASSERT_EQ(t2.warnings.size(), 1u);
+  EXPECT_TRUE(contains(t2.warnings.front(), "'solver.points' is ignored"));
+}
+
+TEST(TransientKeys, InitialFileIsRelativeToTheCaseFile) {
+  const std::string t =
+      edit(transient_base(), "  composition: small_near_base",
+           "  composition: from_file\n  file: data/start.csv");
+  const LoadedCase loaded = load_ok(t, "some/dir/case.yaml");
+  const std::filesystem::path file(loaded.value.initial.file);
+  EXPECT_TRUE(file.is_absolute());
+  EXPECT_EQ(file.filename(), "start.csv");
+  EXPECT_EQ(file.parent_path().filename(), "data");
+  EXPECT_EQ(file.parent_path().parent_path().filename(), "dir");
+}
