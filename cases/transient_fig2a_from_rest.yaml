@@ -47,6 +47,7 @@ solver:
   scheme: sg_logmean
   momentum: inertial     # velocity is a differential unknown; starts from rest
   regularization: 1.0e-5 # gammadot_r of the static-friction term, sqrt(g/d_S)
+  dilatancy: true        # phi = phi(I) per cell: the layer dilates as it accelerates
   rtol: 1.0e-6
   t_end: 1000            # sqrt(d_S/g): the flow question only
 

@@ -24,6 +24,8 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       scheme_(scheme),
       grid_(std::move(grid)),
       momentum_(momentum),
+      dilatant_(c.solver.dilatancy && momentum == Momentum::inertial),
+      stride_(dilatant_ ? 3 : 2),
       size_ratio_(c.mixture.size_ratio),
       f_total_(c.mixture.large_fraction),
       cos_theta_(std::cos(c.flow.inclination_rad())),
@@ -66,25 +68,62 @@ SegregationDae::FaceFields SegregationDae::regularised(double g, double p, doubl
   return {std::abs(g), sv.viscosity, sv.stress};
 }
 
+double SegregationDae::face_shear_rate(const double* y, int face) const {
+  const int n = grid_.cells();
+  if (face == n) return 0.0;  // tau(h) = 0
+  if (face == 0) return (y[s_index(0)] - base_slip_) / grid_.centres()[0];
+  return (y[s_index(face)] - y[s_index(face - 1)]) / grid_.centre_spacing(face);
+}
+
+double SegregationDae::face_pressure(const double* y, int face) const {
+  if (!dilatant_) return p_face_[face];
+  const int n = grid_.cells();
+  if (face == n) return 0.0;
+  if (face == 0)  // from the base cell's centre down to y = 0 with its packing fraction
+    return y[p_index(0)] +
+           kRhoParticle * cos_theta_ * cell_packing_fraction(y, 0) * grid_.centres()[0];
+  const double w = (grid_.faces()[face] - grid_.centres()[face - 1]) / grid_.centre_spacing(face);
+  return (1.0 - w) * y[p_index(face - 1)] + w * y[p_index(face)];
+}
+
+double SegregationDae::face_diameter(const double* y, int face) const {
+  const int n = grid_.cells();
+  const double f = face == 0   ? y[f_index(0)]
+                   : face == n ? y[f_index(n - 1)]
+                               : 0.5 * (y[f_index(face - 1)] + y[f_index(face)]);
+  return closures_.rheology->inertial_diameter(f, size_ratio_).value;
+}
+
+double SegregationDae::cell_packing_fraction(const double* y, int cell) const {
+  // I on a face from its own shear rate, diameter and pressure; P at the base face is
+  // extrapolated with this cell's phi, so the base face is left out for cell 0 (no recursion).
+  const int n = grid_.cells();
+  auto face_inertial = [&](int face, double p) {
+    return std::abs(face_shear_rate(y, face)) * face_diameter(y, face) /
+           std::sqrt(std::max(p, 1e-300) / kRhoParticle);
+  };
+  double sum = 0.0;
+  int count = 0;
+  if (cell > 0) {
+    sum += face_inertial(cell, face_pressure(y, cell));
+    ++count;
+  }
+  if (cell + 1 < n) {
+    sum += face_inertial(cell + 1, face_pressure(y, cell + 1));
+    ++count;
+  }
+  if (count == 0) return phi_;
+  return closures_.rheology->packing_fraction(sum / count).value;
+}
+
 SegregationDae::FaceFields SegregationDae::face_fields(const double* y, int face) const {
   const int n = grid_.cells();
   if (momentum_ == Momentum::quasi_steady) {
     const double g = 0.5 * (y[s_index(face - 1)] + y[s_index(face)]);
     return {g, tau_face_[face] / g, tau_face_[face]};
   }
-  // Inertial: gammadot = du/dy across the face; the base face uses u(0) = u_slip.
   if (face == n) return {0.0, 0.0, 0.0};
-  double g = 0.0;
-  double f = 0.0;
-  if (face == 0) {
-    g = (y[s_index(0)] - base_slip_) / grid_.centres()[0];
-    f = y[f_index(0)];
-  } else {
-    g = (y[s_index(face)] - y[s_index(face - 1)]) / grid_.centre_spacing(face);
-    f = 0.5 * (y[f_index(face - 1)] + y[f_index(face)]);
-  }
-  const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
-  return regularised(g, p_face_[face], d);
+  return regularised(face_shear_rate(y, face), face_pressure(y, face), face_diameter(y, face));
 }
 
 double SegregationDae::face_flux(const double* y, int face) const {
@@ -121,9 +160,28 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
     double stress_below = face_fields(y, 0).stress;
     for (int i = 0; i < n; ++i) {
       const double stress_above = face_fields(y, i + 1).stress;
-      r[s_index(i)] =
-          yp[s_index(i)] - (stress_above - stress_below) / (rho_ * dy[i]) - sin_theta_;
+      const double rho = dilatant_ ? kRhoParticle * cell_packing_fraction(y, i) : rho_;
+      r[s_index(i)] = yp[s_index(i)] - (stress_above - stress_below) / (rho * dy[i]) - sin_theta_;
       stress_below = stress_above;
+    }
+    if (dilatant_) {
+      // Hydrostatic pressure, midpoint rule between centres; scaled by the local weight.
+      const double g_cos = kRhoParticle * cos_theta_;
+      const auto& yc = grid_.centres();
+      const auto& yf = grid_.faces();
+      for (int i = 0; i < n; ++i) {
+        const double phi_i = cell_packing_fraction(y, i);
+        double weight_above = 0.0;
+        double p_above = 0.0;
+        if (i + 1 < n) {
+          weight_above = g_cos * (phi_i * (yf[i + 1] - yc[i]) +
+                                  cell_packing_fraction(y, i + 1) * (yc[i + 1] - yf[i + 1]));
+          p_above = y[p_index(i + 1)];
+        } else {
+          weight_above = g_cos * phi_i * (grid_.height() - yc[i]);
+        }
+        r[p_index(i)] = (y[p_index(i)] - p_above - weight_above) / (g_cos * dy[i]);
+      }
     }
   }
   for (int k = 0; k < size(); ++k)
@@ -145,8 +203,10 @@ std::vector<double> SegregationDae::composition_rate(double t, const std::vector
 
 std::vector<double> SegregationDae::differential_ids() const {
   std::vector<double> id(size(), 1.0);
-  if (momentum_ == Momentum::quasi_steady)
-    for (int i = 0; i < grid_.cells(); ++i) id[s_index(i)] = 0.0;
+  for (int i = 0; i < grid_.cells(); ++i) {
+    if (momentum_ == Momentum::quasi_steady) id[s_index(i)] = 0.0;
+    if (dilatant_) id[p_index(i)] = 0.0;
+  }
   return id;
 }
 
@@ -175,6 +235,7 @@ std::vector<double> SegregationDae::initial_state(const std::vector<double>& f,
       y[s_index(i)] = shear_rate_quasi_steady(i, f[i]);
     else
       y[s_index(i)] = u.empty() ? base_slip_ : u[i];
+    if (dilatant_) y[p_index(i)] = p_centre_[i];  // a guess; IDACalcIC makes it consistent
   }
   return y;
 }
@@ -236,10 +297,10 @@ Profile SegregationDae::profile(const double* y) const {
   for (int i = 0; i < n; ++i) {
     p.y[i] = grid_.centres()[i];
     p.f_L[i] = f[i];
-    p.P[i] = p_centre_[i];
-    p.phi[i] = phi_;
+    p.P[i] = dilatant_ ? y[p_index(i)] : p_centre_[i];
+    p.phi[i] = dilatant_ ? cell_packing_fraction(y, i) : phi_;
     const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
-    const double scale = d / std::sqrt(p_centre_[i] / kRhoParticle);
+    const double scale = d / std::sqrt(p.P[i] / kRhoParticle);
     if (momentum_ == Momentum::quasi_steady) {
       p.u[i] = u_qs[i];
       p.gammadot[i] = y[s_index(i)];
@@ -249,14 +310,9 @@ Profile SegregationDae::profile(const double* y) const {
       p.u[i] = y[s_index(i)];
       const FaceFields below = face_fields(y, i);
       const FaceFields above = face_fields(y, i + 1);
-      const double g_below = i == 0 ? (y[s_index(0)] - base_slip_) / grid_.centres()[0]
-                                    : (y[s_index(i)] - y[s_index(i - 1)]) / grid_.centre_spacing(i);
-      const double g_above = i + 1 < n ? (y[s_index(i + 1)] - y[s_index(i)]) /
-                                             grid_.centre_spacing(i + 1)
-                                       : 0.0;
-      p.gammadot[i] = 0.5 * (g_below + g_above);
+      p.gammadot[i] = 0.5 * (face_shear_rate(y, i) + face_shear_rate(y, i + 1));
       p.tau[i] = 0.5 * (below.stress + above.stress);
-      p.eta[i] = regularised(p.gammadot[i], p_centre_[i], d).viscosity;
+      p.eta[i] = regularised(p.gammadot[i], p.P[i], d).viscosity;
     }
     p.I[i] = std::abs(p.gammadot[i]) * scale;
     p.D[i] = closures_.diffusion->diffusivity(f[i], std::abs(p.gammadot[i])).value;

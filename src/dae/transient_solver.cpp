@@ -114,13 +114,13 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   IdaSettings settings;
   settings.rtol = s.rtol;
   settings.atol = s.atol;
-  settings.half_bandwidth = SegregationDae::half_bandwidth();
+  settings.half_bandwidth = dae.half_bandwidth();
   settings.max_steps = s.max_steps;
   settings.t_stop = s.t_end;
   // Near the surface 1 - f spans many decades: control its error relatively, as that of f near 0.
   // (With the usual weights IDA lets a near-full cell drift a few rtol above 1.)
   settings.fraction_components.assign(y0.size(), false);
-  for (int i = 0; i < n; ++i) settings.fraction_components[SegregationDae::f_index(i)] = true;
+  for (int i = 0; i < n; ++i) settings.fraction_components[dae.f_index(i)] = true;
 
   const auto start = std::chrono::steady_clock::now();
   IdaStepper ida(
@@ -163,7 +163,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   auto map_row = [&](double t, const std::vector<double>& y) {
     out.map.times.push_back(t);
     std::vector<double> f(n);
-    for (int i = 0; i < n; ++i) f[i] = y[SegregationDae::f_index(i)];
+    for (int i = 0; i < n; ++i) f[i] = y[dae.f_index(i)];
     out.map.f.push_back(std::move(f));
   };
   map_row(0.0, ida.y());
@@ -261,7 +261,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   if (dae.momentum() == SegregationDae::Momentum::inertial) {
     // How far the velocity is from the quasi-steady mu(I) profile of the current composition.
     std::vector<double> f(n);
-    for (int i = 0; i < n; ++i) f[i] = y[SegregationDae::f_index(i)];
+    for (int i = 0; i < n; ++i) f[i] = y[dae.f_index(i)];
     const auto u_qs = dae.quasi_steady_velocity(f);
     double dev = 0.0;
     for (int i = 0; i < n; ++i) dev = std::max(dev, std::abs(out.profile.u[i] - u_qs[i]));

@@ -411,9 +411,18 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     if (auto v = positive("t_end")) c.solver.t_end = *v;
     if (auto v = positive("steady_tolerance")) c.solver.steady_tolerance = *v;
     if (auto v = positive("regularization")) c.solver.regularization = *v;
+    if (used("dilatancy", true))
+      if (auto v = rd.boolean(sec, "solver", "dilatancy")) c.solver.dilatancy = *v;
     rd.unknown_keys(sec, "solver",
                     {"method", "points", "cells", "grid", "stretching", "scheme", "momentum",
-                     "rtol", "atol", "t_end", "steady_tolerance", "regularization", "max_steps"});
+                     "rtol", "atol", "t_end", "steady_tolerance", "regularization", "max_steps",
+                     "dilatancy"});
+    if (transient && c.solver.dilatancy && c.solver.momentum != "inertial") {
+      out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["dilatancy"])) +
+                             ": 'solver.dilatancy' has no effect with quasi_steady momentum: I, "
+                             "hence phi(I), is uniform there");
+      c.solver.dilatancy = false;
+    }
     if (transient && c.solver.grid != "clustered" && sec["stretching"].IsDefined())
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["stretching"])) +
                              ": 'solver.stretching' is ignored: it is used only with grid: "
@@ -617,8 +626,10 @@ std::string resolved_case_yaml(const Case& c) {
     e << YAML::Key << "atol" << YAML::Value << exact(c.solver.atol);
     e << YAML::Key << "t_end" << YAML::Value << exact(c.solver.t_end);
     e << YAML::Key << "steady_tolerance" << YAML::Value << exact(c.solver.steady_tolerance);
-    if (c.solver.momentum == "inertial")
+    if (c.solver.momentum == "inertial") {
       e << YAML::Key << "regularization" << YAML::Value << exact(c.solver.regularization);
+      e << YAML::Key << "dilatancy" << YAML::Value << c.solver.dilatancy;
+    }
     e << YAML::Key << "max_steps" << YAML::Value << c.solver.max_steps;
   }
   e << YAML::EndMap;

@@ -266,7 +266,7 @@ double mms_space_error(int cells, const std::string& scheme) {
   for (int i = 0; i < cells; ++i) {
     const double exact =
         m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.f(y, 2.0); });
-    err = std::max(err, std::abs(ida.y()[segrheo::SegregationDae::f_index(i)] - exact));
+    err = std::max(err, std::abs(ida.y()[dae.f_index(i)] - exact));
   }
   return err;
 }
@@ -350,6 +350,43 @@ TEST(InertialMomentum, RelaxesFromRestToClosedFormVelocity) {
   std::printf("  inertial from rest: u(top cell) = %.8f, closed form %.8f, rel. diff %.2e\n",
               u_top, u_exact, std::abs(u_top - u_exact) / u_exact);
   EXPECT_LT(std::abs(u_top - u_exact) / u_exact, 1e-4);
+}
+
+// With dilatancy phi = phi(I) per cell and the pressure is algebraic: from rest the layer starts
+// denser (I = 0, phi = phi_max) and relaxes to the uniform phi(I_steady), the hydrostatic
+// pressure of that phi, and the closed-form velocity.
+TEST(InertialMomentum, DilatantFlowRelaxesToTheUniformSteadyState) {
+  auto c = segrheo::load_case_text(kFig2a, "<fig2a>").value;
+  c.mixture.size_ratio = 1.0;  // monodisperse: the velocity target is Bagnold's, fixed in time
+  c.segregation.parameters.reals["neutral_mass"] = 1.437;
+  c.solver.momentum = "inertial";
+  c.solver.dilatancy = true;
+  c.solver.cells = 200;
+  c.solver.rtol = 1e-8;
+  c.solver.atol = 1e-10;
+  c.solver.t_end = 3000.0;
+  c.output.times = {5.0};
+  const auto closures = segrheo::build_closures(c);
+  const auto r = segrheo::solve_transient(c, closures);
+  const double th = 25.0 * std::numbers::pi / 180.0;
+  const double inertial = 0.279 * (std::tan(th) - 0.382) / (0.643 - std::tan(th));
+  const double phi = 0.6 - 0.31 * inertial;
+  const double cst = inertial * std::sqrt(phi * std::cos(th));
+  const auto& p = r.profile;
+  const double h = 25.0;
+  for (std::size_t i = 0; i < p.size(); i += 10) {
+    EXPECT_NEAR(p.phi[i], phi, 1e-6) << "y = " << p.y[i];
+    EXPECT_NEAR(p.P[i], phi * 6.0 / std::numbers::pi * std::cos(th) * (h - p.y[i]), 1e-5 * p.P[0]);
+  }
+  const double y_top = p.y.back();
+  const double u_exact = 2.0 / 3.0 * cst * (std::pow(h, 1.5) - std::pow(h - y_top, 1.5));
+  std::printf("  dilatant inertial from rest: u(top) = %.8f, Bagnold %.8f, rel. diff %.2e\n",
+              p.u.back(), u_exact, std::abs(p.u.back() - u_exact) / u_exact);
+  EXPECT_LT(std::abs(p.u.back() - u_exact) / u_exact, 1e-4);
+  // Early on the flow is slower (smaller I) and therefore denser than at steady state.
+  ASSERT_EQ(r.snapshots.size(), 1u);
+  EXPECT_GT(r.snapshots[0].profile.phi[100], phi + 0.01);
+  EXPECT_LE(r.snapshots[0].profile.phi[100], 0.6);
 }
 
 // ------------------------------------------------------------ failures say what failed

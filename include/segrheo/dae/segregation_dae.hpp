@@ -15,9 +15,15 @@
 //                 1980 form):  mu_r = mu_s gammadot / sqrt(gammadot^2 + gammadot_r^2)
 //                                     + (mu(|I|) - mu_s) sign(gammadot).
 // The bulk density rho = phi rho_p uses phi = phi(I) at the steady I of mu(I) = tan(theta), uniform
-// in depth (in steady flow I, hence phi, is uniform; the transient does not couple dilatancy).
-// Unknowns are interleaved per cell, y = (f_0, s_0, f_1, s_1, ...), s = gammadot or u, so that the
-// Jacobian is banded with half-bandwidth 3.
+// in depth (in steady flow I, hence phi, is uniform), unless the case asks for dilatancy
+// (solver.dilatancy, inertial momentum only): then phi_i = phi(I_i) in every cell and the pressure
+// P_i is a third, algebraic unknown per cell, from the hydrostatic balance dP/dy = -phi rho_p g
+// cos(theta), P(h) = 0, by the midpoint rule between cell centres:
+//   P_i - P_{i+1} - rho_p g cos(theta) [phi_i (y_{i+1/2} - y_i) + phi_{i+1} (y_{i+1} - y_{i+1/2})] = 0,
+// with I_i the mean of I on the cell's sheared faces (one-sided in the top cell: at steady state I
+// is uniform, so this is exact there).
+// Unknowns are interleaved per cell, y = (f_0, s_0, [P_0,] f_1, s_1, ...), s = gammadot or u, so
+// that the Jacobian is banded with half-bandwidth 3 (5 with dilatancy).
 #pragma once
 
 #include <functional>
@@ -40,10 +46,12 @@ class SegregationDae {
   SegregationDae(const Case& c, const Closures& closures, Grid grid, const FaceFluxScheme& scheme,
                  Momentum momentum);
 
-  [[nodiscard]] int size() const { return 2 * grid_.cells(); }
-  [[nodiscard]] static int half_bandwidth() { return 3; }
-  [[nodiscard]] static int f_index(int cell) { return 2 * cell; }
-  [[nodiscard]] static int s_index(int cell) { return 2 * cell + 1; }
+  [[nodiscard]] int size() const { return stride_ * grid_.cells(); }
+  [[nodiscard]] int half_bandwidth() const { return dilatant_ ? 5 : 3; }
+  [[nodiscard]] int f_index(int cell) const { return stride_ * cell; }
+  [[nodiscard]] int s_index(int cell) const { return stride_ * cell + 1; }
+  [[nodiscard]] int p_index(int cell) const { return stride_ * cell + 2; }  // dilatant only
+  [[nodiscard]] bool dilatant() const { return dilatant_; }
   [[nodiscard]] const Grid& grid() const { return grid_; }
   [[nodiscard]] Momentum momentum() const { return momentum_; }
 
@@ -90,12 +98,21 @@ class SegregationDae {
   // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d.
   [[nodiscard]] FaceFields regularised(double g, double p, double d) const;
   [[nodiscard]] FaceFields face_fields(const double* y, int face) const;
+  // Inertial momentum: gammadot = du/dy on face j (0 on the surface face), the pressure there
+  // and the mixture diameter of I there.
+  [[nodiscard]] double face_shear_rate(const double* y, int face) const;
+  [[nodiscard]] double face_pressure(const double* y, int face) const;
+  [[nodiscard]] double face_diameter(const double* y, int face) const;
+  // Dilatant: phi in cell i from the mean I on its sheared faces.
+  [[nodiscard]] double cell_packing_fraction(const double* y, int cell) const;
   [[nodiscard]] double face_flux(const double* y, int face) const;
 
   const Closures& closures_;
   const FaceFluxScheme& scheme_;
   Grid grid_;
   Momentum momentum_;
+  bool dilatant_;
+  int stride_;
   double size_ratio_, f_total_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
   RegularisedFriction friction_;
   double i_steady_, phi_, rho_;

@@ -44,6 +44,7 @@ struct SolverSettings {
   double t_end = 1e7;              // in sqrt(d_S/g)
   double steady_tolerance = 1e-8;  // steady when max |df/dt|, |du/dt| fall below it
   double regularization = 1e-5;    // inertial: gammadot_r of the static-friction term
+  bool dilatancy = false;          // inertial: phi = phi(I) per cell, pressure algebraic
   long max_steps = 200000;
 };
 
