@@ -34,3 +34,8 @@ target_link_libraries(segrheo_lib
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp SUNDIALS::ida_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsolband_shared
           segrheo_warnings)
+
+# The embedded DEM module (its own library; src/dem/CMakeLists.txt lists its files).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
+  add_subdirectory(dem)
+endif()

@@ -17,3 +17,8 @@ segrheo_test(test_transient convergence convergence/test_transient.cpp)
 segrheo_test(test_case_loader unit unit/test_case_loader.cpp)
 segrheo_test(test_cli cli cli/test_cli.cpp)
 add_dependencies(test_cli segrheo)
+
+# DEM tests (tests/dem/CMakeLists.txt registers them with the label dem).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
+  add_subdirectory(dem)
+endif()
