@@ -27,7 +27,6 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       dilatant_(c.solver.dilatancy && momentum == Momentum::inertial),
       stride_(dilatant_ ? 3 : 2),
       size_ratio_(c.mixture.size_ratio),
-      f_total_(c.mixture.large_fraction),
       cos_theta_(std::cos(c.flow.inclination_rad())),
       sin_theta_(std::sin(c.flow.inclination_rad())),
       tan_theta_(std::tan(c.flow.inclination_rad())),

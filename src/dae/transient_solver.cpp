@@ -79,13 +79,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
                              const InitialProfile& from_file, const ProgressFn& progress) {
   const SolverSettings& s = c.solver;
   const auto* force_based = dynamic_cast<const ForceBasedFlux*>(closures.segregation.get());
-  if (force_based == nullptr && closures.segregation->mobility(1.0).acceptor.value != 0.0) {
-    throw std::invalid_argument("transient: the segregation flux does not vanish at f = 1");
-  }
   if (closures.segregation->mobility(1.0).acceptor.value != 0.0) {
     throw std::invalid_argument(
-        "transient: segregation.alpha: constant gives a flux f alpha0 that does not vanish at "
-        "f = 1, so no scheme can keep f <= 1; use alpha: linear or quadratic");
+        "transient: the segregation flux does not vanish at f = 1 (for force_based: alpha "
+        "constant), so no scheme can keep f <= 1; use alpha: linear or quadratic");
   }
   const auto scheme = make_face_flux_scheme(s.scheme);
   Grid grid(Grid::parse(s.grid), s.cells, c.flow.height, s.stretching);
@@ -100,12 +97,11 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     if (c.initial.velocity == "steady") {
       u0 = dae.quasi_steady_velocity(f0);
     } else if (c.initial.velocity == "from_file") {
-      InitialProfile uf{from_file.y, from_file.u, {}};
       if (from_file.u.size() != from_file.y.size())
         throw std::invalid_argument("initial.velocity: from_file needs a column u in the file");
       u0.resize(n);
       for (int i = 0; i < n; ++i)
-        u0[i] = linear_average(grid.faces()[i], grid.faces()[i + 1], uf.y, uf.f);
+        u0[i] = linear_average(grid.faces()[i], grid.faces()[i + 1], from_file.y, from_file.u);
     }
   }
   const std::vector<double> y0 = dae.initial_state(f0, u0);

@@ -84,7 +84,6 @@ class SegregationDae {
   // max |f_i'| and, for inertial momentum, max |u_i'|.
   [[nodiscard]] double rate_norm(const double* yp) const;
 
-  [[nodiscard]] double density() const { return rho_; }
   [[nodiscard]] double steady_inertial_number() const { return i_steady_; }
   [[nodiscard]] double packing_fraction() const { return phi_; }
 
@@ -113,7 +112,7 @@ class SegregationDae {
   Momentum momentum_;
   bool dilatant_;
   int stride_;
-  double size_ratio_, f_total_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
+  double size_ratio_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
   RegularisedFriction friction_;
   double i_steady_, phi_, rho_;
   std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;
