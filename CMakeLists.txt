@@ -39,6 +39,8 @@ endif()
 if(SEGRHEO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(SEGRHEO_BUILD_FUZZ)
+# fuzz/: the libFuzzer target (SEGRHEO_BUILD_FUZZ, clang) or, in ordinary test builds, the
+# replay of fuzz/regressions/ and fuzz/corpus/ as the ctest `fuzz_regressions`.
+if(SEGRHEO_BUILD_FUZZ OR SEGRHEO_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()

@@ -25,9 +25,12 @@ segrheo::LoadedCase load(const std::string& path) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"segrheo: size segregation and rheology of granular chute flows "
-               "(force-based theory of Tripathi et al., PRE 103, L031301, 2021)"};
+namespace {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{
+      "segrheo: size segregation and rheology of granular chute flows "
+      "(force-based theory of Tripathi et al., PRE 103, L031301, 2021)"};
   app.require_subcommand(1);
 
   std::string check_path;
@@ -68,8 +71,8 @@ int main(int argc, char** argv) {
       if (now - last < std::chrono::seconds(2)) return;
       last = now;
       const double wall = std::chrono::duration<double>(now - started).count();
-      std::cerr << "progress: t = " << t << " of t_end = " << t_end << ", " << steps
-                << " steps, " << wall << " s\n";
+      std::cerr << "progress: t = " << t << " of t_end = " << t_end << ", " << steps << " steps, "
+                << wall << " s\n";
     };
     const auto report = segrheo::run_case(loaded.value, options);
     std::cout << "segrheo run " << run_path << " (" << loaded.value.solver.method << ")\n"
@@ -84,6 +87,17 @@ int main(int argc, char** argv) {
     std::cerr << "error: solver: " << e.what() << "\n";
     return kSolver;
   } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kIo;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {  // nothing escapes main, not even from CLI11's set-up
     std::cerr << "error: " << e.what() << "\n";
     return kIo;
   }

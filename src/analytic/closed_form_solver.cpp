@@ -37,10 +37,11 @@ double steady_inertial_number(const Case& c, const Rheology& rheology) {
 
 double segregation_number(const Case& c, const Closures& closures) {
   const auto parts = closed_form_parts(closures);
-  const double phi = closures.rheology->packing_fraction(steady_inertial_number(c, *closures.rheology)).value;
+  const double phi =
+      closures.rheology->packing_fraction(steady_inertial_number(c, *closures.rheology)).value;
   const double theta = c.flow.inclination_rad();
-  return parts.flux->alpha().alpha0() / (std::tan(theta) * 6.0 * parts.diffusion->b() *
-                                         parts.flux->drag_coefficient() * phi);
+  return parts.flux->alpha().alpha0() /
+         (std::tan(theta) * 6.0 * parts.diffusion->b() * parts.flux->drag_coefficient() * phi);
 }
 
 SolverResult solve_closed_form(const Case& c, const Closures& closures) {
@@ -83,7 +84,8 @@ SolverResult solve_closed_form(const Case& c, const Closures& closures) {
     p.D[i] = closures.diffusion->diffusivity(f, p.gammadot[i]).value;
     if (depth > 0.0) {
       p.eta[i] = p.tau[i] / p.gammadot[i];
-      p.v_L[i] = closures.segregation->velocity(f, {std::cos(theta), p.eta[i], p.gammadot[i]}).value;
+      p.v_L[i] =
+          closures.segregation->velocity(f, {std::cos(theta), p.eta[i], p.gammadot[i]}).value;
     } else {
       // At the free surface P, tau, gammadot and eta vanish together; v_L = alpha/eta is 0/0 and
       // is not evaluated there (the flux is zero on the surface face).

@@ -37,8 +37,8 @@ QuadratureResult tanh_sinh(const EndpointIntegrand& g, double a, double b, doubl
     const double next = step * sum;
     out.error_estimate = std::abs(next - estimate);
     estimate = next;
-    if (level >= 3 && (out.error_estimate <= rel_tol * std::abs(estimate) ||
-                       out.error_estimate <= abs_tol))
+    if (level >= 3 &&
+        (out.error_estimate <= rel_tol * std::abs(estimate) || out.error_estimate <= abs_tol))
       break;
   }
   out.value = estimate;

@@ -145,9 +145,7 @@ double SteadyConcentration::integral_of_w(double f0, int power) const {
   return total;
 }
 
-double SteadyConcentration::mass_balance(double f0) const {
-  return f0 + integral_of_w(f0, 1);
-}
+double SteadyConcentration::mass_balance(double f0) const { return f0 + integral_of_w(f0, 1); }
 
 double SteadyConcentration::large_centre_of_mass() const {
   // int_0^1 xi f dxi = 1/2 - (1/2) int_{f0}^1 Y^2 df with Y = 1 - w (integration by parts).

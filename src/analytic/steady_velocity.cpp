@@ -10,7 +10,6 @@ SteadyVelocity::SteadyVelocity(double inertial_number, double packing_fraction, 
                                double height, double base_slip)
     : i_(inertial_number),
       phi_(packing_fraction),
-      cos_theta_(cos_theta),
       h_(height),
       u0_(base_slip),
       c_(inertial_number * std::sqrt(packing_fraction * cos_theta)) {}

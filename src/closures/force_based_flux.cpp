@@ -42,10 +42,10 @@ ClosureSpec ForceBasedFlux::spec() {
       const double m_l = r * r * r;
       const double alpha0 = alpha0_of(p.real("neutral_mass"), r);
       if (!(alpha0 > 0.0)) {
-        out.push_back({"neutral_mass",
-                       "m_N = " + fmt_g(p.real("neutral_mass")) + " gives alpha0 = m_N/m_L - 1 = " +
-                           fmt_g(alpha0) + " with m_L = r^3 = " + fmt_g(m_l) +
-                           ": the large grains would not rise; need m_N > m_L"});
+        out.push_back({"neutral_mass", "m_N = " + fmt_g(p.real("neutral_mass")) +
+                                           " gives alpha0 = m_N/m_L - 1 = " + fmt_g(alpha0) +
+                                           " with m_L = r^3 = " + fmt_g(m_l) +
+                                           ": the large grains would not rise; need m_N > m_L"});
       }
     }
     if (p.has("k") && p.has("alpha") && p.choice("alpha") == "quadratic" && p.real("k") < -1.0) {

@@ -12,7 +12,7 @@ MixtureMuI::MixtureMuI(const ParameterSet& p, const CaseContext& /*context*/)
       phi_max_(p.real("phi_max")),
       phi_slope_(p.real("phi_slope")),
       mean_diameter_(p.choice("mean_diameter") == "sauter" ? MeanDiameter::sauter
-                                                            : MeanDiameter::volume) {}
+                                                           : MeanDiameter::volume) {}
 
 ClosureSpec MixtureMuI::spec() {
   ClosureSpec s;

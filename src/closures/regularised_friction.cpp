@@ -10,8 +10,7 @@ namespace {
 constexpr double kRhoParticle = 6.0 / std::numbers::pi;  // m_S / d_S^3 for unit-mass small grains
 }
 
-RegularisedFriction::RegularisedFriction(const Rheology& rheology,
-                                         double regularisation_shear_rate)
+RegularisedFriction::RegularisedFriction(const Rheology& rheology, double regularisation_shear_rate)
     : rheology_(rheology), shear_rate_r_(regularisation_shear_rate) {
   if (!(regularisation_shear_rate > 0.0))
     throw std::invalid_argument("RegularisedFriction: gammadot_r must be > 0");

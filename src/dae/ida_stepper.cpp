@@ -8,12 +8,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 
 namespace segrheo {
+
+namespace {
+// IDAGetReturnFlagName returns a malloc'ed string that the caller must free.
+std::string flag_name(long flag) {
+  char* name = IDAGetReturnFlagName(flag);
+  std::string out = name != nullptr ? name : "IDA flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
+}  // namespace
 
 struct IdaStepper::Impl {
   Residual residual;
@@ -43,8 +54,7 @@ struct IdaStepper::Impl {
 
   void check(int flag, const char* call) const {
     if (flag < 0) {
-      throw SolverError(std::string("IDA: ") + call + " failed with " +
-                        IDAGetReturnFlagName(flag));
+      throw SolverError(std::string("IDA: ") + call + " failed with " + flag_name(flag));
     }
   }
 };
@@ -54,8 +64,7 @@ namespace {
 int residual_trampoline(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
   auto* impl = static_cast<IdaStepper::Impl*>(user);
   try {
-    return impl->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
-                          N_VGetArrayPointer(r));
+    return impl->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
   } catch (...) {
     impl->error = std::current_exception();
     return -1;
@@ -168,8 +177,9 @@ void IdaStepper::consistent_initial_conditions(double t_first_output) {
   const int flag = IDACalcIC(m.ida, IDA_YA_YDP_INIT, t_first_output);
   if (m.error) std::rethrow_exception(m.error);
   if (flag < 0)
-    throw SolverError(std::string("IDACalcIC failed with ") + IDAGetReturnFlagName(flag) +
-                      " (" + m.last_message + "): the initial state has no consistent algebraic unknowns; " + advice(flag));
+    throw SolverError(std::string("IDACalcIC failed with ") + flag_name(flag) + " (" +
+                      m.last_message +
+                      "): the initial state has no consistent algebraic unknowns; " + advice(flag));
   m.check(IDAGetConsistentIC(m.ida, m.y, m.yp), "IDAGetConsistentIC");
   std::copy_n(N_VGetArrayPointer(m.y), m.n, y_.begin());
   std::copy_n(N_VGetArrayPointer(m.yp), m.n, yp_.begin());
@@ -189,8 +199,8 @@ IdaStepper::Outcome IdaStepper::step() {
     }
   }
   if (flag < 0) {
-    throw SolverError("IDASolve failed at t = " + fmt_g(t_reached) + " with " +
-                      IDAGetReturnFlagName(flag) + " (" + m.last_message + "); " + advice(flag));
+    throw SolverError("IDASolve failed at t = " + fmt_g(t_reached) + " with " + flag_name(flag) +
+                      " (" + m.last_message + "); " + advice(flag));
   }
   t_ = t_reached;
   std::copy_n(N_VGetArrayPointer(m.y), m.n, y_.begin());

@@ -5,7 +5,6 @@
 #include <numbers>
 #include <stdexcept>
 
-
 namespace segrheo {
 
 namespace {
@@ -210,8 +209,9 @@ std::vector<double> SegregationDae::differential_ids() const {
 }
 
 std::vector<double> SegregationDae::quasi_steady_velocity(const std::vector<double>& f) const {
-  // gammadot = C sqrt(h - y) / d_i in cell i (uniform composition in a cell), C = I sqrt(phi g cos):
-  // u rises by (2 C / 3 d_i) [(h - y_lo)^{3/2} - (h - y_hi)^{3/2}] across [y_lo, y_hi], exactly.
+  // gammadot = C sqrt(h - y) / d_i in cell i (uniform composition in a cell), C = I sqrt(phi g
+  // cos): u rises by (2 C / 3 d_i) [(h - y_lo)^{3/2} - (h - y_hi)^{3/2}] across [y_lo, y_hi],
+  // exactly.
   const double c = 2.0 / 3.0 * i_steady_ * std::sqrt(phi_ * cos_theta_);
   std::vector<double> u(grid_.cells());
   double u_face = base_slip_;

@@ -86,8 +86,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   }
   const auto scheme = make_face_flux_scheme(s.scheme);
   Grid grid(Grid::parse(s.grid), s.cells, c.flow.height, s.stretching);
-  const SegregationDae dae(c, closures, grid, *scheme,
-                           SegregationDae::parse_momentum(s.momentum));
+  const SegregationDae dae(c, closures, grid, *scheme, SegregationDae::parse_momentum(s.momentum));
   const int n = grid.cells();
 
   std::vector<double> f0 =
@@ -119,11 +118,9 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   for (int i = 0; i < n; ++i) settings.fraction_components[dae.f_index(i)] = true;
 
   const auto start = std::chrono::steady_clock::now();
-  IdaStepper ida(
-      [&dae](double t, const double* y, const double* yp, double* r) {
-        return dae.residual(t, y, yp, r);
-      },
-      y0, yp0, dae.differential_ids(), settings);
+  IdaStepper ida([&dae](double t, const double* y, const double* yp,
+                        double* r) { return dae.residual(t, y, yp, r); },
+                 y0, yp0, dae.differential_ids(), settings);
   ida.set_root([&dae, &s](double, const double*, const double* yp) {
     return dae.rate_norm(yp) - s.steady_tolerance;
   });
@@ -174,8 +171,8 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   for (;;) {
     if (steps >= s.max_steps)
       throw SolverError("stopped after solver.max_steps = " + std::to_string(s.max_steps) +
-                        " IDA steps at t = " + fmt_g(ida.time()) + " (t_end = " +
-                        fmt_g(s.t_end) + ", max rate " + fmt_g(dae.rate_norm(ida.yp().data())) +
+                        " IDA steps at t = " + fmt_g(ida.time()) + " (t_end = " + fmt_g(s.t_end) +
+                        ", max rate " + fmt_g(dae.rate_norm(ida.yp().data())) +
                         "): raise solver.max_steps, loosen solver.rtol, or use fewer cells");
     const IdaStepper::Outcome outcome = ida.step();
     ++steps;
@@ -200,14 +197,13 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     previous_y = ida.y();
     if (outcome == IdaStepper::Outcome::root) {
       t_steady = t;
-      stop_reason = "steady state at t = " + fmt_g(t) + " (max rate < " +
-                    fmt_g(s.steady_tolerance) + ")";
+      stop_reason =
+          "steady state at t = " + fmt_g(t) + " (max rate < " + fmt_g(s.steady_tolerance) + ")";
       break;
     }
     if (outcome == IdaStepper::Outcome::stop) {
       stop_reason = "t_end = " + fmt_g(s.t_end) + " reached before steady state (max rate " +
-                    fmt_g(dae.rate_norm(ida.yp().data())) + " > " + fmt_g(s.steady_tolerance) +
-                    ")";
+                    fmt_g(dae.rate_norm(ida.yp().data())) + " > " + fmt_g(s.steady_tolerance) + ")";
       break;
     }
   }
@@ -230,7 +226,8 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     }
   const IdaStatistics st = ida.statistics();
   double max_mass_error = 0.0;
-  for (const auto& row : out.series.rows) max_mass_error = std::max(max_mass_error, std::abs(row[4]));
+  for (const auto& row : out.series.rows)
+    max_mass_error = std::max(max_mass_error, std::abs(row[4]));
   out.summary = {
       {"t_final", ida.time(), "sqrt(d_S/g)", "time at which the run stopped"},
       {"steady", std::isnan(t_steady) ? 0.0 : 1.0, "1", "1 if a steady state was detected"},
@@ -273,11 +270,12 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
                                     c.mixture.size_ratio, a_param, dae.mass(y) / c.flow.height);
     double max_error = 0.0;
     for (int i = 0; i < n; ++i) {
-      const double e = std::abs(out.profile.f_L[i] - exact.fraction_at(grid.centres()[i] / c.flow.height).f);
+      const double e =
+          std::abs(out.profile.f_L[i] - exact.fraction_at(grid.centres()[i] / c.flow.height).f);
       max_error = std::max(max_error, e);
     }
-    out.summary.push_back({"max_error_vs_closed_form", max_error, "1",
-                           "max |f_L - Eq. 7| at the cell centres"});
+    out.summary.push_back(
+        {"max_error_vs_closed_form", max_error, "1", "max |f_L - Eq. 7| at the cell centres"});
   }
   out.notes.push_back(stop_reason);
   if (c.initial.composition == "large_near_base")

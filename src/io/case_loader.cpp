@@ -69,8 +69,7 @@ class Reader {
   YAML::Node section(const YAML::Node& parent, const std::string& key, bool required) {
     const YAML::Node node = parent[key];
     if (!node.IsDefined() || node.IsNull()) {
-      if (required)
-        issue(key, line_of(parent), "missing required section '" + key + "'");
+      if (required) issue(key, line_of(parent), "missing required section '" + key + "'");
       return YAML::Node(YAML::NodeType::Undefined);
     }
     if (!node.IsMap()) {
@@ -165,8 +164,15 @@ class Reader {
   void unknown_keys(const YAML::Node& sec, const std::string& prefix,
                     const std::vector<std::string>& known) {
     if (!sec || !sec.IsMap()) return;
+    std::set<std::string> seen;
     for (const auto& kv : sec) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (!seen.insert(key).second) {
+        // yaml-cpp keeps both and reads the first: say so rather than drop one silently.
+        issue(prefix.empty() ? key : prefix + "." + key, line_of(kv.first),
+              "duplicate key: it is given more than once in this section");
+        continue;
+      }
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
       std::string msg = "unknown key";
       const std::string near = nearest_key(key, known);
@@ -237,8 +243,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
     if (!used) {
       if (given)
         warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec[p.key])) + ": '" + name +
-                           "." + p.key + "' is ignored: it is used only with " +
-                           join(p.only_with));
+                           "." + p.key + "' is ignored: it is used only with " + join(p.only_with));
       continue;
     }
     auto v = rd.real(sec, name, p.key, p.required && !p.default_real, sec_line);
@@ -282,10 +287,15 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   Reader rd(source);
   YAML::Node loaded;
   try {
-    loaded = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw ConfigError({{source, "", line_of(documents[1]),
+                          "the file holds " + std::to_string(documents.size()) +
+                              " YAML documents (separated by ---); a case file is one"}});
+    if (!documents.empty()) loaded = documents.front();
   } catch (const YAML::Exception& e) {
-    throw ConfigError({{source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                        "malformed YAML: " + e.msg}});
+    throw ConfigError(
+        {{source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg}});
   }
   // Read through a const node: yaml-cpp's non-const operator[] may add keys.
   const YAML::Node& root = loaded;
@@ -345,8 +355,8 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     rd.unknown_keys(sec, "flow", {"inclination_deg", "height", "base_slip"});
   }
 
-  auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
-                          out.warnings);
+  auto seg =
+      read_closure(rd, root, "segregation", segregation_fluxes(), "force_based", out.warnings);
   auto dif = read_closure(rd, root, "diffusion", diffusivities(), "shear_scaled", out.warnings);
   auto rhe = read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings);
   if (seg) c.segregation = *seg;
@@ -413,10 +423,10 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     if (auto v = positive("regularization")) c.solver.regularization = *v;
     if (used("dilatancy", true))
       if (auto v = rd.boolean(sec, "solver", "dilatancy")) c.solver.dilatancy = *v;
-    rd.unknown_keys(sec, "solver",
-                    {"method", "points", "cells", "grid", "stretching", "scheme", "momentum",
-                     "rtol", "atol", "t_end", "steady_tolerance", "regularization", "max_steps",
-                     "dilatancy"});
+    rd.unknown_keys(
+        sec, "solver",
+        {"method", "points", "cells", "grid", "stretching", "scheme", "momentum", "rtol", "atol",
+         "t_end", "steady_tolerance", "regularization", "max_steps", "dilatancy"});
     if (transient && c.solver.dilatancy && c.solver.momentum != "inertial") {
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["dilatancy"])) +
                              ": 'solver.dilatancy' has no effect with quasi_steady momentum: I, "
@@ -437,9 +447,9 @@ LoadedCase parse(const std::string& text, const std::string& source) {
       out.warnings.push_back(rd.file() + ":" + std::to_string(l) +
                              ": section 'initial' is ignored: it is used only with "
                              "solver.method: transient");
-    if (auto v = rd.choice(sec, "initial", "composition",
-                           {"well_mixed", "small_near_base", "large_near_base", "from_file"},
-                           false, l))
+    if (auto v =
+            rd.choice(sec, "initial", "composition",
+                      {"well_mixed", "small_near_base", "large_near_base", "from_file"}, false, l))
       c.initial.composition = *v;
     if (auto v = rd.choice(sec, "initial", "velocity", {"rest", "steady", "from_file"}, false, l))
       c.initial.velocity = *v;
@@ -457,7 +467,7 @@ LoadedCase parse(const std::string& text, const std::string& source) {
       rd.issue("initial.file",
                line_of(sec[c.initial.composition == "from_file" ? "composition" : "velocity"]),
                "missing: initial.composition or velocity 'from_file' needs a "
-                                  "CSV file with columns y, f_L (and u)");
+               "CSV file with columns y, f_L (and u)");
     if (transient && c.initial.velocity != "rest" && c.solver.momentum != "inertial" &&
         sec["velocity"].IsDefined())
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["velocity"])) +
@@ -500,9 +510,9 @@ LoadedCase parse(const std::string& text, const std::string& source) {
         if (transient)
           for (double t : c.output.times)
             if (t > c.solver.t_end)
-              out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(times)) +
-                                     ": output time " + fmt_g(t) + " is after solver.t_end = " +
-                                     fmt_g(c.solver.t_end) + " and will not be written");
+              out.warnings.push_back(
+                  rd.file() + ":" + std::to_string(line_of(times)) + ": output time " + fmt_g(t) +
+                  " is after solver.t_end = " + fmt_g(c.solver.t_end) + " and will not be written");
       }
     }
     rd.unknown_keys(sec, "output", {"directory", "plot", "times"});
@@ -510,8 +520,8 @@ LoadedCase parse(const std::string& text, const std::string& source) {
 
   // Checks across sections, only on values that parsed.
   const CaseContext context = c.context();
-  bool seg_ok = seg && mixture_ok && check_closure(rd, root, "segregation", segregation_fluxes(),
-                                                   *seg, context);
+  bool seg_ok = seg && mixture_ok &&
+                check_closure(rd, root, "segregation", segregation_fluxes(), *seg, context);
   bool rhe_ok = rhe && check_closure(rd, root, "rheology", rheologies(), *rhe, context);
   if (dif) check_closure(rd, root, "diffusion", diffusivities(), *dif, context);
   (void)seg_ok;

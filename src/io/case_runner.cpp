@@ -1,17 +1,16 @@
 #include "segrheo/io/case_runner.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <stdexcept>
 
 #include "segrheo/analytic/closed_form_solver.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/gnuplot_plot.hpp"
-#include "segrheo/io/result_writer.hpp"
 #include "segrheo/io/profile_reader.hpp"
+#include "segrheo/io/result_writer.hpp"
 #include "segrheo/io/staged_output.hpp"
-
-#include <filesystem>
-#include <stdexcept>
 
 namespace segrheo {
 
@@ -19,10 +18,10 @@ SolverResult solve_case(const Case& c, const ProgressFn& progress) {
   const Closures closures = build_closures(c);
   if (c.solver.method == "closed_form") return solve_closed_form(c, closures);
   if (c.solver.method == "transient") {
-    const bool needs_file =
-        c.initial.composition == "from_file" ||
-        (c.solver.momentum == "inertial" && c.initial.velocity == "from_file");
-    const InitialProfile from_file = needs_file ? read_profile_csv(c.initial.file) : InitialProfile{};
+    const bool needs_file = c.initial.composition == "from_file" ||
+                            (c.solver.momentum == "inertial" && c.initial.velocity == "from_file");
+    const InitialProfile from_file =
+        needs_file ? read_profile_csv(c.initial.file) : InitialProfile{};
     try {
       return solve_transient(c, closures, from_file, progress);
     } catch (const std::invalid_argument& e) {

@@ -1,11 +1,12 @@
 #include "segrheo/io/gnuplot_plot.hpp"
 
-#include <cerrno>
-#include <cstdlib>
-#include <sstream>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <sstream>
 
 namespace segrheo {
 
@@ -35,8 +36,7 @@ std::string profile_plot_script(const std::string& title) {
 
 std::string transient_plot_script(const std::string& title) {
   std::ostringstream s;
-  s << profile_plot_script(title)
-    << "set output 'spacetime.png'\n"
+  s << profile_plot_script(title) << "set output 'spacetime.png'\n"
     << "set title 'f_L(y, t): " << title << "' noenhanced\n"
     << "set logscale x\n"
     << "set xlabel 't / sqrt(d_S/g)'\n"

@@ -70,8 +70,8 @@ InitialProfile read_profile_csv(const std::string& path) {
     // clipped, more is an error.
     constexpr double kSlack = 1e-3;
     if (!(f >= -kSlack && f <= 1.0 + kSlack))
-      throw ConfigError({{path, "initial.file", line_no,
-                          "f_L = " + std::to_string(f) + " must lie in [0, 1]"}});
+      throw ConfigError(
+          {{path, "initial.file", line_no, "f_L = " + std::to_string(f) + " must lie in [0, 1]"}});
     f = std::clamp(f, 0.0, 1.0);
     if (!out.y.empty() && !(y > out.y.back()))
       throw ConfigError({{path, "initial.file", line_no, "y must increase down the file"}});

@@ -23,7 +23,8 @@ std::string profile_csv(const Profile& profile, const Case& c) {
   for (const auto& col : cols)
     out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
   if (profile.size() > 0 && profile.y.back() == c.flow.height)
-    out << "# the last row is the free surface y = h: P, tau, gammadot, eta and D vanish there and\n"
+    out << "# the last row is the free surface y = h: P, tau, gammadot, eta and D vanish there "
+           "and\n"
            "# v_L is not defined (nan); the segregation flux is zero on the surface\n";
   else
     out << "# rows are the finite-volume cell centres (cell averages of f_L)\n";

@@ -26,7 +26,7 @@ void Profile::resize(std::size_t n) {
 }
 
 const std::vector<double>& Profile::column(std::size_t index) const {
-  const std::vector<const std::vector<double>*> all{&y, &f_L, &u,   &gammadot, &P,  &tau,
+  const std::vector<const std::vector<double>*> all{&y,   &f_L, &u, &gammadot, &P,  &tau,
                                                     &eta, &phi, &I, &D,        &v_L};
   return *all.at(index);
 }

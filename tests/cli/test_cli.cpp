@@ -401,8 +401,8 @@ TEST_F(CliTest, TransientRunWritesSeriesSnapshotsAndMap) {
   ASSERT_EQ(r.status, 0) << shown(r);
   EXPECT_TRUE(contains(r.out, "steady state at t =")) << r.out;
   const fs::path dir = work() / "res";
-  for (const char* f : {"profile.csv", "timeseries.csv", "spacetime.csv", "summary.yaml",
-                        "case.resolved.yaml"})
+  for (const char* f :
+       {"profile.csv", "timeseries.csv", "spacetime.csv", "summary.yaml", "case.resolved.yaml"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   const auto profile = lines_of(read_text(dir / "profile.csv"));
   EXPECT_NE(std::find(profile.begin(), profile.end(), "y,f_L,u,gammadot,P,tau,eta,phi,I,D,v_L"),
@@ -434,8 +434,9 @@ TEST_F(CliTest, TransientResumesFromItsOwnProfile) {
   EXPECT_TRUE(contains(first.out, "t_end = 2000 reached before steady state")) << first.out;
   const auto comp = text.find("  composition: well_mixed");
   ASSERT_NE(comp, std::string::npos);
-  write_text(work() / "resume.yaml",
-             std::string(text).replace(comp, 25, "  composition: from_file\n  file: first/profile.csv"));
+  write_text(
+      work() / "resume.yaml",
+      std::string(text).replace(comp, 25, "  composition: from_file\n  file: first/profile.csv"));
   const Result resumed = segrheo("run resume.yaml --out resumed --no-plot");
   ASSERT_EQ(resumed.status, 0) << shown(resumed);
   const Result whole = segrheo("run " + quote(kTransient) + " --out whole --no-plot");

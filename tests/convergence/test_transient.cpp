@@ -58,8 +58,8 @@ TEST(TransientSteadyState, ConvergesToEq7AtSecondOrder) {
     const auto r = segrheo::solve_case(fig2a(n));
     ASSERT_EQ(r.summary_value("steady"), 1.0) << "N = " << n;
     errors.push_back(r.summary_value("max_error_vs_closed_form"));
-    const double order = errors.size() > 1 ? observed_order(errors[errors.size() - 2], errors.back())
-                                           : std::nan("");
+    const double order =
+        errors.size() > 1 ? observed_order(errors[errors.size() - 2], errors.back()) : std::nan("");
     std::printf("  %6d %14.4e %8.3f %10.0f\n", n, errors.back(), order,
                 r.summary_value("ida_steps"));
   }
@@ -197,7 +197,8 @@ class ConstantDiffusivity final : public segrheo::Diffusivity {
   double d0_;
 };
 
-// f_m = a(t) sin^2(pi y / h): f = f_y = 0 at both walls, so J(f_m) = 0 there, as the scheme imposes.
+// f_m = a(t) sin^2(pi y / h): f = f_y = 0 at both walls, so J(f_m) = 0 there, as the scheme
+// imposes.
 struct Manufactured {
   double h = 1.0, v0 = 0.5, d0 = 0.05;
   [[nodiscard]] double a(double t) const { return 0.5 + 0.3 * std::sin(t); }
@@ -215,7 +216,8 @@ struct Manufactured {
     const double fv = a(t) * s2;
     return da(t) * s2 + v0 * (1.0 - 2.0 * fv) * fy - d0 * fyy;
   }
-  [[nodiscard]] double cell_average(double lo, double hi, const std::function<double(double)>& g) const {
+  [[nodiscard]] double cell_average(double lo, double hi,
+                                    const std::function<double(double)>& g) const {
     return segrheo::gauss_legendre(g, lo, hi, 2, 8) / (hi - lo);
   }
 };
@@ -254,11 +256,9 @@ double mms_space_error(int cells, const std::string& scheme) {
   s.rtol = 1e-11;
   s.atol = 1e-13;
   s.t_stop = 2.0;
-  segrheo::IdaStepper ida(
-      [&](double t, const double* y, const double* yp, double* r) {
-        return dae.residual(t, y, yp, r);
-      },
-      y0, std::vector<double>(y0.size(), 0.0), dae.differential_ids(), s);
+  segrheo::IdaStepper ida([&](double t, const double* y, const double* yp,
+                              double* r) { return dae.residual(t, y, yp, r); },
+                          y0, std::vector<double>(y0.size(), 0.0), dae.differential_ids(), s);
   ida.consistent_initial_conditions(1e-3);
   while (ida.step() != segrheo::IdaStepper::Outcome::stop) {
   }
@@ -306,7 +306,9 @@ TEST(ManufacturedSolution, TemporalOrderOfSsPRk2) {
   for (int i = 0; i < cells; ++i)
     f0[i] = m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.f(y, 0.0); });
   const double t_end = 1.0;
-  auto run = [&](long steps) { return segrheo::run_ssp_rk2(dae, f0, 0.0, t_end / steps, steps).f; };
+  auto run = [&](long steps) {
+    return segrheo::run_ssp_rk2(dae, f0, 0.0, t_end / static_cast<double>(steps), steps).f;
+  };
   const auto reference = run(8 * 1600);
   std::vector<double> e;
   for (long steps : {200L, 400L, 800L}) {
@@ -347,8 +349,8 @@ TEST(InertialMomentum, RelaxesFromRestToClosedFormVelocity) {
   const double w = (y_top - ys_cf[k - 1]) / (ys_cf[k] - ys_cf[k - 1]);
   const double u_exact = (1.0 - w) * steady.profile.u[k - 1] + w * steady.profile.u[k];
   const double u_top = r.profile.u.back();
-  std::printf("  inertial from rest: u(top cell) = %.8f, closed form %.8f, rel. diff %.2e\n",
-              u_top, u_exact, std::abs(u_top - u_exact) / u_exact);
+  std::printf("  inertial from rest: u(top cell) = %.8f, closed form %.8f, rel. diff %.2e\n", u_top,
+              u_exact, std::abs(u_top - u_exact) / u_exact);
   EXPECT_LT(std::abs(u_top - u_exact) / u_exact, 1e-4);
 }
 

@@ -1005,8 +1005,7 @@ TEST(TransientKeys, BadValuesAreLocatedAndExplained) {
   }
   {
     const std::string t = edit(base, "  composition: small_near_base", "  composition: from_file");
-    expect_issue(issues_of(t), "initial.file", line_number(t, "  composition: from_file"),
-                 {"CSV"});
+    expect_issue(issues_of(t), "initial.file", line_number(t, "  composition: from_file"), {"CSV"});
   }
   {
     const std::string t = edit(base, "  times: [0, 10, 100]", "  times: [0, -1, abc]");
@@ -1018,8 +1017,8 @@ TEST(TransientKeys, BadValuesAreLocatedAndExplained) {
     expect_issue(issues_of(t), "output.times", line_number(t, "  times: 10"), {"list"});
   }
   {
-    const std::string t = edit(edit(base, "  alpha: quadratic", "  alpha: constant"), "  k: 1.5",
-                               std::nullopt);
+    const std::string t =
+        edit(edit(base, "  alpha: quadratic", "  alpha: constant"), "  k: 1.5", std::nullopt);
     expect_issue(issues_of(t), "segregation.alpha", line_number(t, "  alpha: constant"),
                  {"does not vanish at f = 1", "linear or quadratic"});
   }
@@ -1027,14 +1026,13 @@ TEST(TransientKeys, BadValuesAreLocatedAndExplained) {
 
 TEST(TransientKeys, KeysOfTheOtherMethodAreWarnings) {
   // closed_form with transient keys, an initial section and output times.
-  const std::string t = edit(
-      edit(transient_base(), "  method: transient", "  method: closed_form"), "  cells: 60",
-      "  cells: 60\n  points: 31");
+  const std::string t = edit(edit(transient_base(), "  method: transient", "  method: closed_form"),
+                             "  cells: 60", "  cells: 60\n  points: 31");
   const LoadedCase loaded = load_ok(t);
   std::string all;
   for (const auto& w : loaded.warnings) all += w + "\n";
-  for (const char* key : {"'solver.cells'", "'solver.scheme'", "'solver.momentum'",
-                          "'solver.rtol'", "section 'initial'", "'output.times'"})
+  for (const char* key : {"'solver.cells'", "'solver.scheme'", "'solver.momentum'", "'solver.rtol'",
+                          "section 'initial'", "'output.times'"})
     EXPECT_TRUE(contains(all, key)) << key << " not warned about:\n" << all;
   EXPECT_EQ(loaded.value.solver.points, 31);
   // And transient with closed_form's points.
@@ -1044,13 +1042,28 @@ TEST(TransientKeys, KeysOfTheOtherMethodAreWarnings) {
 }
 
 TEST(TransientKeys, InitialFileIsRelativeToTheCaseFile) {
-  const std::string t =
-      edit(transient_base(), "  composition: small_near_base",
-           "  composition: from_file\n  file: data/start.csv");
+  const std::string t = edit(transient_base(), "  composition: small_near_base",
+                             "  composition: from_file\n  file: data/start.csv");
   const LoadedCase loaded = load_ok(t, "some/dir/case.yaml");
   const std::filesystem::path file(loaded.value.initial.file);
   EXPECT_TRUE(file.is_absolute());
   EXPECT_EQ(file.filename(), "start.csv");
   EXPECT_EQ(file.parent_path().filename(), "data");
   EXPECT_EQ(file.parent_path().parent_path().filename(), "dir");
+}
+
+TEST(CaseLoader, DuplicateKeysAreErrorsNotSilentlyDropped) {
+  const std::string t = edit(kBase, "  height: 25", "  height: 25\n  height: 99");
+  expect_issue(issues_of(t), "flow.height", line_number(t, "  height: 99"), {"duplicate key"});
+  const std::string top = kBase + "mixture:\n  size_ratio: 2\n";
+  const auto issues = issues_of(top);
+  EXPECT_FALSE(with_key(issues, "mixture").empty()) << describe(issues);
+}
+
+TEST(CaseLoader, MoreThanOneYamlDocumentIsAnError) {
+  const std::string t = kBase + "---\nmixture: {size_ratio: 2}\n";
+  const auto issues = issues_of(t);
+  ASSERT_EQ(issues.size(), 1u) << describe(issues);
+  EXPECT_TRUE(contains(issues[0].message, "2 YAML documents")) << issues[0].message;
+  EXPECT_EQ(issues[0].line, line_number(t, "---") + 1);
 }

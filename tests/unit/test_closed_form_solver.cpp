@@ -18,8 +18,8 @@ namespace {
 
 std::string case_text(double r, double f_t, double theta, const std::string& alpha = "quadratic",
                       double slip = 0.0, const std::string& mean_diameter = "volume") {
-  return "mixture: {size_ratio: " + std::to_string(r) + ", large_fraction: " +
-         std::to_string(f_t) + "}\n" + "flow: {inclination_deg: " + std::to_string(theta) +
+  return "mixture: {size_ratio: " + std::to_string(r) + ", large_fraction: " + std::to_string(f_t) +
+         "}\n" + "flow: {inclination_deg: " + std::to_string(theta) +
          ", height: 25, base_slip: " + std::to_string(slip) + "}\n" +
          "segregation: {model: force_based, neutral_mass: " + std::to_string(1.437 * r * r * r) +
          ", alpha: " + alpha + (alpha == "quadratic" ? ", k: 1.5" : "") +
@@ -69,8 +69,9 @@ TEST(ClosedFormSolver, MixtureVelocityAgreesWithIndependentQuadrature) {
     const double h = 25.0, r = 2.0;
     const segrheo::SteadyConcentration conc(segrheo::AlphaProfile::Kind::quadratic, 1.5, r,
                                             segrheo::segregation_number(c, closures), 0.5);
-    const double cst = result.summary_value("I") *
-                       std::sqrt(result.summary_value("phi") * std::cos(25.0 * std::numbers::pi / 180));
+    const double cst =
+        result.summary_value("I") *
+        std::sqrt(result.summary_value("phi") * std::cos(25.0 * std::numbers::pi / 180));
     auto diameter = [&](double f) {
       return mean == "volume" ? 1.0 + (r - 1.0) * f : 1.0 / (f / r + 1.0 - f);
     };

@@ -12,8 +12,8 @@ namespace {
 
 segrheo::MixtureMuI rheology() {
   segrheo::ParameterSet p;
-  p.reals = {{"mu_s", 0.382}, {"mu_2", 0.643}, {"I_0", 0.279}, {"phi_max", 0.6},
-             {"phi_slope", 0.31}};
+  p.reals = {
+      {"mu_s", 0.382}, {"mu_2", 0.643}, {"I_0", 0.279}, {"phi_max", 0.6}, {"phi_slope", 0.31}};
   p.choices = {{"mean_diameter", "volume"}};
   return segrheo::MixtureMuI(p, {1.5, 0.4});
 }

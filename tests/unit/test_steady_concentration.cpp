@@ -80,10 +80,10 @@ std::vector<double> integrate_eq6(const RawParameters& p, double f0, const std::
                                   double tol) {
   static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   static const double a21 = 1.0 / 5, a31 = 3.0 / 40, a32 = 9.0 / 40, a41 = 44.0 / 45,
-                      a42 = -56.0 / 15, a43 = 32.0 / 9, a51 = 19372.0 / 6561,
-                      a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729,
-                      a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                      a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+                      a42 = -56.0 / 15, a43 = 32.0 / 9, a51 = 19372.0 / 6561, a52 = -25360.0 / 2187,
+                      a53 = 64448.0 / 6561, a54 = -212.0 / 729, a61 = 9017.0 / 3168,
+                      a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                      a65 = -5103.0 / 18656;
   static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
                       b6 = 11.0 / 84;
   static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
@@ -98,8 +98,7 @@ std::vector<double> integrate_eq6(const RawParameters& p, double f0, const std::
       const double k2 = rhs(y + c2 * step, f + step * a21 * k1);
       const double k3 = rhs(y + c3 * step, f + step * (a31 * k1 + a32 * k2));
       const double k4 = rhs(y + c4 * step, f + step * (a41 * k1 + a42 * k2 + a43 * k3));
-      const double k5 =
-          rhs(y + c5 * step, f + step * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
+      const double k5 = rhs(y + c5 * step, f + step * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
       const double k6 =
           rhs(y + step, f + step * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
       const double f_new = f + step * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
@@ -137,20 +136,19 @@ TEST_P(AgainstEq6, ProfileMatchesNumericalIntegration) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Figures, AgainstEq6,
-    ::testing::Values(
-        RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.5587, 25.0, 25.0,
-                      AlphaProfile::Kind::quadratic},
-        RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.5587, 25.0, 25.0, AlphaProfile::Kind::linear},
-        RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.5587, 25.0, 25.0,
-                      AlphaProfile::Kind::constant},
-        RawParameters{2.0, 2.0, 11.57, 3.0, 0.042, 0.5587, 25.0, 25.0,
-                      AlphaProfile::Kind::quadratic},
-        RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.57, 23.0, 20.0,
-                      AlphaProfile::Kind::quadratic},
-        RawParameters{2.0, -0.5, 11.57, 1.0, 0.1, 0.55, 29.0, 30.0,
-                      AlphaProfile::Kind::quadratic}));
+INSTANTIATE_TEST_SUITE_P(Figures, AgainstEq6,
+                         ::testing::Values(RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.5587, 25.0,
+                                                         25.0, AlphaProfile::Kind::quadratic},
+                                           RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.5587, 25.0,
+                                                         25.0, AlphaProfile::Kind::linear},
+                                           RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.5587, 25.0,
+                                                         25.0, AlphaProfile::Kind::constant},
+                                           RawParameters{2.0, 2.0, 11.57, 3.0, 0.042, 0.5587, 25.0,
+                                                         25.0, AlphaProfile::Kind::quadratic},
+                                           RawParameters{1.5, 1.5, 4.85, 3.0, 0.042, 0.57, 23.0,
+                                                         20.0, AlphaProfile::Kind::quadratic},
+                                           RawParameters{2.0, -0.5, 11.57, 1.0, 0.1, 0.55, 29.0,
+                                                         30.0, AlphaProfile::Kind::quadratic}));
 
 // ---------------------------------------------------------------- mass balance, robustness
 // Depth average of f(y) by tanh-sinh over xi = y/h of the inverted profile: a route independent
@@ -163,8 +161,8 @@ double depth_average(const SteadyConcentration& sc) {
 }
 
 TEST(SteadyConcentration, MassBalanceAcrossCompositionsAndStrengths) {
-  for (auto kind : {AlphaProfile::Kind::quadratic, AlphaProfile::Kind::linear,
-                    AlphaProfile::Kind::constant}) {
+  for (auto kind :
+       {AlphaProfile::Kind::quadratic, AlphaProfile::Kind::linear, AlphaProfile::Kind::constant}) {
     for (double f_t : {0.01, 0.05, 0.2, 0.5, 0.8, 0.95, 0.99}) {
       for (double a : {0.05, 0.3, 1.0, 3.0, 10.0}) {
         const SteadyConcentration sc(kind, 1.5, 1.5, a, f_t);
@@ -193,8 +191,8 @@ TEST(SteadyConcentration, TinyBaseFractionsStayAccurate) {
 }
 
 TEST(SteadyConcentration, ProfileIsMonotoneBoundedAndReachesOneAtSurface) {
-  for (auto kind : {AlphaProfile::Kind::quadratic, AlphaProfile::Kind::linear,
-                    AlphaProfile::Kind::constant}) {
+  for (auto kind :
+       {AlphaProfile::Kind::quadratic, AlphaProfile::Kind::linear, AlphaProfile::Kind::constant}) {
     const SteadyConcentration sc(kind, 1.5, 1.5, 2.0, 0.5);
     double previous = 0.0;
     for (int i = 0; i <= 1000; ++i) {

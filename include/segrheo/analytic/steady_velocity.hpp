@@ -30,7 +30,7 @@ class SteadyVelocity {
   [[nodiscard]] double packing_fraction() const { return phi_; }
 
  private:
-  double i_, phi_, cos_theta_, h_, u0_;
+  double i_, phi_, h_, u0_;
   double c_;  // I sqrt(phi g cos theta)
 };
 

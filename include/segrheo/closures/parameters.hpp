@@ -15,7 +15,7 @@ struct ParameterSet {
   std::map<std::string, double> reals;
   std::map<std::string, std::string> choices;
 
-  [[nodiscard]] double real(const std::string& key) const;            // throws std::out_of_range
+  [[nodiscard]] double real(const std::string& key) const;  // throws std::out_of_range
   [[nodiscard]] const std::string& choice(const std::string& key) const;
   [[nodiscard]] bool has(const std::string& key) const;
 };
@@ -31,13 +31,13 @@ struct ParameterSpec {
   std::string key;  // key inside the closure's section, e.g. "neutral_mass"
   Kind kind = Kind::real;
   bool required = true;
-  std::optional<double> default_real;           // used when not required
-  std::vector<std::string> allowed;             // for choices
-  std::string default_choice;                   // for choices that are not required
-  std::optional<Bound> lower;                   // for reals
-  std::optional<Bound> upper;                   // for reals
-  std::vector<std::string> only_with;           // "alpha=quadratic": parameter used only then
-  std::string unit;                             // e.g. "m_S", "d_S", "1"
+  std::optional<double> default_real;  // used when not required
+  std::vector<std::string> allowed;    // for choices
+  std::string default_choice;          // for choices that are not required
+  std::optional<Bound> lower;          // for reals
+  std::optional<Bound> upper;          // for reals
+  std::vector<std::string> only_with;  // "alpha=quadratic": parameter used only then
+  std::string unit;                    // e.g. "m_S", "d_S", "1"
   std::string description;
 };
 

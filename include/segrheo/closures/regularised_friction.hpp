@@ -7,7 +7,8 @@
 // The rate-dependent part mu(I) - mu_s vanishes linearly at I = 0 and needs no regularisation.
 // Properties (tested): tau is odd and increasing in gammadot; eta = tau / gammadot is finite at
 // gammadot = 0, eta(0) = P (mu_s / gammadot_r + mu'(0) d / sqrt(P / rho_p)); and for
-// gammadot >> gammadot_r, tau = mu(I) P to a relative error of mu_s (gammadot_r / gammadot)^2 / (2 mu).
+// gammadot >> gammadot_r, tau = mu(I) P to a relative error of mu_s (gammadot_r / gammadot)^2 / (2
+// mu).
 #pragma once
 
 #include "segrheo/closures/rheology.hpp"

@@ -11,10 +11,10 @@
 namespace segrheo {
 
 struct ExplicitRun {
-  std::vector<double> f;    // composition at the end (or at the failure)
-  double t = 0.0;           // time reached
+  std::vector<double> f;  // composition at the end (or at the failure)
+  double t = 0.0;         // time reached
   long steps = 0;
-  bool blew_up = false;     // a non-finite value or |f| > 10 appeared
+  bool blew_up = false;             // a non-finite value or |f| > 10 appeared
   double f_min = 0.0, f_max = 0.0;  // over all steps
 };
 

@@ -7,7 +7,8 @@
 // Momentum, one of
 //   quasi_steady: the shear rate gammadot_i at each cell centre is algebraic,
 //                   mu(I_i) - tau_i / P_i = 0,   I_i = gammadot_i d_I(f_i) / sqrt(P_i / rho_p),
-//                 with the static stresses tau = rho g sin(theta)(h - y), P = rho g cos(theta)(h - y);
+//                 with the static stresses tau = rho g sin(theta)(h - y), P = rho g cos(theta)(h -
+//                 y);
 //   inertial:     the velocity u_i is differential,
 //                   u_i' = (tau_{i+1/2} - tau_{i-1/2}) / (rho dy_i) + g sin(theta),
 //                 tau = P mu_r(gammadot) at faces with gammadot = du/dy, u(0) = u_slip, tau(h) = 0,
@@ -19,7 +20,8 @@
 // (solver.dilatancy, inertial momentum only): then phi_i = phi(I_i) in every cell and the pressure
 // P_i is a third, algebraic unknown per cell, from the hydrostatic balance dP/dy = -phi rho_p g
 // cos(theta), P(h) = 0, by the midpoint rule between cell centres:
-//   P_i - P_{i+1} - rho_p g cos(theta) [phi_i (y_{i+1/2} - y_i) + phi_{i+1} (y_{i+1} - y_{i+1/2})] = 0,
+//   P_i - P_{i+1} - rho_p g cos(theta) [phi_i (y_{i+1/2} - y_i) + phi_{i+1} (y_{i+1} - y_{i+1/2})]
+//   = 0,
 // with I_i the mean of I on the cell's sheared faces (one-sided in the top cell: at steady state I
 // is uniform, so this is exact there).
 // Unknowns are interleaved per cell, y = (f_0, s_0, [P_0,] f_1, s_1, ...), s = gammadot or u, so
@@ -75,8 +77,8 @@ class SegregationDae {
   [[nodiscard]] std::vector<double> quasi_steady_velocity(const std::vector<double>& f) const;
 
   // Diagnostics of a state.
-  [[nodiscard]] double mass(const double* y) const;                 // int f dy, d_S
-  [[nodiscard]] double large_centre_of_mass(const double* y) const;  // d_S
+  [[nodiscard]] double mass(const double* y) const;                   // int f dy, d_S
+  [[nodiscard]] double large_centre_of_mass(const double* y) const;   // d_S
   [[nodiscard]] double segregation_intensity(const double* y) const;  // Danckwerts, 0..1
   [[nodiscard]] double surface_velocity(const double* y) const;       // top cell centre
   // Every profile.csv column at the cell centres.
@@ -91,7 +93,7 @@ class SegregationDae {
   struct FaceFields {
     double shear_rate;  // |gammadot|
     double viscosity;
-    double stress;      // tau (signed, inertial)
+    double stress;  // tau (signed, inertial)
   };
   [[nodiscard]] double shear_rate_quasi_steady(int cell, double f) const;
   // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d.

@@ -1,7 +1,8 @@
 // StagedOutput: an output directory that is complete or absent. Files are written into a sibling
 // staging directory "<dir>.incomplete"; commit() moves each into <dir> (replacing earlier versions
 // of the same files, leaving any other files there alone) and removes the staging directory.
-// Destroyed without commit(), it removes the staging directory: a failed run leaves <dir> as it was.
+// Destroyed without commit(), it removes the staging directory: a failed run leaves <dir> as it
+// was.
 #pragma once
 
 #include <filesystem>

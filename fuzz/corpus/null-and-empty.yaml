@@ -1,0 +1,5 @@
+mixture: ~
+flow:
+segregation: {}
+diffusion: []
+rheology: ''

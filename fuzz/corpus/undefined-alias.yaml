@@ -1,0 +1,2 @@
+mixture: *nowhere
+flow: &self [*self]

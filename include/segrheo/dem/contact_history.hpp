@@ -1,0 +1,38 @@
+// ContactHistory: the shear displacement s of every listed pair (HH3 of hooke_history.hpp), stored
+// entry by entry alongside a NeighbourList so that the force loop reads it without a lookup.
+// A pair keeps its s while it stays in contact; s is zero for a pair that is not touching.
+//
+// When the list is rebuilt, carry_over() matches pairs by (i, j) between the old and the new list
+// (both have sorted rows, so row by row this is a merge, O(pairs)). A touching pair is always in
+// the new list (it is closer than r_i + r_j), so no history is ever lost; new pairs start at zero.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "segrheo/dem/neighbour_list.hpp"
+#include "segrheo/dem/vec3.hpp"
+
+namespace segrheo::dem {
+
+class ContactHistory {
+ public:
+  // Zero history for every entry of the list.
+  void reset(const NeighbourList& list);
+  // Moves the history from the entries of old_list (which it must match) to those of new_list.
+  void carry_over(const NeighbourList& old_list, const NeighbourList& new_list);
+
+  [[nodiscard]] std::span<Vec3> shear() { return shear_; }
+  [[nodiscard]] std::span<const Vec3> shear() const { return shear_; }
+  // The shear of pair (i, j) in `list` (zero when the pair is not listed).
+  [[nodiscard]] Vec3 shear_of(const NeighbourList& list, int i, int j) const;
+  [[nodiscard]] std::size_t nonzero_entries() const;  // entries with a non-zero shear
+
+  // Restores a saved history; throws std::invalid_argument unless it matches the list's entries.
+  void restore(const NeighbourList& list, std::vector<Vec3> shear);
+
+ private:
+  std::vector<Vec3> shear_, scratch_;
+};
+
+}  // namespace segrheo::dem

@@ -1,0 +1,54 @@
+// NeighbourList: the Verlet list of candidate contacts, every pair closer than r_i + r_j + skin
+// at the last build, each pair once (a half list in compressed rows: row i holds the partners
+// j > i of grain i, sorted). Built by CellList.
+//
+// Rebuild criterion (LAMMPS "neigh_modify check yes"): the list stays valid while no grain has
+// moved more than skin/2 since the build, because two grains can then have closed their gap by at
+// most skin. A non-finite position also asks for a rebuild, where the blow-up check reports it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "segrheo/dem/box.hpp"
+#include "segrheo/dem/cell_list.hpp"
+#include "segrheo/dem/particle_store.hpp"
+
+namespace segrheo::dem {
+
+class NeighbourList {
+ public:
+  explicit NeighbourList(double skin);  // throws std::invalid_argument unless skin > 0
+
+  [[nodiscard]] double skin() const { return skin_; }
+
+  // Positions must already be wrapped into the box along its periodic axes.
+  void build(const ParticleStore& particles, const Box& box, CellList& cells);
+  [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions) const;
+
+  [[nodiscard]] std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  [[nodiscard]] std::size_t pairs() const { return partners_.size(); }
+  // Row i is partners()[offsets()[i] .. offsets()[i + 1]).
+  [[nodiscard]] std::span<const int> offsets() const { return offsets_; }
+  [[nodiscard]] std::span<const int> partners() const { return partners_; }
+  // Position of every grain at the last build (the reference of the rebuild criterion).
+  [[nodiscard]] std::span<const Vec3> reference_positions() const { return reference_; }
+  [[nodiscard]] std::int64_t builds() const { return builds_; }
+  // The entry of pair (i, j) (any order), or -1 if the pair is not listed.
+  [[nodiscard]] std::ptrdiff_t find(int i, int j) const;
+
+  // Restores a list saved by the checkpoint writer; throws std::invalid_argument if the arrays do
+  // not form a half list (sizes, sorted rows, partners > row).
+  void restore(std::vector<int> offsets, std::vector<int> partners, std::vector<Vec3> reference,
+               std::int64_t builds);
+
+ private:
+  double skin_;
+  std::vector<int> offsets_, partners_;
+  std::vector<Vec3> reference_;
+  std::int64_t builds_ = 0;
+};
+
+}  // namespace segrheo::dem

@@ -1,0 +1,66 @@
+// ParticleStore: the state of every grain, one array per quantity (structure of arrays), indexed by
+// particle id 0..size()-1. Ids are stable: the store never reorders or removes grains.
+//
+// Units (physics.md section 1): length d_S, mass m_S, force m_S g, time sqrt(d_S/g). Grains are
+// spheres of density rho_p = 6/pi, so a grain of diameter d has mass m = rho_p pi d^3 / 6 = d^3
+// (a small grain has mass 1) and moment of inertia I = (2/5) m r^2 = m d^2 / 10.
+//
+// A frozen grain (the bumpy base) takes part in contacts but is never moved by the integrator;
+// contacts between two frozen grains are not even listed.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "segrheo/dem/vec3.hpp"
+
+namespace segrheo::dem {
+
+class ParticleStore {
+ public:
+  // Appends a sphere of the given diameter with the density rho_p = 6/pi; returns its id.
+  // Throws std::invalid_argument for a diameter that is not positive and finite.
+  std::size_t add_sphere(const Vec3& position, double diameter, int type = 0, bool frozen = false);
+
+  // Sets the mass of grain i (the intruder protocol releases intruders with mass m_L, not r^3)
+  // and keeps I = (2/5) m r^2 consistent with it. Throws std::invalid_argument unless mass > 0.
+  void set_mass(std::size_t i, double mass);
+  void set_frozen(std::size_t i, bool frozen);
+
+  [[nodiscard]] std::size_t size() const { return radius_.size(); }
+  [[nodiscard]] bool empty() const { return radius_.empty(); }
+
+  // Sets force and torque of every grain to zero (the start of each force evaluation).
+  void clear_forces();
+
+  // Per-quantity arrays; the spans cannot change the number of grains.
+  std::span<Vec3> position() { return position_; }
+  std::span<Vec3> velocity() { return velocity_; }
+  std::span<Vec3> angular_velocity() { return angular_velocity_; }
+  std::span<Vec3> force() { return force_; }
+  std::span<Vec3> torque() { return torque_; }
+  [[nodiscard]] std::span<const Vec3> position() const { return position_; }
+  [[nodiscard]] std::span<const Vec3> velocity() const { return velocity_; }
+  [[nodiscard]] std::span<const Vec3> angular_velocity() const { return angular_velocity_; }
+  [[nodiscard]] std::span<const Vec3> force() const { return force_; }
+  [[nodiscard]] std::span<const Vec3> torque() const { return torque_; }
+  [[nodiscard]] std::span<const double> radius() const { return radius_; }
+  [[nodiscard]] std::span<const double> mass() const { return mass_; }
+  [[nodiscard]] std::span<const double> inertia() const { return inertia_; }
+  [[nodiscard]] std::span<const int> type() const { return type_; }
+  // 1 for a frozen grain, 0 otherwise (bytes rather than vector<bool> so that a span exists).
+  [[nodiscard]] std::span<const std::uint8_t> frozen() const { return frozen_; }
+
+  [[nodiscard]] double max_radius() const;
+  [[nodiscard]] std::size_t mobile_count() const;
+
+ private:
+  std::vector<Vec3> position_, velocity_, angular_velocity_, force_, torque_;
+  std::vector<double> radius_, mass_, inertia_;
+  std::vector<int> type_;
+  std::vector<std::uint8_t> frozen_;
+};
+
+}  // namespace segrheo::dem

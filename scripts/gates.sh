@@ -1,0 +1,225 @@
+#!/usr/bin/env bash
+# segrheo quality gates, one subcommand each; .ci/run calls them after the ordinary tests.
+#
+#   scripts/gates.sh format          clang-format-14 would change no tracked *.cpp / *.hpp
+#   scripts/gates.sh werror          build with warnings as errors (build-werror/), run ctest
+#   scripts/gates.sh sanitize        build with ASan + UBSan (build-asan/), run ctest; any
+#                                    sanitizer report, even from a child process, fails
+#   scripts/gates.sh fuzz [SECONDS]  build the libFuzzer target (build-fuzz/), replay
+#                                    fuzz/regressions/ and fuzz/corpus/, then fuzz for SECONDS
+#                                    (default 60); a crash, leak, timeout or OOM fails and its
+#                                    input is saved into fuzz/regressions/
+#   scripts/gates.sh all [SECONDS]   all four in that order; runs every gate, fails if any failed
+#
+# Each gate prints its wall time. Tools: scripts/setup.sh --dev installs them.
+# Environment:
+#   SEGRHEO_JOBS         parallel build jobs (default 2: the machines have 2 cores)
+#   SEGRHEO_WCONVERSION  0 drops -Wconversion from the werror build (default 1)
+#   SEGRHEO_WERROR_CXX   compiler of the werror build (default: CMake's choice, g++)
+#   SEGRHEO_SANITIZE_CXX compiler of the sanitize build (default clang++-14, else g++)
+#   CLANG_FORMAT         clang-format binary (default clang-format-14)
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+JOBS="${SEGRHEO_JOBS:-2}"
+
+log() { printf '%s\n' "gates: $*" >&2; }
+die() {
+  log "$*"
+  exit 1
+}
+have() { command -v "$1" >/dev/null 2>&1; }
+
+# Runs "$@" in a subshell and prints how long it took, keeping its exit status. The gates do not
+# rely on `set -e` (bash ignores it inside `gate || ...`, as in `all`): each step checks itself.
+timed() {
+  local name="$1" start status
+  shift
+  start=$(date +%s)
+  log "== $name"
+  set +e
+  (
+    set -e
+    "$@"
+  )
+  status=$?
+  set -e
+  local took=$(($(date +%s) - start))
+  if [[ $status -eq 0 ]]; then
+    log "== $name: passed in ${took} s"
+  else
+    log "== $name: FAILED (status $status) after ${took} s"
+  fi
+  return "$status"
+}
+
+configure_and_build() {  # dir, then cmake arguments; BUILD_TARGET limits the build
+  local dir="$1"
+  shift
+  mkdir -p "$dir"
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "$@" >"$dir/configure.log" 2>&1 ||
+    {
+      cat "$dir/configure.log" >&2
+      die "cmake configure of $dir failed"
+    }
+  cmake --build "$dir" -j "$JOBS" ${BUILD_TARGET:+--target "$BUILD_TARGET"} ||
+    die "build of $dir failed"
+}
+
+# --- format ---------------------------------------------------------------------------------
+gate_format() {
+  local cf="${CLANG_FORMAT:-clang-format-14}"
+  have "$cf" || die "$cf not found (scripts/setup.sh --dev)"
+  local files=() bad=() f
+  mapfile -t files < <(git ls-files -- '*.cpp' '*.hpp')
+  [[ ${#files[@]} -gt 0 ]] || die "no tracked *.cpp / *.hpp files"
+  for f in "${files[@]}"; do
+    [[ -f "$f" ]] || continue  # deleted in the work tree
+    if ! "$cf" --style=file --dry-run -Werror "$f" >/dev/null 2>&1; then bad+=("$f"); fi
+  done
+  if [[ ${#bad[@]} -gt 0 ]]; then
+    log "clang-format would change ${#bad[@]} of ${#files[@]} tracked files:"
+    printf '  %s\n' "${bad[@]}" >&2
+    log "see the changes with: $cf --style=file --dry-run FILE; apply with: $cf -i FILE"
+    return 1
+  fi
+  log "all ${#files[@]} tracked *.cpp / *.hpp files are formatted"
+}
+
+# --- werror ---------------------------------------------------------------------------------
+# -Wall -Wextra -Wpedantic -Wshadow come from the segrheo_warnings target; SEGRHEO_WERROR=ON
+# adds -Werror; -Wconversion is added here (the code is clean of it with g++ 12 and clang 14;
+# SEGRHEO_WCONVERSION=0 turns it off).
+gate_werror() {
+  local dir="$ROOT/build-werror" args=(-DSEGRHEO_WERROR=ON -DCMAKE_BUILD_TYPE=Release)
+  [[ -n "${SEGRHEO_WERROR_CXX:-}" ]] && args+=(-DCMAKE_CXX_COMPILER="$SEGRHEO_WERROR_CXX")
+  if [[ "${SEGRHEO_WCONVERSION:-1}" == 1 ]]; then
+    args+=("-DCMAKE_CXX_FLAGS=-Wconversion")
+  else
+    args+=("-DCMAKE_CXX_FLAGS=")
+  fi
+  configure_and_build "$dir" "${args[@]}" || return 1
+  ctest --test-dir "$dir" --output-on-failure -j "$JOBS"
+}
+
+# --- sanitize -------------------------------------------------------------------------------
+gate_sanitize() {
+  local dir="$ROOT/build-asan" cxx="${SEGRHEO_SANITIZE_CXX:-}"
+  if [[ -z "$cxx" ]]; then
+    if have clang++-14; then cxx="clang++-14"; else cxx="g++"; fi
+  fi
+  configure_and_build "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_WERROR=OFF || return 1
+
+  # Reports go to files as well as failing the process: a report from a child process (the CLI
+  # tests run the sanitized segrheo binary) whose exit status a test does not check still fails
+  # the gate. exitcode=86 keeps a report from passing for the CLI's own exit status 1.
+  local reports="$dir/sanitizer-reports"
+  rm -rf "$reports"
+  mkdir -p "$reports" || return 1
+  local status=0
+  ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:exitcode=86:log_path=$reports/report" \
+    UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=$reports/report" \
+    LSAN_OPTIONS="exitcode=86" \
+    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" || status=$?
+  if compgen -G "$reports/*" >/dev/null; then
+    log "sanitizer reports:"
+    local r
+    for r in "$reports"/*; do
+      printf -- '--- %s\n' "$r" >&2
+      cat "$r" >&2
+    done
+    return 1
+  fi
+  return "$status"
+}
+
+# --- fuzz -----------------------------------------------------------------------------------
+gate_fuzz() {
+  local seconds="${1:-60}"
+  [[ "$seconds" =~ ^[0-9]+$ ]] || die "fuzz: SECONDS must be a whole number, got '$seconds'"
+  have clang++-14 || die "clang++-14 not found (scripts/setup.sh --dev)"
+  local dir="$ROOT/build-fuzz"
+  BUILD_TARGET=case_loader_fuzzer configure_and_build "$dir" -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEGRHEO_BUILD_FUZZ=ON -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_BUILD_TESTS=OFF \
+    -DSEGRHEO_WERROR=OFF || return 1
+  local fuzzer="$dir/fuzz/case_loader_fuzzer"
+  [[ -x "$fuzzer" ]] || die "fuzz: $fuzzer was not built"
+
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  local common=(-timeout=5 -rss_limit_mb=2048 -max_len=16384)
+
+  # 1. Every saved input: the regressions and the seeds, each run once.
+  local inputs=() f
+  for f in fuzz/regressions/* fuzz/corpus/*; do
+    [[ -f "$f" && "$(basename "$f")" != README* ]] && inputs+=("$f")
+  done
+  log "replaying ${#inputs[@]} saved inputs (fuzz/regressions/, fuzz/corpus/)"
+  if ! "$fuzzer" "${common[@]}" "${inputs[@]}" >"$dir/replay.log" 2>&1; then
+    tail -n 60 "$dir/replay.log" >&2
+    log "FAIL: a saved input breaks the loader's contract (full log: $dir/replay.log)"
+    return 1
+  fi
+
+  # 2. The bounded run, on a scratch copy of the corpus so that the tree stays as it is.
+  local work
+  work="$(mktemp -d "${TMPDIR:-/tmp}/segrheo-fuzz.XXXXXX")"
+  mkdir -p "$work/corpus" "$work/artifacts" || return 1
+  cp fuzz/corpus/* "$work/corpus/" || return 1
+  log "fuzzing for ${seconds} s (scratch: $work)"
+  local status=0
+  timeout --signal=KILL $((seconds + 300)) \
+    "$fuzzer" "${common[@]}" -max_total_time="$seconds" -dict=fuzz/case.dict \
+    -artifact_prefix="$work/artifacts/" -print_final_stats=1 "$work/corpus" \
+    >"$work/fuzz.log" 2>&1 || status=$?
+  local execs
+  execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/fuzz.log" | tail -n 1)"
+  log "fuzz: ${execs:-?} executions in ${seconds} s, corpus $(find "$work/corpus" -type f | wc -l) inputs"
+  grep -E '^#[0-9]+[[:space:]]' "$work/fuzz.log" | tail -n 1 >&2 || true  # coverage reached
+
+  local found=()
+  for f in "$work"/artifacts/*; do [[ -f "$f" ]] && found+=("$f"); done
+  if [[ $status -ne 0 || ${#found[@]} -gt 0 ]]; then
+    tail -n 80 "$work/fuzz.log" >&2
+    mkdir -p fuzz/regressions
+    for f in "${found[@]}"; do cp "$f" fuzz/regressions/ || log "cannot copy $f"; done
+    log "FAIL: the fuzzer found a problem (exit status $status; full log: $work/fuzz.log)"
+    if [[ ${#found[@]} -gt 0 ]]; then
+      log "saved into fuzz/regressions/ (commit them with the fix; each is a regression test):"
+      for f in "${found[@]}"; do printf '  fuzz/regressions/%s\n' "$(basename "$f")" >&2; done
+      log "reproduce: $fuzzer fuzz/regressions/$(basename "${found[0]}")"
+    fi
+    return 1
+  fi
+  rm -rf "$work"
+}
+
+# --- all ------------------------------------------------------------------------------------
+gate_all() {
+  local failed=() g
+  for g in format werror sanitize; do timed "$g" "gate_$g" || failed+=("$g"); done
+  timed fuzz gate_fuzz "${1:-60}" || failed+=(fuzz)
+  if [[ ${#failed[@]} -gt 0 ]]; then
+    log "failed gates: ${failed[*]}"
+    return 1
+  fi
+  log "all gates passed"
+}
+
+case "${1:-}" in
+  format | werror | sanitize)
+    timed "$1" "gate_$1"
+    ;;
+  fuzz)
+    timed fuzz gate_fuzz "${2:-60}"
+    ;;
+  all)
+    timed all gate_all "${2:-60}"
+    ;;
+  *)
+    sed -n '2,13p' "$0" >&2
+    exit 64
+    ;;
+esac

@@ -1,0 +1,27 @@
+# The embedded DEM engine (issue 4): particles, contact law, neighbour search, integrator,
+# checkpoints. Its own library so that the continuum code does not depend on it.
+find_package(OpenMP)
+
+add_library(segrheo_dem
+  particle_store.cpp
+  box.cpp
+  spring_dashpot.cpp
+  hooke_history.cpp
+  cell_list.cpp
+  neighbour_list.cpp
+  contact_history.cpp
+  contact_forces.cpp
+  gravity.cpp
+  velocity_verlet.cpp
+  blow_up_error.cpp
+  simulation.cpp
+  checkpoint.cpp
+)
+add_library(segrheo::dem ALIAS segrheo_dem)
+target_include_directories(segrheo_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(segrheo_dem PRIVATE segrheo_warnings)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(segrheo_dem PUBLIC OpenMP::OpenMP_CXX)
+else()
+  message(WARNING "OpenMP not found: the DEM force loop runs on one thread")
+endif()

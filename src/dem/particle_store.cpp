@@ -1,0 +1,56 @@
+#include "segrheo/dem/particle_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "segrheo/dem/units.hpp"
+
+namespace segrheo::dem {
+
+std::size_t ParticleStore::add_sphere(const Vec3& position, double diameter, int type,
+                                      bool frozen) {
+  if (!(diameter > 0.0) || !std::isfinite(diameter)) {
+    throw std::invalid_argument("ParticleStore: diameter = " + std::to_string(diameter) +
+                                ". Violated constraint: diameter > 0");
+  }
+  const double mass = sphere_mass(diameter);
+  position_.push_back(position);
+  velocity_.push_back({});
+  angular_velocity_.push_back({});
+  force_.push_back({});
+  torque_.push_back({});
+  radius_.push_back(0.5 * diameter);
+  mass_.push_back(mass);
+  inertia_.push_back(sphere_inertia(mass, 0.5 * diameter));
+  type_.push_back(type);
+  frozen_.push_back(frozen ? 1 : 0);
+  return radius_.size() - 1;
+}
+
+void ParticleStore::set_mass(std::size_t i, double mass) {
+  if (!(mass > 0.0) || !std::isfinite(mass)) {
+    throw std::invalid_argument("ParticleStore: mass = " + std::to_string(mass) +
+                                ". Violated constraint: mass > 0");
+  }
+  mass_.at(i) = mass;
+  inertia_[i] = sphere_inertia(mass, radius_[i]);
+}
+
+void ParticleStore::set_frozen(std::size_t i, bool frozen) { frozen_.at(i) = frozen ? 1 : 0; }
+
+void ParticleStore::clear_forces() {
+  std::fill(force_.begin(), force_.end(), Vec3{});
+  std::fill(torque_.begin(), torque_.end(), Vec3{});
+}
+
+double ParticleStore::max_radius() const {
+  return radius_.empty() ? 0.0 : *std::max_element(radius_.begin(), radius_.end());
+}
+
+std::size_t ParticleStore::mobile_count() const {
+  return static_cast<std::size_t>(std::count(frozen_.begin(), frozen_.end(), std::uint8_t{0}));
+}
+
+}  // namespace segrheo::dem
