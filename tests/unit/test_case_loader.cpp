@@ -1064,6 +1064,8 @@ TEST(CaseLoader, MoreThanOneYamlDocumentIsAnError) {
   const std::string t = kBase + "---\nmixture: {size_ratio: 2}\n";
   const auto issues = issues_of(t);
   ASSERT_EQ(issues.size(), 1u) << describe(issues);
-  EXPECT_TRUE(contains(issues[0].message, "2 YAML documents")) << issues[0].message;
-  EXPECT_EQ(issues[0].line, line_number(t, "---") + 1);
+  EXPECT_TRUE(contains(issues[0].message, "second YAML document")) << issues[0].message;
+  EXPECT_EQ(issues[0].line, line_number(t, "---"));
+  // A leading --- (and directives, comments) before the only document is fine.
+  (void)load_ok("%YAML 1.2\n# comment\n---\n" + kBase);
 }
