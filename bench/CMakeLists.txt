@@ -1,0 +1,21 @@
+# Benchmarks (not part of CI): configure with -DSEGRHEO_BUILD_BENCH=ON; bench/run.sh runs them
+# all and regenerates bench/results/.
+add_library(segrheo_bench_common STATIC bench_common.cpp)
+target_link_libraries(segrheo_bench_common PUBLIC segrheo::segrheo PRIVATE yaml-cpp
+                                                  segrheo_warnings)
+target_compile_definitions(segrheo_bench_common PUBLIC SEGRHEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_work_precision work_precision.cpp)
+target_link_libraries(bench_work_precision PRIVATE segrheo_bench_common yaml-cpp segrheo_warnings)
+
+add_executable(bench_stability stability.cpp)
+target_link_libraries(bench_stability PRIVATE segrheo_bench_common yaml-cpp segrheo_warnings)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_transient transient_microbench.cpp)
+  target_link_libraries(bench_transient PRIVATE segrheo_bench_common benchmark::benchmark
+                                                segrheo_warnings)
+else()
+  message(STATUS "Google Benchmark not found: bench_transient is not built")
+endif()

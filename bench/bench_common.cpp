@@ -1,0 +1,173 @@
+#include "bench_common.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include "segrheo/io/case_loader.hpp"
+
+namespace bench {
+
+std::string fig2a_label() { return "cases/fig2a_quadratic.yaml"; }
+
+std::string fig2a_path() { return std::string(SEGRHEO_SOURCE_DIR) + "/" + fig2a_label(); }
+
+segrheo::Case fig2a_case(const TransientSettings& s, double b) {
+  const std::string path = fig2a_path();
+  YAML::Node root = YAML::LoadFile(path);
+  YAML::Node solver;
+  solver["method"] = "transient";
+  solver["cells"] = s.cells;
+  solver["grid"] = s.grid;
+  if (s.grid == "clustered") solver["stretching"] = s.stretching;
+  solver["scheme"] = s.scheme;
+  solver["rtol"] = s.rtol;
+  solver["atol"] = s.atol;
+  solver["steady_tolerance"] = s.steady_tolerance;
+  root["solver"] = solver;
+  YAML::Node initial;
+  initial["composition"] = "well_mixed";
+  root["initial"] = initial;
+  if (b > 0.0) root["diffusion"]["b"] = b;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << root;
+  return segrheo::load_case_text(out.c_str(), path + " (transient settings of bench/)").value;
+}
+
+std::string results_dir() { return std::string(SEGRHEO_SOURCE_DIR) + "/bench/results"; }
+
+std::string quick_output_dir() {
+  const auto dir = std::filesystem::temp_directory_path() / "segrheo-bench-quick";
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+std::string format(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  va_list copy;
+  va_copy(copy, args);
+  const int n = std::vsnprintf(nullptr, 0, fmt, copy);
+  va_end(copy);
+  std::string s(static_cast<std::size_t>(std::max(n, 0)) + 1, '\0');
+  std::vsnprintf(s.data(), s.size(), fmt, args);
+  va_end(args);
+  s.resize(static_cast<std::size_t>(std::max(n, 0)));
+  return s;
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string cmd;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0) cmd += ' ';
+    cmd += argv[i];
+  }
+  return cmd;
+}
+
+double summary_or_nan(const segrheo::SolverResult& r, const std::string& key) {
+  for (const auto& item : r.summary)
+    if (item.key == key) return item.value;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
+// First line of the output of a shell command, "" on failure.
+std::string first_line_of(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return "";
+  char buffer[256] = "";
+  const bool got = std::fgets(buffer, sizeof buffer, pipe) != nullptr;
+  pclose(pipe);
+  std::string line = got ? buffer : "";
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return line;
+}
+
+std::string source_revision() {
+  const std::string git = "git -C '" + std::string(SEGRHEO_SOURCE_DIR) + "' ";
+  const std::string commit = first_line_of(git + "rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty()) return "unknown (not a git checkout)";
+  const std::string dirty =
+      first_line_of(git + "status --porcelain --untracked-files=no 2>/dev/null");
+  return "git commit " + commit + (dirty.empty() ? "" : " with uncommitted changes");
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) {
+        auto start = line.find_first_not_of(' ', colon + 1);
+        return start == std::string::npos ? "" : line.substr(start);
+      }
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::string provenance_header(int argc, char** argv) {
+  char date[64] = "";
+  const std::time_t t = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  utsname u{};
+  const std::string machine = uname(&u) == 0 ? u.machine : "unknown";
+  std::string out;
+  out += "# command: " + command_line(argc, argv) + "\n";
+  out += "# regenerate all results: bench/run.sh (from the repository root)\n";
+  out += std::string("# date: ") + date + "\n";
+  out += "# source: " + source_revision() + "\n";
+  out += format("# machine: nproc %ld, %s, %s\n", sysconf(_SC_NPROCESSORS_ONLN), machine.c_str(),
+                cpu_model().c_str());
+  out += load_average_line("start");
+  return out;
+}
+
+std::string load_average_line(const std::string& when) {
+  double load[3] = {0.0, 0.0, 0.0};
+  if (getloadavg(load, 3) != 3) return "";
+  return format("# load average at %s: %.2f %.2f %.2f (1, 5, 15 min)\n", when.c_str(), load[0],
+                load[1], load[2]);
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  std::ofstream out(p);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace bench
