@@ -97,7 +97,8 @@ void CellList::bin_class(Grid& grid, int class_index, const ParticleStore& parti
       // thrown far away cannot make the grid huge.
       const double extent = hi[ua] - lo[ua];
       const double wanted = std::floor(extent / cutoff) + 1.0;
-      const int cells = static_cast<int>(std::min(wanted, static_cast<double>(std::max(members, 1))));
+      const int cells =
+          static_cast<int>(std::min(wanted, static_cast<double>(std::max(members, 1))));
       grid.cells[ua] = std::max(cells, 1);
       grid.size[ua] = grid.cells[ua] > 1 ? std::max(cutoff, extent / (grid.cells[ua] - 1)) : cutoff;
       grid.origin[ua] = lo[ua];
@@ -121,7 +122,8 @@ void CellList::bin_class(Grid& grid, int class_index, const ParticleStore& parti
     ++grid.cell_start[static_cast<std::size_t>(cell) + 1];
   }
   for (int c = 0; c < total; ++c) {
-    grid.cell_start[static_cast<std::size_t>(c) + 1] += grid.cell_start[static_cast<std::size_t>(c)];
+    grid.cell_start[static_cast<std::size_t>(c) + 1] +=
+        grid.cell_start[static_cast<std::size_t>(c)];
   }
   std::vector<int> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -168,8 +170,8 @@ void CellList::build_half_list(const ParticleStore& particles, const Box& box, d
       const double cutoff = class_radius + grid.max_radius + skin;
       for (int a = 0; a < 3; ++a) {
         const auto ua = static_cast<std::size_t>(a);
-        const int c = cell_coordinate(xi[a], grid.origin[ua], grid.size[ua], grid.cells[ua],
-                                      box.periodic(a));
+        const int c =
+            cell_coordinate(xi[a], grid.origin[ua], grid.size[ua], grid.cells[ua], box.periodic(a));
         const int reach = static_cast<int>(std::ceil(cutoff / grid.size[ua]));
         axis_stencil(c, reach, grid.cells[ua], box.periodic(a), stencil_[ua]);
       }
@@ -177,7 +179,7 @@ void CellList::build_half_list(const ParticleStore& particles, const Box& box, d
         for (int cy : stencil_[1]) {
           const int base = (cx * grid.cells[1] + cy) * grid.cells[2];
           for (int cz : stencil_[2]) {
-            const auto cell = static_cast<std::size_t>(base + cz);
+            const auto cell = static_cast<std::size_t>(base) + static_cast<std::size_t>(cz);
             const auto begin = static_cast<std::size_t>(grid.cell_start[cell]);
             const auto end = static_cast<std::size_t>(grid.cell_start[cell + 1]);
             for (std::size_t k = begin; k < end; ++k) {

@@ -1,5 +1,6 @@
 #include "segrheo/dem/checkpoint.hpp"
 
+#include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -67,8 +68,12 @@ class Reader {
   std::istream& in_;
 };
 
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
 void require_same(double saved, double given, const char* name) {
-  if (std::memcmp(&saved, &given, sizeof(double)) != 0) {
+  if (!same_bits(saved, given)) {
     char buffer[160];
     std::snprintf(buffer, sizeof buffer, "%s = %.17g in the checkpoint but %.17g in the settings",
                   name, saved, given);
@@ -163,7 +168,7 @@ Simulation CheckpointReader::read(std::istream& in, const SimulationSettings& se
   for (std::size_t i = 0; i < n; ++i) {
     particles.add_sphere(position[i], 2.0 * radius[i], type[i], frozen[i] != 0);
     particles.set_mass(i, mass[i]);
-    if (std::memcmp(&particles.inertia()[i], &inertia[i], sizeof(double)) != 0) {
+    if (!same_bits(particles.inertia()[i], inertia[i])) {
       Reader::fail("inconsistent moment of inertia of particle " + std::to_string(i));
     }
     particles.velocity()[i] = velocity[i];
@@ -185,8 +190,7 @@ Simulation CheckpointReader::read(std::istream& in, const SimulationSettings& se
 
   Simulation simulation(std::move(particles), box, settings, Simulation::Restored{});
   try {
-    simulation.list_.restore(std::move(offsets), std::move(partners), std::move(reference),
-                             builds);
+    simulation.list_.restore(std::move(offsets), std::move(partners), std::move(reference), builds);
     simulation.history_.restore(simulation.list_, std::move(shear));
   } catch (const std::invalid_argument& e) {
     Reader::fail(e.what());

@@ -45,19 +45,26 @@ void ContactForces::set_threads(int threads) {
 }
 
 OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
-                                      const NeighbourList& list, ContactHistory& history,
-                                      double dt, bool update_history, std::size_t row_begin,
+                                      const NeighbourList& list, ContactHistory& history, double dt,
+                                      bool update_history, std::size_t row_begin,
                                       std::size_t row_end, Vec3* force, Vec3* torque) const {
+  // Local copies: the force arrays are written through plain pointers, which could otherwise
+  // alias the law's and the box's members and force the compiler to reload them every pair.
+  const HookeHistory law = law_;
+  const Box local_box = box;
   const Vec3* position = particles.position().data();
   const Vec3* velocity = particles.velocity().data();
   const Vec3* omega = particles.angular_velocity().data();
   const double* radius = particles.radius().data();
-  const double* mass = particles.mass().data();
-  const std::uint8_t* frozen = particles.frozen().data();
+  const double* inverse_mass = particles.inverse_mass().data();
   const int* offsets = list.offsets().data();
   const int* partners = list.partners().data();
   Vec3* shear = history.shear().data();
 
+  constexpr std::size_t kChunk = 32;
+  Vec3 separation[kChunk];
+  double distance2[kChunk];
+  std::size_t entry[kChunk];
   OverlapReport report;
   for (std::size_t i = row_begin; i < row_end; ++i) {
     const auto k_begin = static_cast<std::size_t>(offsets[i]);
@@ -67,36 +74,52 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
     const Vec3 vi = velocity[i];
     const Vec3 wi = omega[i];
     const double ri = radius[i];
-    const double mi = mass[i];
-    const bool frozen_i = frozen[i] != 0;
+    const double inv_mi = inverse_mass[i];
     Vec3 fi{}, ti{};
-    for (std::size_t k = k_begin; k < k_end; ++k) {
-      const auto j = static_cast<std::size_t>(partners[k]);
-      const Vec3 d = box.minimum_image(xi - position[j]);
-      const double rsq = norm2(d);
-      const double rj = radius[j];
-      const double radius_sum = ri + rj;
-      if (rsq >= radius_sum * radius_sum) {
-        shear[k] = Vec3{};  // contact lost (or never made): the spring starts afresh next time
-        continue;
+    // Two passes over each chunk of the row. Most listed pairs are not touching (the skin), and
+    // which ones are is unpredictable: a branch on it mispredicts often. The first pass finds the
+    // touching entries without branching (their separations go to a small buffer, the history of
+    // the others is zeroed by multiplying it by 0); the second does the contacts.
+    for (std::size_t chunk = k_begin; chunk < k_end; chunk += kChunk) {
+      const std::size_t chunk_end = std::min(k_end, chunk + kChunk);
+      std::size_t touching = 0;
+      for (std::size_t k = chunk; k < chunk_end; ++k) {
+        const auto j = static_cast<std::size_t>(partners[k]);
+        const Vec3 d = local_box.minimum_image(xi - position[j]);
+        const double rsq = norm2(d);
+        const double radius_sum = ri + radius[j];
+        const bool touches = rsq < radius_sum * radius_sum;
+        // A lost contact (or one never made) starts afresh next time: s = 0.
+        shear[k] *= touches ? 1.0 : 0.0;
+        separation[touching] = d;
+        distance2[touching] = rsq;
+        entry[touching] = k;
+        touching += touches ? 1 : 0;
       }
-      const double mj = mass[j];
-      // Reduced mass; against a frozen grain the mobile grain's own mass (as in LAMMPS).
-      const double m_eff = frozen_i ? mj : (frozen[j] != 0 ? mi : mi * mj / (mi + mj));
-      const PairForce pf = law_.evaluate(d, rsq, radius_sum, vi - velocity[j],
-                                         ri * wi + rj * omega[j], m_eff, dt, update_history,
-                                         shear[k]);
-      fi += pf.force;
-      force[j] -= pf.force;
-      ti -= ri * pf.n_cross_ft;
-      torque[j] -= rj * pf.n_cross_ft;
-      ++report.contacts;
-      const double fraction = pf.overlap / radius_sum;
-      if (fraction > report.deepest) {
-        report.deepest = fraction;
-        report.i = static_cast<int>(i);
-        report.j = static_cast<int>(j);
+      for (std::size_t c = 0; c < touching; ++c) {
+        const std::size_t k = entry[c];
+        const auto j = static_cast<std::size_t>(partners[k]);
+        const double rj = radius[j];
+        const double radius_sum = ri + rj;
+        // Reduced mass; against a frozen grain (mobility 0) the mobile grain's own mass (LAMMPS).
+        // Two frozen grains are never listed, unless one was frozen since the last build.
+        const double mobility = inv_mi + inverse_mass[j];
+        if (mobility == 0.0) continue;
+        const double m_eff = 1.0 / mobility;
+        const PairForce pf =
+            law.evaluate(separation[c], distance2[c], radius_sum, vi - velocity[j],
+                         ri * wi + rj * omega[j], m_eff, dt, update_history, shear[k]);
+        fi += pf.force;
+        force[j] -= pf.force;
+        ti -= ri * pf.n_cross_ft;
+        torque[j] -= rj * pf.n_cross_ft;
+        if (pf.overlap > report.deepest * radius_sum) {  // a division only for a new deepest
+          report.deepest = pf.overlap / radius_sum;
+          report.i = static_cast<int>(i);
+          report.j = static_cast<int>(j);
+        }
       }
+      report.contacts += static_cast<int>(touching);
     }
     force[i] += fi;
     torque[i] += ti;
@@ -113,6 +136,7 @@ OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
   Vec3* force = particles.force().data();
   Vec3* torque = particles.torque().data();
   const std::size_t n = particles.size();
+  threads_used_ = 1;
   if (threads_ == 1 || list.pairs() == 0) {
     return add_rows(particles, box, list, history, dt, update_history, 0, n, force, torque);
   }
@@ -124,10 +148,11 @@ OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
   int used = 1;
 #pragma omp parallel num_threads(threads_)
   {
+    // Two synchronisations a step besides the fork: the barrier before the reduction, and the
+    // join (a loaded machine makes each one expensive: see tests/dem/CMakeLists.txt).
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
-#pragma omp single
-    used = nt;
+    if (t == 0) used = nt;
     const std::size_t begin = block_start(list, t, nt);
     const std::size_t end = t + 1 == nt ? n : block_start(list, t + 1, nt);
     Vec3* f = force;
@@ -144,7 +169,7 @@ OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
         add_rows(particles, box, list, history, dt, update_history, begin, end, f, tq);
 #pragma omp barrier
     // Reduction into the store, grain by grain, adding the buffers in thread order.
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
       for (int b = 1; b < nt; ++b) {
         force[i] += force_buffers_[static_cast<std::size_t>(b - 1)][i];
@@ -152,6 +177,7 @@ OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
       }
     }
   }
+  threads_used_ = used;
   OverlapReport total;
   for (int t = 0; t < used; ++t) total = deeper(total, reports[static_cast<std::size_t>(t)]);
   return total;

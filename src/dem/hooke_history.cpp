@@ -21,7 +21,7 @@ HookeHistoryParameters HookeHistoryParameters::lammps(double k_n, double gamma_n
                                                       double mu) {
   HookeHistoryParameters p;
   p.k_n = k_n;
-  p.damping = DampingConvention::lammps;
+  p.damping = DampingMode::lammps_convention;
   p.gamma_n = gamma_n;
   p.gamma_t = gamma_t;
   p.friction = mu;
@@ -32,8 +32,9 @@ HookeHistory::HookeHistory(const HookeHistoryParameters& parameters)
     : parameters_(parameters),
       k_n_(parameters.k_n),
       k_t_(parameters.k_t_over_k_n * parameters.k_n),
+      inverse_k_t_(1.0 / k_t_),
       mu_(parameters.friction),
-      fixed_restitution_(parameters.damping == DampingConvention::fixed_restitution),
+      fixed_restitution_(parameters.damping == DampingMode::fixed_restitution),
       damping_per_sqrt_mass_(0.0),
       gamma_t_ratio_(0.0),
       gamma_n_(0.0),

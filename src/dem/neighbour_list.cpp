@@ -14,10 +14,11 @@ NeighbourList::NeighbourList(double skin) : skin_(skin) {
   }
 }
 
-void NeighbourList::build(const ParticleStore& particles, const Box& box, CellList& cells) {
+void NeighbourList::build(const ParticleStore& particles, const Box& box, CellList& cells,
+                          const NeighbourList* previous) {
   cells.build_half_list(particles, box, skin_, offsets_, partners_);
   reference_.assign(particles.position().begin(), particles.position().end());
-  ++builds_;
+  builds_ = (previous != nullptr ? previous->builds_ : builds_) + 1;
 }
 
 bool NeighbourList::needs_rebuild(std::span<const Vec3> positions) const {

@@ -24,9 +24,17 @@ std::size_t ParticleStore::add_sphere(const Vec3& position, double diameter, int
   radius_.push_back(0.5 * diameter);
   mass_.push_back(mass);
   inertia_.push_back(sphere_inertia(mass, 0.5 * diameter));
+  inverse_mass_.push_back(0.0);
+  inverse_inertia_.push_back(0.0);
   type_.push_back(type);
   frozen_.push_back(frozen ? 1 : 0);
+  update_mobility(radius_.size() - 1);
   return radius_.size() - 1;
+}
+
+void ParticleStore::update_mobility(std::size_t i) {
+  inverse_mass_[i] = frozen_[i] != 0 ? 0.0 : 1.0 / mass_[i];
+  inverse_inertia_[i] = frozen_[i] != 0 ? 0.0 : 1.0 / inertia_[i];
 }
 
 void ParticleStore::set_mass(std::size_t i, double mass) {
@@ -36,9 +44,13 @@ void ParticleStore::set_mass(std::size_t i, double mass) {
   }
   mass_.at(i) = mass;
   inertia_[i] = sphere_inertia(mass, radius_[i]);
+  update_mobility(i);
 }
 
-void ParticleStore::set_frozen(std::size_t i, bool frozen) { frozen_.at(i) = frozen ? 1 : 0; }
+void ParticleStore::set_frozen(std::size_t i, bool frozen) {
+  frozen_.at(i) = frozen ? 1 : 0;
+  update_mobility(i);
+}
 
 void ParticleStore::clear_forces() {
   std::fill(force_.begin(), force_.end(), Vec3{});

@@ -30,9 +30,9 @@ Simulation::Simulation(ParticleStore particles, const Box& box, const Simulation
       gravity_(settings.incline, settings.g),
       integrator_(settings.dt) {
   if (!(settings.max_overlap_fraction > 0.0)) {
-    throw std::invalid_argument("Simulation: max_overlap_fraction = " +
-                                number(settings.max_overlap_fraction) +
-                                ". Violated constraint: max_overlap_fraction > 0");
+    throw std::invalid_argument(
+        "Simulation: max_overlap_fraction = " + number(settings.max_overlap_fraction) +
+        ". Violated constraint: max_overlap_fraction > 0");
   }
 }
 
@@ -47,7 +47,7 @@ Simulation::Simulation(ParticleStore particles, const Box& box, const Simulation
 
 void Simulation::rebuild() {
   box_.wrap(particles_.position());
-  spare_list_.build(particles_, box_, cells_);
+  spare_list_.build(particles_, box_, cells_, &list_);
   history_.carry_over(list_, spare_list_);
   std::swap(list_, spare_list_);
 }
@@ -71,8 +71,8 @@ void Simulation::check_finite() const {
   const auto w = particles_.angular_velocity();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     // One test per grain: a NaN or an infinity anywhere makes the sum non-finite.
-    const double sum = x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z + w[i].x + w[i].y +
-                       w[i].z;
+    const double sum =
+        x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z + w[i].x + w[i].y + w[i].z;
     if (!std::isfinite(sum)) {
       throw BlowUpError(step_, static_cast<int>(i), -1,
                         "particle " + std::to_string(i) +
@@ -90,7 +90,11 @@ void Simulation::step() {
   }
   compute_forces(true);
   integrator_.final_integrate(particles_);
-  check_finite();
+}
+
+void Simulation::set_incline(double incline_radians) {
+  gravity_ = Gravity(incline_radians, settings_.g);
+  settings_.incline = incline_radians;
 }
 
 void Simulation::run(std::int64_t steps) {

@@ -20,13 +20,13 @@ void VelocityVerlet::initial_integrate(ParticleStore& particles) const {
   const auto w = particles.angular_velocity();
   const auto f = particles.force();
   const auto t = particles.torque();
-  const auto m = particles.mass();
-  const auto inertia = particles.inertia();
+  const auto inv_m = particles.inverse_mass();
+  const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (frozen[i] != 0) continue;
-    v[i] += (half / m[i]) * f[i];
-    w[i] += (half / inertia[i]) * t[i];
+    v[i] += (half * inv_m[i]) * f[i];
+    w[i] += (half * inv_inertia[i]) * t[i];
     x[i] += dt_ * v[i];
   }
 }
@@ -37,13 +37,13 @@ void VelocityVerlet::final_integrate(ParticleStore& particles) const {
   const auto w = particles.angular_velocity();
   const auto f = particles.force();
   const auto t = particles.torque();
-  const auto m = particles.mass();
-  const auto inertia = particles.inertia();
+  const auto inv_m = particles.inverse_mass();
+  const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (frozen[i] != 0) continue;
-    v[i] += (half / m[i]) * f[i];
-    w[i] += (half / inertia[i]) * t[i];
+    v[i] += (half * inv_m[i]) * f[i];
+    w[i] += (half * inv_inertia[i]) * t[i];
   }
 }
 

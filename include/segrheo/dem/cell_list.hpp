@@ -13,8 +13,8 @@
 // without visiting a cell twice when the grid is narrower than the stencil. Open axes: the grid
 // spans the class's extent at this build, and the stencil is clipped to it.
 //
-// The half list keeps pair (i, j) in row min(i, j) only, with each row sorted by partner id; pairs of
-// two frozen grains are left out (they never interact).
+// The half list keeps pair (i, j) in row min(i, j) only, with each row sorted by partner id; pairs
+// of two frozen grains are left out (they never interact).
 #pragma once
 
 #include <array>
@@ -53,7 +53,7 @@ class CellList {
 
   std::vector<int> class_of_;  // per grain
   std::vector<Grid> grids_;
-  std::vector<int> cell_of_;   // scratch: per grain, its cell in its own class's grid
+  std::vector<int> cell_of_;                 // scratch: per grain, its cell in its own class's grid
   std::array<std::vector<int>, 3> stencil_;  // scratch: cell indices along each axis
 };
 

@@ -1,5 +1,6 @@
 // Checkpoint: the whole state a DEM step depends on, in a binary file, so that a run split in
-// two with a checkpoint in between continues bit for bit like the uninterrupted run (on one thread).
+// two with a checkpoint in between continues bit for bit like the uninterrupted run (on one
+// thread).
 //
 // Saved: the step counter; dt, skin and incline (checked against the settings on reading, since a
 // different value would change the trajectory); the box; every grain's position, velocity, angular

@@ -27,7 +27,7 @@ struct OverlapReport {
   double deepest = 0.0;  // largest delta / (r_i + r_j) over the touching pairs (0 when none)
   int i = -1;            // the pair where it occurred
   int j = -1;
-  int contacts = 0;      // touching pairs
+  int contacts = 0;  // touching pairs
 };
 
 class ContactForces {
@@ -37,6 +37,8 @@ class ContactForces {
   // threads >= 1; more than one needs OpenMP (without it the loop runs on one thread).
   void set_threads(int threads);
   [[nodiscard]] int threads() const { return threads_; }
+  // Threads the last add() actually ran on (OpenMP may grant fewer than asked).
+  [[nodiscard]] int threads_used() const { return threads_used_; }
   [[nodiscard]] const HookeHistory& law() const { return law_; }
 
   // Adds every contact's force and torque to particles.force()/torque() and advances the history
@@ -53,6 +55,7 @@ class ContactForces {
 
   HookeHistory law_;
   int threads_;
+  int threads_used_ = 1;
   std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;  // threads 1..T-1
 };
 

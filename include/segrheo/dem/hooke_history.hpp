@@ -20,10 +20,10 @@
 //
 // The damping coefficients eta = m_eff gamma (force per velocity), with m_eff the reduced mass
 // (the mobile grain's mass when its partner is frozen):
-//   DampingConvention::fixed_restitution (default): gamma_n from (SD5) of spring_dashpot.hpp for
+//   DampingMode::fixed_restitution (default): gamma_n from (SD5) of spring_dashpot.hpp for
 //     the pair's m_eff, so that e_n is the same for S-S, S-L and L-L contacts and against the base;
 //     eta_n = C(e) sqrt(k_n m_eff); gamma_t = (gamma_t_over_gamma_n) gamma_n.
-//   DampingConvention::lammps: gamma_n, gamma_t fixed (1/time), eta = m_eff gamma, exactly as
+//   DampingMode::lammps_convention: gamma_n, gamma_t fixed (1/time), eta = m_eff gamma, exactly as
 //     gran/hooke/history does; e_n then depends on the pair's masses through (SD4).
 // k_t = 2/7 k_n (Silbert et al.) makes the tangential oscillation of a sticking contact between
 // spheres as fast as the normal one: the effective tangential mass is (2/7) m_eff.
@@ -35,17 +35,19 @@
 
 namespace segrheo::dem {
 
-enum class DampingConvention { fixed_restitution, lammps };
+enum class DampingMode { fixed_restitution, lammps_convention };
 
 struct HookeHistoryParameters {
-  double k_n = 2.0e5;                   // m_S g / d_S (Silbert et al. 2001; physics.md section 4)
-  double k_t_over_k_n = 2.0 / 7.0;      // Silbert et al. 2001
-  double friction = 0.5;                // mu, the Coulomb limit [paper]
-  DampingConvention damping = DampingConvention::fixed_restitution;
-  double restitution = 0.88;            // e_n of every pair (fixed_restitution) [paper]
-  double gamma_t_over_gamma_n = 0.5;    // fixed_restitution; 0.5 is gran/hooke/history's default
-  double gamma_n = 51.43;               // 1/time (lammps): e_n = 0.88 for two small grains, (SD5)
-  double gamma_t = 0.5 * 51.43;         // 1/time (lammps): gran/hooke/history's default gamma_n/2
+  double k_n = 2.0e5;               // m_S g / d_S (Silbert et al. 2001; physics.md section 4)
+  double k_t_over_k_n = 2.0 / 7.0;  // Silbert et al. 2001
+  double friction = 0.5;            // mu, the Coulomb limit [paper]
+  DampingMode damping = DampingMode::fixed_restitution;
+  double restitution = 0.88;          // e_n of every pair (fixed_restitution) [paper]
+  double gamma_t_over_gamma_n = 0.5;  // fixed_restitution; 0.5 is gran/hooke/history's default
+  // lammps_convention only, 1/time: gamma_n = 51.43 gives e_n = 0.88 between two small grains by
+  // (SD5); gamma_t = gamma_n / 2 is gran/hooke/history's default.
+  double gamma_n = 51.43;
+  double gamma_t = 0.5 * 51.43;
   // LAMMPS projects s onto the tangent plane, which shortens it slightly as the contact rolls;
   // true rotates it instead (the projection rescaled to the old length).
   bool preserve_shear_magnitude = false;
@@ -110,7 +112,7 @@ class HookeHistory {
     if (f_t2 > f_max * f_max) {  // (HH5)
       if (shear_length2 != 0.0) {
         const double scale = f_max / std::sqrt(f_t2);
-        const Vec3 damping_part = (eta_t / k_t_) * v_t;
+        const Vec3 damping_part = (eta_t * inverse_k_t_) * v_t;
         shear = scale * (shear + damping_part) - damping_part;
         f_t *= scale;
       } else {
@@ -127,11 +129,11 @@ class HookeHistory {
 
  private:
   HookeHistoryParameters parameters_;
-  double k_n_, k_t_, mu_;
+  double k_n_, k_t_, inverse_k_t_, mu_;
   bool fixed_restitution_;
   double damping_per_sqrt_mass_;  // C(e) sqrt(k_n), so that eta_n = C sqrt(k_n m_eff) (SD5)
   double gamma_t_ratio_;          // gamma_t / gamma_n (fixed_restitution), else 0
-  double gamma_n_, gamma_t_;      // fixed rates (lammps), else 0
+  double gamma_n_, gamma_t_;      // fixed rates (lammps_convention), else 0
   bool preserve_magnitude_;
 };
 

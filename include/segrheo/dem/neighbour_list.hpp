@@ -24,8 +24,10 @@ class NeighbourList {
 
   [[nodiscard]] double skin() const { return skin_; }
 
-  // Positions must already be wrapped into the box along its periodic axes.
-  void build(const ParticleStore& particles, const Box& box, CellList& cells);
+  // Positions must already be wrapped into the box along its periodic axes. builds() counts on
+  // from `previous` when given (two lists that take turns keep one count).
+  void build(const ParticleStore& particles, const Box& box, CellList& cells,
+             const NeighbourList* previous = nullptr);
   [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions) const;
 
   [[nodiscard]] std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }

@@ -49,6 +49,11 @@ class ParticleStore {
   [[nodiscard]] std::span<const double> radius() const { return radius_; }
   [[nodiscard]] std::span<const double> mass() const { return mass_; }
   [[nodiscard]] std::span<const double> inertia() const { return inertia_; }
+  // Mobilities: 1/m and 1/I, or 0 for a frozen grain, which no force moves. With them the reduced
+  // mass of a contact is 1 / (1/m_i + 1/m_j), which against a frozen grain is the mobile grain's
+  // own mass (LAMMPS's convention), without a branch.
+  [[nodiscard]] std::span<const double> inverse_mass() const { return inverse_mass_; }
+  [[nodiscard]] std::span<const double> inverse_inertia() const { return inverse_inertia_; }
   [[nodiscard]] std::span<const int> type() const { return type_; }
   // 1 for a frozen grain, 0 otherwise (bytes rather than vector<bool> so that a span exists).
   [[nodiscard]] std::span<const std::uint8_t> frozen() const { return frozen_; }
@@ -58,7 +63,9 @@ class ParticleStore {
 
  private:
   std::vector<Vec3> position_, velocity_, angular_velocity_, force_, torque_;
-  std::vector<double> radius_, mass_, inertia_;
+  void update_mobility(std::size_t i);
+
+  std::vector<double> radius_, mass_, inertia_, inverse_mass_, inverse_inertia_;
   std::vector<int> type_;
   std::vector<std::uint8_t> frozen_;
 };

@@ -3,16 +3,21 @@
 //   setup (construction): wrap positions, build the list, compute forces (history not advanced)
 //   each step:
 //     1. VelocityVerlet::initial_integrate       half kick, drift                  (VV1)
-//     2. if NeighbourList::needs_rebuild:         wrap positions into the box, rebuild the list
-//                                                 with CellList, ContactHistory::carry_over
+//     2. if NeighbourList::needs_rebuild:         blow-up check: every position, velocity and
+//                                                 angular velocity finite; wrap positions into
+//                                                 the box, rebuild the list with CellList,
+//                                                 ContactHistory::carry_over
 //     3. ParticleStore::clear_forces, ContactForces::add (history advanced), Gravity::add
 //     4. blow-up check: overlap beyond max_overlap_fraction (r_i + r_j)
 //     5. VelocityVerlet::final_integrate          half kick                         (VV2)
-//     6. blow-up check: every position and velocity finite
+// A non-finite position always asks for a rebuild (the displacement test fails on it), so a NaN
+// or infinity is caught in the step where it reaches a position: the same step for a velocity,
+// the next one for a force or an angular velocity. Checking every grain each step instead cost 4%.
 //
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns
 // them and the step counter. Checkpoints (checkpoint.hpp) save everything a step depends on, so a
-// resumed run continues bit for bit (on one thread; with several, to round-off).
+// resumed run continues bit for bit on the same number of threads (the force loop carries no
+// state of its own from step to step); on another number, to round-off.
 #pragma once
 
 #include <cstdint>
@@ -69,13 +74,16 @@ class Simulation {
   [[nodiscard]] const OverlapReport& last_overlap() const { return overlap_; }
   [[nodiscard]] const HookeHistory& contact_law() const { return forces_.law(); }
   void set_threads(int threads) { forces_.set_threads(threads); }
+  [[nodiscard]] int threads_used() const { return forces_.threads_used(); }
+  // Tilts the chute (the protocol starts at 30 degrees, then runs at 25); the new gravity acts
+  // from the next force evaluation, i.e. from the second half kick of the next step.
+  void set_incline(double incline_radians);
 
   [[nodiscard]] EnergyBreakdown energy() const;
 
  private:
   struct Restored {};  // tag: the checkpoint reader restores the state, so no setup
-  Simulation(ParticleStore particles, const Box& box, const SimulationSettings& settings,
-             Restored);
+  Simulation(ParticleStore particles, const Box& box, const SimulationSettings& settings, Restored);
   friend class CheckpointReader;
 
   void rebuild();

@@ -6,7 +6,8 @@
 // for the overlap delta(t) = r_i + r_j - |x_i - x_j|. From delta(0) = 0, delta'(0) = v0 > 0 the
 // underdamped solution is
 //
-//   delta(t) = (v0 / omega) exp(-gamma t / 2) sin(omega t),  omega = sqrt(k/m_eff - gamma^2/4)  (SD2)
+//   delta(t) = (v0 / omega) exp(-gamma t / 2) sin(omega t),  omega = sqrt(k/m_eff - gamma^2/4)
+//   (SD2)
 //
 // The grains separate when delta returns to zero, at the contact time
 //
@@ -23,9 +24,10 @@
 //   gamma = -2 ln(e) sqrt(k / m_eff) / sqrt(pi^2 + ln^2 e)                                    (SD5)
 //
 // so a fixed e needs gamma proportional to m_eff^(-1/2): with one fixed gamma (LAMMPS), e drifts
-// with the pair's masses. Silbert et al., PRE 64, 051302 (2001) write the same law for equal grains;
-// their k_n = 2e5 with gamma_n = 50 gives, by (SD4) with m_eff = 1/2, e = 0.883. With (SD5),
-// omega = sqrt(k/m_eff) pi / sqrt(pi^2 + ln^2 e) and t_c = sqrt(m_eff/k) sqrt(pi^2 + ln^2 e).
+// with the pair's masses. Silbert et al., PRE 64, 051302 (2001) write the same law for equal
+// grains; their k_n = 2e5 with gamma_n = 50 gives, by (SD4) with m_eff = 1/2, e = 0.883. With
+// (SD5), omega = sqrt(k/m_eff) pi / sqrt(pi^2 + ln^2 e) and t_c = sqrt(m_eff/k) sqrt(pi^2 + ln^2
+// e).
 #pragma once
 
 namespace segrheo::dem {
