@@ -47,15 +47,15 @@ QuadratureResult tanh_sinh(const EndpointIntegrand& g, double a, double b, doubl
 
 double gauss_legendre(const std::function<double(double)>& g, double a, double b, int panels,
                       int n) {
-  static constexpr std::array<double, 2> x4{0.3399810435848563, 0.8611363115940526};
-  static constexpr std::array<double, 2> w4{0.6521451548625461, 0.3478548451374538};
-  static constexpr std::array<double, 4> x8{0.1834346424956498, 0.5255324099163290,
-                                            0.7966664774136267, 0.9602898564975363};
-  static constexpr std::array<double, 4> w8{0.3626837833783620, 0.3137066458778873,
-                                            0.2223810344533745, 0.1012285362903763};
+  static constexpr std::array<double, 2> kX4{0.3399810435848563, 0.8611363115940526};
+  static constexpr std::array<double, 2> kW4{0.6521451548625461, 0.3478548451374538};
+  static constexpr std::array<double, 4> kX8{0.1834346424956498, 0.5255324099163290,
+                                             0.7966664774136267, 0.9602898564975363};
+  static constexpr std::array<double, 4> kW8{0.3626837833783620, 0.3137066458778873,
+                                             0.2223810344533745, 0.1012285362903763};
   if (n != 4 && n != 8) throw std::invalid_argument("gauss_legendre: n must be 4 or 8");
-  const double* xs = n == 4 ? x4.data() : x8.data();
-  const double* ws = n == 4 ? w4.data() : w8.data();
+  const double* xs = n == 4 ? kX4.data() : kX8.data();
+  const double* ws = n == 4 ? kW4.data() : kW8.data();
   const double width = (b - a) / panels;
   double total = 0.0;
   for (int p = 0; p < panels; ++p) {

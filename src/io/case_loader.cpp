@@ -482,6 +482,10 @@ LoadedCase parse(const std::string& text, const std::string& source) {
       std::error_code ec;
       const auto absolute = std::filesystem::absolute(file, ec);
       c.initial.file = (ec ? file : absolute).lexically_normal().string();
+      if (transient && !std::filesystem::is_regular_file(c.initial.file, ec))
+        rd.issue(
+            "initial.file", line_of(sec["file"]),
+            "no such file: " + c.initial.file + " (relative paths are relative to the case file)");
     }
     const bool needs_file =
         c.initial.composition == "from_file" || c.initial.velocity == "from_file";

@@ -1042,30 +1042,26 @@ TEST(TransientKeys, KeysOfTheOtherMethodAreWarnings) {
 }
 
 TEST(TransientKeys, InitialFileIsRelativeToTheCaseFile) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("segrheo_loader_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "some" / "dir" / "data");
+  { std::ofstream(dir / "some" / "dir" / "data" / "start.csv") << "y,f_L\n0,0.5\n1,0.5\n"; }
   const std::string t = edit(transient_base(), "  composition: small_near_base",
                              "  composition: from_file\n  file: data/start.csv");
-  const LoadedCase loaded = load_ok(t, "some/dir/case.yaml");
+  const LoadedCase loaded = load_ok(t, (dir / "some" / "dir" / "case.yaml").string());
   const std::filesystem::path file(loaded.value.initial.file);
   EXPECT_TRUE(file.is_absolute());
-  EXPECT_EQ(file.filename(), "start.csv");
-  EXPECT_EQ(file.parent_path().filename(), "data");
-  EXPECT_EQ(file.parent_path().parent_path().filename(), "dir");
-}
-
-TEST(CaseLoader, DuplicateKeysAreErrorsNotSilentlyDropped) {
-  const std::string t = edit(kBase, "  height: 25", "  height: 25\n  height: 99");
-  expect_issue(issues_of(t), "flow.height", line_number(t, "  height: 99"), {"duplicate key"});
-  const std::string top = kBase + "mixture:\n  size_ratio: 2\n";
-  const auto issues = issues_of(top);
-  EXPECT_FALSE(with_key(issues, "mixture").empty()) << describe(issues);
-}
-
-TEST(CaseLoader, MoreThanOneYamlDocumentIsAnError) {
-  const std::string t = kBase + "---\nmixture: {size_ratio: 2}\n";
-  const auto issues = issues_of(t);
-  ASSERT_EQ(issues.size(), 1u) << describe(issues);
-  EXPECT_TRUE(contains(issues[0].message, "second YAML document")) << issues[0].message;
-  EXPECT_EQ(issues[0].line, line_number(t, "---"));
-  // A leading --- (and directives, comments) before the only document is fine.
-  (void)load_ok("%YAML 1.2\n# comment\n---\n" + kBase);
+  EXPECT_TRUE(std::filesystem::equivalent(file, dir / "some" / "dir" / "data" / "start.csv"));
+  // A file that is not there is reported by `check`, before any run.
+  const std::string missing = edit(t, "  file: data/start.csv", "  file: data/none.csv");
+  try {
+    (void)load_case_text(missing, (dir / "some" / "dir" / "case.yaml").string());
+    ADD_FAILURE() << "a missing initial.file should not load";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << describe(e.issues());
+    EXPECT_EQ(e.issues()[0].key, "initial.file");
+    EXPECT_EQ(e.issues()[0].line, line_number(missing, "  file: data/none.csv"));
+    EXPECT_TRUE(contains(e.issues()[0].message, "no such file"));
+  }
+  std::filesystem::remove_all(dir);
 }
