@@ -462,3 +462,17 @@ TEST_F(CliTest, TransientWithConstantAlphaIsRefusedWithAReason) {
   EXPECT_TRUE(contains(r.err, "'segregation.alpha'")) << r.err;
   EXPECT_TRUE(contains(r.err, "does not vanish at f = 1")) << r.err;
 }
+
+// Every shipped case runs and writes its files (issue: "segrheo run on every case succeeds").
+TEST_F(CliTest, EveryShippedCaseRuns) {
+  for (const auto& entry : fs::directory_iterator(kCases)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    const Result r =
+        segrheo("run " + quote(entry.path().string()) + " --out " + name + " --no-plot");
+    ASSERT_EQ(r.status, 0) << name << "\n" << shown(r);
+    EXPECT_TRUE(r.err.empty()) << name << ": " << r.err;
+    for (const char* f : {"profile.csv", "case.resolved.yaml", "summary.yaml"})
+      EXPECT_TRUE(fs::exists(work() / name / f)) << name << "/" << f;
+  }
+}
