@@ -16,6 +16,12 @@ add_library(segrheo_dem
   blow_up_error.cpp
   simulation.cpp
   checkpoint.cpp
+  bumpy_base.cpp
+  chute_scene.cpp
+  depth_profiles.cpp
+  least_squares_slope.cpp
+  trajectory_recorder.cpp
+  diffusivity.cpp
 )
 add_library(segrheo::dem ALIAS segrheo_dem)
 target_include_directories(segrheo_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)

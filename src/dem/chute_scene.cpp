@@ -1,0 +1,157 @@
+#include "segrheo/dem/chute_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+#include "segrheo/dem/box.hpp"
+
+namespace segrheo::dem {
+namespace {
+
+struct Site {
+  Vec3 x;
+  double d;
+  int type;
+};
+
+void validate(const ChuteSceneSettings& s) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(s.depth) || !positive(s.rest_fraction) || s.rest_fraction >= 0.74 ||
+      !positive(s.size_ratio) || !positive(s.intruder_ratio) || !positive(s.lattice_spacing) ||
+      s.lattice_spacing < 1.0 || !std::isfinite(s.jitter) || s.jitter < 0.0 ||
+      !std::isfinite(s.velocity_amplitude) || s.velocity_amplitude < 0.0 ||
+      !std::isfinite(s.large_fraction) || s.large_fraction < 0.0 || s.large_fraction >= 1.0 ||
+      !std::isfinite(s.incline_degrees)) {
+    throw std::invalid_argument("ChuteScene: depth, fractions, ratios or spacing out of range");
+  }
+  // The jitter must not close the gap between lattice neighbours.
+  if (2.0 * s.jitter >= (s.lattice_spacing - 1.0) * std::min(1.0, s.size_ratio)) {
+    throw std::invalid_argument("ChuteScene: jitter would let lattice neighbours overlap");
+  }
+  const double d_max = std::max({1.0, s.large_fraction > 0.0 ? s.size_ratio : 1.0,
+                                 s.intruder_heights.empty() ? 1.0 : s.intruder_ratio});
+  if (s.lx < 2.5 * d_max * s.lattice_spacing || s.lz < 2.5 * d_max * s.lattice_spacing) {
+    throw std::invalid_argument("ChuteScene: box too small for the largest grains");
+  }
+  for (const double h : s.intruder_heights) {
+    if (!std::isfinite(h) || h < 0.5 * s.intruder_ratio) {
+      throw std::invalid_argument("ChuteScene: an intruder would overlap the base");
+    }
+  }
+}
+
+// Lattice layer of grains of diameter d: n sites per row along x and along z.
+int sites_per_row(double length, double d, double spacing) {
+  return std::max(1, static_cast<int>(std::floor(length / (spacing * d))));
+}
+
+}  // namespace
+
+ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
+  validate(s);
+  std::mt19937_64 rng(s.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Box box = Box::chute(s.lx, s.lz);
+
+  BumpyBaseSettings base_settings = s.base;
+  base_settings.lx = s.lx;
+  base_settings.lz = s.lz;
+  base_settings.seed = s.seed;
+  base_settings.type = kBaseType;
+  ParticleStore particles;
+  append_particles(particles, make_bumpy_base(base_settings));
+  const double base_top = base_settings.thickness + 0.5 * base_settings.diameter;
+
+  // Grain counts from the depth at rest: volumes phi (1 - f_L) A h and phi f_L A h.
+  const double solid = s.rest_fraction * s.lx * s.lz * s.depth;
+  const double sphere = std::numbers::pi / 6.0;
+  const double r = s.size_ratio;
+  auto small_left = static_cast<long>(std::lround(solid * (1.0 - s.large_fraction) / sphere));
+  auto large_left = static_cast<long>(std::lround(solid * s.large_fraction / (sphere * r * r * r)));
+
+  // Layers, bottom up. A layer is all small or all large; large with probability equal to the
+  // large grains' share of the volume still to place, so the mixture is well mixed on average.
+  std::vector<Site> sites;
+  double y_cursor = base_top + 0.1;  // top of the previous layer
+  int layer = 0;
+  while (small_left > 0 || large_left > 0) {
+    const double v_small = static_cast<double>(small_left);
+    const double v_large = static_cast<double>(large_left) * r * r * r;
+    const bool large = u(rng) * (v_small + v_large) < v_large;
+    const double d = large ? r : 1.0;
+    const double spacing = s.lattice_spacing * d;
+    const int nx = sites_per_row(s.lx, d, s.lattice_spacing);
+    const int nz = sites_per_row(s.lz, d, s.lattice_spacing);
+    const double dx = s.lx / nx, dz = s.lz / nz;
+    const double shift = layer % 2 == 0 ? 0.5 : 0.0;
+    long& left = large ? large_left : small_left;
+    std::vector<Vec3> layer_sites;
+    for (int ix = 0; ix < nx; ++ix) {
+      for (int iz = 0; iz < nz; ++iz) {
+        layer_sites.push_back({(ix + shift) * dx, y_cursor + 0.5 * spacing, (iz + shift) * dz});
+      }
+    }
+    // A partial last layer takes a random subset of the sites.
+    std::shuffle(layer_sites.begin(), layer_sites.end(), rng);
+    const auto take = static_cast<std::size_t>(std::min<long>(left, std::ssize(layer_sites)));
+    for (std::size_t k = 0; k < take; ++k) {
+      sites.push_back({layer_sites[k], d, large ? kLargeType : kSmallType});
+    }
+    left -= static_cast<long>(take);
+    y_cursor += spacing;
+    ++layer;
+  }
+
+  // Intruders, spread in x (evenly) and z (golden-ratio sequence), at the given heights; lattice
+  // sites they would touch are removed.
+  std::vector<Vec3> intruder_positions;
+  const double d_i = s.intruder_ratio;
+  const std::size_t n_i = s.intruder_heights.size();
+  for (std::size_t k = 0; k < n_i; ++k) {
+    const double h = s.intruder_heights[k];
+    const double kk = static_cast<double>(k) + 0.5;
+    const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+    const Vec3 x{kk * s.lx / static_cast<double>(n_i), base_top + h,
+                 s.lz * (kk * golden - std::floor(kk * golden))};
+    for (const Vec3& other : intruder_positions) {
+      if (norm2(box.minimum_image(x - other)) < d_i * d_i * 1.05) {
+        throw std::invalid_argument("ChuteScene: two intruders overlap");
+      }
+    }
+    intruder_positions.push_back(x);
+  }
+  std::erase_if(sites, [&](const Site& site) {
+    for (const Vec3& x : intruder_positions) {
+      const double reach = 0.5 * (d_i + site.d) + 0.1;
+      if (norm2(box.minimum_image(site.x - x)) < reach * reach) return true;
+    }
+    return false;
+  });
+
+  const auto random_velocity = [&] {
+    const double a = 2.0 * s.velocity_amplitude;
+    return Vec3{a * (u(rng) - 0.5), a * (u(rng) - 0.5), a * (u(rng) - 0.5)};
+  };
+  for (const Site& site : sites) {
+    const Vec3 jitter{s.jitter * (2.0 * u(rng) - 1.0), s.jitter * (2.0 * u(rng) - 1.0),
+                      s.jitter * (2.0 * u(rng) - 1.0)};
+    const std::size_t i = particles.add_sphere(box.wrap(site.x + jitter), site.d, site.type);
+    particles.velocity()[i] = random_velocity();
+  }
+  std::vector<std::size_t> intruders;
+  for (const Vec3& x : intruder_positions) {
+    const std::size_t i = particles.add_sphere(box.wrap(x), d_i, kIntruderType);
+    particles.velocity()[i] = random_velocity();
+    intruders.push_back(i);
+  }
+
+  SimulationSettings settings = s.simulation;
+  settings.incline = s.incline_degrees * std::numbers::pi / 180.0;
+  return {Simulation(std::move(particles), box, settings), std::move(intruders), base_top};
+}
+
+}  // namespace segrheo::dem

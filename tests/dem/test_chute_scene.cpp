@@ -1,0 +1,133 @@
+// ChuteScene: base, layer of small grains (grain count from the depth at rest), mixture and
+// intruders placed without overlap, incline set; and the scene settles/flows without blowing up.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "segrheo/dem/chute_scene.hpp"
+
+namespace segrheo::dem {
+namespace {
+
+ChuteSceneSettings small_scene() {
+  ChuteSceneSettings s;
+  s.lx = 6.0;
+  s.lz = 6.0;
+  s.depth = 8.0;
+  s.seed = 5;
+  return s;
+}
+
+// The closest approach of two grain surfaces (negative: overlap), over all pairs.
+double smallest_gap(const Simulation& sim) {
+  const ParticleStore& p = sim.particles();
+  double gap = 1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      if (p.frozen()[i] != 0 && p.frozen()[j] != 0) continue;
+      const double r = norm(sim.box().minimum_image(p.position()[i] - p.position()[j]));
+      gap = std::min(gap, r - p.radius()[i] - p.radius()[j]);
+    }
+  }
+  return gap;
+}
+
+int count_type(const ParticleStore& p, int type) {
+  return static_cast<int>(std::count(p.type().begin(), p.type().end(), type));
+}
+
+TEST(ChuteScene, MonodisperseLayerHasTheGrainsOfItsDepthAtRestAndStartsWithoutOverlap) {
+  const ChuteSceneSettings s = small_scene();
+  ChuteSceneResult scene = make_chute_scene(s);
+  const ParticleStore& p = scene.simulation.particles();
+  const int small = count_type(p, kSmallType);
+  const int base = count_type(p, kBaseType);
+  // N_S = phi lx lz depth / (pi/6) = 0.6 * 288 / 0.5236 = 330.
+  const int expected =
+      static_cast<int>(std::lround(0.6 * 6.0 * 6.0 * 8.0 / (std::numbers::pi / 6.0)));
+  const double gap = smallest_gap(scene.simulation);
+  double v_max = 0.0;
+  for (const Vec3& v : p.velocity())
+    v_max = std::max({v_max, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  std::printf(
+      "chute scene 6 x 6 x 8: %d small + %d base grains, smallest surface gap %.3f d, "
+      "max velocity component %.3f\n",
+      small, base, gap, v_max);
+  EXPECT_EQ(small, expected);
+  EXPECT_EQ(base + small, static_cast<int>(p.size()));
+  EXPECT_EQ(p.mobile_count(), static_cast<std::size_t>(small));
+  EXPECT_GT(gap, 0.0);
+  EXPECT_LE(v_max, 0.25);
+  EXPECT_NEAR(scene.simulation.settings().incline, 25.0 * std::numbers::pi / 180.0, 1e-15);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type()[i] == kSmallType) {
+      EXPECT_GT(p.position()[i].y, scene.base_top);
+    }
+  }
+}
+
+TEST(ChuteScene, MixtureHasItsVolumeFractionAndIntrudersSitAtTheirHeights) {
+  ChuteSceneSettings s = small_scene();
+  s.lx = 8.0;
+  s.lz = 8.0;
+  s.large_fraction = 0.3;
+  s.size_ratio = 1.5;
+  s.intruder_heights = {3.0, 6.0};
+  s.intruder_ratio = 2.0;
+  ChuteSceneResult scene = make_chute_scene(s);
+  const ParticleStore& p = scene.simulation.particles();
+  const double small = count_type(p, kSmallType);
+  const double large = count_type(p, kLargeType);
+  const double volume_large = large * 1.5 * 1.5 * 1.5;
+  ASSERT_EQ(scene.intruders.size(), 2U);
+  const double gap = smallest_gap(scene.simulation);
+  std::printf(
+      "mixture 8 x 8 x 8, f_L = 0.3, r = 1.5, 2 intruders: %.0f small, %.0f large "
+      "(f_L = %.3f), smallest gap %.3f d\n",
+      small, large, volume_large / (volume_large + small), gap);
+  // Intruders remove a few small grains around them, so f_L comes out slightly high.
+  EXPECT_NEAR(volume_large / (volume_large + small), 0.3, 0.02);
+  EXPECT_GT(gap, 0.0);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::size_t i = scene.intruders[k];
+    EXPECT_EQ(p.type()[i], kIntruderType);
+    EXPECT_DOUBLE_EQ(2.0 * p.radius()[i], 2.0);
+    EXPECT_DOUBLE_EQ(p.position()[i].y, scene.base_top + s.intruder_heights[k]);
+  }
+}
+
+TEST(ChuteScene, CollapsesOntoTheBaseAndFlowsAt25Degrees) {
+  ChuteSceneResult scene = make_chute_scene(small_scene());
+  Simulation& sim = scene.simulation;
+  sim.run(50000);  // t = 5: collapsed (the top grain started 15 d up)
+  double u = 0.0, y_top = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    if (sim.particles().frozen()[i] != 0) continue;
+    u += sim.particles().velocity()[i].x;
+    y_top = std::max(y_top, sim.particles().position()[i].y);
+    ++n;
+  }
+  u /= n;
+  std::printf("chute scene at t = 5: mean u_x %.3f, top grain at y = %.2f, %d contacts\n", u, y_top,
+              sim.last_overlap().contacts);
+  EXPECT_GT(u, 0.1);
+  EXPECT_LT(y_top, 12.0);  // collapsed: 8 d deep at rest on a base whose top is at 1.7
+  EXPECT_GT(sim.last_overlap().contacts, n / 2);  // a dense layer, not a gas
+}
+
+TEST(ChuteScene, RejectsOverlappingIntrudersAndBadFractions) {
+  ChuteSceneSettings s = small_scene();
+  s.intruder_heights = {0.5};  // would sit in the base
+  EXPECT_THROW(make_chute_scene(s), std::invalid_argument);
+  s = small_scene();
+  s.large_fraction = 1.0;
+  EXPECT_THROW(make_chute_scene(s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace segrheo::dem
