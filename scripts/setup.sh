@@ -7,7 +7,7 @@ set -euo pipefail
 pkgs=(cmake g++ make pkg-config libsundials-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
       libgmock-dev libcli11-dev libbenchmark-dev gnuplot-nox)
 if [[ "${1:-}" == "--dev" ]]; then
-  pkgs+=(clang-14 clang-format clang-tidy libclang-rt-14-dev)
+  pkgs+=(clang-14 clang-format clang-tidy libclang-rt-14-dev libomp-14-dev)
 fi
 
 missing=()
