@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# DEM throughput, segrheo against LAMMPS (issue 4 item 6); writes bench/results/dem_throughput.csv.
+#   1. builds bench_dem_throughput in build-bench/ (Release),
+#   2. waits (up to 5 min) for the 1-minute load average to fall below 1.5 (SEGRHEO_BENCH_WAIT=0
+#      skips the wait),
+#   3. for each scene (10 x 10 and 20 x 20 d_S, depth 20 at rest: ~2,400 and ~9,700 grains):
+#      bench_dem_throughput warms the chute up (WARMUP time units, on 2 threads), times STEPS steps
+#      REPS times on 1 and 2 OpenMP threads, and writes the warmed-up state as a LAMMPS data file;
+#      LAMMPS (lmp, in.chute) then runs the same STEPS steps from that state REPS times on 1 and 2
+#      MPI ranks, and its "Loop time" gives the seconds.
+# Medians of the repetitions are reported. OMP_WAIT_POLICY=PASSIVE throughout.
+# Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+cd "$ROOT"
+STEPS=5000
+REPS=3
+WARMUP=8
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --steps) STEPS="$2"; shift 2 ;;
+    --reps) REPS="$2"; shift 2 ;;
+    --warmup) WARMUP="$2"; shift 2 ;;
+    *) echo "usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]" >&2; exit 64 ;;
+  esac
+done
+export OMP_WAIT_POLICY=PASSIVE
+log() { printf 'dem_lammps/run.sh: %s\n' "$*" >&2; }
+BIN=build-bench/bench/bench_dem_throughput
+OUT=bench/results/dem_throughput.csv
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+
+log "building $BIN"
+cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DSEGRHEO_BUILD_BENCH=ON \
+  -DSEGRHEO_BUILD_TESTS=OFF >"$WORK/configure.log" 2>&1 || { cat "$WORK/configure.log" >&2; exit 1; }
+cmake --build build-bench -j2 --target bench_dem_throughput >"$WORK/build.log" 2>&1 ||
+  { cat "$WORK/build.log" >&2; exit 1; }
+
+load1() { cut -d' ' -f1 /proc/loadavg; }
+if [[ "${SEGRHEO_BENCH_WAIT:-1}" != 0 ]]; then
+  for _ in $(seq 60); do
+    awk -v l="$(load1)" 'BEGIN { exit !(l < 1.5) }' && break
+    log "load $(load1), waiting"
+    sleep 5
+  done
+fi
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+rows="$WORK/rows.csv"
+: >"$rows"
+for scene in "10 10" "20 20"; do
+  read -r lx lz <<<"$scene"
+  data="$WORK/chute_${lx}x${lz}.data"
+  log "segrheo, ${lx} x ${lz}"
+  "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
+    --threads 1,2 --lammps-data "$data" | tee -a "$rows"
+  atoms="$(awk '/ atoms$/ { print $1; exit }' "$data")"
+  for np in 1 2; do
+    log "LAMMPS, ${lx} x ${lz}, $np rank(s)"
+    for _ in $(seq "$REPS"); do
+      mpirun --allow-run-as-root -np "$np" lmp -in bench/dem_lammps/in.chute -var data "$data" \
+        -var steps "$STEPS" -log none -echo none -screen "$WORK/screen.txt" >/dev/null 2>&1 || {
+          cat "$WORK/screen.txt" >&2; exit 1; }
+      awk '/^Loop time of/ { print $4 }' "$WORK/screen.txt"
+    done >"$WORK/loop.txt"
+    sec="$(median <"$WORK/loop.txt")"
+    awk -v n="$atoms" -v np="$np" -v s="$STEPS" -v t="$sec" \
+      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g\n", n, np, s, t, n * s / t }' | tee -a "$rows"
+  done
+done
+
+{
+  echo "# DEM throughput (issue 4 item 6): segrheo (OpenMP threads) vs LAMMPS $(lmp -h 2>/dev/null | awk '/^Large-scale/ { sub(/.*Simulator - /, ""); print; exit }') (MPI ranks)"
+  echo "# scene: monodisperse chute, bumpy base + depth 20 d_S at rest, theta 25 deg, k_n 2e5, dt 1e-4,"
+  echo "#   mu 0.5, gamma_n 51.43 (e_n 0.88), gamma_t gamma_n/2, skin 0.2; warm-up $WARMUP time units by segrheo,"
+  echo "#   then both codes run $STEPS steps from the same state; particles include the frozen base"
+  echo "# seconds: median of $REPS repetitions (LAMMPS: its Loop time); OMP_WAIT_POLICY=PASSIVE"
+  echo "# command: bench/dem_lammps/run.sh --steps $STEPS --reps $REPS --warmup $WARMUP"
+  echo "# date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
+  echo "# source: $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (uncommitted changes may apply)"
+  echo "# machine: $(nproc) cores, $(uname -m), $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo)"
+  echo "# load average before: $load_before; after: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s"
+  cat "$rows"
+} >"$OUT"
+log "wrote $OUT"
+cat "$OUT"

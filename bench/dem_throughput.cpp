@@ -1,0 +1,179 @@
+// bench_dem_throughput (issue 4 item 6): particle-steps per second of the embedded DEM engine on
+// a monodisperse chute (bumpy base + a layer `depth` d_S deep at rest, theta = 25 degrees,
+// k_n = 2e5, dt = 1e-4, mu = 0.5, e_n = 0.88 through gran/hooke/history's convention
+// gamma_n = 51.43, gamma_t = gamma_n / 2, skin as the engine's default), after a warm-up flow
+// that reaches a sheared dense state. Each thread count is timed `reps` times over `steps` steps
+// and the median is printed. With --lammps-data FILE the warmed-up state is also written as a
+// LAMMPS data file (atom_style sphere; type 1 mobile, type 2 the frozen base) for
+// bench/dem_lammps/in.chute, so that LAMMPS runs the very same scene.
+//
+// Usage: bench_dem_throughput [--lx L] [--lz L] [--depth D] [--warmup T] [--steps N] [--reps R]
+//                             [--threads 1,2] [--lammps-data FILE]
+// Output (stdout), one line per thread count:
+//   segrheo,<particles>,<threads>,<steps>,<median seconds>,<particle-steps/s>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "segrheo/dem/chute_scene.hpp"
+#include "segrheo/dem/simulation.hpp"
+
+namespace {
+
+using namespace segrheo::dem;
+
+struct Options {
+  double lx = 20.0, lz = 20.0, depth = 20.0;
+  double warmup = 8.0;  // sqrt(d_S / g): the loose lattice needs ~6 to settle into a dense flow
+  std::int64_t steps = 5000;
+  int reps = 3;
+  std::vector<int> threads{1, 2};
+  std::string lammps_data;
+};
+
+std::vector<int> parse_list(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::stoi(item));
+  if (out.empty()) throw std::invalid_argument("empty --threads list");
+  return out;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
+    const std::string v = argv[++i];
+    if (a == "--lx") {
+      o.lx = std::stod(v);
+    } else if (a == "--lz") {
+      o.lz = std::stod(v);
+    } else if (a == "--depth") {
+      o.depth = std::stod(v);
+    } else if (a == "--warmup") {
+      o.warmup = std::stod(v);
+    } else if (a == "--steps") {
+      o.steps = std::stoll(v);
+    } else if (a == "--reps") {
+      o.reps = std::stoi(v);
+    } else if (a == "--threads") {
+      o.threads = parse_list(v);
+    } else if (a == "--lammps-data") {
+      o.lammps_data = v;
+    } else {
+      throw std::invalid_argument("unknown option " + a);
+    }
+  }
+  return o;
+}
+
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The warmed-up state as a LAMMPS data file (units lj, atom_style sphere: id type diameter
+// density x y z; density 6/pi gives m = d^3). The open y axis gets bounds with a margin, the
+// input shrink-wraps it anyway (boundary p m p).
+void write_lammps_data(const Simulation& sim, const std::string& path) {
+  const auto& p = sim.particles();
+  double ylo = 1e300, yhi = -1e300;
+  for (const Vec3& x : p.position()) {
+    ylo = std::min(ylo, x.y);
+    yhi = std::max(yhi, x.y);
+  }
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << std::setprecision(17);
+  out << "segrheo bench_dem_throughput: warmed-up chute (type 1 mobile, type 2 frozen base)\n\n";
+  out << p.size() << " atoms\n2 atom types\n\n";
+  out << "0 " << sim.box().length(0) << " xlo xhi\n";
+  out << ylo - 2.0 << ' ' << yhi + 2.0 << " ylo yhi\n";
+  out << "0 " << sim.box().length(2) << " zlo zhi\n\nAtoms # sphere\n\n";
+  const double density = 6.0 / std::numbers::pi;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 x = sim.box().wrap(p.position()[i]);
+    const double d = 2.0 * p.radius()[i];
+    out << i + 1 << ' ' << (p.frozen()[i] != 0 ? 2 : 1) << ' ' << d << ' '
+        << density * p.mass()[i] / (d * d * d) << ' ' << x.x << ' ' << x.y << ' ' << x.z << '\n';
+  }
+  out << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 v = p.velocity()[i], w = p.angular_velocity()[i];
+    out << i + 1 << ' ' << v.x << ' ' << v.y << ' ' << v.z << ' ' << w.x << ' ' << w.y << ' ' << w.z
+        << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parse(argc, argv);
+    ChuteSceneSettings s;
+    s.lx = o.lx;
+    s.lz = o.lz;
+    s.depth = o.depth;
+    s.incline_degrees = 25.0;
+    s.simulation.contact = HookeHistoryParameters::lammps(2.0e5, 51.43, 0.5 * 51.43, 0.5);
+    s.simulation.threads = 1;
+    ChuteSceneResult scene = make_chute_scene(s);
+    Simulation& sim = scene.simulation;
+    const std::size_t n = sim.particles().size();
+    std::cerr << "bench_dem_throughput: " << o.lx << " x " << o.lz << " d_S, depth " << o.depth
+              << ": " << n << " grains (" << sim.particles().mobile_count() << " mobile), skin "
+              << sim.settings().skin << ", warm-up " << o.warmup << '\n';
+
+    const auto warmup_steps = static_cast<std::int64_t>(std::llround(o.warmup / sim.settings().dt));
+    const int warm_threads = *std::max_element(o.threads.begin(), o.threads.end());
+    sim.set_threads(warm_threads);
+    sim.run(warmup_steps);
+    double ux = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (sim.particles().frozen()[i] == 0) ux += sim.particles().velocity()[i].x;
+    ux /= static_cast<double>(sim.particles().mobile_count());
+    std::cerr << "  after warm-up: mean u_x " << ux << ", " << sim.neighbours().pairs()
+              << " listed pairs\n";
+    if (!o.lammps_data.empty()) write_lammps_data(sim, o.lammps_data);
+
+    for (const int t : o.threads) {
+      sim.set_threads(t);
+      std::vector<double> times;
+      for (int r = 0; r < o.reps; ++r) {
+        // Every repetition starts from the same state, so the timings see the same flow.
+        Simulation copy = sim;
+        const double t0 = seconds_now();
+        copy.run(o.steps);
+        times.push_back(seconds_now() - t0);
+        std::cerr << "  threads " << t << " (used " << copy.threads_used() << ") rep " << r << ": "
+                  << times.back() << " s\n";
+      }
+      const double sec = median(times);
+      std::printf("segrheo,%zu,%d,%lld,%.4f,%.4g\n", n, t, static_cast<long long>(o.steps), sec,
+                  static_cast<double>(n) * static_cast<double>(o.steps) / sec);
+      std::fflush(stdout);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_dem_throughput: " << e.what() << '\n';
+    return 1;
+  }
+}
