@@ -236,21 +236,39 @@ segrheo::Closures manufactured_closures(const Manufactured& m, const segrheo::Ca
   return cl;
 }
 
+// The manufactured problem on N uniform cells: the DAE with its source, and f at t = 0 (cell
+// averages). Held together because the DAE keeps references to the closures and the scheme.
+struct ManufacturedProblem {
+  ManufacturedProblem(int cells, const std::string& scheme)
+      : c(manufactured_case(cells)),
+        closures(manufactured_closures(m, c)),
+        flux(segrheo::make_face_flux_scheme(scheme)),
+        grid(segrheo::Grid::Kind::uniform, cells, m.h),
+        dae(c, closures, grid, *flux, segrheo::SegregationDae::Momentum::quasi_steady),
+        f0(static_cast<std::size_t>(cells)) {
+    const auto& faces = grid.faces();
+    dae.set_source([this](double t, int i) {
+      const auto& fc = grid.faces();
+      return m.cell_average(fc[i], fc[i + 1], [&](double y) { return m.source(y, t); });
+    });
+    for (int i = 0; i < cells; ++i)
+      f0[i] = m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.f(y, 0.0); });
+  }
+  Manufactured m;
+  segrheo::Case c;
+  segrheo::Closures closures;
+  std::unique_ptr<segrheo::FaceFluxScheme> flux;
+  segrheo::Grid grid;
+  segrheo::SegregationDae dae;
+  std::vector<double> f0;
+};
+
 double mms_space_error(int cells, const std::string& scheme) {
-  const Manufactured m;
-  const auto c = manufactured_case(cells);
-  const auto closures = manufactured_closures(m, c);
-  const auto flux = segrheo::make_face_flux_scheme(scheme);
-  segrheo::Grid grid(segrheo::Grid::Kind::uniform, cells, m.h);
-  segrheo::SegregationDae dae(c, closures, grid, *flux,
-                              segrheo::SegregationDae::Momentum::quasi_steady);
-  const auto& faces = grid.faces();
-  dae.set_source([&](double t, int i) {
-    return m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.source(y, t); });
-  });
-  std::vector<double> f0(cells);
-  for (int i = 0; i < cells; ++i)
-    f0[i] = m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.f(y, 0.0); });
+  ManufacturedProblem p(cells, scheme);
+  const Manufactured& m = p.m;
+  const auto& dae = p.dae;
+  const auto& faces = p.grid.faces();
+  const auto& f0 = p.f0;
   const auto y0 = dae.initial_state(f0, {});
   segrheo::IdaSettings s;
   s.rtol = 1e-11;
@@ -290,21 +308,10 @@ TEST(ManufacturedSolution, SpatialOrderWithIda) {
 
 TEST(ManufacturedSolution, TemporalOrderOfSsPRk2) {
   // Fixed grid (N = 40); the time error is measured against a run with dt/8.
-  const Manufactured m;
   const int cells = 40;
-  const auto c = manufactured_case(cells);
-  const auto closures = manufactured_closures(m, c);
-  const auto flux = segrheo::make_face_flux_scheme("sg_logmean");
-  segrheo::Grid grid(segrheo::Grid::Kind::uniform, cells, m.h);
-  segrheo::SegregationDae dae(c, closures, grid, *flux,
-                              segrheo::SegregationDae::Momentum::quasi_steady);
-  const auto& faces = grid.faces();
-  dae.set_source([&](double t, int i) {
-    return m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.source(y, t); });
-  });
-  std::vector<double> f0(cells);
-  for (int i = 0; i < cells; ++i)
-    f0[i] = m.cell_average(faces[i], faces[i + 1], [&](double y) { return m.f(y, 0.0); });
+  ManufacturedProblem p(cells, "sg_logmean");
+  const auto& dae = p.dae;
+  const auto& f0 = p.f0;
   const double t_end = 1.0;
   auto run = [&](long steps) {
     return segrheo::run_ssp_rk2(dae, f0, 0.0, t_end / static_cast<double>(steps), steps).f;
