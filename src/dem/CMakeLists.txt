@@ -22,6 +22,11 @@ add_library(segrheo_dem
   least_squares_slope.cpp
   trajectory_recorder.cpp
   diffusivity.cpp
+  intruder_hold.cpp
+  intruder_protocol.cpp
+  rise_velocity.cpp
+  neutral_mass_fit.cpp
+  calibration_analysis.cpp
 )
 add_library(segrheo::dem ALIAS segrheo_dem)
 target_include_directories(segrheo_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -56,6 +56,7 @@ void Simulation::compute_forces(bool update_history) {
   particles_.clear_forces();
   overlap_ = forces_.add(particles_, box_, list_, history_, settings_.dt, update_history);
   gravity_.add(particles_);
+  if (external_) external_(particles_, box_);
   if (overlap_.deepest > settings_.max_overlap_fraction) {
     throw BlowUpError(step_, overlap_.i, overlap_.j,
                       "overlap of particles " + std::to_string(overlap_.i) + " and " +

@@ -21,6 +21,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <utility>
 
 #include "segrheo/dem/box.hpp"
 #include "segrheo/dem/cell_list.hpp"
@@ -43,6 +45,10 @@ struct SimulationSettings {
   int threads = 1;                     // force loop threads (OpenMP)
   HookeHistoryParameters contact;
 };
+
+// A force added to the grains after the contacts and gravity in every force evaluation (the
+// intruder protocol's tether and mutual repulsion, intruder_hold.hpp).
+using ExternalForce = std::function<void(ParticleStore&, const Box&)>;
 
 struct EnergyBreakdown {
   double translational = 0.0;  // sum m v^2 / 2
@@ -78,6 +84,9 @@ class Simulation {
   // Tilts the chute (the protocol starts at 30 degrees, then runs at 25); the new gravity acts
   // from the next force evaluation, i.e. from the second half kick of the next step.
   void set_incline(double incline_radians);
+  // Adds `force` from the next force evaluation on (an empty function removes it). Not saved in
+  // checkpoints: whoever set it sets it again after a resume.
+  void set_external_force(ExternalForce force) { external_ = std::move(force); }
 
   [[nodiscard]] EnergyBreakdown energy() const;
 
@@ -100,6 +109,7 @@ class Simulation {
   Gravity gravity_;
   VelocityVerlet integrator_;
   OverlapReport overlap_;
+  ExternalForce external_;
   std::int64_t step_ = 0;
 };
 

@@ -1,0 +1,231 @@
+#include "segrheo/dem/intruder_protocol.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "segrheo/dem/depth_profiles.hpp"
+#include "segrheo/dem/diffusivity.hpp"
+#include "segrheo/dem/trajectory_recorder.hpp"
+
+namespace segrheo::dem {
+namespace {
+
+constexpr std::int64_t kMonitorEvery = 1000;  // steps between calls of the monitor
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+void validate(const IntruderProtocolSettings& s) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (s.masses.empty()) throw std::invalid_argument("IntruderProtocol: no release masses");
+  for (const double m : s.masses) {
+    if (!positive(m)) throw std::invalid_argument("IntruderProtocol: release masses must be > 0");
+  }
+  if (!non_negative(s.start_time) || !non_negative(s.start_hold_time) ||
+      !non_negative(s.hold_time) || !positive(s.max_hold_time) || !positive(s.ke_window) ||
+      !positive(s.ke_sample_interval) || !positive(s.ke_tolerance) || !positive(s.track_time) ||
+      !positive(s.sample_interval) || !positive(s.profile_interval) ||
+      !positive(s.profile_bin_width) || !positive(s.msd_band) || !positive(s.msd_time) ||
+      !positive(s.msd_interval) || !non_negative(s.msd_fit_from) || !positive(s.tether_height) ||
+      !std::isfinite(s.start_incline_degrees) || !std::isfinite(s.incline_degrees)) {
+    throw std::invalid_argument("IntruderProtocol: times, intervals and heights must be > 0");
+  }
+  if (s.msd_time > s.track_time) {
+    throw std::invalid_argument("IntruderProtocol: msd_time longer than track_time");
+  }
+  if (s.ke_window < s.ke_sample_interval) {
+    throw std::invalid_argument("IntruderProtocol: ke_window shorter than ke_sample_interval");
+  }
+}
+
+}  // namespace
+
+IntruderProtocol::IntruderProtocol(Simulation& simulation, std::vector<std::size_t> intruders,
+                                   double base_top, const IntruderProtocolSettings& settings)
+    : simulation_(simulation),
+      intruders_(std::move(intruders)),
+      base_top_(base_top),
+      settings_(settings) {
+  validate(settings_);
+  if (intruders_.empty()) throw std::invalid_argument("IntruderProtocol: no intruders");
+  for (const std::size_t i : intruders_) {
+    if (i >= simulation_.particles().size() || simulation_.particles().frozen()[i] != 0) {
+      throw std::invalid_argument("IntruderProtocol: intruder " + std::to_string(i) +
+                                  " is not a mobile grain of the simulation");
+    }
+  }
+  // Every interval must be a whole number of steps, so that samples fall on steps exactly.
+  for (const double t : {settings_.start_time, settings_.ke_sample_interval, settings_.track_time,
+                         settings_.sample_interval, settings_.profile_interval, settings_.msd_time,
+                         settings_.msd_interval}) {
+    (void)steps_for(t);
+  }
+}
+
+std::int64_t IntruderProtocol::steps_for(double duration) const {
+  const double steps = duration / simulation_.settings().dt;
+  const double whole = std::round(steps);
+  if (std::abs(steps - whole) > 1e-6 * std::max(1.0, whole)) {
+    throw std::invalid_argument(
+        "IntruderProtocol: time " + std::to_string(duration) +
+        " is not a whole number of steps dt = " + std::to_string(simulation_.settings().dt));
+  }
+  return static_cast<std::int64_t>(whole);
+}
+
+void IntruderProtocol::advance(double duration, const ProtocolMonitor& monitor,
+                               const std::string& phase, int cycle) {
+  const std::int64_t steps = steps_for(duration);
+  for (std::int64_t s = 0; s < steps; ++s) {
+    simulation_.step();
+    if (monitor && simulation_.step_count() % kMonitorEvery == 0) {
+      monitor(phase, cycle, simulation_.time());
+    }
+  }
+}
+
+double IntruderProtocol::kinetic_energy() const {
+  const ParticleStore& p = simulation_.particles();
+  const auto v = p.velocity();
+  const auto w = p.angular_velocity();
+  const auto m = p.mass();
+  const auto inertia = p.inertia();
+  const auto frozen = p.frozen();
+  double sum = 0.0;
+  std::size_t mobile = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (frozen[i] != 0) continue;
+    sum += 0.5 * (m[i] * norm2(v[i]) + inertia[i] * norm2(w[i]));
+    ++mobile;
+  }
+  return mobile > 0 ? sum / static_cast<double>(mobile) : 0.0;
+}
+
+void IntruderProtocol::start_up(const ProtocolMonitor& monitor) {
+  simulation_.set_incline(radians(settings_.start_incline_degrees));
+  advance(settings_.start_time, monitor, "start-up", 0);
+  simulation_.set_incline(radians(settings_.incline_degrees));
+}
+
+CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monitor) {
+  const IntruderProtocolSettings& s = settings_;
+  ParticleStore& p = simulation_.particles();
+  CycleRecord record;
+  record.cycle = cycle;
+
+  // Hold: same-density intruders, tethered and kept apart, until the kinetic energy is steady.
+  for (const std::size_t i : intruders_) {
+    const double d = 2.0 * p.radius()[i];
+    p.set_mass(i, d * d * d);
+  }
+  const double tether_y = base_top_ + s.tether_height;
+  simulation_.set_external_force(IntruderHold(
+      intruders_, {tether_y, s.tether_stiffness, s.repulsion_range, s.repulsion_stiffness}));
+  const double hold_start = simulation_.time();
+  const double minimum = cycle == 0 ? s.start_hold_time : s.hold_time;
+  const auto samples = static_cast<int>(std::lround(s.ke_window / s.ke_sample_interval));
+  double previous = std::nan("");
+  for (;;) {
+    double sum = 0.0;
+    for (int k = 0; k < samples; ++k) {
+      advance(s.ke_sample_interval, monitor, "hold", cycle);
+      sum += kinetic_energy();
+    }
+    const double mean = sum / samples;
+    const double held = simulation_.time() - hold_start;
+    const bool steady = std::isfinite(previous) &&
+                        std::abs(mean - previous) <= s.ke_tolerance * 0.5 * (mean + previous);
+    record.kinetic_energy = mean;
+    if (held >= minimum - 1e-9 && steady) break;
+    if (held > s.max_hold_time) {
+      throw std::runtime_error("IntruderProtocol: the flow is not steady after holding for " +
+                               std::to_string(held) + " time units (cycle " +
+                               std::to_string(cycle) + "; kinetic energy per grain " +
+                               std::to_string(mean) + " after " + std::to_string(previous) + ")");
+    }
+    previous = mean;
+  }
+  record.hold_duration = simulation_.time() - hold_start;
+
+  // Release: forces off, masses m_L.
+  simulation_.set_external_force({});
+  const std::size_t n_masses = s.masses.size();
+  for (std::size_t k = 0; k < intruders_.size(); ++k) {
+    p.set_mass(intruders_[k], s.masses[(k + static_cast<std::size_t>(cycle)) % n_masses]);
+  }
+  record.start_time = simulation_.time();
+
+  // The small grains near the tether for the mean-square displacement: every k-th of those in
+  // the band, so that they are spread over the box.
+  std::vector<std::size_t> band;
+  const auto x = p.position();
+  double top = base_top_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.frozen()[i] != 0) continue;
+    top = std::max(top, x[i].y + p.radius()[i]);
+    if (std::find(intruders_.begin(), intruders_.end(), i) != intruders_.end()) continue;
+    if (std::abs(x[i].y - tether_y) < s.msd_band) band.push_back(i);
+  }
+  std::vector<std::size_t> followed;
+  const std::size_t stride =
+      std::max<std::size_t>(1, band.size() / std::max<std::size_t>(1, s.msd_grains));
+  for (std::size_t k = 0; k < band.size() && followed.size() < s.msd_grains; k += stride) {
+    followed.push_back(band[k]);
+  }
+
+  TrajectoryRecorder intruders(intruders_);
+  const auto bins = static_cast<std::size_t>(std::ceil((top - base_top_) / s.profile_bin_width));
+  DepthProfiles profiles(base_top_, s.profile_bin_width, std::max<std::size_t>(1, bins),
+                         simulation_.box().length(0), simulation_.box().length(2));
+  const std::int64_t total = steps_for(s.track_time);
+  const std::int64_t every_sample = steps_for(s.sample_interval);
+  const std::int64_t every_profile = steps_for(s.profile_interval);
+  const std::int64_t every_msd = steps_for(s.msd_interval);
+  const std::int64_t msd_steps = steps_for(s.msd_time);
+  std::vector<double> msd_y(followed.size());
+  TrajectoryRecorder msd(followed.empty() ? std::vector<std::size_t>{intruders_.front()}
+                                          : followed);
+  for (std::int64_t step = 0;; ++step) {
+    if (step % every_sample == 0) intruders.record(simulation_);
+    if (step % every_profile == 0) profiles.sample(simulation_);
+    if (!followed.empty() && step <= msd_steps && step % every_msd == 0) msd.record(simulation_);
+    if (step == total) break;
+    simulation_.step();
+    if (monitor && simulation_.step_count() % kMonitorEvery == 0) {
+      monitor("track", cycle, simulation_.time());
+    }
+  }
+
+  for (std::size_t k = 0; k < intruders_.size(); ++k) {
+    IntruderTrajectory trajectory;
+    trajectory.cycle = cycle;
+    trajectory.intruder = k;
+    trajectory.mass = p.mass()[intruders_[k]];
+    trajectory.diameter = 2.0 * p.radius()[intruders_[k]];
+    for (std::size_t f = 0; f < intruders.frames(); ++f) {
+      trajectory.t.push_back(intruders.times()[f] - record.start_time);
+      trajectory.y.push_back(intruders.y(f, k) - base_top_);
+    }
+    record.trajectories.push_back(std::move(trajectory));
+  }
+  for (std::size_t b = 0; b < profiles.bins(); ++b) {
+    record.profile.y.push_back(profiles.bin_centre(b) - base_top_);
+    record.profile.phi.push_back(profiles.packing_fraction(b));
+    record.profile.u.push_back(profiles.velocity(b));
+    record.profile.stress_xy.push_back(profiles.stress_xy(b));
+    record.profile.stress_yy.push_back(profiles.stress_yy(b));
+  }
+  if (!followed.empty() && msd.frames() > 2) {
+    const auto lags = mean_square_displacement(msd, msd.frames() - 1);
+    const auto first = static_cast<std::size_t>(std::lround(s.msd_fit_from / s.msd_interval));
+    record.msd_diffusion = diffusion_coefficient(lags, std::max<std::size_t>(1, first));
+    record.msd_tracked = followed.size();
+  }
+  return record;
+}
+
+}  // namespace segrheo::dem
