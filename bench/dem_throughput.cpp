@@ -17,16 +17,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "segrheo/dem/chute_scene.hpp"
+#include "segrheo/dem/lammps_export.hpp"
 #include "segrheo/dem/simulation.hpp"
 
 namespace {
@@ -90,39 +88,6 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// The warmed-up state as a LAMMPS data file (units lj, atom_style sphere: id type diameter
-// density x y z; density 6/pi gives m = d^3). The open y axis gets bounds with a margin, the
-// input shrink-wraps it anyway (boundary p m p).
-void write_lammps_data(const Simulation& sim, const std::string& path) {
-  const auto& p = sim.particles();
-  double ylo = 1e300, yhi = -1e300;
-  for (const Vec3& x : p.position()) {
-    ylo = std::min(ylo, x.y);
-    yhi = std::max(yhi, x.y);
-  }
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << std::setprecision(17);
-  out << "segrheo bench_dem_throughput: warmed-up chute (type 1 mobile, type 2 frozen base)\n\n";
-  out << p.size() << " atoms\n2 atom types\n\n";
-  out << "0 " << sim.box().length(0) << " xlo xhi\n";
-  out << ylo - 2.0 << ' ' << yhi + 2.0 << " ylo yhi\n";
-  out << "0 " << sim.box().length(2) << " zlo zhi\n\nAtoms # sphere\n\n";
-  const double density = 6.0 / std::numbers::pi;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 x = sim.box().wrap(p.position()[i]);
-    const double d = 2.0 * p.radius()[i];
-    out << i + 1 << ' ' << (p.frozen()[i] != 0 ? 2 : 1) << ' ' << d << ' '
-        << density * p.mass()[i] / (d * d * d) << ' ' << x.x << ' ' << x.y << ' ' << x.z << '\n';
-  }
-  out << "\nVelocities\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 v = p.velocity()[i], w = p.angular_velocity()[i];
-    out << i + 1 << ' ' << v.x << ' ' << v.y << ' ' << v.z << ' ' << w.x << ' ' << w.y << ' ' << w.z
-        << '\n';
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,7 +117,13 @@ int main(int argc, char** argv) {
     ux /= static_cast<double>(sim.particles().mobile_count());
     std::cerr << "  after warm-up: mean u_x " << ux << ", " << sim.neighbours().pairs()
               << " listed pairs\n";
-    if (!o.lammps_data.empty()) write_lammps_data(sim, o.lammps_data);
+    // The warmed-up state for bench/dem_lammps/in.chute (lammps_export.hpp): LAMMPS type = ours
+    // + 1, so the small grains are type 1 and the frozen base type 2.
+    if (!o.lammps_data.empty()) {
+      write_lammps_data(o.lammps_data, sim.particles(), sim.box(),
+                        "segrheo bench_dem_throughput: warmed-up chute (type 1 mobile, type 2 "
+                        "frozen base)");
+    }
 
     for (const int t : o.threads) {
       sim.set_threads(t);

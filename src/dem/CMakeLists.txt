@@ -28,6 +28,7 @@ add_library(segrheo_dem
   neutral_mass_fit.cpp
   calibration_analysis.cpp
   lammps_dump.cpp
+  lammps_export.cpp
 )
 add_library(segrheo::dem ALIAS segrheo_dem)
 target_include_directories(segrheo_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)
