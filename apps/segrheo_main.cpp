@@ -1,13 +1,20 @@
 // segrheo command-line program: subcommands over the library; no physics here.
 //   segrheo check CASE.yaml                 validate a case file
 //   segrheo run CASE.yaml [--out DIR] [--no-plot]
+//   segrheo calibrate DEM_CASE.yaml [--out DIR] [--resume | --restart] [--threads N]
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
+#include "segrheo/calibrate/calibration_run.hpp"
+#include "segrheo/calibrate/dem_case_loader.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/case_runner.hpp"
@@ -21,6 +28,72 @@ segrheo::LoadedCase load(const std::string& path) {
   segrheo::LoadedCase loaded = segrheo::load_case_file(path);
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
   return loaded;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw segrheo::ConfigError({{path, "", 0, "cannot open the case file"}});
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string duration_text(double seconds) {
+  const long s = std::lround(seconds);
+  std::ostringstream out;
+  if (s >= 3600) out << s / 3600 << "h";
+  if (s >= 60) out << (s % 3600) / 60 << "m";
+  out << s % 60 << "s";
+  return out.str();
+}
+
+struct CalibrateArgs {
+  std::string path, out_dir;
+  bool resume = false, restart = false;
+  int threads = 0, stop_after = 0;
+};
+
+int calibrate(const CalibrateArgs& args) {
+  const std::string text = read_file(args.path);
+  segrheo::DemCase c = segrheo::load_dem_case_text(text, args.path);
+  if (args.threads > 0) c.scene.simulation.threads = args.threads;
+  segrheo::CalibrationRunOptions options;
+  if (!args.out_dir.empty()) options.output_directory = args.out_dir;
+  options.resume = args.resume;
+  options.restart = args.restart;
+  options.stop_after_cycles = args.stop_after;
+  // Progress on stderr at most every 5 s of wall time.
+  auto last = std::chrono::steady_clock::now();
+  options.progress = [&](const segrheo::CalibrationProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(5)) return;
+    last = now;
+    std::cerr << "progress: cycle " << p.cycle + 1 << "/" << p.cycles << " " << p.phase
+              << ", t = " << std::fixed << std::setprecision(1) << p.time << std::defaultfloat
+              << ", " << std::setprecision(3) << p.particle_steps_per_second
+              << " particle-steps/s, wall " << duration_text(p.wall_seconds) << ", ETA "
+              << duration_text(p.eta_seconds) << "\n";
+  };
+  const auto report = segrheo::run_calibration(c, text, options);
+  if (!report.complete) {
+    std::cout << "segrheo calibrate " << args.path << ": paused after " << report.finished_cycles
+              << " of " << c.cycles << " cycles (wall " << duration_text(report.wall_seconds)
+              << "); continue with --resume\n";
+    return kOk;
+  }
+  const auto& f = report.calibration.fit;
+  std::cout << "segrheo calibrate " << args.path << "\n"
+            << "  cycles " << report.calibration.cycles << " (" << report.resumed_cycles
+            << " resumed), trajectories " << report.calibration.trajectories << ", grains "
+            << report.grains << ", wall " << duration_text(report.wall_seconds) << "\n"
+            << "  m_N = " << f.neutral_mass << "  [" << f.neutral_mass_low << ", "
+            << f.neutral_mass_high << "] (95%)\n"
+            << "  c   = " << f.drag << "  [" << f.drag_low << ", " << f.drag_high << "] (95%)\n"
+            << "  phi = " << report.calibration.phi
+            << ", I = " << report.calibration.inertial_number << ", b = " << report.calibration.b
+            << " at y = " << report.calibration.tether_height << "\n"
+            << "  output: " << report.output_directory << "/calibration.yaml\n";
+  return kOk;
 }
 
 }  // namespace
@@ -45,6 +118,23 @@ int run_cli(int argc, char** argv) {
   run->add_option("--out", out_dir, "output directory (overrides output.directory)");
   run->add_flag("--no-plot", no_plot, "do not call gnuplot");
 
+  CalibrateArgs cal;
+  auto* calibrate_cmd = app.add_subcommand(
+      "calibrate", "Run a DEM calibration case (intruder protocol) and write calibration.yaml");
+  calibrate_cmd->add_option("case", cal.path, "DEM case file (YAML with a dem: section)")
+      ->required();
+  calibrate_cmd->add_option("--out", cal.out_dir, "output directory (overrides output.directory)");
+  auto* resume = calibrate_cmd->add_flag("--resume", cal.resume,
+                                         "continue the interrupted run in <out>.incomplete");
+  calibrate_cmd->add_flag("--restart", cal.restart, "discard an interrupted run and start again")
+      ->excludes(resume);
+  calibrate_cmd->add_option("--threads", cal.threads, "OpenMP threads (overrides dem.threads)")
+      ->check(CLI::PositiveNumber);
+  calibrate_cmd
+      ->add_option("--stop-after", cal.stop_after,
+                   "pause after this many cycles (continue later with --resume)")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -53,11 +143,25 @@ int run_cli(int argc, char** argv) {
   }
 
   try {
+    if (*calibrate_cmd) return calibrate(cal);
+    if (*check && segrheo::is_dem_case_text(read_file(check_path))) {
+      const auto c = segrheo::load_dem_case_file(check_path);
+      std::cout << check_path << ": ok (DEM calibration case: " << c.scene.intruder_heights.size()
+                << " intruders of r = " << c.scene.intruder_ratio << ", " << c.cycles
+                << " cycles)\n";
+      return kOk;
+    }
     if (*check) {
       const auto loaded = load(check_path);
       std::cout << check_path << ": ok (" << loaded.value.solver.method << ", "
                 << loaded.value.segregation.model << " segregation)\n";
       return kOk;
+    }
+    if (segrheo::is_dem_case_text(read_file(run_path))) {
+      throw segrheo::ConfigError({{run_path, "dem", 0,
+                                   "this is a DEM calibration case: run it with `segrheo "
+                                   "calibrate " +
+                                       run_path + "`"}});
     }
     const auto loaded = load(run_path);
     segrheo::RunOptions options;

@@ -14,6 +14,7 @@ add_library(segrheo_lib
   analytic/steady_concentration.cpp
   analytic/steady_velocity.cpp
   analytic/closed_form_solver.cpp
+  io/yaml_reader.cpp
   io/case_loader.cpp
   io/staged_output.cpp
   io/result_writer.cpp
@@ -39,3 +40,4 @@ target_link_libraries(segrheo_lib
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
+add_subdirectory(calibrate)

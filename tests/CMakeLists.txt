@@ -17,8 +17,14 @@ segrheo_test(test_transient convergence convergence/test_transient.cpp)
 segrheo_test(test_case_loader unit unit/test_case_loader.cpp)
 segrheo_test(test_cli cli cli/test_cli.cpp)
 add_dependencies(test_cli segrheo)
+segrheo_test(test_calibrate_cli cli cli/test_calibrate_cli.cpp)
+add_dependencies(test_calibrate_cli segrheo)
 
 # DEM tests (tests/dem/CMakeLists.txt registers them with the label dem).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
+
+# The calibration file and cycle records (src/calibrate).
+segrheo_test(test_calibration_file unit unit/test_calibration_file.cpp)
+target_link_libraries(test_calibration_file PRIVATE segrheo_calibrate)

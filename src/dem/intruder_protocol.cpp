@@ -207,7 +207,8 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
     trajectory.mass = p.mass()[intruders_[k]];
     trajectory.diameter = 2.0 * p.radius()[intruders_[k]];
     for (std::size_t f = 0; f < intruders.frames(); ++f) {
-      trajectory.t.push_back(intruders.times()[f] - record.start_time);
+      // From the frame index, so that every cycle has the same time grid to the bit.
+      trajectory.t.push_back(static_cast<double>(f) * s.sample_interval);
       trajectory.y.push_back(intruders.y(f, k) - base_top_);
     }
     record.trajectories.push_back(std::move(trajectory));

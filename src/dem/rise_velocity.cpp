@@ -20,7 +20,11 @@ RiseVelocity rise_velocity(std::span<const IntruderTrajectory> trajectories) {
   double height_sum = 0.0;
   std::size_t height_count = 0;
   for (const IntruderTrajectory& tr : trajectories) {
-    if (tr.mass != first.mass || tr.diameter != first.diameter || tr.t != first.t ||
+    bool same_grid = tr.t.size() == first.t.size();
+    for (std::size_t f = 0; same_grid && f < tr.t.size(); ++f) {
+      same_grid = std::abs(tr.t[f] - first.t[f]) <= 1e-9 * std::max(1.0, std::abs(first.t[f]));
+    }
+    if (tr.mass != first.mass || tr.diameter != first.diameter || !same_grid ||
         tr.y.size() != tr.t.size()) {
       throw std::invalid_argument(
           "rise_velocity: trajectories differ in mass, diameter or time grid");

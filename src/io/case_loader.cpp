@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "segrheo/closures/registry.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
+#include "segrheo/io/yaml_reader.hpp"
 
 namespace segrheo {
 
@@ -21,20 +23,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-int line_of(const YAML::Node& node) {
-  // yaml-cpp marks are 0-based; a default (null) mark has line -1.
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? mark.line + 1 : 0;
-}
-
-std::string join(const std::vector<std::string>& words, const std::string& sep = ", ") {
-  std::string out;
-  for (const auto& w : words) {
-    if (!out.empty()) out += sep;
-    out += w;
-  }
-  return out;
-}
+using Reader = YamlSectionReader;
 
 std::string bound_text(const ParameterSpec& spec) {
   std::string lo, hi;
@@ -52,148 +41,6 @@ bool within(double v, const ParameterSpec& spec) {
   return true;
 }
 
-// Collects issues for one file and reads typed values from map sections, remembering which keys
-// each section used so that the rest can be reported as unknown.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  void issue(const std::string& key, int line, const std::string& message) {
-    issues_.push_back({file_, key, line, message});
-  }
-  [[nodiscard]] const std::vector<ConfigIssue>& issues() const { return issues_; }
-  [[nodiscard]] const std::string& file() const { return file_; }
-
-  // A map section at `key` of `parent`; absent -> undefined node (false in a condition); not a
-  // map -> issue, undefined node. (A default YAML::Node() is a defined null node, which is true.)
-  YAML::Node section(const YAML::Node& parent, const std::string& key, bool required) {
-    const YAML::Node node = parent[key];
-    if (!node.IsDefined() || node.IsNull()) {
-      if (required) issue(key, line_of(parent), "missing required section '" + key + "'");
-      return YAML::Node(YAML::NodeType::Undefined);
-    }
-    if (!node.IsMap()) {
-      issue(key, line_of(node), "must be a mapping of keys to values");
-      return YAML::Node(YAML::NodeType::Undefined);
-    }
-    return node;
-  }
-
-  std::optional<double> real(const YAML::Node& sec, const std::string& prefix,
-                             const std::string& key, bool required, int section_line) {
-    const YAML::Node node = present(sec, key);
-    const std::string dotted = prefix + "." + key;
-    if (!node) {
-      if (required) issue(dotted, section_line, "missing required key");
-      return std::nullopt;
-    }
-    if (!node.IsScalar()) {
-      issue(dotted, line_of(node), "must be a number");
-      return std::nullopt;
-    }
-    double v = 0.0;
-    const std::string text = node.Scalar();
-    if (!YAML::convert<double>::decode(node, v) || text.empty()) {
-      issue(dotted, line_of(node), "must be a number, got '" + text + "'");
-      return std::nullopt;
-    }
-    if (!std::isfinite(v)) {
-      issue(dotted, line_of(node), "must be a finite number, got '" + text + "'");
-      return std::nullopt;
-    }
-    return v;
-  }
-
-  std::optional<std::string> text(const YAML::Node& sec, const std::string& prefix,
-                                  const std::string& key, bool required, int section_line) {
-    const YAML::Node node = present(sec, key);
-    const std::string dotted = prefix + "." + key;
-    if (!node) {
-      if (required) issue(dotted, section_line, "missing required key");
-      return std::nullopt;
-    }
-    if (!node.IsScalar()) {
-      issue(dotted, line_of(node), "must be a single value (a string)");
-      return std::nullopt;
-    }
-    return node.Scalar();
-  }
-
-  std::optional<std::string> choice(const YAML::Node& sec, const std::string& prefix,
-                                    const std::string& key, const std::vector<std::string>& allowed,
-                                    bool required, int section_line) {
-    auto value = text(sec, prefix, key, required, section_line);
-    if (!value) return std::nullopt;
-    if (std::find(allowed.begin(), allowed.end(), *value) == allowed.end()) {
-      std::string msg = "'" + *value + "' is not allowed; allowed: " + join(allowed);
-      const std::string near = nearest_key(*value, allowed);
-      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      issue(prefix + "." + key, line_of(sec[key]), msg);
-      return std::nullopt;
-    }
-    return value;
-  }
-
-  std::optional<bool> boolean(const YAML::Node& sec, const std::string& prefix,
-                              const std::string& key) {
-    const YAML::Node node = present(sec, key);
-    if (!node) return std::nullopt;
-    bool v = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) {
-      issue(prefix + "." + key, line_of(node), "must be true or false");
-      return std::nullopt;
-    }
-    return v;
-  }
-
-  std::optional<long> integer(const YAML::Node& sec, const std::string& prefix,
-                              const std::string& key) {
-    const YAML::Node node = present(sec, key);
-    if (!node) return std::nullopt;
-    long v = 0;
-    const std::string s = node.IsScalar() ? node.Scalar() : std::string();
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (!node.IsScalar() || ec != std::errc() || end != s.data() + s.size() || s.empty()) {
-      issue(prefix + "." + key, line_of(node), "must be an integer, got '" + s + "'");
-      return std::nullopt;
-    }
-    return v;
-  }
-
-  // Reports every key of `sec` that was not read, with the nearest known key.
-  void unknown_keys(const YAML::Node& sec, const std::string& prefix,
-                    const std::vector<std::string>& known) {
-    if (!sec || !sec.IsMap()) return;
-    std::set<std::string> seen;
-    for (const auto& kv : sec) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      if (!seen.insert(key).second) {
-        // yaml-cpp keeps both and reads the first: say so rather than drop one silently.
-        issue(prefix.empty() ? key : prefix + "." + key, line_of(kv.first),
-              "duplicate key: it is given more than once in this section");
-        continue;
-      }
-      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-      std::string msg = "unknown key";
-      const std::string near = nearest_key(key, known);
-      if (!near.empty()) msg += "; did you mean '" + near + "'?";
-      msg += " Known keys here: " + join(known);
-      issue(prefix.empty() ? key : prefix + "." + key, line_of(kv.first), msg);
-    }
-  }
-
- private:
-  static YAML::Node present(const YAML::Node& sec, const std::string& key) {
-    if (!sec || !sec.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    YAML::Node node = sec[key];
-    if (!node.IsDefined() || node.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
-    return node;
-  }
-
-  std::string file_;
-  std::vector<ConfigIssue> issues_;
-};
-
 // Does a parameter's "only_with" condition ("alpha=quadratic") hold for these choices?
 bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
   for (const auto& cond : spec.only_with) {
@@ -205,16 +52,76 @@ bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
   return true;
 }
 
-// Reads a closure section: `model` (a registry name) and the chosen closure's parameters.
+// What a calibration file written by `segrheo calibrate` (calibration.yaml) provides for one
+// closure section: its `provides.<section>` map of parameter values, and the size ratio it was
+// measured at.
+struct CalibrationValues {
+  std::map<std::string, double> reals;
+  std::optional<double> size_ratio;
+  std::string path;
+};
+
+// Reads `calibration: FILE` of section `name`, FILE relative to the case file's directory.
+std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& sec,
+                                                  const std::string& name) {
+  const auto file = rd.text(sec, name, "calibration", false, line_of(sec));
+  if (!file) return std::nullopt;
+  const std::string key = name + ".calibration";
+  const int line = line_of(sec["calibration"]);
+  std::filesystem::path path(*file);
+  if (path.is_relative()) path = std::filesystem::path(rd.file()).parent_path() / path;
+  CalibrationValues out;
+  out.path = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    rd.issue(key, line, "cannot open the calibration file '" + out.path + "'");
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    const YAML::Node doc = load_single_document(text.str(), out.path);
+    const YAML::Node& root = doc;
+    const YAML::Node provides = root.IsMap() ? root["provides"] : YAML::Node();
+    if (!provides.IsDefined() || !provides.IsMap() || !provides[name].IsDefined() ||
+        !provides[name].IsMap()) {
+      rd.issue(key, line,
+               "'" + out.path + "' has no 'provides: " + name +
+                   ":' map (is it a calibration file written by segrheo calibrate?)");
+      return std::nullopt;
+    }
+    for (const auto& kv : provides[name]) {
+      out.reals[kv.first.as<std::string>()] = kv.second.as<double>();
+    }
+    const YAML::Node conditions = root["conditions"];
+    if (conditions.IsMap() && conditions["size_ratio"].IsDefined()) {
+      out.size_ratio = conditions["size_ratio"].as<double>();
+    }
+  } catch (const ConfigError& e) {
+    rd.issue(key, line, "calibration file: " + std::string(e.what()));
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    rd.issue(key, line, "calibration file '" + out.path + "': " + e.what());
+    return std::nullopt;
+  }
+  return out;
+}
+
+// Reads a closure section: `model` (a registry name) and the chosen closure's parameters; with
+// `calibration: FILE`, parameters the section does not give come from FILE (read_calibration),
+// and `calibrated_size_ratio` is set to the size ratio FILE was measured at.
 template <class Interface>
 std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
                                           const std::string& name,
                                           const ClosureRegistry<Interface>& registry,
                                           const std::string& default_model,
-                                          std::vector<std::string>& warnings) {
+                                          std::vector<std::string>& warnings,
+                                          std::optional<double>* calibrated_size_ratio = nullptr) {
   const YAML::Node sec = rd.section(root, name, true);
   if (!sec) return std::nullopt;
   const int sec_line = line_of(sec);
+  const auto calibration = read_calibration(rd, sec, name);
+  if (calibration && calibrated_size_ratio) *calibrated_size_ratio = calibration->size_ratio;
   auto model = rd.choice(sec, name, "model", registry.names(), false, sec_line);
   if (!model) {
     if (sec["model"].IsDefined() && !sec["model"].IsNull()) return std::nullopt;  // reported
@@ -222,8 +129,9 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
   }
   const ClosureEntry<Interface>* entry = registry.find(*model);
   ClosureChoice choice{*model, {}};
-  std::vector<std::string> known{"model"};
+  std::vector<std::string> known{"model", "calibration"};
   bool ok = true;
+  if (sec["calibration"].IsDefined() && !calibration) ok = false;  // reported
   // Choices first, so that "only_with" conditions can be evaluated for the reals.
   for (const auto& p : entry->spec.parameters) {
     known.push_back(p.key);
@@ -246,7 +154,16 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
                            "." + p.key + "' is ignored: it is used only with " + join(p.only_with));
       continue;
     }
-    auto v = rd.real(sec, name, p.key, p.required && !p.default_real, sec_line);
+    const bool calibrated = calibration && calibration->reals.count(p.key) != 0;
+    if (calibrated && given) {
+      rd.issue(
+          name + "." + p.key, line_of(sec[p.key]),
+          "given here and by the calibration file '" + calibration->path + "'; remove one of them");
+      ok = false;
+      continue;
+    }
+    auto v = calibrated ? std::optional<double>(calibration->reals.at(p.key))
+                        : rd.real(sec, name, p.key, p.required && !p.default_real, sec_line);
     if (!v) {
       if (given || (p.required && !p.default_real)) {
         ok = false;
@@ -283,42 +200,9 @@ bool check_closure(Reader& rd, const YAML::Node& root, const std::string& name,
   return problems.empty();
 }
 
-// The line of a "---" that starts a second YAML document, or 0. (YAML::Load reads only the first
-// and ignores the rest; YAML::LoadAll of yaml-cpp 0.7 can loop forever on malformed input, which
-// the fuzzer found: fuzz/regressions/timeout-f340ff01...)
-int second_document_line(const std::string& text) {
-  bool content = false;
-  int line_no = 0;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(start, end - start);
-    ++line_no;
-    const bool marker = line.rfind("---", 0) == 0 &&
-                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
-    if (marker && content) return line_no;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (!marker && first != std::string::npos && line[first] != '#' && line[first] != '%')
-      content = true;
-    if (marker) content = line.find_first_not_of(" \t\r", 3) != std::string::npos;
-    start = end + 1;
-  }
-  return 0;
-}
-
 LoadedCase parse(const std::string& text, const std::string& source) {
   Reader rd(source);
-  if (const int line = second_document_line(text); line > 0)
-    throw ConfigError({{source, "", line,
-                        "a second YAML document starts here (---); a case file is one document"}});
-  YAML::Node loaded;
-  try {
-    loaded = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(
-        {{source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg}});
-  }
+  const YAML::Node loaded = load_single_document(text, source);
   // Read through a const node: yaml-cpp's non-const operator[] may add keys.
   const YAML::Node& root = loaded;
   if (!root.IsMap()) {
@@ -377,8 +261,15 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     rd.unknown_keys(sec, "flow", {"inclination_deg", "height", "base_slip"});
   }
 
-  auto seg =
-      read_closure(rd, root, "segregation", segregation_fluxes(), "force_based", out.warnings);
+  std::optional<double> calibrated_ratio;
+  auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
+                          out.warnings, &calibrated_ratio);
+  if (seg && calibrated_ratio && mixture_ok &&
+      std::abs(*calibrated_ratio - c.mixture.size_ratio) > 1e-9 * c.mixture.size_ratio) {
+    rd.issue("segregation.calibration", line_of(root["segregation"]["calibration"]),
+             "the calibration file was measured at size ratio " + fmt_g(*calibrated_ratio) +
+                 ", the mixture has size_ratio " + fmt_g(c.mixture.size_ratio));
+  }
   auto dif = read_closure(rd, root, "diffusion", diffusivities(), "shear_scaled", out.warnings);
   auto rhe = read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings);
   if (seg) c.segregation = *seg;

@@ -9,12 +9,13 @@ namespace segrheo {
 
 namespace fs = std::filesystem;
 
-StagedOutput::StagedOutput(fs::path directory) : directory_(std::move(directory)) {
+StagedOutput::StagedOutput(fs::path directory, Staging mode)
+    : directory_(std::move(directory)), mode_(mode) {
   if (directory_.filename().empty()) directory_ = directory_.parent_path();
   staging_ = directory_;
   staging_ += ".incomplete";
   std::error_code ec;
-  fs::remove_all(staging_, ec);  // left by a run that was killed
+  if (mode_ == Staging::discard) fs::remove_all(staging_, ec);  // left by a run that was killed
   fs::create_directories(staging_, ec);
   if (ec)
     throw std::runtime_error("cannot create output directory " + staging_.string() + ": " +
@@ -22,7 +23,7 @@ StagedOutput::StagedOutput(fs::path directory) : directory_(std::move(directory)
 }
 
 StagedOutput::~StagedOutput() {
-  if (!committed_) {
+  if (!committed_ && mode_ == Staging::discard) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
   }
@@ -31,10 +32,14 @@ StagedOutput::~StagedOutput() {
 fs::path StagedOutput::staged(const std::string& name) const { return staging_ / name; }
 
 void StagedOutput::write(const std::string& name, const std::string& text) const {
-  std::ofstream out(staged(name), std::ios::binary | std::ios::trunc);
+  fs::path temporary = staged(name);
+  temporary += ".tmp";
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + staged(name).string());
+  std::error_code ec;
+  if (out) fs::rename(temporary, staged(name), ec);
+  if (!out || ec) throw std::runtime_error("cannot write " + staged(name).string());
 }
 
 void StagedOutput::commit() {

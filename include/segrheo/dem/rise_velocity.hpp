@@ -22,7 +22,7 @@ struct RiseVelocity {
   double mean_height = 0.0;     // mean of y over all frames and trajectories, d_S above the base
 };
 
-// v_L of trajectories that share one mass, diameter and time grid (std::invalid_argument
+// v_L of trajectories that share one mass, diameter and time grid (to 1e-9; std::invalid_argument
 // otherwise, or for none, or fewer than two frames).
 RiseVelocity rise_velocity(std::span<const IntruderTrajectory> trajectories);
 

@@ -11,9 +11,15 @@
 
 namespace segrheo {
 
+// discard: a staging directory left by a killed run is removed at construction, and this run's
+//   is removed if it is destroyed without commit() (a short run is simply run again);
+// keep: both are kept, so that a long run (DEM calibration) can resume from what it staged.
+enum class Staging { discard, keep };
+
 class StagedOutput {
  public:
-  explicit StagedOutput(std::filesystem::path directory);  // throws std::runtime_error
+  // Throws std::runtime_error when the staging directory cannot be created.
+  explicit StagedOutput(std::filesystem::path directory, Staging mode = Staging::discard);
   StagedOutput(const StagedOutput&) = delete;
   StagedOutput& operator=(const StagedOutput&) = delete;
   ~StagedOutput();
@@ -21,13 +27,16 @@ class StagedOutput {
   // Where to write file `name` before commit.
   [[nodiscard]] std::filesystem::path staged(const std::string& name) const;
   [[nodiscard]] const std::filesystem::path& directory() const { return directory_; }
-  // Writes `text` whole to staged(name); throws std::runtime_error on failure.
+  [[nodiscard]] const std::filesystem::path& staging() const { return staging_; }
+  // Writes `text` whole to staged(name) (through name.tmp and a rename, so a reader or a resumed
+  // run never sees half a file); throws std::runtime_error on failure.
   void write(const std::string& name, const std::string& text) const;
   void commit();
 
  private:
   std::filesystem::path directory_;
   std::filesystem::path staging_;
+  Staging mode_;
   bool committed_ = false;
 };
 

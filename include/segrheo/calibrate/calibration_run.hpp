@@ -1,0 +1,68 @@
+// run_calibration: `segrheo calibrate CASE.yaml`, the intruder protocol of a DemCase from a fresh
+// scene (or from where an interrupted run stopped) to the calibration file.
+//
+// Work directory: the output directory's staging sibling "<dir>.incomplete" (staged_output.hpp,
+// kept on failure). It holds
+//   case.yaml                  the case text the run started from (a resume must use the same)
+//   checkpoint_<N>.bin         the simulation after N finished cycles (0: after the start-up);
+//                              only the newest is kept
+//   cycles/cycle_<k>.txt       the record of cycle k (cycle_record_io.hpp)
+//   snapshots/*.lammpstrj      LAMMPS dump snapshots, when output.snapshot_interval > 0
+// A run resumes from the largest N whose checkpoint and cycle files 0..N-1 all exist; with the
+// same number of threads it then continues bit for bit as if it had not stopped.
+// When every cycle is done the analysis (calibration_analysis.hpp) writes calibration.yaml,
+// points.csv, trajectories.csv and profile.csv, and the whole directory moves to <dir>.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "segrheo/calibrate/dem_case.hpp"
+#include "segrheo/dem/calibration_analysis.hpp"
+
+namespace segrheo {
+
+struct CalibrationProgress {
+  std::string phase;  // "start-up", "hold", "track"
+  int cycle = 0, cycles = 0;
+  double time = 0.0;          // simulated, sqrt(d_S/g)
+  double wall_seconds = 0.0;  // since this process started the run
+  double steps_per_second = 0.0;
+  double particle_steps_per_second = 0.0;
+  double eta_seconds = 0.0;  // estimate from the planned simulated time (holds may run longer)
+};
+
+struct CalibrationRunOptions {
+  std::optional<std::string> output_directory;  // overrides output.directory
+  bool resume = false;   // continue the interrupted run found in <dir>.incomplete
+  bool restart = false;  // discard it and start again
+  std::function<void(const CalibrationProgress&)> progress;
+  // Pause once this many cycles are done in this process (a batch job with a time limit does a
+  // share of the cycles per job, each continuing with resume); 0: no limit.
+  int stop_after_cycles = 0;
+};
+
+struct CalibrationReport {
+  bool complete = false;    // false: paused (stop_after_cycles), no analysis yet
+  int finished_cycles = 0;  // cycles done, this process and before
+  dem::Calibration calibration;
+  std::string output_directory;
+  int resumed_cycles = 0;  // cycles found done in the work directory
+  std::size_t grains = 0;  // mobile grains
+  double wall_seconds = 0.0;
+};
+
+// Throws ConfigError for a case the protocol rejects, std::runtime_error for an interrupted run
+// found without --resume/--restart, a resume of a different case, or I/O failures, and
+// dem::BlowUpError when the simulation blows up.
+CalibrationReport run_calibration(const DemCase& c, const std::string& case_text,
+                                  const CalibrationRunOptions& options);
+
+// calibration.yaml: what the run measured, what it `provides` to continuum cases
+// (segregation.neutral_mass and drag_coefficient, diffusion.b), and the conditions.
+std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, double wall_seconds,
+                             std::size_t grains);
+
+}  // namespace segrheo

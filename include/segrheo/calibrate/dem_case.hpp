@@ -1,0 +1,27 @@
+// DemCase: a DEM calibration scene as a case file describes it (docs/case-format.md, "DEM
+// calibration cases"): the chute, the contact law, the intruders and the protocol of physics.md
+// section 4, what to measure and where to write it.
+#pragma once
+
+#include <string>
+
+#include "segrheo/dem/chute_scene.hpp"
+#include "segrheo/dem/intruder_protocol.hpp"
+
+namespace segrheo {
+
+struct DemOutputSettings {
+  std::string directory;           // relative to the working directory, like continuum cases
+  double snapshot_interval = 0.0;  // time units between LAMMPS dump snapshots; 0: none
+};
+
+struct DemCase {
+  std::string description;
+  std::string source;             // path of the case file as given
+  dem::ChuteSceneSettings scene;  // intruder_heights: `count` intruders at the tether height
+  dem::IntruderProtocolSettings protocol;
+  int cycles = 1;
+  DemOutputSettings output;
+};
+
+}  // namespace segrheo

@@ -1,0 +1,10 @@
+# DEM calibration (issue 4 item 4): case files for DEM scenes, the cycle loop with checkpoints,
+# and the calibration file that continuum cases read. Links the DEM engine and the I/O helpers of
+# the main library; neither of those depends on it.
+add_library(segrheo_calibrate
+  dem_case_loader.cpp
+  cycle_record_io.cpp
+  calibration_run.cpp
+)
+target_include_directories(segrheo_calibrate PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(segrheo_calibrate PUBLIC segrheo_dem segrheo_lib PRIVATE yaml-cpp segrheo_warnings)

@@ -1,0 +1,325 @@
+#include "segrheo/calibrate/calibration_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "segrheo/calibrate/cycle_record_io.hpp"
+#include "segrheo/dem/checkpoint.hpp"
+#include "segrheo/dem/chute_scene.hpp"
+#include "segrheo/dem/lammps_dump.hpp"
+#include "segrheo/format.hpp"
+#include "segrheo/io/staged_output.hpp"
+
+namespace segrheo {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string exact(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string numbered(const std::string& stem, int n, const std::string& ext) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%s_%04d%s", stem.c_str(), n, ext.c_str());
+  return buffer;
+}
+
+// The largest N with checkpoint_N.bin and cycles/cycle_0..N-1.txt all present, or -1.
+int resumable_cycles(const fs::path& staging) {
+  int best = -1;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(staging, ec)) {
+    const std::string name = entry.path().filename().string();
+    int n = -1;
+    if (std::sscanf(name.c_str(), "checkpoint_%d.bin", &n) != 1 || n < 0) continue;
+    if (name != numbered("checkpoint", n, ".bin")) continue;
+    bool complete = true;
+    for (int k = 0; k < n && complete; ++k) {
+      complete = fs::exists(staging / "cycles" / numbered("cycle", k, ".txt"));
+    }
+    if (complete) best = std::max(best, n);
+  }
+  return best;
+}
+
+std::string points_csv(const dem::Calibration& cal) {
+  std::ostringstream out;
+  out << "# intruder protocol, one row per release mass. Units: m_S, d_S, sqrt(g d_S), "
+         "m_S g^(1/2) d_S^(-3/2) for eta; x = eta d_L v_L in m_S g\n"
+      << "mass,trajectories,v_L,v_L_standard_error,mean_height,eta,x,x_standard_error\n";
+  for (std::size_t k = 0; k < cal.velocities.size(); ++k) {
+    const auto& v = cal.velocities[k];
+    const auto& p = cal.points[k];
+    out << exact(v.mass) << ',' << v.trajectories << ',' << exact(v.velocity) << ','
+        << exact(v.standard_error) << ',' << exact(v.mean_height) << ','
+        << exact(p.x / (v.diameter * (v.velocity != 0.0 ? v.velocity : 1.0))) << ',' << exact(p.x)
+        << ',' << exact(p.sigma_x) << '\n';
+  }
+  return out.str();
+}
+
+std::string trajectories_csv(std::span<const dem::CycleRecord> cycles) {
+  std::ostringstream out;
+  out << "# y of every released intruder, d_S above the top of the base; t since its release, "
+         "sqrt(d_S/g); mass m_S\n"
+      << "cycle,intruder,mass,t,y\n";
+  for (const auto& c : cycles) {
+    for (const auto& tr : c.trajectories) {
+      for (std::size_t f = 0; f < tr.t.size(); ++f) {
+        out << tr.cycle << ',' << tr.intruder << ',' << exact(tr.mass) << ',' << exact(tr.t[f])
+            << ',' << exact(tr.y[f]) << '\n';
+      }
+    }
+  }
+  return out.str();
+}
+
+std::string profile_csv(const dem::FlowProfile& p) {
+  std::ostringstream out;
+  out << "# depth profile averaged over the tracks. y: d_S above the base; u: sqrt(g d_S); "
+         "gammadot: sqrt(g/d_S); P, tau: m_S g / d_S^2; eta: m_S g^(1/2) d_S^(-3/2); phi, mu, I: "
+         "1\n"
+      << "y,phi,u,gammadot,P,tau,mu,eta,I\n";
+  for (std::size_t b = 0; b < p.y.size(); ++b) {
+    out << exact(p.y[b]) << ',' << exact(p.phi[b]) << ',' << exact(p.u[b]) << ','
+        << exact(p.shear_rate[b]) << ',' << exact(p.pressure[b]) << ',' << exact(p.shear_stress[b])
+        << ',' << exact(p.friction[b]) << ',' << exact(p.viscosity[b]) << ','
+        << exact(p.inertial_number[b]) << '\n';
+  }
+  return out.str();
+}
+
+std::string interval(double lo, double hi, bool bounded) {
+  if (!bounded) return "[-.inf, .inf]  # unbounded: the data do not locate it";
+  std::ostringstream out;  // (not "[" + std::string: g++ 12 warns falsely, -Wrestrict)
+  out << '[' << exact(lo) << ", " << exact(hi) << ']';
+  return out.str();
+}
+
+}  // namespace
+
+std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, double wall_seconds,
+                             std::size_t grains) {
+  const auto& f = cal.fit;
+  const auto& s = c.scene;
+  const auto& p = c.protocol;
+  std::ostringstream o;
+  o << "# segrheo calibration: the intruder protocol of Tripathi, Kumar, Nema & Khakhar,\n"
+       "# PRE 103, L031301 (2021), run by `segrheo calibrate "
+    << c.source
+    << "`.\n"
+       "# Units: d_S, m_S, m_S g (time sqrt(d_S/g)). Intervals are 95%.\n"
+       "# A continuum case uses it with `calibration: <this file>` in its segregation and\n"
+       "# diffusion sections, which then take the values under `provides`.\n";
+  // Only what was measured: an m_N or c whose interval is unbounded is not handed on (a case
+  // that asks for it then fails loudly instead of using a number the data do not support).
+  o << "provides:";
+  bool any = false;
+  if (f.neutral_mass_bounded && f.drag_bounded) {
+    o << "\n  segregation:\n    neutral_mass: " << exact(f.neutral_mass)
+      << "\n    drag_coefficient: " << exact(f.drag);
+    any = true;
+  }
+  if (cal.b > 0.0) {
+    o << "\n  diffusion:\n    b: " << exact(cal.b);
+    any = true;
+  }
+  o << (any ? "\n" : " {}  # nothing: the fit did not bound m_N and c (more cycles?)\n");
+  o << "results:\n"
+    << "  neutral_mass: " << exact(f.neutral_mass) << "          # m_N, m_S\n"
+    << "  neutral_mass_ci95: "
+    << interval(f.neutral_mass_low, f.neutral_mass_high, f.neutral_mass_bounded) << "\n"
+    << "  drag_coefficient: " << exact(f.drag) << "      # c of F_drag = c pi eta d_L v_L\n"
+    << "  drag_coefficient_ci95: " << interval(f.drag_low, f.drag_high, f.drag_bounded) << "\n"
+    << "  force_ratio: " << exact(f.neutral_mass / std::pow(s.intruder_ratio, 3))
+    << "           # F_L / F_g = m_N / r^3 for an intruder of the small grains' density\n"
+    << "  packing_fraction: " << exact(cal.phi) << "      # at the tether height\n"
+    << "  inertial_number: " << exact(cal.inertial_number) << "\n"
+    << "  shear_rate: " << exact(cal.shear_rate) << "            # sqrt(g/d_S)\n"
+    << "  viscosity: " << exact(cal.viscosity) << "             # eta = tau / gammadot\n"
+    << "  friction: " << exact(cal.friction) << "              # mu = tau / P\n"
+    << "  b: " << exact(cal.b) << "                     # D = b d_S^2 gammadot (small grains)\n"
+    << "  b_standard_error: " << exact(cal.b_standard_error) << "\n"
+    << "  fit:                  # x = eta d_L v_L = intercept + slope m_L\n"
+    << "    intercept: " << exact(f.intercept) << "\n    slope: " << exact(f.slope)
+    << "\n    chi2: " << exact(f.chi2) << "\n    dof: " << f.dof
+    << "\n    weighted: " << (f.weighted ? "true" : "false") << "\n";
+  o << "conditions:\n"
+    << "  size_ratio: " << exact(s.intruder_ratio) << "\n"
+    << "  inclination_deg: " << exact(p.incline_degrees) << "\n"
+    << "  depth: " << exact(s.depth) << "                # at rest, d_S\n"
+    << "  box: [" << exact(s.lx) << ", " << exact(s.lz) << "]\n"
+    << "  tether_height: " << exact(p.tether_height) << "\n"
+    << "  masses: [";
+  for (std::size_t k = 0; k < p.masses.size(); ++k) o << (k ? ", " : "") << exact(p.masses[k]);
+  o << "]\n"
+    << "  intruders_per_cycle: " << s.intruder_heights.size() << "\n"
+    << "  cycles: " << cal.cycles << "\n"
+    << "  trajectories: " << cal.trajectories << "\n"
+    << "  track_time: " << exact(p.track_time) << "\n"
+    << "  contact: {stiffness: " << exact(s.simulation.contact.k_n)
+    << ", friction: " << exact(s.simulation.contact.friction)
+    << ", restitution: " << exact(s.simulation.contact.restitution) << ", damping: "
+    << (s.simulation.contact.damping == dem::DampingMode::lammps_convention ? "lammps" : "per_pair")
+    << ", time_step: " << exact(s.simulation.dt) << "}\n"
+    << "  seed: " << s.seed << "\n"
+    << "  grains: " << grains << "\n"
+    << "  threads: " << s.simulation.threads << "\n"
+    << "  wall_time_s: " << exact(wall_seconds)
+    << "   # of the last process (a resumed run: its part)\n";
+  return o.str();
+}
+
+CalibrationReport run_calibration(const DemCase& c, const std::string& case_text,
+                                  const CalibrationRunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::string directory = options.output_directory.value_or(c.output.directory);
+  fs::path staging_path = fs::path(directory);
+  if (staging_path.filename().empty()) staging_path = staging_path.parent_path();
+  staging_path += ".incomplete";
+  const bool interrupted = fs::exists(staging_path / "case.yaml");
+  if (interrupted && !options.resume && !options.restart) {
+    throw std::runtime_error("an interrupted run of this output directory is in " +
+                             staging_path.string() +
+                             ": continue it with --resume or discard it with --restart");
+  }
+  if (options.resume && !interrupted) {
+    throw std::runtime_error("--resume: there is no interrupted run in " + staging_path.string());
+  }
+  if (options.restart) {
+    std::error_code ec;
+    fs::remove_all(staging_path, ec);
+  }
+  StagedOutput out(directory, Staging::keep);
+  fs::create_directories(out.staged("cycles"));
+
+  CalibrationReport report;
+  report.output_directory = out.directory().string();
+  const auto& proto = c.protocol;
+  // The base's top, as make_chute_scene puts it (its thickness plus a base grain's radius).
+  const double base_top = c.scene.base.thickness + 0.5 * c.scene.base.diameter;
+  std::optional<dem::Simulation> sim;
+  std::vector<std::size_t> intruders;
+  std::vector<dem::CycleRecord> records;
+  int done = 0;
+  if (options.resume) {
+    if (read_text(out.staged("case.yaml")) != case_text) {
+      throw std::runtime_error("--resume: the case file differs from the one the run in " +
+                               staging_path.string() + " started from");
+    }
+    done = resumable_cycles(out.staging());
+    if (done < 0) {
+      throw std::runtime_error("--resume: no complete checkpoint in " + staging_path.string() +
+                               " (use --restart)");
+    }
+    dem::SimulationSettings settings = c.scene.simulation;
+    settings.incline = proto.incline_degrees * std::numbers::pi / 180.0;
+    sim.emplace(
+        dem::read_checkpoint(out.staged(numbered("checkpoint", done, ".bin")).string(), settings));
+    const auto types = sim->particles().type();
+    for (std::size_t i = 0; i < types.size(); ++i) {
+      if (types[i] == dem::kIntruderType) intruders.push_back(i);
+    }
+    for (int k = 0; k < done; ++k) {
+      const fs::path file = out.staged("cycles") / numbered("cycle", k, ".txt");
+      records.push_back(parse_cycle_record(read_text(file), file.string()));
+    }
+    report.resumed_cycles = done;
+  } else {
+    out.write("case.yaml", case_text);
+    auto scene = dem::make_chute_scene(c.scene);
+    intruders = scene.intruders;
+    sim.emplace(std::move(scene.simulation));
+  }
+  report.grains = sim->particles().mobile_count();
+
+  dem::IntruderProtocol protocol(*sim, intruders, base_top, proto);
+  // Planned simulated time, for the ETA (a hold that needs longer to be steady runs over it).
+  const double cycle_time = proto.hold_time + proto.track_time;
+  const double planned =
+      proto.start_time + proto.start_hold_time - proto.hold_time + c.cycles * cycle_time;
+  const double time_at_start = sim->time();
+  const std::int64_t step_at_start = sim->step_count();
+  const double snapshot_every = c.output.snapshot_interval;
+  double next_snapshot = snapshot_every > 0.0
+                             ? snapshot_every * std::ceil(sim->time() / snapshot_every + 1e-9)
+                             : HUGE_VAL;
+  if (snapshot_every > 0.0) fs::create_directories(out.staged("snapshots"));
+  const auto monitor = [&](const std::string& phase, int cycle, double time) {
+    if (time >= next_snapshot - 1e-9) {
+      dem::write_lammps_dump(
+          (out.staged("snapshots") / ("dump_" + std::to_string(sim->step_count()) + ".lammpstrj"))
+              .string(),
+          *sim);
+      next_snapshot += snapshot_every;
+    }
+    if (!options.progress) return;
+    CalibrationProgress pr;
+    pr.phase = phase;
+    pr.cycle = cycle;
+    pr.cycles = c.cycles;
+    pr.time = time;
+    pr.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double steps = static_cast<double>(sim->step_count() - step_at_start);
+    pr.steps_per_second = pr.wall_seconds > 0.0 ? steps / pr.wall_seconds : 0.0;
+    pr.particle_steps_per_second = pr.steps_per_second * static_cast<double>(report.grains);
+    const double rate = pr.wall_seconds > 0.0 ? (time - time_at_start) / pr.wall_seconds : 0.0;
+    pr.eta_seconds = rate > 0.0 ? std::max(0.0, planned - time) / rate : 0.0;
+    options.progress(pr);
+  };
+
+  if (!options.resume) {
+    protocol.start_up(monitor);
+    dem::write_checkpoint(out.staged(numbered("checkpoint", 0, ".bin")).string(), *sim);
+  }
+  int this_process = 0;
+  for (int k = done; k < c.cycles; ++k) {
+    if (options.stop_after_cycles > 0 && this_process == options.stop_after_cycles) {
+      report.finished_cycles = k;
+      report.wall_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return report;  // paused: the work directory stays for --resume
+    }
+    records.push_back(protocol.run_cycle(k, monitor));
+    out.write("cycles/" + numbered("cycle", k, ".txt"), cycle_record_text(records.back()));
+    dem::write_checkpoint(out.staged(numbered("checkpoint", k + 1, ".bin")).string(), *sim);
+    std::error_code ec;
+    fs::remove(out.staged(numbered("checkpoint", k, ".bin")), ec);
+    ++this_process;
+  }
+
+  report.finished_cycles = c.cycles;
+  report.complete = true;
+  report.calibration = dem::analyse_calibration(
+      records, proto.incline_degrees * std::numbers::pi / 180.0, proto.tether_height);
+  report.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.write("points.csv", points_csv(report.calibration));
+  out.write("trajectories.csv", trajectories_csv(records));
+  out.write("profile.csv", profile_csv(report.calibration.profile));
+  out.write("calibration.yaml",
+            calibration_yaml(c, report.calibration, report.wall_seconds, report.grains));
+  out.commit();
+  return report;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,137 @@
+#include "segrheo/calibrate/cycle_record_io.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace segrheo {
+namespace {
+
+std::string exact(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+class Tokens {
+ public:
+  Tokens(const std::string& text, std::string source) : in_(text), source_(std::move(source)) {}
+  void expect(const std::string& word) {
+    std::string w;
+    if (!(in_ >> w) || w != word) fail("expected '" + word + "'");
+  }
+  double real() {
+    std::string w;
+    if (!(in_ >> w)) fail("truncated");
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(w, &used);
+      if (used != w.size()) fail("not a number: '" + w + "'");
+      return v;
+    } catch (const std::logic_error&) {
+      fail("not a number: '" + w + "'");
+    }
+  }
+  std::size_t count() {
+    const double v = real();
+    if (!(v >= 0.0) || v != static_cast<double>(static_cast<std::size_t>(v)) || v > 1e9) {
+      fail("not a count");
+    }
+    return static_cast<std::size_t>(v);
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(source_ + ": not a complete cycle record (" + what + ")");
+  }
+
+ private:
+  std::istringstream in_;
+  std::string source_;
+};
+
+}  // namespace
+
+std::string cycle_record_text(const dem::CycleRecord& r) {
+  std::ostringstream out;
+  out << "segrheo-cycle 1\n";
+  out << "cycle " << r.cycle << " start_time " << exact(r.start_time) << " hold_duration "
+      << exact(r.hold_duration) << " kinetic_energy " << exact(r.kinetic_energy)
+      << " msd_diffusion " << exact(r.msd_diffusion) << " msd_tracked " << r.msd_tracked << "\n";
+  const std::size_t frames = r.trajectories.empty() ? 0 : r.trajectories.front().t.size();
+  out << "trajectories " << r.trajectories.size() << " frames " << frames << "\n";
+  out << "t";
+  if (!r.trajectories.empty()) {
+    for (const double t : r.trajectories.front().t) out << ' ' << exact(t);
+  }
+  out << "\n";
+  for (const auto& tr : r.trajectories) {
+    if (tr.t.size() != frames || tr.y.size() != frames) {
+      throw std::invalid_argument("cycle_record_text: trajectories on different time grids");
+    }
+    out << "intruder " << tr.intruder << " mass " << exact(tr.mass) << " diameter "
+        << exact(tr.diameter) << " y";
+    for (const double y : tr.y) out << ' ' << exact(y);
+    out << "\n";
+  }
+  const auto& p = r.profile;
+  out << "profile " << p.y.size() << "\n";
+  for (std::size_t b = 0; b < p.y.size(); ++b) {
+    out << exact(p.y[b]) << ' ' << exact(p.phi[b]) << ' ' << exact(p.u[b]) << ' '
+        << exact(p.stress_xy[b]) << ' ' << exact(p.stress_yy[b]) << "\n";
+  }
+  out << "end\n";
+  return out.str();
+}
+
+dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& source) {
+  Tokens in(text, source);
+  dem::CycleRecord r;
+  in.expect("segrheo-cycle");
+  in.expect("1");
+  in.expect("cycle");
+  r.cycle = static_cast<int>(in.count());
+  in.expect("start_time");
+  r.start_time = in.real();
+  in.expect("hold_duration");
+  r.hold_duration = in.real();
+  in.expect("kinetic_energy");
+  r.kinetic_energy = in.real();
+  in.expect("msd_diffusion");
+  r.msd_diffusion = in.real();
+  in.expect("msd_tracked");
+  r.msd_tracked = in.count();
+  in.expect("trajectories");
+  const std::size_t m = in.count();
+  in.expect("frames");
+  const std::size_t frames = in.count();
+  in.expect("t");
+  std::vector<double> t(frames);
+  for (double& v : t) v = in.real();
+  for (std::size_t k = 0; k < m; ++k) {
+    dem::IntruderTrajectory tr;
+    tr.cycle = r.cycle;
+    in.expect("intruder");
+    tr.intruder = in.count();
+    in.expect("mass");
+    tr.mass = in.real();
+    in.expect("diameter");
+    tr.diameter = in.real();
+    in.expect("y");
+    tr.t = t;
+    tr.y.resize(frames);
+    for (double& v : tr.y) v = in.real();
+    r.trajectories.push_back(std::move(tr));
+  }
+  in.expect("profile");
+  const std::size_t bins = in.count();
+  for (std::size_t b = 0; b < bins; ++b) {
+    r.profile.y.push_back(in.real());
+    r.profile.phi.push_back(in.real());
+    r.profile.u.push_back(in.real());
+    r.profile.stress_xy.push_back(in.real());
+    r.profile.stress_yy.push_back(in.real());
+  }
+  in.expect("end");
+  return r;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,275 @@
+#include "segrheo/calibrate/dem_case_loader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "segrheo/dem/spring_dashpot.hpp"
+#include "segrheo/io/yaml_reader.hpp"
+
+namespace segrheo {
+namespace {
+
+// Reads one optional or required number into `target` and checks it against a lower bound
+// (strict or not) and an optional upper one, reporting the key and line.
+struct Bounds {
+  double lower;
+  bool strict;
+  double upper = HUGE_VAL;
+};
+
+class DemCaseParser {
+ public:
+  DemCaseParser(const YAML::Node& root, const std::string& source) : root_(root), rd_(source) {}
+
+  DemCase parse() {
+    DemCase c;
+    c.source = rd_.file();
+    if (const auto d = rd_.text(root_, "", "description", false, 0)) c.description = *d;
+    read_dem(c);
+    read_contact(c);
+    read_intruders(c);
+    read_protocol(c);
+    read_measure(c);
+    read_output(c);
+    rd_.unknown_keys(
+        root_, "", {"description", "dem", "contact", "intruders", "protocol", "measure", "output"});
+    check_whole_steps(c);
+    if (!rd_.issues().empty()) throw ConfigError(rd_.issues());
+    return c;
+  }
+
+ private:
+  void number(const YAML::Node& sec, const std::string& prefix, const std::string& key,
+              double& target, Bounds b, bool required = false) {
+    const auto v = rd_.real(sec, prefix, key, required, line_of(sec));
+    if (!v) return;
+    const bool low_ok = b.strict ? *v > b.lower : *v >= b.lower;
+    if (!low_ok || *v > b.upper) {
+      std::string need = (b.strict ? "> " : ">= ") + std::to_string(b.lower);
+      if (b.upper != HUGE_VAL) need += " and <= " + std::to_string(b.upper);
+      rd_.issue(prefix + "." + key, line_of(sec[key]),
+                "value " + sec[key].Scalar() + " is out of range; need " + need);
+      return;
+    }
+    target = *v;
+    lines_[prefix + "." + key] = line_of(sec[key]);
+  }
+
+  void whole(const YAML::Node& sec, const std::string& prefix, const std::string& key, long& target,
+             long lower, bool required = false) {
+    const auto v = rd_.integer(sec, prefix, key);
+    if (!v) {
+      if (required && !(sec && sec[key]))
+        rd_.issue(prefix + "." + key, line_of(sec), "missing required key");
+      return;
+    }
+    if (*v < lower) {
+      rd_.issue(prefix + "." + key, line_of(sec[key]),
+                "must be an integer >= " + std::to_string(lower));
+      return;
+    }
+    target = *v;
+  }
+
+  void read_dem(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "dem", true);
+    if (!s) return;
+    auto& sc = c.scene;
+    number(s, "dem", "box_length", sc.lx, {5.0, false});
+    number(s, "dem", "box_width", sc.lz, {5.0, false});
+    number(s, "dem", "depth", sc.depth, {2.0, false, 200.0});
+    number(s, "dem", "rest_fraction", sc.rest_fraction, {0.3, false, 0.7});
+    long seed = 1, threads = 1;
+    whole(s, "dem", "seed", seed, 0);
+    whole(s, "dem", "threads", threads, 1);
+    sc.seed = static_cast<std::uint64_t>(seed);
+    sc.simulation.threads = static_cast<int>(threads);
+    rd_.unknown_keys(s, "dem",
+                     {"box_length", "box_width", "depth", "rest_fraction", "seed", "threads"});
+  }
+
+  void read_contact(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "contact", false);
+    if (!s) return;
+    auto& sim = c.scene.simulation;
+    number(s, "contact", "stiffness", sim.contact.k_n, {0.0, true});
+    number(s, "contact", "friction", sim.contact.friction, {0.0, false});
+    number(s, "contact", "restitution", sim.contact.restitution, {0.0, true, 1.0});
+    number(s, "contact", "time_step", sim.dt, {0.0, true, 0.01});
+    number(s, "contact", "skin", sim.skin, {0.0, true, 1.0});
+    if (const auto d =
+            rd_.choice(s, "contact", "damping", {"per_pair", "lammps"}, false, line_of(s))) {
+      sim.contact.damping = *d == "lammps" ? dem::DampingMode::lammps_convention
+                                           : dem::DampingMode::fixed_restitution;
+      if (*d == "lammps") {
+        // gran/hooke/history's one gamma_n: the one that gives e_n between two small grains (SD5).
+        sim.contact.gamma_n = dem::damping_rate_for_restitution(
+            sim.contact.restitution, sim.contact.k_n, dem::reduced_mass(1.0, 1.0));
+        sim.contact.gamma_t = 0.5 * sim.contact.gamma_n;
+      }
+    }
+    rd_.unknown_keys(s, "contact",
+                     {"stiffness", "friction", "restitution", "time_step", "skin", "damping"});
+  }
+
+  void read_intruders(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "intruders", true);
+    if (!s) return;
+    long count = 4;
+    whole(s, "intruders", "count", count, 1);
+    number(s, "intruders", "size_ratio", c.scene.intruder_ratio, {1.0, true, 5.0});
+    if (const auto m = rd_.reals(s, "intruders", "masses", true, line_of(s))) {
+      bool ok = true;
+      for (const double v : *m) ok = ok && v > 0.0;
+      if (ok) {
+        c.protocol.masses = *m;
+      } else {
+        rd_.issue("intruders.masses", line_of(s["masses"]), "every mass must be > 0 (m_S)");
+      }
+    }
+    auto& p = c.protocol;
+    number(s, "intruders", "tether_height", p.tether_height, {0.0, true});
+    number(s, "intruders", "tether_stiffness", p.tether_stiffness, {0.0, false});
+    number(s, "intruders", "repulsion_range", p.repulsion_range, {0.0, false});
+    number(s, "intruders", "repulsion_stiffness", p.repulsion_stiffness, {0.0, false});
+    rd_.unknown_keys(s, "intruders",
+                     {"count", "size_ratio", "masses", "tether_height", "tether_stiffness",
+                      "repulsion_range", "repulsion_stiffness"});
+    c.scene.intruder_heights.assign(static_cast<std::size_t>(count), p.tether_height);
+    if (p.tether_height + 0.5 * c.scene.intruder_ratio > c.scene.depth) {
+      rd_.issue("intruders.tether_height", line_of(s["tether_height"]),
+                "the tether must hold the intruders inside the layer (depth " +
+                    std::to_string(c.scene.depth) + ")");
+    }
+  }
+
+  void read_protocol(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "protocol", true);
+    if (!s) return;
+    auto& p = c.protocol;
+    number(s, "protocol", "start_inclination_deg", p.start_incline_degrees, {0.0, false, 60.0});
+    number(s, "protocol", "start_time", p.start_time, {0.0, false});
+    number(s, "protocol", "inclination_deg", p.incline_degrees, {0.0, false, 60.0});
+    number(s, "protocol", "start_hold_time", p.start_hold_time, {0.0, false});
+    number(s, "protocol", "hold_time", p.hold_time, {0.0, false});
+    number(s, "protocol", "max_hold_time", p.max_hold_time, {0.0, true});
+    number(s, "protocol", "ke_window", p.ke_window, {0.0, true});
+    number(s, "protocol", "ke_sample_interval", p.ke_sample_interval, {0.0, true});
+    number(s, "protocol", "ke_tolerance", p.ke_tolerance, {0.0, true});
+    number(s, "protocol", "track_time", p.track_time, {0.0, true});
+    number(s, "protocol", "sample_interval", p.sample_interval, {0.0, true});
+    long cycles = 1;
+    whole(s, "protocol", "cycles", cycles, 1, true);
+    c.cycles = static_cast<int>(cycles);
+    rd_.unknown_keys(s, "protocol",
+                     {"start_inclination_deg", "start_time", "inclination_deg", "start_hold_time",
+                      "hold_time", "max_hold_time", "ke_window", "ke_sample_interval",
+                      "ke_tolerance", "track_time", "sample_interval", "cycles"});
+    c.scene.incline_degrees = p.start_incline_degrees;
+  }
+
+  void read_measure(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "measure", false);
+    if (!s) return;
+    auto& p = c.protocol;
+    number(s, "measure", "profile_bin", p.profile_bin_width, {0.0, true});
+    number(s, "measure", "profile_interval", p.profile_interval, {0.0, true});
+    number(s, "measure", "msd_band", p.msd_band, {0.0, true});
+    long grains = static_cast<long>(p.msd_grains);
+    whole(s, "measure", "msd_grains", grains, 1);
+    p.msd_grains = static_cast<std::size_t>(grains);
+    number(s, "measure", "msd_time", p.msd_time, {0.0, true});
+    number(s, "measure", "msd_interval", p.msd_interval, {0.0, true});
+    number(s, "measure", "msd_fit_from", p.msd_fit_from, {0.0, false});
+    rd_.unknown_keys(s, "measure",
+                     {"profile_bin", "profile_interval", "msd_band", "msd_grains", "msd_time",
+                      "msd_interval", "msd_fit_from"});
+    if (p.msd_time > p.track_time) {
+      rd_.issue("measure.msd_time", line_of(s["msd_time"]), "must not exceed protocol.track_time");
+    }
+  }
+
+  void read_output(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "output", true);
+    if (!s) return;
+    if (const auto d = rd_.text(s, "output", "directory", true, line_of(s))) {
+      if (d->empty()) {
+        rd_.issue("output.directory", line_of(s["directory"]), "must not be empty");
+      } else {
+        c.output.directory = *d;
+      }
+    }
+    number(s, "output", "snapshot_interval", c.output.snapshot_interval, {0.0, false});
+    rd_.unknown_keys(s, "output", {"directory", "snapshot_interval"});
+  }
+
+  // Samples fall on steps: every duration must be a whole number of time steps.
+  void check_whole_steps(const DemCase& c) {
+    const double dt = c.scene.simulation.dt;
+    const auto& p = c.protocol;
+    const std::pair<const char*, double> times[] = {
+        {"protocol.start_time", p.start_time},
+        {"protocol.ke_sample_interval", p.ke_sample_interval},
+        {"protocol.track_time", p.track_time},
+        {"protocol.sample_interval", p.sample_interval},
+        {"measure.profile_interval", p.profile_interval},
+        {"measure.msd_time", p.msd_time},
+        {"measure.msd_interval", p.msd_interval},
+        {"output.snapshot_interval", c.output.snapshot_interval}};
+    for (const auto& [key, t] : times) {
+      const double steps = t / dt;
+      if (std::abs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
+        const auto it = lines_.find(key);
+        rd_.issue(key, it == lines_.end() ? 0 : it->second,
+                  "must be a whole number of time steps (contact.time_step = " +
+                      std::to_string(dt) + ")");
+      }
+    }
+  }
+
+  const YAML::Node& root_;
+  YamlSectionReader rd_;
+  std::map<std::string, int> lines_;
+};
+
+}  // namespace
+
+bool is_dem_case_text(const std::string& text) {
+  try {
+    const YAML::Node root = YAML::Load(text);
+    return root.IsMap() && root["dem"].IsDefined();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+DemCase load_dem_case_text(const std::string& text, const std::string& source) {
+  try {
+    const YAML::Node loaded = load_single_document(text, source);
+    const YAML::Node& root = loaded;
+    if (!root.IsMap()) {
+      throw ConfigError({{source, "", line_of(root),
+                          "a DEM case file must be a YAML mapping with sections dem, contact, "
+                          "intruders, protocol, measure, output"}});
+    }
+    return DemCaseParser(root, source).parse();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError({{source, "", 0, std::string("cannot read case: ") + e.what()}});
+  }
+}
+
+DemCase load_dem_case_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError({{path, "", 0, "cannot open the case file"}});
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw ConfigError({{path, "", 0, "cannot read the case file"}});
+  return load_dem_case_text(buffer.str(), path);
+}
+
+}  // namespace segrheo

@@ -1,0 +1,92 @@
+// `segrheo calibrate` end to end on the tiny DEM case (cases/dem/intruders_tiny.yaml, a few
+// seconds): the files it writes, a run paused after one cycle and resumed that ends with the same
+// trajectories as an uninterrupted one, the guard against overwriting an interrupted run, bad DEM
+// cases refused with file, line and key before anything is written, and `run` of a DEM case.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace segrheo_cli_test;  // NOLINT(google-build-using-namespace): the fixture
+
+const std::string kTiny = (kCases / "dem" / "intruders_tiny.yaml").string();
+
+TEST_F(CliTest, CalibrateWritesTheCalibrationAndItsData) {
+  const Result r = segrheo("calibrate " + quote(kTiny) + " --out cal");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "m_N = ")) << r.out;
+  for (const char* f :
+       {"calibration.yaml", "points.csv", "trajectories.csv", "profile.csv", "case.yaml",
+        "cycles/cycle_0000.txt", "cycles/cycle_0001.txt", "checkpoint_0002.bin", "snapshots"}) {
+    EXPECT_TRUE(fs::exists(work() / "cal" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(work() / "cal.incomplete"));
+  const YAML::Node cal = YAML::LoadFile((work() / "cal" / "calibration.yaml").string());
+  EXPECT_EQ(cal["conditions"]["cycles"].as<int>(), 2);
+  EXPECT_EQ(cal["conditions"]["trajectories"].as<int>(), 4);
+  EXPECT_DOUBLE_EQ(cal["conditions"]["size_ratio"].as<double>(), 2.0);
+  const double phi = cal["results"]["packing_fraction"].as<double>();
+  EXPECT_GT(phi, 0.45);
+  EXPECT_LT(phi, 0.65);
+  // 2 cycles x 2 intruders x 11 frames, after two comment/header lines.
+  EXPECT_EQ(lines_of(read_text(work() / "cal" / "trajectories.csv")).size(), 2u + 44u);
+  // Snapshots every time unit, in LAMMPS dump format.
+  const auto snaps = listing(work() / "cal" / "snapshots");
+  ASSERT_FALSE(snaps.empty());
+  EXPECT_EQ(lines_of(read_text(work() / "cal" / "snapshots" / snaps.front())).front(),
+            "ITEM: TIMESTEP");
+}
+
+TEST_F(CliTest, CalibratePausedAndResumedEqualsUninterrupted) {
+  ASSERT_EQ(segrheo("calibrate " + quote(kTiny) + " --out whole").status, 0);
+  const Result paused = segrheo("calibrate " + quote(kTiny) + " --out split --stop-after 1");
+  ASSERT_EQ(paused.status, 0) << shown(paused);
+  EXPECT_TRUE(contains(paused.out, "paused after 1 of 2 cycles")) << paused.out;
+  EXPECT_FALSE(fs::exists(work() / "split"));
+  EXPECT_TRUE(fs::exists(work() / "split.incomplete" / "checkpoint_0001.bin"));
+  // Not resumed, not restarted: refused, nothing lost.
+  const Result again = segrheo("calibrate " + quote(kTiny) + " --out split");
+  EXPECT_NE(again.status, 0);
+  EXPECT_TRUE(contains(again.err, "--resume")) << again.err;
+  EXPECT_TRUE(fs::exists(work() / "split.incomplete" / "checkpoint_0001.bin"));
+  const Result resumed = segrheo("calibrate " + quote(kTiny) + " --out split --resume");
+  ASSERT_EQ(resumed.status, 0) << shown(resumed);
+  EXPECT_TRUE(contains(resumed.out, "(1 resumed)")) << resumed.out;
+  // The same trajectories and profile to the printed digit, and the same record files to the bit.
+  for (const char* f : {"trajectories.csv", "profile.csv", "points.csv", "cycles/cycle_0001.txt"}) {
+    EXPECT_EQ(read_text(work() / "split" / f), read_text(work() / "whole" / f)) << f;
+  }
+  EXPECT_NE(segrheo("calibrate " + quote(kTiny) + " --out nothing --resume").status, 0);
+}
+
+TEST_F(CliTest, CalibrateRefusesABadCaseBeforeWriting) {
+  std::string text = read_text(kTiny);
+  const auto at = text.find("  sample_interval: 0.1\n");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 22, "  sample_interval: 0.12345\n  sampl_interval: 1\n");
+  write_text(work() / "bad.yaml", text);
+  const int line =
+      static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) + 1;
+  const Result r = segrheo("calibrate bad.yaml");
+  EXPECT_EQ(r.status, 1) << shown(r);
+  EXPECT_TRUE(contains(r.err, "bad.yaml:" + std::to_string(line) + ": 'protocol.sample_interval'"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "whole number of time steps")) << r.err;
+  EXPECT_TRUE(contains(r.err, "'protocol.sampl_interval'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "did you mean 'sample_interval'")) << r.err;
+  EXPECT_EQ(listing(work()), std::vector<std::string>{"bad.yaml"});
+  EXPECT_EQ(segrheo("check bad.yaml").status, 1);
+}
+
+TEST_F(CliTest, RunOfADemCaseSaysToCalibrate) {
+  const Result r = segrheo("run " + quote(kTiny));
+  EXPECT_EQ(r.status, 1) << shown(r);
+  EXPECT_TRUE(contains(r.err, "segrheo calibrate")) << r.err;
+  const Result check = segrheo("check " + quote(kTiny));
+  EXPECT_EQ(check.status, 0) << shown(check);
+  EXPECT_TRUE(contains(check.out, "DEM calibration case")) << check.out;
+}
+
+}  // namespace
