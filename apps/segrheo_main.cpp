@@ -2,6 +2,8 @@
 //   segrheo check CASE.yaml                 validate a case file
 //   segrheo run CASE.yaml [--out DIR] [--no-plot]
 //   segrheo calibrate DEM_CASE.yaml [--out DIR] [--resume | --restart] [--threads N]
+//                     [--cycles N] [--stop-after N]
+//   segrheo dem export-lammps DEM_CASE.yaml --out DIR
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
 #include <CLI/CLI.hpp>
 
@@ -15,6 +17,7 @@
 
 #include "segrheo/calibrate/calibration_run.hpp"
 #include "segrheo/calibrate/dem_case_loader.hpp"
+#include "segrheo/calibrate/lammps_case_export.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/case_runner.hpp"
@@ -50,13 +53,14 @@ std::string duration_text(double seconds) {
 struct CalibrateArgs {
   std::string path, out_dir;
   bool resume = false, restart = false;
-  int threads = 0, stop_after = 0;
+  int threads = 0, stop_after = 0, cycles = 0;
 };
 
 int calibrate(const CalibrateArgs& args) {
   const std::string text = read_file(args.path);
   segrheo::DemCase c = segrheo::load_dem_case_text(text, args.path);
   if (args.threads > 0) c.scene.simulation.threads = args.threads;
+  if (args.cycles > 0) c.cycles = args.cycles;
   segrheo::CalibrationRunOptions options;
   if (!args.out_dir.empty()) options.output_directory = args.out_dir;
   options.resume = args.resume;
@@ -131,9 +135,24 @@ int run_cli(int argc, char** argv) {
   calibrate_cmd->add_option("--threads", cal.threads, "OpenMP threads (overrides dem.threads)")
       ->check(CLI::PositiveNumber);
   calibrate_cmd
+      ->add_option("--cycles", cal.cycles,
+                   "cycles in all (overrides protocol.cycles; also when resuming, to end a run "
+                   "sooner or later than its case file says)")
+      ->check(CLI::PositiveNumber);
+  calibrate_cmd
       ->add_option("--stop-after", cal.stop_after,
                    "pause after this many cycles (continue later with --resume)")
       ->check(CLI::PositiveNumber);
+
+  std::string export_path, export_dir;
+  auto* dem_cmd = app.add_subcommand("dem", "DEM tools: export a DEM case to LAMMPS");
+  dem_cmd->require_subcommand(1);
+  auto* export_cmd = dem_cmd->add_subcommand(
+      "export-lammps", "Write the scene, contact law and protocol of a DEM case as a LAMMPS input");
+  export_cmd->add_option("case", export_path, "DEM case file (YAML with a dem: section)")
+      ->required();
+  export_cmd->add_option("--out", export_dir, "directory for in.segrheo and its data files")
+      ->required();
 
   try {
     app.parse(argc, argv);
@@ -144,6 +163,14 @@ int run_cli(int argc, char** argv) {
 
   try {
     if (*calibrate_cmd) return calibrate(cal);
+    if (*export_cmd) {
+      const auto c = segrheo::load_dem_case_file(export_path);
+      const auto e = segrheo::export_lammps_case(c, export_dir);
+      std::cout << "segrheo dem export-lammps " << export_path << ": " << e.grains
+                << " grains\n  input: " << e.input << "\n  run:   cd " << export_dir
+                << " && mpirun -np 4 lmp -in in.segrheo   (Debian: apt-get install lammps)\n";
+      return kOk;
+    }
     if (*check && segrheo::is_dem_case_text(read_file(check_path))) {
       const auto c = segrheo::load_dem_case_file(check_path);
       std::cout << check_path << ": ok (DEM calibration case: " << c.scene.intruder_heights.size()

@@ -238,7 +238,8 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     for (std::size_t i = 0; i < types.size(); ++i) {
       if (types[i] == dem::kIntruderType) intruders.push_back(i);
     }
-    for (int k = 0; k < done; ++k) {
+    // With fewer cycles asked for than are done (--cycles), the analysis takes the first ones.
+    for (int k = 0; k < std::min(done, c.cycles); ++k) {
       const fs::path file = out.staged("cycles") / numbered("cycle", k, ".txt");
       records.push_back(parse_cycle_record(read_text(file), file.string()));
     }

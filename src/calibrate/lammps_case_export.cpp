@@ -1,0 +1,31 @@
+#include "segrheo/calibrate/lammps_case_export.hpp"
+
+#include <numbers>
+
+#include "segrheo/dem/chute_scene.hpp"
+#include "segrheo/dem/lammps_export.hpp"
+#include "segrheo/io/staged_output.hpp"
+
+namespace segrheo {
+
+LammpsCaseExport export_lammps_case(const DemCase& c, const std::string& directory) {
+  const auto scene = dem::make_chute_scene(c.scene);
+  dem::LammpsRun run;
+  run.simulation = scene.simulation.settings();
+  run.intruders = scene.intruders;
+  run.base_top = scene.base_top;
+  run.protocol = c.protocol;
+  dem::LammpsExportSettings settings;
+  settings.cycles = c.cycles;
+  if (c.output.snapshot_interval > 0.0) {
+    settings.snapshot_dump = "snapshots.lammpstrj";
+    settings.snapshot_interval = c.output.snapshot_interval;
+  }
+  StagedOutput out(directory);
+  dem::export_lammps(out.staged("in.segrheo").string(), scene.simulation.particles(),
+                     scene.simulation.box(), run, settings);
+  out.commit();
+  return {(out.directory() / "in.segrheo").string(), scene.simulation.particles().size()};
+}
+
+}  // namespace segrheo
