@@ -4,6 +4,7 @@
 //   segrheo calibrate DEM_CASE.yaml [--out DIR] [--resume | --restart] [--threads N]
 //                     [--cycles N] [--stop-after N]
 //   segrheo dem export-lammps DEM_CASE.yaml --out DIR
+//   segrheo dem analyse-lammps DEM_CASE.yaml RUN_DIR [--out DIR]
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
 #include <CLI/CLI.hpp>
 
@@ -17,6 +18,7 @@
 
 #include "segrheo/calibrate/calibration_run.hpp"
 #include "segrheo/calibrate/dem_case_loader.hpp"
+#include "segrheo/calibrate/lammps_calibration.hpp"
 #include "segrheo/calibrate/lammps_case_export.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
@@ -145,7 +147,8 @@ int run_cli(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
 
   std::string export_path, export_dir;
-  auto* dem_cmd = app.add_subcommand("dem", "DEM tools: export a DEM case to LAMMPS");
+  auto* dem_cmd =
+      app.add_subcommand("dem", "DEM tools: export a DEM case to LAMMPS, analyse its run");
   dem_cmd->require_subcommand(1);
   auto* export_cmd = dem_cmd->add_subcommand(
       "export-lammps", "Write the scene, contact law and protocol of a DEM case as a LAMMPS input");
@@ -153,6 +156,16 @@ int run_cli(int argc, char** argv) {
       ->required();
   export_cmd->add_option("--out", export_dir, "directory for in.segrheo and its data files")
       ->required();
+  std::string analyse_path, analyse_run, analyse_out;
+  auto* analyse_cmd = dem_cmd->add_subcommand(
+      "analyse-lammps",
+      "Analyse a finished LAMMPS run of an exported DEM case as `calibrate` analyses its own");
+  analyse_cmd->add_option("case", analyse_path, "the DEM case file it was exported from")
+      ->required();
+  analyse_cmd->add_option("run", analyse_run, "the directory lmp ran in.segrheo in")->required();
+  analyse_cmd->add_option("--out", analyse_out,
+                          "output directory for calibration.yaml and the CSV files (default: "
+                          "RUN/calibration)");
 
   try {
     app.parse(argc, argv);
@@ -169,6 +182,18 @@ int run_cli(int argc, char** argv) {
       std::cout << "segrheo dem export-lammps " << export_path << ": " << e.grains
                 << " grains\n  input: " << e.input << "\n  run:   cd " << export_dir
                 << " && mpirun -np 4 lmp -in in.segrheo   (Debian: apt-get install lammps)\n";
+      return kOk;
+    }
+    if (*analyse_cmd) {
+      const auto c = segrheo::load_dem_case_file(analyse_path);
+      const std::string out = analyse_out.empty() ? analyse_run + "/calibration" : analyse_out;
+      const auto r = segrheo::analyse_lammps_run(c, analyse_run, out);
+      const auto& f = r.calibration.fit;
+      std::cout << "segrheo dem analyse-lammps " << analyse_path << " " << analyse_run << ": "
+                << r.calibration.cycles << " cycles, " << r.calibration.trajectories
+                << " trajectories\n  m_N = " << f.neutral_mass << ", c = " << f.drag
+                << ", phi = " << r.calibration.phi << ", I = " << r.calibration.inertial_number
+                << " at the tether height\n  output: " << r.output_directory << "/\n";
       return kOk;
     }
     if (*check && segrheo::is_dem_case_text(read_file(check_path))) {

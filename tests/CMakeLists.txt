@@ -28,3 +28,6 @@ endif()
 # The calibration file and cycle records (src/calibrate).
 segrheo_test(test_calibration_file unit unit/test_calibration_file.cpp)
 target_link_libraries(test_calibration_file PRIVATE segrheo_calibrate)
+# LAMMPS runs read back into the calibration (src/calibrate); runs lmp when it is on PATH.
+segrheo_test(test_lammps_calibration dem unit/test_lammps_calibration.cpp)
+target_link_libraries(test_lammps_calibration PRIVATE segrheo_calibrate)

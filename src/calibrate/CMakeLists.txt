@@ -4,8 +4,10 @@
 add_library(segrheo_calibrate
   dem_case_loader.cpp
   cycle_record_io.cpp
+  calibration_tables.cpp
   calibration_run.cpp
   lammps_case_export.cpp
+  lammps_calibration.cpp
 )
 target_include_directories(segrheo_calibrate PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(segrheo_calibrate PUBLIC segrheo_dem segrheo_lib PRIVATE yaml-cpp segrheo_warnings)

@@ -328,6 +328,16 @@ void write_lammps_input(std::ostream& out, const ParticleStore& p, const Box& bo
       << ")\n";
   const std::int64_t sample = steps(protocol.sample_interval, dt, "sample_interval");
   const std::int64_t track = steps(protocol.track_time, dt, "track_time");
+  const bool grains = !settings.grain_dump.empty();
+  const std::int64_t profile =
+      grains ? steps(protocol.profile_interval, dt, "profile_interval") : 1;
+  if (grains) {
+    // The virial part only: the kinetic part of (DP4) is about the bin's mean flow, which the
+    // analysis takes from the velocities (LAMMPS's own ke term is m v v with the flow in it).
+    out << "# Per-atom stress for the depth profiles: -(1/2) sum_j r_ij F_ij per grain, stress x "
+           "volume,\n# negative in compression (lammps_calibration.hpp).\n"
+        << "compute         grain_stress all stress/atom NULL virial\n";
+  }
   for (int c = 0; c < settings.cycles; ++c) {
     const double hold = c == 0 ? protocol.start_hold_time : protocol.hold_time;
     const std::int64_t hold_steps = steps(hold, dt, c == 0 ? "start_hold_time" : "hold_time");
@@ -360,8 +370,20 @@ void write_lammps_input(std::ostream& out, const ParticleStore& p, const Box& bo
         << step + track + sample << ',' << sample << ")\n"
         << "dump            track intruders custom " << sample << ' ' << settings.intruder_dump
         << '.' << c << ".dump id type y\n"
-        << "dump_modify     track sort id every v_track_" << c << " first yes format float %.17g\n"
-        << "run             " << track << "\nundump          track\n";
+        << "dump_modify     track sort id every v_track_" << c << " first yes format float %.17g\n";
+    if (grains) {
+      // The frames of the engine's profile samples: release + n profile_interval, n = 0 .. track.
+      out << "variable        profile_" << c << " equal stride(" << step + profile << ','
+          << step + track + profile << ',' << profile << ")\n"
+          << "dump            grains all custom " << profile << ' ' << settings.grain_dump << '.'
+          << c
+          << ".dump id type radius mass x y z vx vy vz c_grain_stress[1] c_grain_stress[2] "
+             "c_grain_stress[3] c_grain_stress[4] c_grain_stress[5] c_grain_stress[6]\n"
+          << "dump_modify     grains sort id every v_profile_" << c
+          << " first yes format float %.10g\n";
+    }
+    out << "run             " << track << "\nundump          track\n";
+    if (grains) out << "undump          grains\n";
     step += track;
   }
   out.precision(precision);

@@ -152,6 +152,17 @@ TEST(LammpsExport, ScriptNamesTheLawAndRejectsWhatItCannotExpress) {
   EXPECT_NE(fixed.str().find("boundary        p m p"), std::string::npos);
   EXPECT_NE(fixed.str().find("fix             base frozen freeze"), std::string::npos);
   EXPECT_NE(fixed.str().find("intruders.0.dump id type y"), std::string::npos);
+  // Every grain with its per-atom stress during each track (lammps_calibration.hpp reads them).
+  EXPECT_NE(fixed.str().find("compute         grain_stress all stress/atom NULL virial"),
+            std::string::npos);
+  EXPECT_NE(fixed.str().find("grains.0.dump id type radius mass x y z vx vy vz c_grain_stress[1]"),
+            std::string::npos);
+  EXPECT_NE(fixed.str().find("undump          grains"), std::string::npos);
+  LammpsExportSettings no_grains = settings;
+  no_grains.grain_dump.clear();
+  std::ostringstream without;
+  write_lammps_input(without, p, box, run, no_grains);
+  EXPECT_EQ(without.str().find("grain_stress"), std::string::npos);
 
   run.simulation.contact = HookeHistoryParameters::lammps(2e5, 51.43, 0.5 * 51.43, 0.5);
   run.intruders.clear();

@@ -61,8 +61,9 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
                                   const CalibrationRunOptions& options);
 
 // calibration.yaml: what the run measured, what it `provides` to continuum cases
-// (segregation.neutral_mass and drag_coefficient, diffusion.b), and the conditions.
+// (segregation.neutral_mass and drag_coefficient, diffusion.b), and the conditions. `run_by`: the
+// command its header names (empty: `segrheo calibrate <case>`).
 std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, double wall_seconds,
-                             std::size_t grains);
+                             std::size_t grains, const std::string& run_by = {});
 
 }  // namespace segrheo

@@ -48,7 +48,17 @@
 //                  track    dump custom of the intruders, "id type y", every sample_interval,
 //                           from the release for track_time (dump_modify every v_ with
 //                           stride(): frames at release + n sample_interval, whatever the step
-//                           count of the release).
+//                           count of the release); and, unless grain_dump is empty, a dump of
+//                           every grain, "id type radius mass x y z vx vy vz" and the six
+//                           components of compute stress/atom NULL virial (xx yy zz xy xz yz),
+//                           every profile_interval from the release to its end, the frames at
+//                           which the engine samples its depth profiles; %.10g. "virial" is the
+//                           pair (and fix) part only: the analysis takes the kinetic part from
+//                           the velocities about the bin's mean flow as the engine does (DP4 of
+//                           depth_profiles.hpp). LAMMPS's per-atom stress is -(1/2) sum_j
+//                           r_ij,a F_ij,b per grain, stress times volume and negative in
+//                           compression (lammps_calibration.hpp turns it into the engine's
+//                           sigma).
 //                (pair_style harmonic/cut, which would give (IH2) directly, came after 2021.)
 //                The table acts between every image of two intruders within R, the engine's
 //                (IH2) between nearest images: the same while the periodic lengths exceed 2 R.
@@ -87,6 +97,7 @@ struct LammpsExportSettings {
   std::string data_file = "scene.data";
   std::string table_file = "intruder_repulsion.table";
   std::string intruder_dump = "intruders";  // cycle c is dumped to <intruder_dump>.<c>.dump
+  std::string grain_dump = "grains";        // track c, all grains: <grain_dump>.<c>.dump ("": none)
   std::string snapshot_dump;                // empty: no snapshots of the whole box
   double snapshot_interval = 5.0;           // time units
   double thermo_interval = 1.0;             // time units between thermo lines
