@@ -12,6 +12,7 @@
 
 #include "segrheo/calibrate/calibration_run.hpp"
 #include "segrheo/calibrate/calibration_tables.hpp"
+#include "segrheo/calibrate/cycle_record_io.hpp"
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/depth_profiles.hpp"
 #include "segrheo/dem/diffusivity.hpp"
@@ -282,6 +283,12 @@ LammpsAnalysisReport analyse_lammps_run(const DemCase& c, const std::string& run
   report.lammps_wall_seconds =
       lammps_wall_seconds((fs::path(run_directory) / "log.lammps").string());
   StagedOutput out(output_directory);
+  fs::create_directories(out.staged("cycles"));
+  for (const auto& r : records) {  // as `segrheo calibrate` keeps them (cycle_record_io.hpp)
+    char name[32];
+    std::snprintf(name, sizeof name, "cycles/cycle_%04d.txt", r.cycle);
+    out.write(name, cycle_record_text(r));
+  }
   out.write("points.csv", points_csv(report.calibration));
   out.write("trajectories.csv", trajectories_csv(records));
   out.write("profile.csv", profile_csv(report.calibration.profile));

@@ -186,7 +186,8 @@ TEST_F(LammpsCalibrationTest, AnalysisWritesTheCalibrationFiles) {
   EXPECT_GT(report.calibration.inertial_number, 0.0);
   ASSERT_EQ(report.calibration.velocities.size(), 2u);  // masses 4 and 16
   EXPECT_GT(report.grains, 400u);                       // the mobile grains, not the base
-  for (const char* f : {"calibration.yaml", "points.csv", "trajectories.csv", "profile.csv"}) {
+  for (const char* f : {"calibration.yaml", "points.csv", "trajectories.csv", "profile.csv",
+                        "cycles/cycle_0000.txt", "cycles/cycle_0001.txt"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   const YAML::Node cal = YAML::LoadFile((out / "calibration.yaml").string());

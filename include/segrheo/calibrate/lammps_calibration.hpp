@@ -80,8 +80,9 @@ struct LammpsAnalysisReport {
 };
 
 // `segrheo dem analyse-lammps`: read_lammps_cycles, dem::analyse_calibration, and calibration.yaml,
-// points.csv, trajectories.csv and profile.csv in `output_directory` (staged: complete or
-// unchanged).
+// points.csv, trajectories.csv, profile.csv and the records cycles/cycle_NNNN.txt
+// (cycle_record_io.hpp) in `output_directory`, as `segrheo calibrate` writes them (staged:
+// complete or unchanged).
 LammpsAnalysisReport analyse_lammps_run(const DemCase& c, const std::string& run_directory,
                                         const std::string& output_directory);
 
