@@ -87,6 +87,24 @@ int calibrate(const CalibrateArgs& args) {
               << "); continue with --resume\n";
     return kOk;
   }
+  if (report.rheology) {
+    const auto& r = *report.rheology;
+    std::cout << "segrheo calibrate " << args.path << "\n"
+              << "  inclines " << report.finished_cycles << " (" << report.resumed_cycles
+              << " resumed), " << report.rheology_points.size() << " bulk bins, grains "
+              << report.grains << ", wall " << duration_text(report.wall_seconds) << "\n"
+              << "  mu_s = " << r.mu_s << " +- " << r.mu_s_error << ", mu_2 = " << r.mu_2 << " +- "
+              << r.mu_2_error << ", I_0 = " << r.inertial_scale << " +- " << r.inertial_scale_error
+              << "\n"
+              << (r.friction_determined
+                      ? ""
+                      : "  warning: mu(I) is not determined by these inclines; calibration.yaml "
+                        "does not provide it\n")
+              << "  phi_max = " << r.phi_max << " +- " << r.phi_max_error
+              << ", phi_slope = " << r.phi_slope << " +- " << r.phi_slope_error << "\n"
+              << "  output: " << report.output_directory << "/calibration.yaml\n";
+    return kOk;
+  }
   const auto& f = report.calibration.fit;
   std::cout << "segrheo calibrate " << args.path << "\n"
             << "  cycles " << report.calibration.cycles << " (" << report.resumed_cycles
@@ -198,9 +216,14 @@ int run_cli(int argc, char** argv) {
     }
     if (*check && segrheo::is_dem_case_text(read_file(check_path))) {
       const auto c = segrheo::load_dem_case_file(check_path);
-      std::cout << check_path << ": ok (DEM calibration case: " << c.scene.intruder_heights.size()
-                << " intruders of r = " << c.scene.intruder_ratio << ", " << c.cycles
-                << " cycles)\n";
+      if (c.kind == segrheo::DemScene::rheology) {
+        std::cout << check_path << ": ok (DEM calibration case: rheology at " << c.cycles
+                  << " inclines)\n";
+      } else {
+        std::cout << check_path << ": ok (DEM calibration case: " << c.scene.intruder_heights.size()
+                  << " intruders of r = " << c.scene.intruder_ratio << ", " << c.cycles
+                  << " cycles)\n";
+      }
       return kOk;
     }
     if (*check) {

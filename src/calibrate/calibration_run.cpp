@@ -15,6 +15,8 @@
 #include "segrheo/dem/checkpoint.hpp"
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/lammps_dump.hpp"
+#include "segrheo/dem/rheology_fit.hpp"
+#include "segrheo/dem/rheology_sweep.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/staged_output.hpp"
 
@@ -142,6 +144,78 @@ std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, doub
   return o.str();
 }
 
+namespace {
+
+std::string rheology_points_csv(std::span<const dem::RheologyPoint> points) {
+  std::ostringstream out;
+  out << "# bulk bins of every incline of the rheology sweep; I, mu, phi dimensionless\n"
+      << "I,mu,phi\n";
+  for (const auto& p : points) {
+    out << exact(p.inertial_number) << ',' << exact(p.friction) << ',' << exact(p.packing_fraction)
+        << '\n';
+  }
+  return out.str();
+}
+
+std::string rheology_calibration_yaml(const DemCase& c, const dem::RheologyFit& f,
+                                      std::span<const dem::CycleRecord> records,
+                                      double wall_seconds, std::size_t grains) {
+  const auto& s = c.scene;
+  std::ostringstream o;
+  o << "# segrheo calibration: mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I) and phi = phi_max - a I\n"
+       "# (Jop et al. 2006; da Cruz et al. 2005) from DEM chute flows at several inclines, run by\n"
+       "# `segrheo calibrate "
+    << c.source
+    << "`. Errors are standard errors of the fit.\n"
+       "# A continuum case uses it with `calibration: <this file>` in its rheology section.\n";
+  // Only what the data determine: mu_s, mu_2, I_0 when (RF1) is determined (rheology_fit.hpp),
+  // phi_max and phi_slope when phi falls with I.
+  o << "provides:\n  rheology:";
+  bool any = false;
+  if (f.friction_determined) {
+    o << "\n    mu_s: " << exact(f.mu_s) << "\n    mu_2: " << exact(f.mu_2)
+      << "\n    I_0: " << exact(f.inertial_scale);
+    any = true;
+  }
+  if (f.phi_slope >= 0.0 && f.phi_max > 0.0 && f.phi_max <= 1.0) {
+    o << "\n    phi_max: " << exact(f.phi_max) << "\n    phi_slope: " << exact(f.phi_slope);
+    any = true;
+  }
+  o << (any ? "\n" : " {}\n");
+  if (!f.friction_determined) {
+    o << "# mu(I) is not determined by these inclines (see results): more inclines, a wider\n"
+         "# range of I, or longer averages\n";
+  }
+  o << "results:\n"
+    << "  mu_s: " << exact(f.mu_s) << "\n  mu_s_error: " << exact(f.mu_s_error)
+    << "\n  mu_2: " << exact(f.mu_2) << "\n  mu_2_error: " << exact(f.mu_2_error)
+    << "\n  I_0: " << exact(f.inertial_scale) << "\n  I_0_error: " << exact(f.inertial_scale_error)
+    << "\n  mu_rms_residual: " << exact(f.mu_rms) << "\n  phi_max: " << exact(f.phi_max)
+    << "\n  phi_max_error: " << exact(f.phi_max_error) << "\n  phi_slope: " << exact(f.phi_slope)
+    << "\n  phi_slope_error: " << exact(f.phi_slope_error)
+    << "\n  phi_rms_residual: " << exact(f.phi_rms)
+    << "\n  friction_determined: " << (f.friction_determined ? "true" : "false") << "\n";
+  o << "inclines:               # per incline: steady kinetic energy per grain (m_S g d_S)\n";
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    o << "  - {inclination_deg: " << exact(c.rheology.inclines_degrees[k])
+      << ", kinetic_energy: " << exact(records[k].kinetic_energy)
+      << ", settle_time: " << exact(records[k].hold_duration) << "}\n";
+  }
+  o << "conditions:\n"
+    << "  depth: " << exact(s.depth) << "\n  box: [" << exact(s.lx) << ", " << exact(s.lz)
+    << "]\n  average_time: " << exact(c.rheology.average_time)
+    << "\n  exclude_base: " << exact(c.rheology.exclude_base)
+    << "\n  exclude_surface: " << exact(c.rheology.exclude_surface)
+    << "\n  contact: {stiffness: " << exact(s.simulation.contact.k_n)
+    << ", friction: " << exact(s.simulation.contact.friction)
+    << ", restitution: " << exact(s.simulation.contact.restitution)
+    << ", time_step: " << exact(s.simulation.dt) << "}\n  seed: " << s.seed
+    << "\n  grains: " << grains << "\n  wall_time_s: " << exact(wall_seconds) << "\n";
+  return o.str();
+}
+
+}  // namespace
+
 CalibrationReport run_calibration(const DemCase& c, const std::string& case_text,
                                   const CalibrationRunOptions& options) {
   const auto started = std::chrono::steady_clock::now();
@@ -185,7 +259,13 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
                                " (use --restart)");
     }
     dem::SimulationSettings settings = c.scene.simulation;
-    settings.incline = proto.incline_degrees * std::numbers::pi / 180.0;
+    // The incline the checkpoint was written at: theta after the start-up, or for the sweep
+    // the incline of the last finished one (the first before any).
+    const double degrees =
+        c.kind == DemScene::rheology
+            ? c.rheology.inclines_degrees[static_cast<std::size_t>(std::max(0, done - 1))]
+            : proto.incline_degrees;
+    settings.incline = degrees * std::numbers::pi / 180.0;
     sim.emplace(
         dem::read_checkpoint(out.staged(numbered("checkpoint", done, ".bin")).string(), settings));
     const auto types = sim->particles().type();
@@ -206,11 +286,21 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   }
   report.grains = sim->particles().mobile_count();
 
-  dem::IntruderProtocol protocol(*sim, intruders, base_top, proto);
+  // The unit of work: an intruder cycle, or one incline of the rheology sweep.
+  const bool sweep_mode = c.kind == DemScene::rheology;
+  std::optional<dem::IntruderProtocol> protocol;
+  std::optional<dem::RheologySweep> sweep;
+  if (sweep_mode) {
+    sweep.emplace(*sim, base_top, c.rheology);
+  } else {
+    protocol.emplace(*sim, intruders, base_top, proto);
+  }
   // Planned simulated time, for the ETA (a hold that needs longer to be steady runs over it).
-  const double cycle_time = proto.hold_time + proto.track_time;
   const double planned =
-      proto.start_time + proto.start_hold_time - proto.hold_time + c.cycles * cycle_time;
+      sweep_mode
+          ? c.rheology.start_time + c.cycles * (c.rheology.settle_time + c.rheology.average_time)
+          : proto.start_time + proto.start_hold_time - proto.hold_time +
+                c.cycles * (proto.hold_time + proto.track_time);
   const double time_at_start = sim->time();
   const std::int64_t step_at_start = sim->step_count();
   const double snapshot_every = c.output.snapshot_interval;
@@ -243,7 +333,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   };
 
   if (!options.resume) {
-    protocol.start_up(monitor);
+    if (protocol) protocol->start_up(monitor);  // the sweep's start-up is part of its incline 0
     dem::write_checkpoint(out.staged(numbered("checkpoint", 0, ".bin")).string(), *sim);
   }
   int this_process = 0;
@@ -254,7 +344,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       return report;  // paused: the work directory stays for --resume
     }
-    records.push_back(protocol.run_cycle(k, monitor));
+    records.push_back(sweep ? sweep->run_incline(k, monitor) : protocol->run_cycle(k, monitor));
     out.write("cycles/" + numbered("cycle", k, ".txt"), cycle_record_text(records.back()));
     dem::write_checkpoint(out.staged(numbered("checkpoint", k + 1, ".bin")).string(), *sim);
     std::error_code ec;
@@ -264,6 +354,17 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
 
   report.finished_cycles = c.cycles;
   report.complete = true;
+  if (sweep_mode) {
+    report.rheology_points = dem::rheology_points(records, c.rheology);
+    report.rheology = dem::fit_rheology(report.rheology_points);
+    report.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    out.write("rheology_points.csv", rheology_points_csv(report.rheology_points));
+    out.write("calibration.yaml", rheology_calibration_yaml(c, *report.rheology, records,
+                                                            report.wall_seconds, report.grains));
+    out.commit();
+    return report;
+  }
   report.calibration = dem::analyse_calibration(
       records, proto.incline_degrees * std::numbers::pi / 180.0, proto.tether_height);
   report.wall_seconds =

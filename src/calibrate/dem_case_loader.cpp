@@ -1,5 +1,6 @@
 #include "segrheo/calibrate/dem_case_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -30,12 +31,28 @@ class DemCaseParser {
     if (const auto d = rd_.text(root_, "", "description", false, 0)) c.description = *d;
     read_dem(c);
     read_contact(c);
-    read_intruders(c);
-    read_protocol(c);
+    const bool rheology = root_["rheology"].IsDefined();
+    if (rheology && (root_["intruders"].IsDefined() || root_["protocol"].IsDefined())) {
+      rd_.issue("rheology", line_of(root_["rheology"]),
+                "a DEM case measures either intruders (intruders:, protocol:) or the rheology "
+                "(rheology:), not both");
+    }
+    if (rheology) {
+      c.kind = DemScene::rheology;
+      read_rheology(c);
+    } else {
+      read_intruders(c);
+      read_protocol(c);
+    }
     read_measure(c);
     read_output(c);
-    rd_.unknown_keys(
-        root_, "", {"description", "dem", "contact", "intruders", "protocol", "measure", "output"});
+    rd_.unknown_keys(root_, "",
+                     {"description", "dem", "contact", "intruders", "protocol", "rheology",
+                      "measure", "output"});
+    if (c.kind == DemScene::rheology) {
+      c.rheology.profile_bin_width = c.protocol.profile_bin_width;
+      c.rheology.profile_interval = c.protocol.profile_interval;
+    }
     check_whole_steps(c);
     if (!rd_.issues().empty()) throw ConfigError(rd_.issues());
     return c;
@@ -171,6 +188,39 @@ class DemCaseParser {
     c.scene.incline_degrees = p.start_incline_degrees;
   }
 
+  void read_rheology(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "rheology", true);
+    if (!s) return;
+    auto& r = c.rheology;
+    if (const auto a = rd_.reals(s, "rheology", "inclinations_deg", true, line_of(s))) {
+      bool ok = a->size() >= 3;
+      for (const double v : *a) ok = ok && v > 0.0 && v < 60.0;
+      if (ok) {
+        r.inclines_degrees = *a;
+        std::sort(r.inclines_degrees.rbegin(), r.inclines_degrees.rend());  // steepest first
+      } else {
+        rd_.issue("rheology.inclinations_deg", line_of(s["inclinations_deg"]),
+                  "need at least three inclines in (0, 60) degrees (mu(I) has three parameters)");
+      }
+    }
+    number(s, "rheology", "start_time", r.start_time, {0.0, false});
+    number(s, "rheology", "settle_time", r.settle_time, {0.0, false});
+    number(s, "rheology", "max_settle_time", r.max_settle_time, {0.0, true});
+    number(s, "rheology", "average_time", r.average_time, {0.0, true});
+    number(s, "rheology", "ke_window", r.ke_window, {0.0, true});
+    number(s, "rheology", "ke_sample_interval", r.ke_sample_interval, {0.0, true});
+    number(s, "rheology", "ke_tolerance", r.ke_tolerance, {0.0, true});
+    number(s, "rheology", "exclude_base", r.exclude_base, {0.0, false});
+    number(s, "rheology", "exclude_surface", r.exclude_surface, {0.0, false});
+    rd_.unknown_keys(
+        s, "rheology",
+        {"inclinations_deg", "start_time", "settle_time", "max_settle_time", "average_time",
+         "ke_window", "ke_sample_interval", "ke_tolerance", "exclude_base", "exclude_surface"});
+    c.cycles = static_cast<int>(r.inclines_degrees.size());
+    c.scene.incline_degrees = r.inclines_degrees.front();
+    c.scene.intruder_heights.clear();
+  }
+
   void read_measure(DemCase& c) {
     const YAML::Node s = rd_.section(root_, "measure", false);
     if (!s) return;
@@ -187,7 +237,7 @@ class DemCaseParser {
     rd_.unknown_keys(s, "measure",
                      {"profile_bin", "profile_interval", "msd_band", "msd_grains", "msd_time",
                       "msd_interval", "msd_fit_from"});
-    if (p.msd_time > p.track_time) {
+    if (c.kind == DemScene::intruders && p.msd_time > p.track_time) {
       rd_.issue("measure.msd_time", line_of(s["msd_time"]), "must not exceed protocol.track_time");
     }
   }
@@ -210,6 +260,17 @@ class DemCaseParser {
   void check_whole_steps(const DemCase& c) {
     const double dt = c.scene.simulation.dt;
     const auto& p = c.protocol;
+    if (c.kind == DemScene::rheology) {
+      const auto& r = c.rheology;
+      const std::pair<const char*, double> sweep[] = {
+          {"rheology.start_time", r.start_time},
+          {"rheology.ke_sample_interval", r.ke_sample_interval},
+          {"rheology.average_time", r.average_time},
+          {"measure.profile_interval", p.profile_interval},
+          {"output.snapshot_interval", c.output.snapshot_interval}};
+      for (const auto& [key, t] : sweep) whole_step_check(key, t, dt);
+      return;
+    }
     const std::pair<const char*, double> times[] = {
         {"protocol.start_time", p.start_time},
         {"protocol.ke_sample_interval", p.ke_sample_interval},
@@ -219,14 +280,16 @@ class DemCaseParser {
         {"measure.msd_time", p.msd_time},
         {"measure.msd_interval", p.msd_interval},
         {"output.snapshot_interval", c.output.snapshot_interval}};
-    for (const auto& [key, t] : times) {
-      const double steps = t / dt;
-      if (std::abs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
-        const auto it = lines_.find(key);
-        rd_.issue(key, it == lines_.end() ? 0 : it->second,
-                  "must be a whole number of time steps (contact.time_step = " +
-                      std::to_string(dt) + ")");
-      }
+    for (const auto& [key, t] : times) whole_step_check(key, t, dt);
+  }
+
+  void whole_step_check(const std::string& key, double t, double dt) {
+    const double steps = t / dt;
+    if (std::abs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
+      const auto it = lines_.find(key);
+      rd_.issue(
+          key, it == lines_.end() ? 0 : it->second,
+          "must be a whole number of time steps (contact.time_step = " + std::to_string(dt) + ")");
     }
   }
 

@@ -27,12 +27,15 @@ add_library(segrheo_dem
   rise_velocity.cpp
   neutral_mass_fit.cpp
   calibration_analysis.cpp
+  rheology_fit.cpp
+  steady_flow.cpp
+  rheology_sweep.cpp
   lammps_dump.cpp
   lammps_export.cpp
 )
 add_library(segrheo::dem ALIAS segrheo_dem)
 target_include_directories(segrheo_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(segrheo_dem PRIVATE segrheo_warnings)
+target_link_libraries(segrheo_dem PRIVATE segrheo_warnings Eigen3::Eigen)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(segrheo_dem PUBLIC OpenMP::OpenMP_CXX)
 else()

@@ -9,12 +9,11 @@
 
 #include "segrheo/dem/depth_profiles.hpp"
 #include "segrheo/dem/diffusivity.hpp"
+#include "segrheo/dem/steady_flow.hpp"
 #include "segrheo/dem/trajectory_recorder.hpp"
 
 namespace segrheo::dem {
 namespace {
-
-constexpr std::int64_t kMonitorEvery = 1000;  // steps between calls of the monitor
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
@@ -67,47 +66,14 @@ IntruderProtocol::IntruderProtocol(Simulation& simulation, std::vector<std::size
 }
 
 std::int64_t IntruderProtocol::steps_for(double duration) const {
-  const double steps = duration / simulation_.settings().dt;
-  const double whole = std::round(steps);
-  if (std::abs(steps - whole) > 1e-6 * std::max(1.0, whole)) {
-    throw std::invalid_argument(
-        "IntruderProtocol: time " + std::to_string(duration) +
-        " is not a whole number of steps dt = " + std::to_string(simulation_.settings().dt));
-  }
-  return static_cast<std::int64_t>(whole);
+  return whole_steps(simulation_, duration);
 }
 
-void IntruderProtocol::advance(double duration, const ProtocolMonitor& monitor,
-                               const std::string& phase, int cycle) {
-  const std::int64_t steps = steps_for(duration);
-  for (std::int64_t s = 0; s < steps; ++s) {
-    simulation_.step();
-    if (monitor && simulation_.step_count() % kMonitorEvery == 0) {
-      monitor(phase, cycle, simulation_.time());
-    }
-  }
-}
-
-double IntruderProtocol::kinetic_energy() const {
-  const ParticleStore& p = simulation_.particles();
-  const auto v = p.velocity();
-  const auto w = p.angular_velocity();
-  const auto m = p.mass();
-  const auto inertia = p.inertia();
-  const auto frozen = p.frozen();
-  double sum = 0.0;
-  std::size_t mobile = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (frozen[i] != 0) continue;
-    sum += 0.5 * (m[i] * norm2(v[i]) + inertia[i] * norm2(w[i]));
-    ++mobile;
-  }
-  return mobile > 0 ? sum / static_cast<double>(mobile) : 0.0;
-}
+double IntruderProtocol::kinetic_energy() const { return kinetic_energy_per_grain(simulation_); }
 
 void IntruderProtocol::start_up(const ProtocolMonitor& monitor) {
   simulation_.set_incline(radians(settings_.start_incline_degrees));
-  advance(settings_.start_time, monitor, "start-up", 0);
+  advance(simulation_, settings_.start_time, monitor, "start-up", 0);
   simulation_.set_incline(radians(settings_.incline_degrees));
 }
 
@@ -125,31 +91,17 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
   const double tether_y = base_top_ + s.tether_height;
   simulation_.set_external_force(IntruderHold(
       intruders_, {tether_y, s.tether_stiffness, s.repulsion_range, s.repulsion_stiffness}));
-  const double hold_start = simulation_.time();
-  const double minimum = cycle == 0 ? s.start_hold_time : s.hold_time;
-  const auto samples = static_cast<int>(std::lround(s.ke_window / s.ke_sample_interval));
-  double previous = std::nan("");
-  for (;;) {
-    double sum = 0.0;
-    for (int k = 0; k < samples; ++k) {
-      advance(s.ke_sample_interval, monitor, "hold", cycle);
-      sum += kinetic_energy();
-    }
-    const double mean = sum / samples;
-    const double held = simulation_.time() - hold_start;
-    const bool steady = std::isfinite(previous) &&
-                        std::abs(mean - previous) <= s.ke_tolerance * 0.5 * (mean + previous);
-    record.kinetic_energy = mean;
-    if (held >= minimum - 1e-9 && steady) break;
-    if (held > s.max_hold_time) {
-      throw std::runtime_error("IntruderProtocol: the flow is not steady after holding for " +
-                               std::to_string(held) + " time units (cycle " +
-                               std::to_string(cycle) + "; kinetic energy per grain " +
-                               std::to_string(mean) + " after " + std::to_string(previous) + ")");
-    }
-    previous = mean;
-  }
-  record.hold_duration = simulation_.time() - hold_start;
+  SteadyFlowSettings steady;
+  steady.min_time = cycle == 0 ? s.start_hold_time : s.hold_time;
+  steady.max_time = s.max_hold_time;
+  steady.window = s.ke_window;
+  steady.sample_interval = s.ke_sample_interval;
+  steady.tolerance = s.ke_tolerance;
+  const SteadyFlowResult held =
+      run_until_steady(simulation_, steady, monitor, "hold", cycle,
+                       "IntruderProtocol, cycle " + std::to_string(cycle));
+  record.kinetic_energy = held.kinetic_energy;
+  record.hold_duration = held.duration;
 
   // Release: forces off, masses m_L.
   simulation_.set_external_force({});
@@ -186,7 +138,6 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
   const std::int64_t every_profile = steps_for(s.profile_interval);
   const std::int64_t every_msd = steps_for(s.msd_interval);
   const std::int64_t msd_steps = steps_for(s.msd_time);
-  std::vector<double> msd_y(followed.size());
   TrajectoryRecorder msd(followed.empty() ? std::vector<std::size_t>{intruders_.front()}
                                           : followed);
   for (std::int64_t step = 0;; ++step) {

@@ -21,14 +21,25 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, CellLi
   builds_ = (previous != nullptr ? previous->builds_ : builds_) + 1;
 }
 
-bool NeighbourList::needs_rebuild(std::span<const Vec3> positions) const {
+bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, int threads) const {
   if (positions.size() != reference_.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    // Written as !(d2 <= limit) so that a NaN position also triggers the rebuild.
-    if (!(norm2(positions[i] - reference_[i]) <= limit2)) return true;
+  const std::size_t n = positions.size();
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) {
+      // Written as !(d2 <= limit) so that a NaN position also triggers the rebuild.
+      if (!(norm2(positions[i] - reference_[i]) <= limit2)) return true;
+    }
+    return false;
   }
-  return false;
+  bool moved = false;  // the same test on every grain, split among threads (no early exit)
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : moved)
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
+    moved = moved || !(norm2(positions[i] - reference_[i]) <= limit2);
+  }
+  return moved;
 }
 
 std::ptrdiff_t NeighbourList::find(int i, int j) const {

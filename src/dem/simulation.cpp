@@ -83,14 +83,15 @@ void Simulation::check_finite() const {
 }
 
 void Simulation::step() {
-  integrator_.initial_integrate(particles_);
+  const int threads = forces_.threads();
+  integrator_.initial_integrate(particles_, threads);
   ++step_;
-  if (list_.needs_rebuild(particles_.position())) {
+  if (list_.needs_rebuild(particles_.position(), threads)) {
     check_finite();
     rebuild();
   }
   compute_forces(true);
-  integrator_.final_integrate(particles_);
+  integrator_.final_integrate(particles_, threads);
 }
 
 void Simulation::set_incline(double incline_radians) {

@@ -13,7 +13,7 @@ VelocityVerlet::VelocityVerlet(double dt) : dt_(dt) {
   }
 }
 
-void VelocityVerlet::initial_integrate(ParticleStore& particles) const {
+void VelocityVerlet::initial_integrate(ParticleStore& particles, int threads) const {
   const double half = 0.5 * dt_;
   const auto x = particles.position();
   const auto v = particles.velocity();
@@ -23,7 +23,12 @@ void VelocityVerlet::initial_integrate(ParticleStore& particles) const {
   const auto inv_m = particles.inverse_mass();
   const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  const std::size_t n = particles.size();
+  (void)threads;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
     if (frozen[i] != 0) continue;
     v[i] += (half * inv_m[i]) * f[i];
     w[i] += (half * inv_inertia[i]) * t[i];
@@ -31,7 +36,7 @@ void VelocityVerlet::initial_integrate(ParticleStore& particles) const {
   }
 }
 
-void VelocityVerlet::final_integrate(ParticleStore& particles) const {
+void VelocityVerlet::final_integrate(ParticleStore& particles, int threads) const {
   const double half = 0.5 * dt_;
   const auto v = particles.velocity();
   const auto w = particles.angular_velocity();
@@ -40,7 +45,12 @@ void VelocityVerlet::final_integrate(ParticleStore& particles) const {
   const auto inv_m = particles.inverse_mass();
   const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  const std::size_t n = particles.size();
+  (void)threads;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
     if (frozen[i] != 0) continue;
     v[i] += (half * inv_m[i]) * f[i];
     w[i] += (half * inv_inertia[i]) * t[i];

@@ -129,7 +129,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
   }
   const ClosureEntry<Interface>* entry = registry.find(*model);
   ClosureChoice choice{*model, {}};
-  std::vector<std::string> known{"model", "calibration"};
+  std::vector<std::string> known{"model"};
   bool ok = true;
   if (sec["calibration"].IsDefined() && !calibration) ok = false;  // reported
   // Choices first, so that "only_with" conditions can be evaluated for the reals.
@@ -180,6 +180,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
     }
     choice.parameters.reals[p.key] = *v;
   }
+  known.push_back("calibration");
   rd.unknown_keys(sec, name, known);
   if (!ok) return std::nullopt;
   return choice;

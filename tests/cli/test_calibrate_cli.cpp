@@ -80,6 +80,34 @@ TEST_F(CliTest, CalibrateRefusesABadCaseBeforeWriting) {
   EXPECT_EQ(segrheo("check bad.yaml").status, 1);
 }
 
+TEST_F(CliTest, CalibrateRheologySweep) {
+  const std::string tiny = (kCases / "dem" / "rheology_tiny.yaml").string();
+  const Result r = segrheo("calibrate " + quote(tiny) + " --out rheo");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "phi_max = ")) << r.out;
+  const YAML::Node cal = YAML::LoadFile((work() / "rheo" / "calibration.yaml").string());
+  EXPECT_EQ(cal["inclines"].size(), 4u);
+  EXPECT_DOUBLE_EQ(cal["inclines"][0]["inclination_deg"].as<double>(), 30.0);  // steepest first
+  // What it provides is what the fit determined, never a runaway mu(I).
+  const bool determined = cal["results"]["friction_determined"].as<bool>();
+  EXPECT_EQ(cal["provides"]["rheology"]["mu_s"].IsDefined(), determined);
+  EXPECT_GT(lines_of(read_text(work() / "rheo" / "rheology_points.csv")).size(), 5u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_TRUE(
+        fs::exists(work() / "rheo" / "cycles" / ("cycle_000" + std::to_string(k) + ".txt")));
+  }
+}
+
+TEST_F(CliTest, DemCaseMeasuresIntrudersOrRheologyNotBoth) {
+  std::string text = read_text(kTiny);
+  text += "rheology:\n  inclinations_deg: [30, 28, 26]\n";
+  write_text(work() / "both.yaml", text);
+  const Result r = segrheo("check both.yaml");
+  EXPECT_EQ(r.status, 1) << shown(r);
+  EXPECT_TRUE(contains(r.err, "'rheology'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "not both")) << r.err;
+}
+
 TEST_F(CliTest, RunOfADemCaseSaysToCalibrate) {
   const Result r = segrheo("run " + quote(kTiny));
   EXPECT_EQ(r.status, 1) << shown(r);

@@ -56,7 +56,7 @@ TEST(OpenMP, TwoThreadsAgreeWithOneToRoundOff) {
   const std::string state = flowing_state();
   Simulation serial = restore(state, 1);
   Simulation threaded = restore(state, 2);
-  ASSERT_EQ(threaded.settings().threads, 1);  // the settings are the case's; set_threads overrides
+  ASSERT_EQ(threaded.settings().threads, 2);  // set_threads overrides the restored settings
   serial.step();
   threaded.step();
   EXPECT_GT(serial.last_overlap().contacts, 150);

@@ -18,9 +18,11 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "segrheo/calibrate/dem_case.hpp"
 #include "segrheo/dem/calibration_analysis.hpp"
+#include "segrheo/dem/rheology_fit.hpp"
 
 namespace segrheo {
 
@@ -45,9 +47,11 @@ struct CalibrationRunOptions {
 };
 
 struct CalibrationReport {
-  bool complete = false;    // false: paused (stop_after_cycles), no analysis yet
-  int finished_cycles = 0;  // cycles done, this process and before
-  dem::Calibration calibration;
+  bool complete = false;                     // false: paused (stop_after_cycles), no analysis yet
+  int finished_cycles = 0;                   // cycles done, this process and before
+  dem::Calibration calibration;              // intruder cases
+  std::optional<dem::RheologyFit> rheology;  // rheology cases
+  std::vector<dem::RheologyPoint> rheology_points;  // the bins it was fitted to
   std::string output_directory;
   int resumed_cycles = 0;  // cycles found done in the work directory
   std::size_t grains = 0;  // mobile grains

@@ -7,6 +7,7 @@
 
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/intruder_protocol.hpp"
+#include "segrheo/dem/rheology_sweep.hpp"
 
 namespace segrheo {
 
@@ -15,12 +16,18 @@ struct DemOutputSettings {
   double snapshot_interval = 0.0;  // time units between LAMMPS dump snapshots; 0: none
 };
 
+// What the scene measures: m_N and c with intruders (the paper's protocol), or mu(I) and phi(I)
+// from a monodisperse layer at several inclines.
+enum class DemScene { intruders, rheology };
+
 struct DemCase {
+  DemScene kind = DemScene::intruders;
   std::string description;
   std::string source;             // path of the case file as given
   dem::ChuteSceneSettings scene;  // intruder_heights: `count` intruders at the tether height
-  dem::IntruderProtocolSettings protocol;
-  int cycles = 1;
+  dem::IntruderProtocolSettings protocol;  // kind == intruders
+  dem::RheologySweepSettings rheology;     // kind == rheology
+  int cycles = 1;                          // intruder cycles, or the number of inclines
   DemOutputSettings output;
 };
 

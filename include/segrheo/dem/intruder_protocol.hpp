@@ -24,6 +24,7 @@
 
 #include "segrheo/dem/intruder_hold.hpp"
 #include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/steady_flow.hpp"
 
 namespace segrheo::dem {
 
@@ -78,10 +79,6 @@ struct CycleRecord {
   std::size_t msd_tracked = 0;  // grains followed
 };
 
-// What the protocol is doing, for progress reports: phase ("start-up", "hold", "track"), the cycle,
-// and the simulation time.
-using ProtocolMonitor = std::function<void(const std::string& phase, int cycle, double time)>;
-
 class IntruderProtocol {
  public:
   // `intruders`: ids of the intruder grains of `simulation`; `base_top`: y of the top of the base.
@@ -101,8 +98,6 @@ class IntruderProtocol {
   [[nodiscard]] double kinetic_energy() const;
 
  private:
-  void advance(double duration, const ProtocolMonitor& monitor, const std::string& phase,
-               int cycle);
   [[nodiscard]] std::int64_t steps_for(double duration) const;
 
   Simulation& simulation_;

@@ -28,7 +28,7 @@ class NeighbourList {
   // from `previous` when given (two lists that take turns keep one count).
   void build(const ParticleStore& particles, const Box& box, CellList& cells,
              const NeighbourList* previous = nullptr);
-  [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions) const;
+  [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions, int threads = 1) const;
 
   [[nodiscard]] std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pairs() const { return partners_.size(); }

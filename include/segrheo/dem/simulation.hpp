@@ -42,7 +42,7 @@ struct SimulationSettings {
   double g = 1.0;                      // units of g
   double skin = 0.2;                   // d_S; list rebuilt when a grain has moved skin/2
   double max_overlap_fraction = 0.05;  // blow-up when delta > this (r_i + r_j)
-  int threads = 1;                     // force loop threads (OpenMP)
+  int threads = 1;  // OpenMP threads of the force loop, the integrator and the rebuild test
   HookeHistoryParameters contact;
 };
 
@@ -79,7 +79,10 @@ class Simulation {
   [[nodiscard]] const ContactHistory& history() const { return history_; }
   [[nodiscard]] const OverlapReport& last_overlap() const { return overlap_; }
   [[nodiscard]] const HookeHistory& contact_law() const { return forces_.law(); }
-  void set_threads(int threads) { forces_.set_threads(threads); }
+  void set_threads(int threads) {
+    forces_.set_threads(threads);
+    settings_.threads = forces_.threads();
+  }
   [[nodiscard]] int threads_used() const { return forces_.threads_used(); }
   // Tilts the chute (the protocol starts at 30 degrees, then runs at 25); the new gravity acts
   // from the next force evaluation, i.e. from the second half kick of the next step.

@@ -6,7 +6,9 @@
 //   final_integrate:    v += (dt/2) F/m,  w += (dt/2) T/I                        (VV2)
 //
 // Frozen grains are skipped: they keep their position and (zero) velocity. The integrator never
-// computes forces; the caller runs the force classes between the two halves.
+// computes forces; the caller runs the force classes between the two halves. Each grain's update
+// is independent of the others', so `threads` > 1 splits the grains among OpenMP threads with
+// results identical to one thread.
 #pragma once
 
 #include "segrheo/dem/particle_store.hpp"
@@ -18,8 +20,8 @@ class VelocityVerlet {
   explicit VelocityVerlet(double dt);  // throws std::invalid_argument unless dt > 0
 
   [[nodiscard]] double dt() const { return dt_; }
-  void initial_integrate(ParticleStore& particles) const;  // (VV1)
-  void final_integrate(ParticleStore& particles) const;    // (VV2)
+  void initial_integrate(ParticleStore& particles, int threads = 1) const;  // (VV1)
+  void final_integrate(ParticleStore& particles, int threads = 1) const;    // (VV2)
 
  private:
   double dt_;
