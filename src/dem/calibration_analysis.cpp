@@ -75,6 +75,11 @@ Calibration analyse_calibration(std::span<const CycleRecord> cycles, double incl
     cal.points.push_back(
         {v.mass, eta * v.diameter * v.velocity, eta * v.diameter * v.standard_error});
   }
+  // A mass with a single trajectory has no spread, hence no error: then no point is weighted.
+  if (std::any_of(cal.points.begin(), cal.points.end(),
+                  [](const NeutralMassPoint& p) { return p.sigma_x == 0.0; })) {
+    for (auto& p : cal.points) p.sigma_x = 0.0;
+  }
   cal.fit = fit_neutral_mass(cal.points, incline);
 
   cal.phi = profile_at(fp, fp.phi, tether_height);

@@ -79,8 +79,16 @@ NeutralMassFit fit_neutral_mass(std::span<const NeutralMassPoint> points, double
   if (fit.weighted) {
     if (fit.dof > 0) scale = std::max(1.0, fit.chi2 / fit.dof);
     fit.quantile = kZ975;
+  } else if (fit.dof < 1) {
+    // Two points and no errors: the line is exact and says nothing about its own uncertainty.
+    fit.neutral_mass = -fit.intercept / fit.slope;
+    fit.drag = -g * std::cos(incline) / (std::numbers::pi * fit.slope);
+    const double inf = std::numeric_limits<double>::infinity();
+    fit.neutral_mass_bounded = fit.drag_bounded = false;
+    fit.neutral_mass_low = fit.drag_low = -inf;
+    fit.neutral_mass_high = fit.drag_high = inf;
+    return fit;
   } else {
-    if (fit.dof < 1) throw std::invalid_argument("fit_neutral_mass: unweighted fit of two points");
     scale = fit.chi2 / fit.dof;
     fit.quantile = student_t_975(fit.dof);
   }

@@ -136,6 +136,14 @@ TEST(NeutralMassFit, FlatDataGiveAnUnboundedNeutralMass) {
   EXPECT_FALSE(fit.drag_bounded);
 }
 
+TEST(NeutralMassFit, TwoPointsWithoutErrorsHaveNoInterval) {
+  const std::vector<NeutralMassPoint> two{{4.0, 0.2, 0.0}, {16.0, -0.1, 0.0}};
+  const NeutralMassFit fit = fit_neutral_mass(two, kTheta);
+  EXPECT_DOUBLE_EQ(fit.neutral_mass, 4.0 + 12.0 * 0.2 / 0.3);
+  EXPECT_FALSE(fit.neutral_mass_bounded);
+  EXPECT_FALSE(fit.drag_bounded);
+}
+
 TEST(NeutralMassFit, RejectsBadInput) {
   const std::vector<NeutralMassPoint> one_mass{{4.0, 0.1, 0.01}, {4.0, 0.2, 0.01}};
   EXPECT_THROW(fit_neutral_mass(one_mass, kTheta), std::invalid_argument);

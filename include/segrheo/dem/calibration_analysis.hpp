@@ -6,7 +6,8 @@
 //     mu = tau / P, eta = tau / gammadot, I = gammadot d_S / sqrt(P / rho_p) (DP5);
 //   - per mass, v_L (rise_velocity.hpp) and x = eta d_L v_L with eta interpolated (linearly in y)
 //     at the mean height of that mass's trajectories ("eta at the intruder's depth" [paper]),
-//     sigma_x = eta d_L se(v_L) (eta's own error, a few percent, is not carried);
+//     sigma_x = eta d_L se(v_L) (eta's own error, a few percent, is not carried; when a mass has
+//     a single trajectory, and so no error, the fit is unweighted);
 //   - m_N and c with 95% intervals (neutral_mass_fit.hpp);
 //   - phi, gammadot, I and eta at the tether height, where the intruders were measured;
 //   - b = D / (d_S^2 gammadot) per cycle from the small grains' mean-square displacement (MSD3),
