@@ -87,6 +87,17 @@ int calibrate(const CalibrateArgs& args) {
               << "); continue with --resume\n";
     return kOk;
   }
+  if (!report.windows.empty()) {
+    const auto centres = segrheo::dem::species_centres(report.windows.back().profile);
+    std::cout << "segrheo calibrate " << args.path << "\n"
+              << "  mixture windows " << report.finished_cycles << " (" << report.resumed_cycles
+              << " resumed), grains " << report.grains << ", wall "
+              << duration_text(report.wall_seconds) << "\n"
+              << "  last window: centre of mass of the large grains " << centres.large
+              << ", of the small " << centres.small << " (d_S above the base)\n"
+              << "  output: " << report.output_directory << "/profile.csv\n";
+    return kOk;
+  }
   if (report.rheology) {
     const auto& r = *report.rheology;
     std::cout << "segrheo calibrate " << args.path << "\n"
@@ -216,7 +227,10 @@ int run_cli(int argc, char** argv) {
     }
     if (*check && segrheo::is_dem_case_text(read_file(check_path))) {
       const auto c = segrheo::load_dem_case_file(check_path);
-      if (c.kind == segrheo::DemScene::rheology) {
+      if (c.kind == segrheo::DemScene::mixture) {
+        std::cout << check_path << ": ok (DEM mixture case: r = " << c.scene.size_ratio
+                  << ", f_T = " << c.scene.large_fraction << ", " << c.cycles << " windows)\n";
+      } else if (c.kind == segrheo::DemScene::rheology) {
         std::cout << check_path << ": ok (DEM calibration case: rheology at " << c.cycles
                   << " inclines)\n";
       } else {

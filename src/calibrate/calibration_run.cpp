@@ -146,6 +146,58 @@ std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, doub
 
 namespace {
 
+std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
+  std::ostringstream out;
+  out << "# mixture depth profiles, one block per window. t_start: sqrt(d_S/g); y: d_S above "
+         "the base; phi, f_L (large share of the solid volume): 1; u: sqrt(g d_S)\n"
+      << "window,t_start,y,phi,f_L,u\n";
+  for (const auto& w : windows) {
+    for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
+      out << w.cycle << ',' << exact(w.start_time) << ',' << exact(w.profile.y[b]) << ','
+          << exact(w.profile.phi[b]) << ',' << exact(w.profile.large_fraction[b]) << ','
+          << exact(w.profile.u[b]) << '\n';
+    }
+  }
+  return out.str();
+}
+
+std::string mixture_last_profile_csv(const dem::CycleRecord& w) {
+  std::ostringstream out;
+  out << "# the last window's profile, columns named as in segrheo run's profile.csv. y: d_S "
+         "above the base; f_L, phi: 1; u: sqrt(g d_S); P: m_S g / d_S^2\n"
+      << "y,f_L,phi,u,P\n";
+  for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
+    out << exact(w.profile.y[b]) << ',' << exact(w.profile.large_fraction[b]) << ','
+        << exact(w.profile.phi[b]) << ',' << exact(w.profile.u[b]) << ','
+        << exact(w.profile.stress_yy[b]) << '\n';
+  }
+  return out.str();
+}
+
+std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRecord> windows,
+                                 double wall_seconds, std::size_t grains) {
+  const auto& s = c.scene;
+  std::ostringstream o;
+  o << "# segrheo calibrate " << c.source
+    << ": a bidisperse mixture in the DEM chute. Units d_S, m_S, g.\n"
+       "# centre_large, centre_small: centres of mass of the two species' volume above the "
+       "base\n"
+    << "conditions: {size_ratio: " << exact(s.size_ratio)
+    << ", large_fraction: " << exact(s.large_fraction)
+    << ", inclination_deg: " << exact(s.incline_degrees) << ", depth: " << exact(s.depth)
+    << ", box: [" << exact(s.lx) << ", " << exact(s.lz) << "], seed: " << s.seed
+    << ", grains: " << grains << "}\n"
+    << "windows:\n";
+  for (const auto& w : windows) {
+    const auto centres = dem::species_centres(w.profile);
+    o << "  - {window: " << w.cycle << ", t_start: " << exact(w.start_time)
+      << ", centre_large: " << exact(centres.large) << ", centre_small: " << exact(centres.small)
+      << ", kinetic_energy: " << exact(w.kinetic_energy) << "}\n";
+  }
+  o << "wall_time_s: " << exact(wall_seconds) << "\n";
+  return o.str();
+}
+
 std::string rheology_points_csv(std::span<const dem::RheologyPoint> points) {
   std::ostringstream out;
   out << "# bulk bins of every incline of the rheology sweep; I, mu, phi dimensionless\n"
@@ -264,7 +316,8 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     const double degrees =
         c.kind == DemScene::rheology
             ? c.rheology.inclines_degrees[static_cast<std::size_t>(std::max(0, done - 1))]
-            : proto.incline_degrees;
+        : c.kind == DemScene::mixture ? c.scene.incline_degrees
+                                      : proto.incline_degrees;
     settings.incline = degrees * std::numbers::pi / 180.0;
     sim.emplace(
         dem::read_checkpoint(out.staged(numbered("checkpoint", done, ".bin")).string(), settings));
@@ -286,12 +339,16 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   }
   report.grains = sim->particles().mobile_count();
 
-  // The unit of work: an intruder cycle, or one incline of the rheology sweep.
+  // The unit of work: an intruder cycle, one incline of the rheology sweep, or a mixture window.
   const bool sweep_mode = c.kind == DemScene::rheology;
+  const bool mixture_mode = c.kind == DemScene::mixture;
   std::optional<dem::IntruderProtocol> protocol;
   std::optional<dem::RheologySweep> sweep;
+  std::optional<dem::MixtureRun> mixture;
   if (sweep_mode) {
     sweep.emplace(*sim, base_top, c.rheology);
+  } else if (mixture_mode) {
+    mixture.emplace(*sim, base_top, c.mixture);
   } else {
     protocol.emplace(*sim, intruders, base_top, proto);
   }
@@ -299,8 +356,9 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   const double planned =
       sweep_mode
           ? c.rheology.start_time + c.cycles * (c.rheology.settle_time + c.rheology.average_time)
-          : proto.start_time + proto.start_hold_time - proto.hold_time +
-                c.cycles * (proto.hold_time + proto.track_time);
+      : mixture_mode ? c.mixture.start_time + c.cycles * c.mixture.window_time
+                     : proto.start_time + proto.start_hold_time - proto.hold_time +
+                           c.cycles * (proto.hold_time + proto.track_time);
   const double time_at_start = sim->time();
   const std::int64_t step_at_start = sim->step_count();
   const double snapshot_every = c.output.snapshot_interval;
@@ -344,7 +402,9 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       return report;  // paused: the work directory stays for --resume
     }
-    records.push_back(sweep ? sweep->run_incline(k, monitor) : protocol->run_cycle(k, monitor));
+    records.push_back(sweep     ? sweep->run_incline(k, monitor)
+                      : mixture ? mixture->run_window(k, monitor)
+                                : protocol->run_cycle(k, monitor));
     out.write("cycles/" + numbered("cycle", k, ".txt"), cycle_record_text(records.back()));
     dem::write_checkpoint(out.staged(numbered("checkpoint", k + 1, ".bin")).string(), *sim);
     std::error_code ec;
@@ -354,6 +414,16 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
 
   report.finished_cycles = c.cycles;
   report.complete = true;
+  if (mixture_mode) {
+    report.windows = records;
+    report.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    out.write("mixture_profiles.csv", mixture_profiles_csv(records));
+    out.write("profile.csv", mixture_last_profile_csv(records.back()));
+    out.write("summary.yaml", mixture_summary_yaml(c, records, report.wall_seconds, report.grains));
+    out.commit();
+    return report;
+  }
   if (sweep_mode) {
     report.rheology_points = dem::rheology_points(records, c.rheology);
     report.rheology = dem::fit_rheology(report.rheology_points);

@@ -1,5 +1,6 @@
 #include "segrheo/calibrate/cycle_record_io.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -52,7 +53,7 @@ class Tokens {
 
 std::string cycle_record_text(const dem::CycleRecord& r) {
   std::ostringstream out;
-  out << "segrheo-cycle 1\n";
+  out << "segrheo-cycle 2\n";
   out << "cycle " << r.cycle << " start_time " << exact(r.start_time) << " hold_duration "
       << exact(r.hold_duration) << " kinetic_energy " << exact(r.kinetic_energy)
       << " msd_diffusion " << exact(r.msd_diffusion) << " msd_tracked " << r.msd_tracked << "\n";
@@ -76,7 +77,8 @@ std::string cycle_record_text(const dem::CycleRecord& r) {
   out << "profile " << p.y.size() << "\n";
   for (std::size_t b = 0; b < p.y.size(); ++b) {
     out << exact(p.y[b]) << ' ' << exact(p.phi[b]) << ' ' << exact(p.u[b]) << ' '
-        << exact(p.stress_xy[b]) << ' ' << exact(p.stress_yy[b]) << "\n";
+        << exact(p.stress_xy[b]) << ' ' << exact(p.stress_yy[b]) << ' '
+        << exact(p.large_fraction.empty() ? -1.0 : p.large_fraction[b]) << "\n";
   }
   out << "end\n";
   return out.str();
@@ -86,7 +88,8 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
   Tokens in(text, source);
   dem::CycleRecord r;
   in.expect("segrheo-cycle");
-  in.expect("1");
+  const std::size_t version = in.count();
+  if (version != 1 && version != 2) in.fail("unknown version");
   in.expect("cycle");
   r.cycle = static_cast<int>(in.count());
   in.expect("start_time");
@@ -129,6 +132,12 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
     r.profile.u.push_back(in.real());
     r.profile.stress_xy.push_back(in.real());
     r.profile.stress_yy.push_back(in.real());
+    if (version >= 2) r.profile.large_fraction.push_back(in.real());
+  }
+  // -1 marks a profile without a measured f_L.
+  if (std::all_of(r.profile.large_fraction.begin(), r.profile.large_fraction.end(),
+                  [](double f) { return f < 0.0; })) {
+    r.profile.large_fraction.clear();
   }
   in.expect("end");
   return r;

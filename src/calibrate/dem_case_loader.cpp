@@ -32,14 +32,20 @@ class DemCaseParser {
     read_dem(c);
     read_contact(c);
     const bool rheology = root_["rheology"].IsDefined();
-    if (rheology && (root_["intruders"].IsDefined() || root_["protocol"].IsDefined())) {
-      rd_.issue("rheology", line_of(root_["rheology"]),
-                "a DEM case measures either intruders (intruders:, protocol:) or the rheology "
-                "(rheology:), not both");
+    const bool mixture = root_["mixture"].IsDefined();
+    const bool intruders = root_["intruders"].IsDefined() || root_["protocol"].IsDefined();
+    if (int(rheology) + int(mixture) + int(intruders) > 1) {
+      const char* key = rheology ? "rheology" : "mixture";
+      rd_.issue(key, line_of(root_[key]),
+                "a DEM case measures one thing: intruders (intruders:, protocol:), the rheology "
+                "(rheology:) or a mixture (mixture:), not both");
     }
     if (rheology) {
       c.kind = DemScene::rheology;
       read_rheology(c);
+    } else if (mixture) {
+      c.kind = DemScene::mixture;
+      read_mixture(c);
     } else {
       read_intruders(c);
       read_protocol(c);
@@ -48,10 +54,14 @@ class DemCaseParser {
     read_output(c);
     rd_.unknown_keys(root_, "",
                      {"description", "dem", "contact", "intruders", "protocol", "rheology",
-                      "measure", "output"});
+                      "mixture", "measure", "output"});
     if (c.kind == DemScene::rheology) {
       c.rheology.profile_bin_width = c.protocol.profile_bin_width;
       c.rheology.profile_interval = c.protocol.profile_interval;
+    }
+    if (c.kind == DemScene::mixture) {
+      c.mixture.profile_bin_width = c.protocol.profile_bin_width;
+      c.mixture.profile_interval = c.protocol.profile_interval;
     }
     check_whole_steps(c);
     if (!rd_.issues().empty()) throw ConfigError(rd_.issues());
@@ -221,6 +231,24 @@ class DemCaseParser {
     c.scene.intruder_heights.clear();
   }
 
+  void read_mixture(DemCase& c) {
+    const YAML::Node s = rd_.section(root_, "mixture", true);
+    if (!s) return;
+    auto& sc = c.scene;
+    number(s, "mixture", "size_ratio", sc.size_ratio, {1.0, true, 5.0}, true);
+    number(s, "mixture", "large_fraction", sc.large_fraction, {0.0, true, 0.95}, true);
+    number(s, "mixture", "inclination_deg", sc.incline_degrees, {0.0, true, 60.0}, true);
+    number(s, "mixture", "start_time", c.mixture.start_time, {0.0, false});
+    number(s, "mixture", "window_time", c.mixture.window_time, {0.0, true});
+    long windows = 1;
+    whole(s, "mixture", "windows", windows, 1, true);
+    c.cycles = static_cast<int>(windows);
+    rd_.unknown_keys(s, "mixture",
+                     {"size_ratio", "large_fraction", "inclination_deg", "start_time",
+                      "window_time", "windows"});
+    sc.intruder_heights.clear();
+  }
+
   void read_measure(DemCase& c) {
     const YAML::Node s = rd_.section(root_, "measure", false);
     if (!s) return;
@@ -260,6 +288,15 @@ class DemCaseParser {
   void check_whole_steps(const DemCase& c) {
     const double dt = c.scene.simulation.dt;
     const auto& p = c.protocol;
+    if (c.kind == DemScene::mixture) {
+      const std::pair<const char*, double> mix[] = {
+          {"mixture.start_time", c.mixture.start_time},
+          {"mixture.window_time", c.mixture.window_time},
+          {"measure.profile_interval", p.profile_interval},
+          {"output.snapshot_interval", c.output.snapshot_interval}};
+      for (const auto& [key, t] : mix) whole_step_check(key, t, dt);
+      return;
+    }
     if (c.kind == DemScene::rheology) {
       const auto& r = c.rheology;
       const std::pair<const char*, double> sweep[] = {

@@ -30,6 +30,7 @@ add_library(segrheo_dem
   rheology_fit.cpp
   steady_flow.cpp
   rheology_sweep.cpp
+  mixture_run.cpp
   lammps_dump.cpp
   lammps_export.cpp
 )

@@ -9,8 +9,9 @@
 
 namespace segrheo::dem {
 
-DepthProfiles::DepthProfiles(double y_min, double bin_width, std::size_t bins, double lx, double lz)
-    : y_min_(y_min), dy_(bin_width), bins_(bins), area_(lx * lz) {
+DepthProfiles::DepthProfiles(double y_min, double bin_width, std::size_t bins, double lx, double lz,
+                             int tracked_type)
+    : y_min_(y_min), dy_(bin_width), bins_(bins), area_(lx * lz), tracked_type_(tracked_type) {
   if (!std::isfinite(y_min) || !std::isfinite(bin_width) || bin_width <= 0.0 || bins == 0 ||
       !std::isfinite(area_) || !(lx > 0.0) || !(lz > 0.0)) {
     throw std::invalid_argument("DepthProfiles: need finite y_min, dy > 0, bins > 0, lx, lz > 0");
@@ -20,8 +21,8 @@ DepthProfiles::DepthProfiles(double y_min, double bin_width, std::size_t bins, d
 
 void DepthProfiles::reset() {
   samples_ = 0;
-  for (std::vector<double>* v : {&volume_, &volume_vx_, &mass_, &mass_vx_, &mass_vy_, &mass_vxvy_,
-                                 &mass_vyvy_, &contact_xy_, &contact_yy_}) {
+  for (std::vector<double>* v : {&volume_, &volume_vx_, &volume_tracked_, &mass_, &mass_vx_,
+                                 &mass_vy_, &mass_vxvy_, &mass_vyvy_, &contact_xy_, &contact_yy_}) {
     v->assign(bins_, 0.0);
   }
 }
@@ -86,6 +87,7 @@ void DepthProfiles::sample(const Simulation& simulation) {
         const double cut = sphere_slab_volume(c, r, a, a + dy_);
         volume_[b] += cut;
         volume_vx_[b] += cut * v[i].x;
+        if (p.type()[i] == tracked_type_) volume_tracked_[b] += cut;
       }
     }
     // Kinetic stress by centre (DP4); frozen grains do not move and are left out.
@@ -137,6 +139,10 @@ double DepthProfiles::packing_fraction(std::size_t b) const {
 
 double DepthProfiles::velocity(std::size_t b) const {
   return volume_.at(b) > 0.0 ? volume_vx_[b] / volume_[b] : 0.0;
+}
+
+double DepthProfiles::type_fraction(std::size_t b) const {
+  return volume_.at(b) > 0.0 ? volume_tracked_[b] / volume_[b] : 0.0;
 }
 
 double DepthProfiles::shear_rate(std::size_t b) const {

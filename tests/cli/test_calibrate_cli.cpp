@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
+#include <sstream>
+
 #include "cli_fixture.hpp"
 
 namespace {
@@ -98,6 +101,32 @@ TEST_F(CliTest, CalibrateRheologySweep) {
   }
 }
 
+TEST_F(CliTest, CalibrateMixtureRecordsTheSpeciesProfile) {
+  const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
+  const Result r = segrheo("calibrate " + quote(tiny) + " --out mix");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const YAML::Node summary = YAML::LoadFile((work() / "mix" / "summary.yaml").string());
+  EXPECT_EQ(summary["windows"].size(), 3u);
+  // The large grains' share of the solid volume, summed over the layer, is f_T = 0.5 (up to the
+  // rounding of the grain counts): the profile accounts for every grain.
+  std::istringstream csv(read_text(work() / "mix" / "profile.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::getline(csv, line);
+  ASSERT_EQ(line, "y,f_L,phi,u,P");
+  double large = 0.0, all = 0.0;
+  while (std::getline(csv, line)) {
+    double y, f, phi;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &y, &f, &phi), 3) << line;
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+    large += f * phi;
+    all += phi;
+  }
+  EXPECT_NEAR(large / all, 0.5, 0.03);
+  EXPECT_TRUE(fs::exists(work() / "mix" / "mixture_profiles.csv"));
+}
+
 TEST_F(CliTest, DemCaseMeasuresIntrudersOrRheologyNotBoth) {
   std::string text = read_text(kTiny);
   text += "rheology:\n  inclinations_deg: [30, 28, 26]\n";
@@ -106,6 +135,8 @@ TEST_F(CliTest, DemCaseMeasuresIntrudersOrRheologyNotBoth) {
   EXPECT_EQ(r.status, 1) << shown(r);
   EXPECT_TRUE(contains(r.err, "'rheology'")) << r.err;
   EXPECT_TRUE(contains(r.err, "not both")) << r.err;
+  write_text(work() / "mix.yaml", read_text(kTiny) + "mixture:\n  size_ratio: 1.5\n");
+  EXPECT_EQ(segrheo("check mix.yaml").status, 1);
 }
 
 TEST_F(CliTest, RunOfADemCaseSaysToCalibrate) {

@@ -167,7 +167,7 @@ TEST(CycleRecordIo, RoundTripIsExact) {
     }
     r.trajectories.push_back(tr);
   }
-  r.profile = {{0.5, 1.5}, {0.55, 0.58}, {0.1, 0.7}, {-3.0, -2.0}, {9.0, 8.0}};
+  r.profile = {{0.5, 1.5}, {0.55, 0.58}, {0.1, 0.7}, {-3.0, -2.0}, {9.0, 8.0}, {0.25, 0.75}};
   const dem::CycleRecord back = parse_cycle_record(cycle_record_text(r), "mem");
   EXPECT_EQ(back.cycle, r.cycle);
   EXPECT_EQ(back.start_time, r.start_time);
@@ -180,6 +180,16 @@ TEST(CycleRecordIo, RoundTripIsExact) {
     EXPECT_EQ(back.trajectories[k].mass, r.trajectories[k].mass);
   }
   EXPECT_EQ(back.profile.stress_yy, r.profile.stress_yy);
+  EXPECT_EQ(back.profile.large_fraction, r.profile.large_fraction);
+  // A record without f_L reads back without it; and one of format version 1 (no f_L column).
+  r.profile.large_fraction.clear();
+  EXPECT_TRUE(parse_cycle_record(cycle_record_text(r), "mem").profile.large_fraction.empty());
+  const std::string v1 =
+      "segrheo-cycle 1\ncycle 0 start_time 1 hold_duration 2 kinetic_energy 3 msd_diffusion 0 "
+      "msd_tracked 0\ntrajectories 0 frames 0\nt\nprofile 1\n0.5 0.6 0.1 -1 2\nend\n";
+  const dem::CycleRecord old = parse_cycle_record(v1, "v1");
+  EXPECT_EQ(old.profile.stress_yy, std::vector<double>{2.0});
+  EXPECT_TRUE(old.profile.large_fraction.empty());
   std::string cut = cycle_record_text(r);
   cut.resize(cut.size() - 10);
   EXPECT_THROW(parse_cycle_record(cut, "cut"), std::runtime_error);

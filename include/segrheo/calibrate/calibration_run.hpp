@@ -52,6 +52,7 @@ struct CalibrationReport {
   dem::Calibration calibration;              // intruder cases
   std::optional<dem::RheologyFit> rheology;  // rheology cases
   std::vector<dem::RheologyPoint> rheology_points;  // the bins it was fitted to
+  std::vector<dem::CycleRecord> windows;            // mixture cases: one profile per window
   std::string output_directory;
   int resumed_cycles = 0;  // cycles found done in the work directory
   std::size_t grains = 0;  // mobile grains

@@ -4,13 +4,13 @@
 // 17 significant digits, so a record read back equals the one written.
 //
 // Format (whitespace separated, one item per line):
-//   segrheo-cycle 1
+//   segrheo-cycle 2                                      (1: without the f_L column)
 //   cycle C start_time T hold_duration H kinetic_energy K msd_diffusion D msd_tracked N
 //   trajectories M frames F
 //   t t_0 ... t_{F-1}
 //   intruder k mass m diameter d y y_0 ... y_{F-1}       (M lines)
 //   profile B
-//   y phi u stress_xy stress_yy                         (B lines)
+//   y phi u stress_xy stress_yy f_L                     (B lines; f_L = -1: not measured)
 //   end
 #pragma once
 

@@ -7,6 +7,7 @@
 
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/intruder_protocol.hpp"
+#include "segrheo/dem/mixture_run.hpp"
 #include "segrheo/dem/rheology_sweep.hpp"
 
 namespace segrheo {
@@ -16,9 +17,10 @@ struct DemOutputSettings {
   double snapshot_interval = 0.0;  // time units between LAMMPS dump snapshots; 0: none
 };
 
-// What the scene measures: m_N and c with intruders (the paper's protocol), or mu(I) and phi(I)
-// from a monodisperse layer at several inclines.
-enum class DemScene { intruders, rheology };
+// What the scene measures: m_N and c with intruders (the paper's protocol), mu(I) and phi(I)
+// from a monodisperse layer at several inclines,
+// or the segregation of a bidisperse mixture (the DEM reference for f_L(y) and u(y)).
+enum class DemScene { intruders, rheology, mixture };
 
 struct DemCase {
   DemScene kind = DemScene::intruders;
@@ -27,6 +29,7 @@ struct DemCase {
   dem::ChuteSceneSettings scene;  // intruder_heights: `count` intruders at the tether height
   dem::IntruderProtocolSettings protocol;  // kind == intruders
   dem::RheologySweepSettings rheology;     // kind == rheology
+  dem::MixtureRunSettings mixture;         // kind == mixture (r, f_T and theta are in scene)
   int cycles = 1;                          // intruder cycles, or the number of inclines
   DemOutputSettings output;
 };

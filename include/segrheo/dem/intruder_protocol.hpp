@@ -66,6 +66,7 @@ struct IntruderTrajectory {
 // The time-averaged depth profile of one cycle's track (y relative to the top of the base).
 struct CycleProfile {
   std::vector<double> y, phi, u, stress_xy, stress_yy;
+  std::vector<double> large_fraction;  // f_L per bin in a bidisperse mixture; empty otherwise
 };
 
 struct CycleRecord {
