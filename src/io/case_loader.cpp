@@ -72,8 +72,11 @@ std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& 
   if (path.is_relative()) path = std::filesystem::path(rd.file()).parent_path() / path;
   CalibrationValues out;
   out.path = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::error_code ec;
+  // A regular file only: a device or a pipe (/dev/zero, /dev/stdin) would never end.
+  std::ifstream in;
+  if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
+  if (!in.is_open() || !in) {
     rd.issue(key, line, "cannot open the calibration file '" + out.path + "'");
     return std::nullopt;
   }
