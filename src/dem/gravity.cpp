@@ -20,11 +20,16 @@ Gravity Gravity::from_degrees(double incline_degrees, double g) {
   return Gravity(incline_degrees * std::numbers::pi / 180.0, g);
 }
 
-void Gravity::add(ParticleStore& particles) const {
+void Gravity::add(ParticleStore& particles, int threads) const {
   const auto force = particles.force();
   const auto mass = particles.mass();
   const auto frozen = particles.frozen();
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  const std::size_t n = particles.size();
+  (void)threads;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
     if (frozen[i] == 0) force[i] += mass[i] * acceleration_;
   }
 }

@@ -52,9 +52,16 @@ void ParticleStore::set_frozen(std::size_t i, bool frozen) {
   update_mobility(i);
 }
 
-void ParticleStore::clear_forces() {
-  std::fill(force_.begin(), force_.end(), Vec3{});
-  std::fill(torque_.begin(), torque_.end(), Vec3{});
+void ParticleStore::clear_forces(int threads) {
+  const std::size_t n = force_.size();
+  (void)threads;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
+    force_[i] = Vec3{};
+    torque_[i] = Vec3{};
+  }
 }
 
 double ParticleStore::max_radius() const {

@@ -53,9 +53,9 @@ void Simulation::rebuild() {
 }
 
 void Simulation::compute_forces(bool update_history) {
-  particles_.clear_forces();
+  particles_.clear_forces(forces_.threads());
   overlap_ = forces_.add(particles_, box_, list_, history_, settings_.dt, update_history);
-  gravity_.add(particles_);
+  gravity_.add(particles_, forces_.threads());
   if (external_) external_(particles_, box_);
   if (overlap_.deepest > settings_.max_overlap_fraction) {
     throw BlowUpError(step_, overlap_.i, overlap_.j,

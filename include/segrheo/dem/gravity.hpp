@@ -16,7 +16,7 @@ class Gravity {
 
   [[nodiscard]] const Vec3& acceleration() const { return acceleration_; }
   [[nodiscard]] double incline() const { return incline_; }
-  void add(ParticleStore& particles) const;
+  void add(ParticleStore& particles, int threads = 1) const;
 
  private:
   double incline_;

@@ -32,8 +32,9 @@ class ParticleStore {
   [[nodiscard]] std::size_t size() const { return radius_.size(); }
   [[nodiscard]] bool empty() const { return radius_.empty(); }
 
-  // Sets force and torque of every grain to zero (the start of each force evaluation).
-  void clear_forces();
+  // Sets force and torque of every grain to zero (the start of each force evaluation), on
+  // `threads` OpenMP threads.
+  void clear_forces(int threads = 1);
 
   // Per-quantity arrays; the spans cannot change the number of grains.
   std::span<Vec3> position() { return position_; }
