@@ -128,6 +128,12 @@ int calibrate(const CalibrateArgs& args) {
             << ", I = " << report.calibration.inertial_number << ", b = " << report.calibration.b
             << " at y = " << report.calibration.tether_height << "\n"
             << "  output: " << report.output_directory << "/calibration.yaml\n";
+  if (std::abs(report.calibration.kinetic_energy_drift) > 0.05) {
+    std::cerr << "warning: the kinetic energy per grain changed by "
+              << 100.0 * report.calibration.kinetic_energy_drift
+              << "% from the first cycle to the last: the flow was not steady (a longer "
+                 "protocol.start_hold_time, or a larger protocol.ke_window)\n";
+  }
   return kOk;
 }
 

@@ -37,7 +37,9 @@ protocol:
   start_inclination_deg: 30  # [paper]
   start_time: 10             # [assumed: "a brief time period"]
   inclination_deg: 25        # [paper]
-  start_hold_time: 100       # first hold: the flow from rest to steady [assumed]
+  start_hold_time: 400       # first hold: the flow from rest to steady. 100 was too short: in
+                             # validation_data/dem_intruders_r2 the kinetic energy per grain
+                             # still rose 11.1 -> 14.2 over the next 250 time units
   hold_time: 10              # later holds: intruders pulled back to the tether [assumed]
   ke_window: 5               # steady: two 5-time-unit means of the kinetic energy within 2%
   ke_tolerance: 0.02

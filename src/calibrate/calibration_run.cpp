@@ -118,6 +118,13 @@ std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, doub
     << "    intercept: " << exact(f.intercept) << "\n    slope: " << exact(f.slope)
     << "\n    chi2: " << exact(f.chi2) << "\n    dof: " << f.dof
     << "\n    weighted: " << (f.weighted ? "true" : "false") << "\n";
+  o << "  kinetic_energy_per_cycle: [";
+  for (std::size_t k = 0; k < cal.kinetic_energy.size(); ++k) {
+    o << (k ? ", " : "") << exact(cal.kinetic_energy[k]);
+  }
+  o << "]  # per grain at each release, m_S g d_S\n"
+    << "  kinetic_energy_drift: " << exact(cal.kinetic_energy_drift)
+    << "  # (last - first) / first: a steady flow keeps it near 0\n";
   o << "conditions:\n"
     << "  size_ratio: " << exact(s.intruder_ratio) << "\n"
     << "  inclination_deg: " << exact(p.incline_degrees) << "\n"

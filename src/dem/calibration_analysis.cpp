@@ -88,6 +88,12 @@ Calibration analyse_calibration(std::span<const CycleRecord> cycles, double incl
   cal.viscosity = profile_at(fp, fp.viscosity, tether_height);
   cal.friction = profile_at(fp, fp.friction, tether_height);
 
+  for (const auto& c : cycles) cal.kinetic_energy.push_back(c.kinetic_energy);
+  if (cycles.size() > 1 && cycles.front().kinetic_energy > 0.0) {
+    cal.kinetic_energy_drift = (cycles.back().kinetic_energy - cycles.front().kinetic_energy) /
+                               cycles.front().kinetic_energy;
+  }
+
   std::vector<double> bs;
   for (const auto& c : cycles) {
     if (c.msd_tracked > 0 && cal.shear_rate > 0.0) bs.push_back(c.msd_diffusion / cal.shear_rate);

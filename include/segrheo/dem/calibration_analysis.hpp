@@ -40,6 +40,11 @@ struct Calibration {
   double tether_height = 0.0;  // where the following were taken, d_S above the base
   double phi = 0.0, shear_rate = 0.0, inertial_number = 0.0, viscosity = 0.0, friction = 0.0;
   double b = 0.0, b_standard_error = 0.0;  // 0 when no cycle measured a diffusivity
+  // The kinetic energy per grain at each release, and its relative change from the first cycle
+  // to the last: a flow that was still speeding up or slowing down was not steady, whatever the
+  // hold's local test said (0 when not measured, e.g. from LAMMPS).
+  std::vector<double> kinetic_energy;
+  double kinetic_energy_drift = 0.0;
 };
 
 // Averages `cycles` bin by bin over the bins all of them have (the surface moves a little).
