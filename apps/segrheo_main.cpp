@@ -62,6 +62,16 @@ int calibrate(const CalibrateArgs& args) {
   const std::string text = read_file(args.path);
   segrheo::DemCase c = segrheo::load_dem_case_text(text, args.path);
   if (args.threads > 0) c.scene.simulation.threads = args.threads;
+  if (args.cycles > 0 && c.kind == segrheo::DemScene::rheology) {
+    // --cycles takes the first N inclines of the case (steepest first); mu(I) needs three.
+    auto& inclines = c.rheology.inclines_degrees;
+    if (args.cycles < 3 || args.cycles > static_cast<int>(inclines.size())) {
+      throw CLI::ValidationError("--cycles", "a rheology case takes 3 to " +
+                                                 std::to_string(inclines.size()) +
+                                                 " inclines (its rheology.inclinations_deg)");
+    }
+    inclines.resize(static_cast<std::size_t>(args.cycles));
+  }
   if (args.cycles > 0) c.cycles = args.cycles;
   segrheo::CalibrationRunOptions options;
   if (!args.out_dir.empty()) options.output_directory = args.out_dir;
@@ -161,7 +171,9 @@ int run_cli(int argc, char** argv) {
 
   CalibrateArgs cal;
   auto* calibrate_cmd = app.add_subcommand(
-      "calibrate", "Run a DEM calibration case (intruder protocol) and write calibration.yaml");
+      "calibrate",
+      "Run a DEM case: the intruder protocol or a rheology sweep (writes calibration.yaml), or a "
+      "mixture (writes its profiles)");
   calibrate_cmd->add_option("case", cal.path, "DEM case file (YAML with a dem: section)")
       ->required();
   calibrate_cmd->add_option("--out", cal.out_dir, "output directory (overrides output.directory)");
@@ -279,6 +291,9 @@ int run_cli(int argc, char** argv) {
               << "  output: " << report.output_directory << "/\n";
     for (const auto& n : report.notices) std::cout << "notice: " << n << "\n";
     return kOk;
+  } catch (const CLI::Error& e) {  // an option that only the case file can judge (--cycles)
+    std::cerr << "error: " << e.what() << "\n";
+    return kUsage;
   } catch (const segrheo::ConfigError& e) {
     for (const auto& issue : e.issues()) std::cerr << "error: " << issue.to_string() << "\n";
     return kBadCase;

@@ -17,6 +17,7 @@
 #include "segrheo/dem/lammps_dump.hpp"
 #include "segrheo/dem/rheology_fit.hpp"
 #include "segrheo/dem/rheology_sweep.hpp"
+#include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/staged_output.hpp"
 
@@ -273,6 +274,19 @@ std::string rheology_calibration_yaml(const DemCase& c, const dem::RheologyFit& 
   return o.str();
 }
 
+// The analysis of the finished cycles, which can still fail (a fit the data do not support):
+// then the work directory stays, with every record, and the error says how to go on.
+template <class Analysis>
+auto analysed(const fs::path& staging, Analysis&& analysis) {
+  try {
+    return analysis();
+  } catch (const std::exception& e) {
+    throw SolverError(std::string("the analysis of the finished run failed: ") + e.what() +
+                      ". Every record is kept in " + staging.string() +
+                      "; more cycles (--resume --cycles N) may give the fit what it needs");
+  }
+}
+
 }  // namespace
 
 CalibrationReport run_calibration(const DemCase& c, const std::string& case_text,
@@ -282,7 +296,14 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   fs::path staging_path = fs::path(directory);
   if (staging_path.filename().empty()) staging_path = staging_path.parent_path();
   staging_path += ".incomplete";
-  const bool interrupted = fs::exists(staging_path / "case.yaml");
+  // Interrupted: a run started here and left a checkpoint. A staging directory without one (a
+  // run that failed before its first checkpoint) holds nothing to continue and is discarded.
+  const bool interrupted =
+      fs::exists(staging_path / "case.yaml") && resumable_cycles(staging_path) >= 0;
+  if (!interrupted && !options.resume) {
+    std::error_code ec;
+    fs::remove_all(staging_path, ec);
+  }
   if (interrupted && !options.resume && !options.restart) {
     throw std::runtime_error("an interrupted run of this output directory is in " +
                              staging_path.string() +
@@ -433,21 +454,24 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   }
   if (sweep_mode) {
     report.rheology_points = dem::rheology_points(records, c.rheology);
-    report.rheology = dem::fit_rheology(report.rheology_points);
+    out.write("rheology_points.csv", rheology_points_csv(report.rheology_points));
+    report.rheology =
+        analysed(staging_path, [&] { return dem::fit_rheology(report.rheology_points); });
     report.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    out.write("rheology_points.csv", rheology_points_csv(report.rheology_points));
     out.write("calibration.yaml", rheology_calibration_yaml(c, *report.rheology, records,
                                                             report.wall_seconds, report.grains));
     out.commit();
     return report;
   }
-  report.calibration = dem::analyse_calibration(
-      records, proto.incline_degrees * std::numbers::pi / 180.0, proto.tether_height);
+  out.write("trajectories.csv", trajectories_csv(records));
+  report.calibration = analysed(staging_path, [&] {
+    return dem::analyse_calibration(records, proto.incline_degrees * std::numbers::pi / 180.0,
+                                    proto.tether_height);
+  });
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out.write("points.csv", points_csv(report.calibration));
-  out.write("trajectories.csv", trajectories_csv(records));
   out.write("profile.csv", profile_csv(report.calibration.profile));
   out.write("calibration.yaml",
             calibration_yaml(c, report.calibration, report.wall_seconds, report.grains));

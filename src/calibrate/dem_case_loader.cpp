@@ -64,6 +64,7 @@ class DemCaseParser {
       c.mixture.profile_interval = c.protocol.profile_interval;
     }
     check_whole_steps(c);
+    check_consistency(c);
     if (!rd_.issues().empty()) throw ConfigError(rd_.issues());
     return c;
   }
@@ -148,6 +149,7 @@ class DemCaseParser {
     long count = 4;
     whole(s, "intruders", "count", count, 1);
     number(s, "intruders", "size_ratio", c.scene.intruder_ratio, {1.0, true, 5.0});
+    if (s["masses"].IsDefined()) lines_["intruders.masses"] = line_of(s["masses"]);
     if (const auto m = rd_.reals(s, "intruders", "masses", true, line_of(s))) {
       bool ok = true;
       for (const double v : *m) ok = ok && v > 0.0;
@@ -282,6 +284,79 @@ class DemCaseParser {
     }
     number(s, "output", "snapshot_interval", c.output.snapshot_interval, {0.0, false});
     rd_.unknown_keys(s, "output", {"directory", "snapshot_interval"});
+  }
+
+  int line(const std::string& key) const {
+    const auto it = lines_.find(key);
+    return it == lines_.end() ? 0 : it->second;
+  }
+
+  // What would otherwise fail only at the end of a long run (the analysis) or after it had been
+  // running for max_hold_time: refused now, with the key.
+  void check_consistency(const DemCase& c) {
+    const auto& p = c.protocol;
+    const double dt = c.scene.simulation.dt;
+    if (c.kind == DemScene::intruders) {
+      // Intruder k gets masses[(k + cycle) % n]: min(n, count + cycles - 1) distinct masses.
+      std::vector<double> used;
+      const auto count = static_cast<int>(c.scene.intruder_heights.size());
+      for (int k = 0; k < count; ++k) {
+        for (int cy = 0; cy < std::min(c.cycles, static_cast<int>(p.masses.size())); ++cy) {
+          used.push_back(p.masses[static_cast<std::size_t>(k + cy) % p.masses.size()]);
+        }
+      }
+      std::sort(used.begin(), used.end());
+      used.erase(std::unique(used.begin(), used.end()), used.end());
+      if (count > 0 && used.size() < 2) {
+        rd_.issue("intruders.masses", line("intruders.masses"),
+                  "the fit of m_N needs at least two different release masses among the "
+                  "intruders and cycles");
+      }
+      if (p.track_time < 2.0 * p.sample_interval) {
+        rd_.issue("protocol.sample_interval", line("protocol.sample_interval"),
+                  "a track needs at least three samples: sample_interval <= track_time / 2");
+      }
+      const double lags = std::round(p.msd_time / p.msd_interval);
+      const double first = std::max(1.0, std::round(p.msd_fit_from / p.msd_interval));
+      if (lags - first < 1.0) {
+        rd_.issue("measure.msd_fit_from", line("measure.msd_fit_from"),
+                  "the diffusivity fit needs two lags: msd_fit_from <= msd_time - 2 msd_interval");
+      }
+      if (p.max_hold_time < std::max(p.start_hold_time, p.hold_time)) {
+        rd_.issue("protocol.max_hold_time", line("protocol.max_hold_time"),
+                  "must not be shorter than start_hold_time and hold_time");
+      }
+      if (p.ke_window < p.ke_sample_interval) {
+        rd_.issue("protocol.ke_window", line("protocol.ke_window"),
+                  "must not be shorter than protocol.ke_sample_interval");
+      }
+      if (p.tether_height < 0.5 * c.scene.intruder_ratio + 0.5) {
+        rd_.issue("intruders.tether_height", line("intruders.tether_height"),
+                  "the intruders would touch the base: need >= d_L / 2 + 0.5");
+      }
+    }
+    if (c.kind == DemScene::rheology) {
+      const auto& r = c.rheology;
+      if (r.max_settle_time < r.settle_time) {
+        rd_.issue("rheology.max_settle_time", line("rheology.max_settle_time"),
+                  "must not be shorter than rheology.settle_time");
+      }
+      if (r.ke_window < r.ke_sample_interval) {
+        rd_.issue("rheology.ke_window", line("rheology.ke_window"),
+                  "must not be shorter than rheology.ke_sample_interval");
+      }
+      if (c.scene.depth - r.exclude_base - r.exclude_surface < 2.0 * p.profile_bin_width) {
+        rd_.issue("rheology.exclude_surface", line("rheology.exclude_surface"),
+                  "exclude_base + exclude_surface leave fewer than two bins of the layer");
+      }
+    }
+    // Snapshots are taken where the progress monitor runs, every kMonitorEvery steps.
+    const double every = static_cast<double>(dem::kMonitorEvery) * dt;
+    const double snaps = c.output.snapshot_interval / every;
+    if (c.output.snapshot_interval > 0.0 && std::abs(snaps - std::round(snaps)) > 1e-6 * snaps) {
+      rd_.issue("output.snapshot_interval", line("output.snapshot_interval"),
+                "must be a multiple of " + std::to_string(every) + " (1000 time steps)");
+    }
   }
 
   // Samples fall on steps: every duration must be a whole number of time steps.

@@ -17,6 +17,7 @@
 #include "segrheo/dem/depth_profiles.hpp"
 #include "segrheo/dem/diffusivity.hpp"
 #include "segrheo/dem/lammps_export.hpp"
+#include "segrheo/errors.hpp"
 #include "segrheo/io/staged_output.hpp"
 
 namespace segrheo {
@@ -174,6 +175,11 @@ std::string dump_path(const std::string& run_directory, const std::string& stem,
 // type) of the first frame.
 std::vector<dem::CycleRecord> read_cycles(const DemCase& c, const std::string& run_directory,
                                           std::size_t* mobile) {
+  if (c.kind != DemScene::intruders) {
+    throw ConfigError({{c.source, "", 0,
+                        "analyse-lammps reads runs of the intruder protocol (export-lammps "
+                        "exports only those); this case is not one"}});
+  }
   const LammpsCycleContext context = lammps_cycle_context(c);
   const dem::LammpsExportSettings names;  // the file names the export gave the script
   std::vector<dem::CycleRecord> records;

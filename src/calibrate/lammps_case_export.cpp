@@ -4,11 +4,19 @@
 
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/lammps_export.hpp"
+#include "segrheo/errors.hpp"
 #include "segrheo/io/staged_output.hpp"
 
 namespace segrheo {
 
 LammpsCaseExport export_lammps_case(const DemCase& c, const std::string& directory) {
+  if (c.kind != DemScene::intruders) {
+    throw ConfigError(
+        {{c.source, "", 0,
+          "export-lammps writes the intruder protocol; this case is a " +
+              std::string(c.kind == DemScene::rheology ? "rheology sweep" : "mixture") +
+              ", which the exporter does not reproduce"}});
+  }
   const auto scene = dem::make_chute_scene(c.scene);
   dem::LammpsRun run;
   run.simulation = scene.simulation.settings();

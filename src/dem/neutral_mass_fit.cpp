@@ -78,7 +78,8 @@ NeutralMassFit fit_neutral_mass(std::span<const NeutralMassPoint> points, double
   double scale = 1.0;
   if (fit.weighted) {
     if (fit.dof > 0) scale = std::max(1.0, fit.chi2 / fit.dof);
-    fit.quantile = kZ975;
+    // Scatter beyond the stated errors is estimated from the residuals: then Student's t.
+    fit.quantile = scale > 1.0 ? student_t_975(fit.dof) : kZ975;
   } else if (fit.dof < 1) {
     // Two points and no errors: the line is exact and says nothing about its own uncertainty.
     fit.neutral_mass = -fit.intercept / fit.slope;

@@ -85,6 +85,12 @@ RheologyFit fit_rheology(std::span<const RheologyPoint> points) {
   if (!converged || !p.allFinite()) {
     throw std::runtime_error("fit_rheology: the mu(I) fit did not converge");
   }
+  // J^T J at the final parameters (the loop's is from the start of its last iteration).
+  jtj.setZero();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Vector3d g = friction_gradient(p, is[k]);
+    jtj += g * g.transpose();
+  }
   const double s2 = n > 3 ? rss / static_cast<double>(n - 3) : 0.0;
   const Eigen::Matrix3d cov = s2 * jtj.inverse();
   fit.mu_s = p(0);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "segrheo/errors.hpp"
+
 namespace segrheo::dem {
 
 double kinetic_energy_per_grain(const Simulation& simulation) {
@@ -66,9 +68,9 @@ SteadyFlowResult run_until_steady(Simulation& simulation, const SteadyFlowSettin
     result.duration = held;
     if (held >= s.min_time - 1e-9 && steady) return result;
     if (held > s.max_time) {
-      throw std::runtime_error(what + ": the flow is not steady after " + std::to_string(held) +
-                               " time units (kinetic energy per grain " + std::to_string(mean) +
-                               " after " + std::to_string(previous) + ")");
+      throw SolverError(what + ": the flow is not steady after " + std::to_string(held) +
+                        " time units (kinetic energy per grain " + std::to_string(mean) +
+                        " after " + std::to_string(previous) + ")");
     }
     previous = mean;
   }

@@ -139,6 +139,27 @@ TEST_F(CliTest, DemCaseMeasuresIntrudersOrRheologyNotBoth) {
   EXPECT_EQ(segrheo("check mix.yaml").status, 1);
 }
 
+// Cases whose analysis could only fail at the end of a long run are refused at once.
+TEST_F(CliTest, CalibrateRefusesWhatTheAnalysisCouldNotUse) {
+  std::string text = read_text(kTiny);
+  const auto at = text.find("  masses: [4, 16]");
+  ASSERT_NE(at, std::string::npos);
+  write_text(work() / "one_mass.yaml", std::string(text).replace(at, 17, "  masses: [4, 4]"));
+  const Result one = segrheo("calibrate one_mass.yaml");
+  EXPECT_EQ(one.status, 1) << shown(one);
+  EXPECT_TRUE(contains(one.err, "'intruders.masses'")) << one.err;
+  EXPECT_TRUE(contains(one.err, "two different release masses")) << one.err;
+  const std::string rheology = (kCases / "dem" / "rheology_tiny.yaml").string();
+  const Result cycles = segrheo("calibrate " + quote(rheology) + " --cycles 2");
+  EXPECT_EQ(cycles.status, 64) << shown(cycles);
+  EXPECT_TRUE(contains(cycles.err, "3 to 4 inclines")) << cycles.err;
+  const Result exported = segrheo("dem export-lammps " + quote(rheology) + " --out lmp");
+  EXPECT_EQ(exported.status, 1) << shown(exported);
+  EXPECT_TRUE(contains(exported.err, "rheology sweep")) << exported.err;
+  EXPECT_FALSE(fs::exists(work() / "lmp"));
+  EXPECT_EQ(listing(work()), std::vector<std::string>{"one_mass.yaml"});
+}
+
 TEST_F(CliTest, RunOfADemCaseSaysToCalibrate) {
   const Result r = segrheo("run " + quote(kTiny));
   EXPECT_EQ(r.status, 1) << shown(r);

@@ -19,8 +19,7 @@ TEST(IntruderHold, TetherAndRepulsionForces) {
   ParticleStore p;
   p.add_sphere({1.0, 3.0, 1.0}, 2.0);
   p.add_sphere({4.0, 5.0, 1.0}, 2.0);  // 3.6 apart, in the x-y plane
-  p.add_sphere({9.5, 5.0, 1.0}, 2.0);  // 1.0 from the first across the periodic x boundary... no:
-                                       // 8.5 in x, minimum image 1.5 in a box of 10
+  p.add_sphere({9.5, 5.0, 1.0}, 2.0);  // 8.5 from the first in x: 1.5 across the periodic boundary
   const Box box = Box::chute(10.0, 10.0);
   IntruderHold hold({0, 1, 2}, {4.0, 10.0, 3.0, 2.0});
   p.clear_forces();
@@ -90,7 +89,7 @@ TEST(IntruderProtocol, HoldReleaseAndTrack) {
       ASSERT_EQ(tr.t.size(), 11u);
       EXPECT_DOUBLE_EQ(tr.t.front(), 0.0);
       EXPECT_NEAR(tr.t.back(), 1.0, 1e-12);
-      // Held at the tether: k_t = 10 against a buoyancy imbalance of a few m_S g.
+      // Held at the tether: k_t = 50 against a buoyancy imbalance of a few m_S g.
       EXPECT_NEAR(tr.y.front(), 3.5, 0.75);
     }
     ASSERT_GT(r.profile.y.size(), 4u);

@@ -142,7 +142,12 @@ TEST_F(CalibrationFileTest, UnboundedFitProvidesNoSegregationValues) {
       {4.0, 0.10, 0.05}, {8.0, 0.12, 0.05}, {12.0, 0.09, 0.05}, {16.0, 0.11, 0.05}};
   cal_.fit = dem::fit_neutral_mass(flat, 0.4);
   write_text(dir_ / "cal.yaml", calibration_yaml(DemCase{}, cal_, 1.0, 100));
-  EXPECT_THROW(load(case_text_), ConfigError);
+  try {
+    load(case_text_);
+    FAIL() << "a calibration without bounded m_N and c provided them";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(first_issue(e).find("provides: segregation"), std::string::npos) << first_issue(e);
+  }
   const std::string text = read_text(dir_ / "cal.yaml");
   EXPECT_NE(text.find("neutral_mass_ci95: [-.inf, .inf]"), std::string::npos) << text;
 }

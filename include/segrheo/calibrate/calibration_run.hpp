@@ -1,17 +1,20 @@
-// run_calibration: `segrheo calibrate CASE.yaml`, the intruder protocol of a DemCase from a fresh
-// scene (or from where an interrupted run stopped) to the calibration file.
+// run_calibration: `segrheo calibrate CASE.yaml`, a DemCase from a fresh scene (or from where an
+// interrupted run stopped) to its results: the intruder protocol's calibration file, the
+// rheology sweep's mu(I)/phi(I) file, or a mixture's profiles. Below, a "cycle" is one unit of
+// work of any of them: an intruder cycle, an incline, a mixture window.
 //
 // Work directory: the output directory's staging sibling "<dir>.incomplete" (staged_output.hpp,
 // kept on failure). It holds
 //   case.yaml                  the case text the run started from (a resume must use the same)
-//   checkpoint_<N>.bin         the simulation after N finished cycles (0: after the start-up);
+//   checkpoint_<N>.bin         the simulation after N finished cycles (0: after the intruders'
+//                              start-up; before anything for the sweep and the mixture);
 //                              only the newest is kept
 //   cycles/cycle_<k>.txt       the record of cycle k (cycle_record_io.hpp)
 //   snapshots/*.lammpstrj      LAMMPS dump snapshots, when output.snapshot_interval > 0
 // A run resumes from the largest N whose checkpoint and cycle files 0..N-1 all exist; with the
 // same number of threads it then continues bit for bit as if it had not stopped.
-// When every cycle is done the analysis (calibration_analysis.hpp) writes calibration.yaml,
-// points.csv, trajectories.csv and profile.csv, and the whole directory moves to <dir>.
+// When every cycle is done the analysis writes its files (docs/case-format.md) and the whole
+// directory moves to <dir>; an analysis that fails throws SolverError and keeps the directory.
 #pragma once
 
 #include <cstddef>
@@ -27,7 +30,7 @@
 namespace segrheo {
 
 struct CalibrationProgress {
-  std::string phase;  // "start-up", "hold", "track"
+  std::string phase;  // "start-up", "hold", "track", "settle", "average"
   int cycle = 0, cycles = 0;
   double time = 0.0;          // simulated, sqrt(d_S/g)
   double wall_seconds = 0.0;  // since this process started the run

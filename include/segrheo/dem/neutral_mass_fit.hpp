@@ -10,7 +10,8 @@
 // beyond the stated errors widens the intervals, never narrows them). With no errors given
 // (sigma_x = 0 everywhere) the fit is unweighted and the covariance is scaled by RSS / (n - 2)
 // with Student-t quantiles of n - 2 degrees of freedom (two points without errors: no interval,
-// both unbounded); with errors, normal quantiles.
+// both unbounded); with errors, normal quantiles, or Student-t ones when the reduced chi^2
+// scaled the covariance (the scale is then itself an estimate).
 // 95% intervals: m_N by Fieller's theorem (the set of m with (a + beta m)^2 <= q^2 var(a + beta
 // m)), which stays correct when beta is poorly known (the delta method does not); c from the
 // interval of beta, through (NM2), which is monotone on either side of 0.

@@ -41,7 +41,7 @@ std::int64_t whole_steps(const Simulation& simulation, double duration);
 void advance(Simulation& simulation, double duration, const ProtocolMonitor& monitor,
              const std::string& phase, int cycle);
 
-// Runs until steady (above); std::runtime_error naming `what` after max_time.
+// Runs until steady (above); SolverError (errors.hpp) naming `what` after max_time.
 SteadyFlowResult run_until_steady(Simulation& simulation, const SteadyFlowSettings& settings,
                                   const ProtocolMonitor& monitor, const std::string& phase,
                                   int cycle, const std::string& what);
