@@ -43,6 +43,19 @@ void validate(const IntruderProtocolSettings& s) {
 
 }  // namespace
 
+CycleProfile cycle_profile(const DepthProfiles& profiles, double base_top) {
+  CycleProfile out;
+  for (std::size_t b = 0; b < profiles.bins(); ++b) {
+    out.y.push_back(profiles.bin_centre(b) - base_top);
+    out.phi.push_back(profiles.packing_fraction(b));
+    out.u.push_back(profiles.velocity(b));
+    out.stress_xy.push_back(profiles.stress_xy(b));
+    out.stress_yy.push_back(profiles.stress_yy(b));
+    if (profiles.tracked_type() >= 0) out.large_fraction.push_back(profiles.type_fraction(b));
+  }
+  return out;
+}
+
 IntruderProtocol::IntruderProtocol(Simulation& simulation, std::vector<std::size_t> intruders,
                                    double base_top, const IntruderProtocolSettings& settings)
     : simulation_(simulation),
@@ -164,13 +177,7 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
     }
     record.trajectories.push_back(std::move(trajectory));
   }
-  for (std::size_t b = 0; b < profiles.bins(); ++b) {
-    record.profile.y.push_back(profiles.bin_centre(b) - base_top_);
-    record.profile.phi.push_back(profiles.packing_fraction(b));
-    record.profile.u.push_back(profiles.velocity(b));
-    record.profile.stress_xy.push_back(profiles.stress_xy(b));
-    record.profile.stress_yy.push_back(profiles.stress_yy(b));
-  }
+  record.profile = cycle_profile(profiles, base_top_);
   if (!followed.empty() && msd.frames() > 2) {
     const auto lags = mean_square_displacement(msd, msd.frames() - 1);
     const auto first = static_cast<std::size_t>(std::lround(s.msd_fit_from / s.msd_interval));

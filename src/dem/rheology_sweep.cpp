@@ -58,13 +58,7 @@ CycleRecord RheologySweep::run_incline(int k, const ProtocolMonitor& monitor) {
       monitor("average", k, simulation_.time());
     }
   }
-  for (std::size_t b = 0; b < profiles.bins(); ++b) {
-    record.profile.y.push_back(profiles.bin_centre(b) - base_top_);
-    record.profile.phi.push_back(profiles.packing_fraction(b));
-    record.profile.u.push_back(profiles.velocity(b));
-    record.profile.stress_xy.push_back(profiles.stress_xy(b));
-    record.profile.stress_yy.push_back(profiles.stress_yy(b));
-  }
+  record.profile = cycle_profile(profiles, base_top_);
   return record;
 }
 

@@ -57,6 +57,7 @@ class DepthProfiles {
   // Volume of the tracked type / volume of all grains in bin b (0 for an empty bin or none
   // tracked).
   [[nodiscard]] double type_fraction(std::size_t b) const;
+  [[nodiscard]] int tracked_type() const { return tracked_type_; }
   [[nodiscard]] double shear_rate(std::size_t b) const;  // (DP3)
   [[nodiscard]] double stress_xy(std::size_t b) const;   // (DP4)
   [[nodiscard]] double stress_yy(std::size_t b) const;

@@ -69,6 +69,10 @@ struct CycleProfile {
   std::vector<double> large_fraction;  // f_L per bin in a bidisperse mixture; empty otherwise
 };
 
+class DepthProfiles;
+// The profile of `profiles` with y measured from base_top (f_L when it tracks a grain type).
+CycleProfile cycle_profile(const DepthProfiles& profiles, double base_top);
+
 struct CycleRecord {
   int cycle = 0;
   double start_time = 0.0;  // simulation time of the release
