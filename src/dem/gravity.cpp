@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "segrheo/dem/for_each_grain.hpp"
+
 namespace segrheo::dem {
 
 Gravity::Gravity(double incline_radians, double g)
@@ -24,14 +26,10 @@ void Gravity::add(ParticleStore& particles, int threads) const {
   const auto force = particles.force();
   const auto mass = particles.mass();
   const auto frozen = particles.frozen();
-  const std::size_t n = particles.size();
-  (void)threads;
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-#endif
-  for (std::size_t i = 0; i < n; ++i) {
-    if (frozen[i] == 0) force[i] += mass[i] * acceleration_;
-  }
+  const Vec3 g = acceleration_;
+  for_each_grain(particles.size(), threads, [&](std::size_t i) {
+    if (frozen[i] == 0) force[i] += mass[i] * g;
+  });
 }
 
 }  // namespace segrheo::dem

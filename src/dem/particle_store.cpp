@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "segrheo/dem/for_each_grain.hpp"
 #include "segrheo/dem/units.hpp"
 
 namespace segrheo::dem {
@@ -53,15 +54,15 @@ void ParticleStore::set_frozen(std::size_t i, bool frozen) {
 }
 
 void ParticleStore::clear_forces(int threads) {
-  const std::size_t n = force_.size();
-  (void)threads;
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-#endif
-  for (std::size_t i = 0; i < n; ++i) {
+  if (threads <= 1) {
+    std::fill(force_.begin(), force_.end(), Vec3{});
+    std::fill(torque_.begin(), torque_.end(), Vec3{});
+    return;
+  }
+  for_each_grain(force_.size(), threads, [this](std::size_t i) {
     force_[i] = Vec3{};
     torque_[i] = Vec3{};
-  }
+  });
 }
 
 double ParticleStore::max_radius() const {

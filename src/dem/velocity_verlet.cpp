@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "segrheo/dem/for_each_grain.hpp"
+
 namespace segrheo::dem {
 
 VelocityVerlet::VelocityVerlet(double dt) : dt_(dt) {
@@ -23,17 +25,13 @@ void VelocityVerlet::initial_integrate(ParticleStore& particles, int threads) co
   const auto inv_m = particles.inverse_mass();
   const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
-  const std::size_t n = particles.size();
-  (void)threads;
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-#endif
-  for (std::size_t i = 0; i < n; ++i) {
-    if (frozen[i] != 0) continue;
+  const auto kick_drift = [&](std::size_t i) {
+    if (frozen[i] != 0) return;
     v[i] += (half * inv_m[i]) * f[i];
     w[i] += (half * inv_inertia[i]) * t[i];
     x[i] += dt_ * v[i];
-  }
+  };
+  for_each_grain(particles.size(), threads, kick_drift);
 }
 
 void VelocityVerlet::final_integrate(ParticleStore& particles, int threads) const {
@@ -45,16 +43,12 @@ void VelocityVerlet::final_integrate(ParticleStore& particles, int threads) cons
   const auto inv_m = particles.inverse_mass();
   const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
-  const std::size_t n = particles.size();
-  (void)threads;
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-#endif
-  for (std::size_t i = 0; i < n; ++i) {
-    if (frozen[i] != 0) continue;
+  const auto kick = [&](std::size_t i) {
+    if (frozen[i] != 0) return;
     v[i] += (half * inv_m[i]) * f[i];
     w[i] += (half * inv_inertia[i]) * t[i];
-  }
+  };
+  for_each_grain(particles.size(), threads, kick);
 }
 
 }  // namespace segrheo::dem
