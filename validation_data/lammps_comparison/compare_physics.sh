@@ -6,13 +6,13 @@
 #
 # usage: compare_physics.sh [SEGRHEO] [WORK]
 #   SEGRHEO  the segrheo binary (default: build/apps/segrheo of this checkout)
-#   WORK     where the runs go (default: /tmp/segrheo_lammps_comparison); the comparison's CSV
+#   WORK     where the runs go (default: a new temporary directory); the comparison's CSV
 #            files, summary.txt and wall times are written next to this script
 # About 5 min for the engine and 10 min for LAMMPS on one core of the machine of README.md.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 segrheo=${1:-$here/../../build/apps/segrheo}
-work=${2:-/tmp/segrheo_lammps_comparison}
+work=${2:-$(mktemp -d)}
 case_file=$here/case.yaml
 command -v lmp > /dev/null || { echo "compare_physics.sh: lmp is not on PATH" >&2; exit 1; }
 mkdir -p "$work"

@@ -1,5 +1,5 @@
 # segrheo calibration: the intruder protocol of Tripathi, Kumar, Nema & Khakhar,
-# PRE 103, L031301 (2021), run by `segrheo dem analyse-lammps /work/main/validation_data/lammps_comparison/case.yaml /tmp/segrheo_lammps_comparison/lammps`.
+# PRE 103, L031301 (2021), run by `segrheo dem analyse-lammps validation_data/lammps_comparison/case.yaml WORK/lammps`.
 # Units: d_S, m_S, m_S g (time sqrt(d_S/g)). Intervals are 95%.
 # A continuum case uses it with `calibration: <this file>` in its segregation and
 # diffusion sections, which then take the values under `provides`.
