@@ -164,11 +164,11 @@ TEST(CycleRecordIo, RoundTripIsExact) {
     dem::IntruderTrajectory tr;
     tr.cycle = 7;
     tr.intruder = k;
-    tr.mass = 4.0 * (k + 1);
+    tr.mass = 4.0 * static_cast<double>(k + 1);
     tr.diameter = 2.0;
     for (int f = 0; f < 5; ++f) {
       tr.t.push_back(0.5 * f);
-      tr.y.push_back(10.5 + std::sin(f + k) / 7.0);
+      tr.y.push_back(10.5 + std::sin(static_cast<double>(f) + static_cast<double>(k)) / 7.0);
     }
     r.trajectories.push_back(tr);
   }
