@@ -26,11 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
+std::string exact(double v) { return fmt_g(v, 10); }
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

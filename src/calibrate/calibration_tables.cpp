@@ -3,14 +3,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "segrheo/format.hpp"
+
 namespace segrheo {
 namespace {
 
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
+std::string exact(double v) { return fmt_g(v, 10); }
 
 }  // namespace
 

@@ -5,14 +5,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "segrheo/format.hpp"
+
 namespace segrheo {
 namespace {
 
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+std::string exact(double v) { return fmt_g(v, 17); }
 
 class Tokens {
  public:
