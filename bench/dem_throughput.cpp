@@ -2,8 +2,8 @@
 // a monodisperse chute (bumpy base + a layer `depth` d_S deep at rest, theta = 25 degrees,
 // k_n = 2e5, dt = 1e-4, mu = 0.5, e_n = 0.88 through gran/hooke/history's convention
 // gamma_n = 51.43, gamma_t = gamma_n / 2, skin as the engine's default), after a warm-up flow
-// that reaches a sheared dense state. Each thread count is timed `reps` times over `steps` steps
-// and the median is printed. With --lammps-data FILE the warmed-up state is also written as a
+// that reaches a sheared dense state. Each thread count is timed `reps` times over `steps` steps,
+// the counts taking turns within each repetition, and the median is printed. With --lammps-data FILE the warmed-up state is also written as a
 // LAMMPS data file (atom_style sphere; type 1 mobile, type 2 the frozen base) for
 // bench/dem_lammps/in.chute, so that LAMMPS runs the very same scene.
 //
@@ -125,23 +125,28 @@ int main(int argc, char** argv) {
                         "frozen base)");
     }
 
-    for (const int t : o.threads) {
-      sim.set_threads(t);
-      std::vector<double> times;
-      for (int r = 0; r < o.reps; ++r) {
+    // The thread counts take turns within each repetition, so that a slow spell of the shared
+    // machine falls on all of them alike (the ratios are measured side by side).
+    std::vector<std::vector<double>> times(o.threads.size());
+    for (int r = 0; r < o.reps; ++r) {
+      for (std::size_t k = 0; k < o.threads.size(); ++k) {
         // Every repetition starts from the same state, so the timings see the same flow.
         Simulation copy = sim;
+        copy.set_threads(o.threads[k]);
         const double t0 = seconds_now();
         copy.run(o.steps);
-        times.push_back(seconds_now() - t0);
-        std::cerr << "  threads " << t << " (used " << copy.threads_used() << ") rep " << r << ": "
-                  << times.back() << " s\n";
+        times[k].push_back(seconds_now() - t0);
+        std::cerr << "  threads " << o.threads[k] << " (used " << copy.threads_used() << ") rep "
+                  << r << ": " << times[k].back() << " s\n";
       }
-      const double sec = median(times);
-      std::printf("segrheo,%zu,%d,%lld,%.4f,%.4g\n", n, t, static_cast<long long>(o.steps), sec,
-                  static_cast<double>(n) * static_cast<double>(o.steps) / sec);
-      std::fflush(stdout);
     }
+    for (std::size_t k = 0; k < o.threads.size(); ++k) {
+      const double sec = median(times[k]);
+      std::printf("segrheo,%zu,%d,%lld,%.4f,%.4g\n", n, o.threads[k],
+                  static_cast<long long>(o.steps), sec,
+                  static_cast<double>(n) * static_cast<double>(o.steps) / sec);
+    }
+    std::fflush(stdout);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_dem_throughput: " << e.what() << '\n';

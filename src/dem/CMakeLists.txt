@@ -11,6 +11,7 @@ add_library(segrheo_dem
   neighbour_list.cpp
   contact_history.cpp
   contact_forces.cpp
+  force_blocks.cpp
   gravity.cpp
   velocity_verlet.cpp
   blow_up_error.cpp

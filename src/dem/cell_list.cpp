@@ -133,15 +133,12 @@ void CellList::bin_class(Grid& grid, int class_index, const ParticleStore& parti
   }
 }
 
-void CellList::build_half_list(const ParticleStore& particles, const Box& box, double skin,
-                               std::vector<int>& offsets, std::vector<int>& partners) {
+void CellList::bin(const ParticleStore& particles, const Box& box, double skin) {
   if (!(skin >= 0.0) || !std::isfinite(skin)) {
     throw std::invalid_argument("CellList: skin = " + std::to_string(skin) +
                                 ". Violated constraint: skin >= 0");
   }
   const std::size_t n = particles.size();
-  offsets.assign(n + 1, 0);
-  partners.clear();
   if (n == 0) return;
   const double largest_cutoff = 2.0 * particles.max_radius() + skin;
   for (int a = 0; a < 3; ++a) {
@@ -157,15 +154,20 @@ void CellList::build_half_list(const ParticleStore& particles, const Box& box, d
   for (std::size_t c = 0; c < grids_.size(); ++c) {
     bin_class(grids_[c], static_cast<int>(c), particles, box, skin);
   }
+}
 
+void CellList::rows(const ParticleStore& particles, const Box& box, double skin, std::size_t begin,
+                    std::size_t end, std::vector<int>& partners, int* length, int* touching) const {
   const auto position = particles.position();
   const auto radius = particles.radius();
   const auto frozen = particles.frozen();
-  for (std::size_t i = 0; i < n; ++i) {
+  std::array<std::vector<int>, 3> stencil;  // cell indices along each axis
+  for (std::size_t i = begin; i < end; ++i) {
     const Vec3 xi = position[i];
     const double ri = radius[i];
     const double class_radius = grids_[static_cast<std::size_t>(class_of_[i])].max_radius;
     const std::size_t row_start = partners.size();
+    int row_touching = 0;
     for (const Grid& grid : grids_) {
       const double cutoff = class_radius + grid.max_radius + skin;
       for (int a = 0; a < 3; ++a) {
@@ -173,30 +175,46 @@ void CellList::build_half_list(const ParticleStore& particles, const Box& box, d
         const int c =
             cell_coordinate(xi[a], grid.origin[ua], grid.size[ua], grid.cells[ua], box.periodic(a));
         const int reach = static_cast<int>(std::ceil(cutoff / grid.size[ua]));
-        axis_stencil(c, reach, grid.cells[ua], box.periodic(a), stencil_[ua]);
+        axis_stencil(c, reach, grid.cells[ua], box.periodic(a), stencil[ua]);
       }
-      for (int cx : stencil_[0]) {
-        for (int cy : stencil_[1]) {
+      for (int cx : stencil[0]) {
+        for (int cy : stencil[1]) {
           const int base = (cx * grid.cells[1] + cy) * grid.cells[2];
-          for (int cz : stencil_[2]) {
+          for (int cz : stencil[2]) {
             const auto cell = static_cast<std::size_t>(base) + static_cast<std::size_t>(cz);
-            const auto begin = static_cast<std::size_t>(grid.cell_start[cell]);
-            const auto end = static_cast<std::size_t>(grid.cell_start[cell + 1]);
-            for (std::size_t k = begin; k < end; ++k) {
+            const auto cell_begin = static_cast<std::size_t>(grid.cell_start[cell]);
+            const auto cell_end = static_cast<std::size_t>(grid.cell_start[cell + 1]);
+            for (std::size_t k = cell_begin; k < cell_end; ++k) {
               const int j = grid.members[k];
               const auto uj = static_cast<std::size_t>(j);
               if (uj <= i || (frozen[i] != 0 && frozen[uj] != 0)) continue;
-              const Vec3 d = box.minimum_image(xi - position[uj]);
-              const double reach2 = ri + radius[uj] + skin;
-              if (norm2(d) < reach2 * reach2) partners.push_back(j);
+              const double d2 = norm2(box.minimum_image(xi - position[uj]));
+              const double contact = ri + radius[uj];
+              const double reach2 = contact + skin;
+              if (d2 < reach2 * reach2) {
+                partners.push_back(j);
+                row_touching += d2 < contact * contact ? 1 : 0;
+              }
             }
           }
         }
       }
     }
     std::sort(partners.begin() + static_cast<std::ptrdiff_t>(row_start), partners.end());
-    offsets[i + 1] = static_cast<int>(partners.size());
+    length[i - begin] = static_cast<int>(partners.size() - row_start);
+    touching[i - begin] = row_touching;
   }
+}
+
+void CellList::build_half_list(const ParticleStore& particles, const Box& box, double skin,
+                               std::vector<int>& offsets, std::vector<int>& partners) {
+  const std::size_t n = particles.size();
+  bin(particles, box, skin);
+  offsets.assign(n + 1, 0);
+  partners.clear();
+  std::vector<int> touching(n);
+  rows(particles, box, skin, 0, n, partners, offsets.data() + 1, touching.data());
+  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
 }
 
 }  // namespace segrheo::dem

@@ -2,46 +2,13 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <string>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace segrheo::dem {
-namespace {
 
-OverlapReport deeper(const OverlapReport& a, const OverlapReport& b) {
+OverlapReport merge(const OverlapReport& a, const OverlapReport& b) {
   OverlapReport r = a.deepest >= b.deepest ? a : b;
   r.contacts = a.contacts + b.contacts;
   return r;
-}
-
-// First row of block t of `blocks`, splitting the pairs (not the rows) evenly.
-std::size_t block_start(const NeighbourList& list, int t, int blocks) {
-  const auto offsets = list.offsets();
-  const double target = static_cast<double>(list.pairs()) * t / blocks;
-  const auto it = std::lower_bound(offsets.begin(), offsets.end() - 1, target,
-                                   [](int o, double v) { return static_cast<double>(o) < v; });
-  return static_cast<std::size_t>(it - offsets.begin());
-}
-
-}  // namespace
-
-ContactForces::ContactForces(const HookeHistory& law, int threads) : law_(law), threads_(1) {
-  set_threads(threads);
-}
-
-void ContactForces::set_threads(int threads) {
-  if (threads < 1) {
-    throw std::invalid_argument("ContactForces: threads = " + std::to_string(threads) +
-                                ". Violated constraint: threads >= 1");
-  }
-#ifdef _OPENMP
-  threads_ = threads;
-#else
-  threads_ = 1;
-#endif
 }
 
 OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
@@ -129,61 +96,12 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
 
 OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
                                  const NeighbourList& list, ContactHistory& history, double dt,
-                                 bool update_history) {
+                                 bool update_history) const {
   if (list.rows() != particles.size() || history.shear().size() != list.pairs()) {
     throw std::logic_error("ContactForces: list or history does not match the particles");
   }
-  Vec3* force = particles.force().data();
-  Vec3* torque = particles.torque().data();
-  const std::size_t n = particles.size();
-  threads_used_ = 1;
-  if (threads_ == 1 || list.pairs() == 0) {
-    return add_rows(particles, box, list, history, dt, update_history, 0, n, force, torque);
-  }
-#ifdef _OPENMP
-  const auto extra = static_cast<std::size_t>(threads_ - 1);
-  force_buffers_.resize(extra);
-  torque_buffers_.resize(extra);
-  std::vector<OverlapReport> reports(static_cast<std::size_t>(threads_));
-  int used = 1;
-#pragma omp parallel num_threads(threads_)
-  {
-    // Two synchronisations a step besides the fork: the barrier before the reduction, and the
-    // join (a loaded machine makes each one expensive: see tests/dem/CMakeLists.txt).
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    if (t == 0) used = nt;
-    const std::size_t begin = block_start(list, t, nt);
-    const std::size_t end = t + 1 == nt ? n : block_start(list, t + 1, nt);
-    Vec3* f = force;
-    Vec3* tq = torque;
-    if (t > 0) {
-      auto& fb = force_buffers_[static_cast<std::size_t>(t - 1)];
-      auto& tb = torque_buffers_[static_cast<std::size_t>(t - 1)];
-      fb.assign(n, Vec3{});
-      tb.assign(n, Vec3{});
-      f = fb.data();
-      tq = tb.data();
-    }
-    reports[static_cast<std::size_t>(t)] =
-        add_rows(particles, box, list, history, dt, update_history, begin, end, f, tq);
-#pragma omp barrier
-    // Reduction into the store, grain by grain, adding the buffers in thread order.
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int b = 1; b < nt; ++b) {
-        force[i] += force_buffers_[static_cast<std::size_t>(b - 1)][i];
-        torque[i] += torque_buffers_[static_cast<std::size_t>(b - 1)][i];
-      }
-    }
-  }
-  threads_used_ = used;
-  OverlapReport total;
-  for (int t = 0; t < used; ++t) total = deeper(total, reports[static_cast<std::size_t>(t)]);
-  return total;
-#else
-  return add_rows(particles, box, list, history, dt, update_history, 0, n, force, torque);
-#endif
+  return add_rows(particles, box, list, history, dt, update_history, 0, particles.size(),
+                  particles.force().data(), particles.torque().data());
 }
 
 }  // namespace segrheo::dem

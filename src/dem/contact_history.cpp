@@ -8,16 +8,30 @@ namespace segrheo::dem {
 void ContactHistory::reset(const NeighbourList& list) { shear_.assign(list.pairs(), Vec3{}); }
 
 void ContactHistory::carry_over(const NeighbourList& old_list, const NeighbourList& new_list) {
+  begin_carry_over(old_list, new_list);
+  carry_over_rows(old_list, new_list, 0, new_list.rows());
+  end_carry_over();
+}
+
+void ContactHistory::begin_carry_over(const NeighbourList& old_list,
+                                      const NeighbourList& new_list) {
   if (shear_.size() != old_list.pairs()) {
     throw std::logic_error("ContactHistory: the history does not match the old list");
   }
-  scratch_.assign(new_list.pairs(), Vec3{});
+  scratch_.resize(new_list.pairs());  // carry_over_rows zeroes its rows
+}
+
+void ContactHistory::carry_over_rows(const NeighbourList& old_list, const NeighbourList& new_list,
+                                     std::size_t begin, std::size_t end) {
   const auto old_offsets = old_list.offsets();
   const auto old_partners = old_list.partners();
   const auto new_offsets = new_list.offsets();
   const auto new_partners = new_list.partners();
-  const std::size_t rows = std::min(old_list.rows(), new_list.rows());
-  for (std::size_t i = 0; i < rows; ++i) {
+  const std::size_t new_end = std::min(end, new_list.rows());
+  if (begin >= new_end) return;
+  std::fill(scratch_.begin() + new_offsets[begin], scratch_.begin() + new_offsets[new_end], Vec3{});
+  const std::size_t merge_end = std::min(new_end, old_list.rows());
+  for (std::size_t i = begin; i < merge_end; ++i) {
     auto a = static_cast<std::size_t>(old_offsets[i]);
     const auto a_end = static_cast<std::size_t>(old_offsets[i + 1]);
     auto b = static_cast<std::size_t>(new_offsets[i]);
@@ -32,7 +46,6 @@ void ContactHistory::carry_over(const NeighbourList& old_list, const NeighbourLi
       }
     }
   }
-  shear_.swap(scratch_);
 }
 
 Vec3 ContactHistory::shear_of(const NeighbourList& list, int i, int j) const {

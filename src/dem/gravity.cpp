@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "segrheo/dem/for_each_grain.hpp"
-
 namespace segrheo::dem {
 
 Gravity::Gravity(double incline_radians, double g)
@@ -22,14 +20,14 @@ Gravity Gravity::from_degrees(double incline_degrees, double g) {
   return Gravity(incline_degrees * std::numbers::pi / 180.0, g);
 }
 
-void Gravity::add(ParticleStore& particles, int threads) const {
+void Gravity::add(ParticleStore& particles, std::size_t begin, std::size_t end) const {
   const auto force = particles.force();
   const auto mass = particles.mass();
   const auto frozen = particles.frozen();
   const Vec3 g = acceleration_;
-  for_each_grain(particles.size(), threads, [&](std::size_t i) {
+  for (std::size_t i = begin; i < end; ++i) {
     if (frozen[i] == 0) force[i] += mass[i] * g;
-  });
+  }
 }
 
 }  // namespace segrheo::dem

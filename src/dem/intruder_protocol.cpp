@@ -153,15 +153,18 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
   const std::int64_t msd_steps = steps_for(s.msd_time);
   TrajectoryRecorder msd(followed.empty() ? std::vector<std::size_t>{intruders_.front()}
                                           : followed);
-  for (std::int64_t step = 0;; ++step) {
+  const bool msd_on = !followed.empty();
+  for (std::int64_t step = 0;;) {
     if (step % every_sample == 0) intruders.record(simulation_);
     if (step % every_profile == 0) profiles.sample(simulation_);
-    if (!followed.empty() && step <= msd_steps && step % every_msd == 0) msd.record(simulation_);
+    if (msd_on && step <= msd_steps && step % every_msd == 0) msd.record(simulation_);
     if (step == total) break;
-    simulation_.step();
-    if (monitor && simulation_.step_count() % kMonitorEvery == 0) {
-      monitor("track", cycle, simulation_.time());
-    }
+    // Run to the next sample of any kind in one go.
+    const auto next = [step](std::int64_t every) { return (step / every + 1) * every; };
+    std::int64_t until = std::min({total, next(every_sample), next(every_profile)});
+    if (msd_on && step < msd_steps) until = std::min(until, next(every_msd));
+    run_monitored(simulation_, until - step, monitor, "track", cycle);
+    step = until;
   }
 
   for (std::size_t k = 0; k < intruders_.size(); ++k) {

@@ -40,17 +40,16 @@ CycleRecord MixtureRun::run_window(int k, const ProtocolMonitor& monitor) {
   const std::int64_t every = whole_steps(simulation_, s.profile_interval);
   double energy = 0.0;
   int energy_samples = 0;
-  for (std::int64_t step = 0;; ++step) {
+  for (std::int64_t step = 0;;) {
     if (step % every == 0) {
       profiles.sample(simulation_);
       energy += kinetic_energy_per_grain(simulation_);
       ++energy_samples;
     }
     if (step == total) break;
-    simulation_.step();
-    if (monitor && simulation_.step_count() % kMonitorEvery == 0) {
-      monitor("average", k, simulation_.time());
-    }
+    const std::int64_t until = std::min(total, (step / every + 1) * every);
+    run_monitored(simulation_, until - step, monitor, "average", k);
+    step = until;
   }
   record.kinetic_energy = energy / energy_samples;
   record.hold_duration = s.window_time;

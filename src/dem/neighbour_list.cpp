@@ -16,30 +16,51 @@ NeighbourList::NeighbourList(double skin) : skin_(skin) {
 
 void NeighbourList::build(const ParticleStore& particles, const Box& box, CellList& cells,
                           const NeighbourList* previous) {
-  cells.build_half_list(particles, box, skin_, offsets_, partners_);
+  begin_build(particles, box, cells, previous);
+  scratch_.clear();
+  build_rows(particles, box, cells, 0, particles.size(), scratch_);
+  count_rows();
+  copy_rows(0, particles.size(), scratch_);
+}
+
+void NeighbourList::begin_build(const ParticleStore& particles, const Box& box, CellList& cells,
+                                const NeighbourList* previous) {
+  cells.bin(particles, box, skin_);
+  const std::size_t n = particles.size();
+  offsets_.assign(n + 1, 0);
+  touching_.assign(n, 0);
   reference_.assign(particles.position().begin(), particles.position().end());
   builds_ = (previous != nullptr ? previous->builds_ : builds_) + 1;
 }
 
-bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, int threads) const {
+void NeighbourList::build_rows(const ParticleStore& particles, const Box& box,
+                               const CellList& cells, std::size_t begin, std::size_t end,
+                               std::vector<int>& scratch) {
+  scratch.clear();
+  cells.rows(particles, box, skin_, begin, end, scratch, offsets_.data() + begin + 1,
+             touching_.data() + begin);
+}
+
+void NeighbourList::count_rows() {
+  for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) offsets_[i + 1] += offsets_[i];
+  partners_.resize(static_cast<std::size_t>(offsets_.back()));
+}
+
+void NeighbourList::copy_rows(std::size_t begin, std::size_t end, const std::vector<int>& scratch) {
+  // scratch holds exactly rows [begin, end) as build_rows left them, counted by count_rows.
+  (void)end;
+  std::copy(scratch.begin(), scratch.end(), partners_.begin() + offsets_[begin]);
+}
+
+bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, std::size_t begin,
+                                  std::size_t end) const {
   if (positions.size() != reference_.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  const std::size_t n = positions.size();
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) {
-      // Written as !(d2 <= limit) so that a NaN position also triggers the rebuild.
-      if (!(norm2(positions[i] - reference_[i]) <= limit2)) return true;
-    }
-    return false;
+  for (std::size_t i = begin; i < end; ++i) {
+    // Written as !(d2 <= limit) so that a NaN position also triggers the rebuild.
+    if (!(norm2(positions[i] - reference_[i]) <= limit2)) return true;
   }
-  bool moved = false;  // the same test on every grain, split among threads (no early exit)
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : moved)
-#endif
-  for (std::size_t i = 0; i < n; ++i) {
-    moved = moved || !(norm2(positions[i] - reference_[i]) <= limit2);
-  }
-  return moved;
+  return false;
 }
 
 std::ptrdiff_t NeighbourList::find(int i, int j) const {
@@ -73,6 +94,7 @@ void NeighbourList::restore(std::vector<int> offsets, std::vector<int> partners,
   offsets_ = std::move(offsets);
   partners_ = std::move(partners);
   reference_ = std::move(reference);
+  touching_.clear();  // not saved: ForceBlocks recounts it from the reference positions
   builds_ = builds;
 }
 

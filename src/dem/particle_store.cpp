@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "segrheo/dem/for_each_grain.hpp"
 #include "segrheo/dem/units.hpp"
 
 namespace segrheo::dem {
@@ -53,16 +52,11 @@ void ParticleStore::set_frozen(std::size_t i, bool frozen) {
   update_mobility(i);
 }
 
-void ParticleStore::clear_forces(int threads) {
-  if (threads <= 1) {
-    std::fill(force_.begin(), force_.end(), Vec3{});
-    std::fill(torque_.begin(), torque_.end(), Vec3{});
-    return;
-  }
-  for_each_grain(force_.size(), threads, [this](std::size_t i) {
-    force_[i] = Vec3{};
-    torque_[i] = Vec3{};
-  });
+void ParticleStore::clear_forces(std::size_t begin, std::size_t end) {
+  const auto first = static_cast<std::ptrdiff_t>(begin);
+  const auto last = static_cast<std::ptrdiff_t>(end);
+  std::fill(force_.begin() + first, force_.begin() + last, Vec3{});
+  std::fill(torque_.begin() + first, torque_.begin() + last, Vec3{});
 }
 
 double ParticleStore::max_radius() const {

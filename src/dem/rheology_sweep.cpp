@@ -50,13 +50,12 @@ CycleRecord RheologySweep::run_incline(int k, const ProtocolMonitor& monitor) {
                          simulation_.box().length(0), simulation_.box().length(2));
   const std::int64_t total = whole_steps(simulation_, s.average_time);
   const std::int64_t every = whole_steps(simulation_, s.profile_interval);
-  for (std::int64_t step = 0;; ++step) {
+  for (std::int64_t step = 0;;) {
     if (step % every == 0) profiles.sample(simulation_);
     if (step == total) break;
-    simulation_.step();
-    if (monitor && simulation_.step_count() % kMonitorEvery == 0) {
-      monitor("average", k, simulation_.time());
-    }
+    const std::int64_t until = std::min(total, (step / every + 1) * every);
+    run_monitored(simulation_, until - step, monitor, "average", k);
+    step = until;
   }
   record.profile = cycle_profile(profiles, base_top_);
   return record;

@@ -2,11 +2,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "segrheo/dem/blow_up_error.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace segrheo::dem {
 namespace {
@@ -26,7 +31,7 @@ Simulation::Simulation(ParticleStore particles, const Box& box, const Simulation
       box_(box),
       list_(settings.skin),
       spare_list_(settings.skin),
-      forces_(HookeHistory(settings.contact), settings.threads),
+      forces_(HookeHistory(settings.contact)),
       gravity_(settings.incline, settings.g),
       integrator_(settings.dt) {
   if (!(settings.max_overlap_fraction > 0.0)) {
@@ -34,6 +39,19 @@ Simulation::Simulation(ParticleStore particles, const Box& box, const Simulation
         "Simulation: max_overlap_fraction = " + number(settings.max_overlap_fraction) +
         ". Violated constraint: max_overlap_fraction > 0");
   }
+  set_threads(settings.threads);
+}
+
+void Simulation::set_threads(int threads) {
+  if (threads < 1) {
+    throw std::invalid_argument("Simulation: threads = " + std::to_string(threads) +
+                                ". Violated constraint: threads >= 1");
+  }
+#ifdef _OPENMP
+  settings_.threads = threads;
+#else
+  settings_.threads = 1;
+#endif
 }
 
 Simulation::Simulation(ParticleStore particles, const Box& box, const SimulationSettings& settings)
@@ -53,10 +71,14 @@ void Simulation::rebuild() {
 }
 
 void Simulation::compute_forces(bool update_history) {
-  particles_.clear_forces(forces_.threads());
+  particles_.clear_forces();
   overlap_ = forces_.add(particles_, box_, list_, history_, settings_.dt, update_history);
-  gravity_.add(particles_, forces_.threads());
+  gravity_.add(particles_);
   if (external_) external_(particles_, box_);
+  check_overlap();
+}
+
+void Simulation::check_overlap() const {
   if (overlap_.deepest > settings_.max_overlap_fraction) {
     throw BlowUpError(step_, overlap_.i, overlap_.j,
                       "overlap of particles " + std::to_string(overlap_.i) + " and " +
@@ -82,16 +104,139 @@ void Simulation::check_finite() const {
   }
 }
 
-void Simulation::step() {
-  const int threads = forces_.threads();
-  integrator_.initial_integrate(particles_, threads);
+void Simulation::serial_step() {
+  integrator_.initial_integrate(particles_);
   ++step_;
-  if (list_.needs_rebuild(particles_.position(), threads)) {
+  if (list_.needs_rebuild(particles_.position())) {
     check_finite();
     rebuild();
   }
   compute_forces(true);
-  integrator_.final_integrate(particles_, threads);
+  integrator_.final_integrate(particles_);
+}
+
+void Simulation::threaded_run(std::int64_t steps) {
+#ifdef _OPENMP
+  const std::size_t n = particles_.size();
+  const int requested = settings_.threads;
+  const auto extra = static_cast<std::size_t>(requested - 1);
+  force_buffers_.resize(extra);
+  torque_buffers_.resize(extra);
+  for (std::size_t b = 0; b < extra; ++b) {
+    // Zero between steps (the sum zeroes what it has read), so only a new size needs clearing.
+    if (force_buffers_[b].size() != n) force_buffers_[b].assign(n, Vec3{});
+    if (torque_buffers_[b].size() != n) torque_buffers_[b].assign(n, Vec3{});
+  }
+  row_buffers_.resize(static_cast<std::size_t>(requested));
+  std::vector<OverlapReport> reports(static_cast<std::size_t>(requested));
+  std::vector<unsigned char> moved(static_cast<std::size_t>(requested), 0);
+  std::exception_ptr error;
+  bool stop = false;  // written by thread 0 only, read by all after a barrier
+  int used = 1;
+  // Runs `what` on thread 0, turning an exception into a stop of every thread.
+  const auto on_thread_zero = [&](int t, const auto& what) {
+    if (t != 0) return;
+    try {
+      what();
+    } catch (...) {
+      error = std::current_exception();
+      stop = true;
+    }
+  };
+#pragma omp parallel num_threads(requested)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const auto ut = static_cast<std::size_t>(t);
+    const auto unt = static_cast<std::size_t>(nt);
+    const std::size_t first = n * ut / unt;
+    const std::size_t last = n * (ut + 1) / unt;
+    Vec3* const force = particles_.force().data();
+    Vec3* const torque = particles_.torque().data();
+    Vec3* const own_force = t == 0 ? force : force_buffers_[ut - 1].data();
+    Vec3* const own_torque = t == 0 ? torque : torque_buffers_[ut - 1].data();
+    on_thread_zero(t, [&] {
+      if (!blocks_.planned_for(list_, nt)) blocks_.plan(list_, particles_.radius(), box_, nt);
+    });
+#pragma omp barrier
+    for (std::int64_t s = 0; s < steps && !stop; ++s) {
+      // 1, 2: half kick and drift of the own grains, their part of the rebuild test; forces
+      // cleared for thread 0's contacts (the others' arrays are zero already).
+      integrator_.initial_integrate(particles_, first, last);
+      moved[ut] = list_.needs_rebuild(particles_.position(), first, last) ? 1 : 0;
+      particles_.clear_forces(first, last);
+#pragma omp barrier
+      if (t == 0) ++step_;
+      bool rebuild_now = false;
+      for (std::size_t b = 0; b < unt; ++b) rebuild_now = rebuild_now || moved[b] != 0;
+      if (rebuild_now) {
+        // The blow-up check and the binning on one thread; rows found, copied and their history
+        // carried over by each thread for its own grains.
+        on_thread_zero(t, [&] {
+          check_finite();
+          box_.wrap(particles_.position());
+          spare_list_.begin_build(particles_, box_, cells_, &list_);
+        });
+#pragma omp barrier
+        if (stop) break;
+        spare_list_.build_rows(particles_, box_, cells_, first, last, row_buffers_[ut]);
+#pragma omp barrier
+        on_thread_zero(t, [&] {
+          spare_list_.count_rows();
+          history_.begin_carry_over(list_, spare_list_);
+        });
+#pragma omp barrier
+        if (stop) break;
+        spare_list_.copy_rows(first, last, row_buffers_[ut]);
+        history_.carry_over_rows(list_, spare_list_, first, last);
+#pragma omp barrier
+        on_thread_zero(t, [&] {
+          history_.end_carry_over();
+          std::swap(list_, spare_list_);
+          blocks_.plan(list_, particles_.radius(), box_, nt);
+        });
+#pragma omp barrier
+      }
+      // 3: the contacts of the own block of rows, then (after every thread's) the sum of the
+      // arrays and gravity for the own grains.
+      const auto [row_begin, row_end] = blocks_.rows(t);
+      reports[ut] = forces_.add_rows(particles_, box_, list_, history_, settings_.dt, true,
+                                     row_begin, row_end, own_force, own_torque);
+#pragma omp barrier
+      for (std::size_t b = 0; b + 1 < unt; ++b) {
+        Vec3* const fb = force_buffers_[b].data();
+        Vec3* const tb = torque_buffers_[b].data();
+        for (std::size_t i = first; i < last; ++i) {
+          force[i] += fb[i];
+          torque[i] += tb[i];
+          fb[i] = Vec3{};
+          tb[i] = Vec3{};
+        }
+      }
+      gravity_.add(particles_, first, last);
+      OverlapReport total;
+      for (std::size_t b = 0; b < unt; ++b) total = merge(total, reports[b]);
+      if (t == 0) overlap_ = total;
+      // 4: the external force and the overlap check, by one thread, when there is anything to do.
+      if (external_ || total.deepest > settings_.max_overlap_fraction) {
+#pragma omp barrier
+        on_thread_zero(t, [&] {
+          if (external_) external_(particles_, box_);
+          check_overlap();
+        });
+#pragma omp barrier
+        if (stop) break;
+      }
+      // 5: the second half kick of the own grains.
+      integrator_.final_integrate(particles_, first, last);
+    }
+    if (t == 0) used = nt;
+  }
+  threads_used_ = used;
+  if (error) std::rethrow_exception(error);
+#else
+  for (std::int64_t s = 0; s < steps; ++s) serial_step();
+#endif
 }
 
 void Simulation::set_incline(double incline_radians) {
@@ -100,7 +245,12 @@ void Simulation::set_incline(double incline_radians) {
 }
 
 void Simulation::run(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  if (settings_.threads > 1 && steps > 0) {
+    threaded_run(steps);
+    return;
+  }
+  threads_used_ = 1;
+  for (std::int64_t s = 0; s < steps; ++s) serial_step();
 }
 
 EnergyBreakdown Simulation::energy() const {

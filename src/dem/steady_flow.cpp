@@ -36,15 +36,22 @@ std::int64_t whole_steps(const Simulation& simulation, double duration) {
   return static_cast<std::int64_t>(whole);
 }
 
-void advance(Simulation& simulation, double duration, const ProtocolMonitor& monitor,
-             const std::string& phase, int cycle) {
-  const std::int64_t steps = whole_steps(simulation, duration);
-  for (std::int64_t s = 0; s < steps; ++s) {
-    simulation.step();
+void run_monitored(Simulation& simulation, std::int64_t steps, const ProtocolMonitor& monitor,
+                   const std::string& phase, int cycle) {
+  const std::int64_t end = simulation.step_count() + steps;
+  while (simulation.step_count() < end) {
+    const std::int64_t now = simulation.step_count();
+    const std::int64_t next_call = (now / kMonitorEvery + 1) * kMonitorEvery;
+    simulation.run(std::min(end, next_call) - now);
     if (monitor && simulation.step_count() % kMonitorEvery == 0) {
       monitor(phase, cycle, simulation.time());
     }
   }
+}
+
+void advance(Simulation& simulation, double duration, const ProtocolMonitor& monitor,
+             const std::string& phase, int cycle) {
+  run_monitored(simulation, whole_steps(simulation, duration), monitor, phase, cycle);
 }
 
 SteadyFlowResult run_until_steady(Simulation& simulation, const SteadyFlowSettings& s,

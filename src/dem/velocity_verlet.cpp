@@ -4,8 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "segrheo/dem/for_each_grain.hpp"
-
 namespace segrheo::dem {
 
 VelocityVerlet::VelocityVerlet(double dt) : dt_(dt) {
@@ -15,7 +13,8 @@ VelocityVerlet::VelocityVerlet(double dt) : dt_(dt) {
   }
 }
 
-void VelocityVerlet::initial_integrate(ParticleStore& particles, int threads) const {
+void VelocityVerlet::initial_integrate(ParticleStore& particles, std::size_t begin,
+                                       std::size_t end) const {
   const double half = 0.5 * dt_;
   const auto x = particles.position();
   const auto v = particles.velocity();
@@ -25,16 +24,16 @@ void VelocityVerlet::initial_integrate(ParticleStore& particles, int threads) co
   const auto inv_m = particles.inverse_mass();
   const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
-  const auto kick_drift = [&](std::size_t i) {
-    if (frozen[i] != 0) return;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (frozen[i] != 0) continue;
     v[i] += (half * inv_m[i]) * f[i];
     w[i] += (half * inv_inertia[i]) * t[i];
     x[i] += dt_ * v[i];
-  };
-  for_each_grain(particles.size(), threads, kick_drift);
+  }
 }
 
-void VelocityVerlet::final_integrate(ParticleStore& particles, int threads) const {
+void VelocityVerlet::final_integrate(ParticleStore& particles, std::size_t begin,
+                                     std::size_t end) const {
   const double half = 0.5 * dt_;
   const auto v = particles.velocity();
   const auto w = particles.angular_velocity();
@@ -43,12 +42,11 @@ void VelocityVerlet::final_integrate(ParticleStore& particles, int threads) cons
   const auto inv_m = particles.inverse_mass();
   const auto inv_inertia = particles.inverse_inertia();
   const auto frozen = particles.frozen();
-  const auto kick = [&](std::size_t i) {
-    if (frozen[i] != 0) return;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (frozen[i] != 0) continue;
     v[i] += (half * inv_m[i]) * f[i];
     w[i] += (half * inv_inertia[i]) * t[i];
-  };
-  for_each_grain(particles.size(), threads, kick);
+  }
 }
 
 }  // namespace segrheo::dem

@@ -69,17 +69,24 @@ TEST(TinyChute, FlowsDownA25DegreeInclineWithoutBlowingUp) {
   EXPECT_LT(y_max, 20.0);  // nothing was shot out of the layer
 }
 
-TEST(BlowUp, AnOverlapTooDeepStopsTheRunNamingTheStepAndTheGrains) {
+// On one thread and on two (the threaded run stops every thread at the failing step and throws
+// the same error after its parallel region).
+class BlowUp : public ::testing::TestWithParam<int> {};
+
+TEST_P(BlowUp, AnOverlapTooDeepStopsTheRunNamingTheStepAndTheGrains) {
   // An impact at 50 d_S / t_S (a flow's collisions are ~1): the peak overlap would be
   // v sqrt(m_eff / k_n) = 0.079 of r_i + r_j.
   SimulationSettings s;
   s.g = 0.0;
+  s.threads = GetParam();
   Simulation sim(testing::colliding_pair(1.0, 1.0, 50.0, 0.0, 0.01), testing::open_box(), s);
   try {
     sim.run(100);
     FAIL() << "no blow-up detected";
   } catch (const BlowUpError& e) {
-    EXPECT_GT(e.step(), 0);
+    // Contact at step 2 (gap 0.01 at 50), 0.05 of r_i + r_j about 10 steps later, a little more
+    // as the spring slows the grains; the same on every thread count.
+    EXPECT_EQ(e.step(), 14);
     EXPECT_EQ(e.particle(), 0);
     EXPECT_EQ(e.partner(), 1);
     const std::string what = e.what();
@@ -88,9 +95,10 @@ TEST(BlowUp, AnOverlapTooDeepStopsTheRunNamingTheStepAndTheGrains) {
   }
 }
 
-TEST(BlowUp, ANonFiniteVelocityStopsTheRunNamingTheStepAndTheGrain) {
+TEST_P(BlowUp, ANonFiniteVelocityStopsTheRunNamingTheStepAndTheGrain) {
   testing::ChuteScene scene = testing::tiny_chute(6.0, 2, 3);
   SimulationSettings s;
+  s.threads = GetParam();
   Simulation sim(std::move(scene.particles), scene.box, s);
   sim.run(10);
   sim.particles().velocity()[50].y = std::numeric_limits<double>::quiet_NaN();
@@ -104,6 +112,8 @@ TEST(BlowUp, ANonFiniteVelocityStopsTheRunNamingTheStepAndTheGrain) {
     EXPECT_NE(std::string(e.what()).find("particle 50"), std::string::npos) << e.what();
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, BlowUp, ::testing::Values(1, 2));
 
 }  // namespace
 }  // namespace segrheo::dem

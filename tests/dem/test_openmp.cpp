@@ -1,13 +1,19 @@
-// The threaded force loop against the serial one: the same forces up to round-off, trajectories
-// that agree to round-off over a short run, and the same bits on every run with the same threads.
+// Threaded runs (Simulation::run with threads > 1: one parallel region, the list built by all
+// threads, ForceBlocks) against serial ones: the same forces up to round-off, trajectories that
+// agree to round-off over runs with list rebuilds and an external force, the same list as a
+// serial build, and the same bits on every run with the same threads however the run is split.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "dem_scenes.hpp"
+#include "segrheo/dem/cell_list.hpp"
 #include "segrheo/dem/checkpoint.hpp"
+#include "segrheo/dem/force_blocks.hpp"
 #include "segrheo/dem/simulation.hpp"
 
 namespace segrheo::dem {
@@ -69,14 +75,17 @@ TEST(OpenMP, TwoThreadsAgreeWithOneToRoundOff) {
   const double torque_error =
       max_difference(serial.particles().torque(), threaded.particles().torque()) /
       max_norm(serial.particles().torque());
-  serial.run(199);
-  threaded.run(199);
+  const std::int64_t builds = serial.neighbours().builds();
+  serial.run(999);
+  threaded.run(999);
+  EXPECT_GT(serial.neighbours().builds(), builds);  // the comparison spans list rebuilds
+  EXPECT_EQ(threaded.neighbours().builds(), serial.neighbours().builds());
   const double position_error =
       max_difference(serial.particles().position(), threaded.particles().position());
   const double velocity_error =
       max_difference(serial.particles().velocity(), threaded.particles().velocity());
   std::printf(
-      "1 vs 2 threads: force %.1e, torque %.1e (relative, one step); after 200 steps "
+      "1 vs 2 threads: force %.1e, torque %.1e (relative, one step); after 1000 steps "
       "position %.1e, velocity %.1e\n",
       force_error, torque_error, position_error, velocity_error);
   EXPECT_LT(force_error, 1e-13);
@@ -97,6 +106,130 @@ TEST(OpenMP, AGivenThreadCountIsDeterministic) {
   EXPECT_EQ(max_difference(a.particles().position(), b.particles().position()), 0.0);
   EXPECT_EQ(max_difference(a.particles().velocity(), b.particles().velocity()), 0.0);
   EXPECT_EQ(max_difference(a.particles().torque(), b.particles().torque()), 0.0);
+}
+
+TEST(OpenMP, ARunSplitIntoPiecesGivesTheSameBits) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+  // The protocols run between samples (one parallel region per piece): the pieces must not matter.
+  const std::string state = flowing_state();
+  Simulation whole = restore(state, 2);
+  Simulation pieces = restore(state, 2);
+  const std::int64_t builds = whole.neighbours().builds();
+  whole.run(1500);
+  for (int k = 0; k < 6; ++k) pieces.run(250);
+  EXPECT_GT(whole.neighbours().builds(), builds + 1);
+  EXPECT_EQ(max_difference(whole.particles().position(), pieces.particles().position()), 0.0);
+  EXPECT_EQ(max_difference(whole.particles().velocity(), pieces.particles().velocity()), 0.0);
+  EXPECT_EQ(
+      max_difference(whole.particles().angular_velocity(), pieces.particles().angular_velocity()),
+      0.0);
+}
+
+TEST(OpenMP, TheThreadsBuildTheListASerialBuildGives) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+  const std::string state = flowing_state();
+  Simulation threaded = restore(state, 2);
+  const std::int64_t builds = threaded.neighbours().builds();
+  while (threaded.neighbours().builds() == builds) threaded.run(10);
+  // A serial build at the positions the threads built at (the list's reference positions).
+  const NeighbourList& built = threaded.neighbours();
+  ParticleStore at_build = threaded.particles();
+  std::copy(built.reference_positions().begin(), built.reference_positions().end(),
+            at_build.position().begin());
+  NeighbourList serial(built.skin());
+  CellList cells;
+  serial.build(at_build, threaded.box(), cells);
+  ASSERT_GT(serial.pairs(), 1000u);
+  EXPECT_TRUE(std::ranges::equal(serial.offsets(), built.offsets()));
+  EXPECT_TRUE(std::ranges::equal(serial.partners(), built.partners()));
+  EXPECT_TRUE(std::ranges::equal(serial.touching(), built.touching()));
+  // The history was carried over: touching pairs kept a shear, as in the serial run.
+  EXPECT_GT(threaded.history().nonzero_entries(), 100u);
+}
+
+TEST(OpenMP, AnExternalForceActsAsOnOneThread) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+  const std::string state = flowing_state();
+  // A pull up the slope on grain 100 (applied by one thread between the contacts and the kick).
+  const auto pull = [](ParticleStore& p, const Box&) { p.force()[100] += Vec3{-3.0, 0.0, 0.0}; };
+  Simulation serial = restore(state, 1);
+  Simulation threaded = restore(state, 2);
+  Simulation free_run = restore(state, 2);
+  serial.set_external_force(pull);
+  threaded.set_external_force(pull);
+  serial.run(300);
+  threaded.run(300);
+  free_run.run(300);
+  const double pulled = threaded.particles().velocity()[100].x;
+  const double unpulled = free_run.particles().velocity()[100].x;
+  // 3 m_S g for 0.03 time units would take 0.09 off u_x of a free grain; its contacts take part.
+  EXPECT_LT(pulled, unpulled - 0.02);
+  EXPECT_LT(max_difference(serial.particles().position(), threaded.particles().position()), 1e-12);
+  EXPECT_LT(max_difference(serial.particles().velocity(), threaded.particles().velocity()), 1e-9);
+}
+
+TEST(ForceBlocks, SplitTheRowsIntoContiguousBlocksOfAboutEqualWork) {
+  const std::string state = flowing_state();
+  Simulation sim = restore(state, 1);
+  const std::int64_t restored_builds = sim.neighbours().builds();
+  while (sim.neighbours().builds() == restored_builds) sim.run(10);  // a list with its counts
+  const NeighbourList& list = sim.neighbours();
+  ASSERT_EQ(list.touching().size(), list.rows());
+  for (const int threads : {1, 2, 3, 7}) {
+    ForceBlocks blocks;
+    blocks.plan(list, sim.particles().radius(), sim.box(), threads);
+    ASSERT_EQ(blocks.blocks(), threads);
+    EXPECT_TRUE(blocks.planned_for(list, threads));
+    EXPECT_FALSE(blocks.planned_for(list, threads + 1));
+    EXPECT_EQ(blocks.rows(0).first, 0u);
+    EXPECT_EQ(blocks.rows(threads - 1).second, list.rows());
+    double total = 0.0, widest_row = 0.0;
+    std::vector<double> work;
+    for (int b = 0; b < threads; ++b) {
+      const auto [first, last] = blocks.rows(b);
+      if (b > 0) {
+        EXPECT_EQ(first, blocks.rows(b - 1).second);
+      }
+      double w = 0.0;
+      for (std::size_t i = first; i < last; ++i) {
+        const double row = list.offsets()[i + 1] - list.offsets()[i] +
+                           ForceBlocks::kTouchingWeight * list.touching()[i];
+        w += row;
+        widest_row = std::max(widest_row, row);
+      }
+      work.push_back(w);
+      total += w;
+    }
+    // Each cut falls within one row of where equal shares would put it.
+    for (const double w : work) EXPECT_NEAR(w, total / threads, widest_row);
+    EXPECT_LT(widest_row, 0.1 * total / 7);
+  }
+}
+
+TEST(ForceBlocks, ARestoredListIsSplitAsTheBuiltOne) {
+  // A checkpoint does not carry the touching counts; the plan recounts them from the reference
+  // positions and must find what the build found, or a resumed run would sum in another order.
+  const std::string state = flowing_state();
+  Simulation built = restore(state, 1);
+  const std::int64_t restored_builds = built.neighbours().builds();
+  while (built.neighbours().builds() == restored_builds) built.run(10);
+  ASSERT_EQ(built.neighbours().touching().size(), built.neighbours().rows());
+  std::stringstream file(std::ios::in | std::ios::out | std::ios::binary);
+  write_checkpoint(file, built);
+  Simulation restored = read_checkpoint(file, settings());
+  ASSERT_TRUE(restored.neighbours().touching().empty());
+  ForceBlocks a, b;
+  a.plan(built.neighbours(), built.particles().radius(), built.box(), 2);
+  b.plan(restored.neighbours(), restored.particles().radius(), restored.box(), 2);
+  EXPECT_EQ(a.rows(0), b.rows(0));
+  EXPECT_EQ(a.rows(1), b.rows(1));
+  EXPECT_GT(a.rows(0).second, 0u);
 }
 
 }  // namespace

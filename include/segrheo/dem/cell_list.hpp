@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "segrheo/dem/box.hpp"
@@ -34,6 +35,15 @@ class CellList {
   // a grain could touch two images of another) or a position is not finite.
   void build_half_list(const ParticleStore& particles, const Box& box, double skin,
                        std::vector<int>& offsets, std::vector<int>& partners);
+
+  // The same in two phases, for a build shared among threads (NeighbourList):
+  //   bin:  the size classes and their grids (one thread; throws as above);
+  //   rows: rows [begin, end) of the list, appended to `partners`, with each row's length and
+  //         its number of pairs touching now (delta > 0); const, so threads may fill disjoint
+  //         ranges at once.
+  void bin(const ParticleStore& particles, const Box& box, double skin);
+  void rows(const ParticleStore& particles, const Box& box, double skin, std::size_t begin,
+            std::size_t end, std::vector<int>& partners, int* length, int* touching) const;
 
   [[nodiscard]] int size_classes() const { return static_cast<int>(grids_.size()); }
 
@@ -53,8 +63,7 @@ class CellList {
 
   std::vector<int> class_of_;  // per grain
   std::vector<Grid> grids_;
-  std::vector<int> cell_of_;                 // scratch: per grain, its cell in its own class's grid
-  std::array<std::vector<int>, 3> stencil_;  // scratch: cell indices along each axis
+  std::vector<int> cell_of_;  // scratch: per grain, its cell in its own class's grid
 };
 
 }  // namespace segrheo::dem

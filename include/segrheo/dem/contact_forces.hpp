@@ -3,17 +3,16 @@
 // and torques to both grains (Newton's third law, each pair once). It only adds forces: clearing
 // them and moving grains belong to the caller and the integrator.
 //
-// Threads (OpenMP): the rows of the half list are split into contiguous blocks of about equal pair
-// counts, one per thread. Each pair's history sits in its row, so threads never share it; forces
-// on partner grains may collide, so thread 0 adds into the store and every other thread into a
-// private array, summed into the store in thread order afterwards. The result differs from one
-// thread's only by the order of the floating-point sums (round-off); a given thread count always
-// gives the same bits.
+// Threads: Simulation::run gives each OpenMP thread one block of rows (ForceBlocks: contiguous
+// rows of about equal work) and its own force and torque arrays, summed afterwards (forces
+// on partner grains may collide). Each pair's history sits in its row, so threads never share it.
+// The result differs from one thread's only by the order of the floating-point sums (round-off);
+// a given thread count always gives the same bits.
 //
 // The loop also reports the deepest overlap delta / (r_i + r_j) it saw, for the blow-up check.
 #pragma once
 
-#include <vector>
+#include <cstddef>
 
 #include "segrheo/dem/box.hpp"
 #include "segrheo/dem/contact_history.hpp"
@@ -30,33 +29,30 @@ struct OverlapReport {
   int contacts = 0;  // touching pairs
 };
 
+// The deeper of two reports, with the contacts of both (to merge the threads' reports).
+OverlapReport merge(const OverlapReport& a, const OverlapReport& b);
+
 class ContactForces {
  public:
-  explicit ContactForces(const HookeHistory& law, int threads = 1);
+  explicit ContactForces(const HookeHistory& law) : law_(law) {}
 
-  // threads >= 1; more than one needs OpenMP (without it the loop runs on one thread).
-  void set_threads(int threads);
-  [[nodiscard]] int threads() const { return threads_; }
-  // Threads the last add() actually ran on (OpenMP may grant fewer than asked).
-  [[nodiscard]] int threads_used() const { return threads_used_; }
   [[nodiscard]] const HookeHistory& law() const { return law_; }
 
   // Adds every contact's force and torque to particles.force()/torque() and advances the history
   // by dt (update_history = false at setup, as LAMMPS does, so a restart does not count a step
-  // twice). The history must match the list.
+  // twice). The history must match the list (std::logic_error otherwise).
   OverlapReport add(ParticleStore& particles, const Box& box, const NeighbourList& list,
-                    ContactHistory& history, double dt, bool update_history);
+                    ContactHistory& history, double dt, bool update_history) const;
 
- private:
+  // The same for the pairs of rows [row_begin, row_end) only, added into `force` and `torque`
+  // (arrays of particles.size()), for one thread of a threaded caller. No checks.
   OverlapReport add_rows(ParticleStore& particles, const Box& box, const NeighbourList& list,
                          ContactHistory& history, double dt, bool update_history,
                          std::size_t row_begin, std::size_t row_end, Vec3* force,
                          Vec3* torque) const;
 
+ private:
   HookeHistory law_;
-  int threads_;
-  int threads_used_ = 1;
-  std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;  // threads 1..T-1
 };
 
 }  // namespace segrheo::dem

@@ -7,6 +7,7 @@
 // the new list (it is closer than r_i + r_j), so no history is ever lost; new pairs start at zero.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,12 @@ class ContactHistory {
   void reset(const NeighbourList& list);
   // Moves the history from the entries of old_list (which it must match) to those of new_list.
   void carry_over(const NeighbourList& old_list, const NeighbourList& new_list);
+  // The same shared among threads: begin (one thread), rows [begin, end) of the new list (each
+  // thread, disjoint ranges covering all rows), end (one thread), with barriers between.
+  void begin_carry_over(const NeighbourList& old_list, const NeighbourList& new_list);
+  void carry_over_rows(const NeighbourList& old_list, const NeighbourList& new_list,
+                       std::size_t begin, std::size_t end);
+  void end_carry_over() { shear_.swap(scratch_); }
 
   [[nodiscard]] std::span<Vec3> shear() { return shear_; }
   [[nodiscard]] std::span<const Vec3> shear() const { return shear_; }

@@ -4,6 +4,8 @@
 // forces.
 #pragma once
 
+#include <cstddef>
+
 #include "segrheo/dem/particle_store.hpp"
 #include "segrheo/dem/vec3.hpp"
 
@@ -16,7 +18,9 @@ class Gravity {
 
   [[nodiscard]] const Vec3& acceleration() const { return acceleration_; }
   [[nodiscard]] double incline() const { return incline_; }
-  void add(ParticleStore& particles, int threads = 1) const;
+  void add(ParticleStore& particles) const { add(particles, 0, particles.size()); }
+  // Grains [begin, end) only (one thread's share in Simulation::run).
+  void add(ParticleStore& particles, std::size_t begin, std::size_t end) const;
 
  private:
   double incline_;

@@ -28,7 +28,25 @@ class NeighbourList {
   // from `previous` when given (two lists that take turns keep one count).
   void build(const ParticleStore& particles, const Box& box, CellList& cells,
              const NeighbourList* previous = nullptr);
-  [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions, int threads = 1) const;
+
+  // The same build shared among threads (Simulation::run), in phases separated by barriers:
+  //   begin_build (one thread): bins the grains (CellList::bin);
+  //   build_rows (each thread, its own range [begin, end) and scratch array): finds the rows;
+  //   count_rows (one thread): the offsets, from the row lengths;
+  //   copy_rows (each thread, the same range and scratch): puts the rows in place.
+  void begin_build(const ParticleStore& particles, const Box& box, CellList& cells,
+                   const NeighbourList* previous);
+  void build_rows(const ParticleStore& particles, const Box& box, const CellList& cells,
+                  std::size_t begin, std::size_t end, std::vector<int>& scratch);
+  void count_rows();
+  void copy_rows(std::size_t begin, std::size_t end, const std::vector<int>& scratch);
+  [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions) const {
+    return needs_rebuild(positions, 0, positions.size());
+  }
+  // The test on grains [begin, end) only (one thread's share in Simulation::run); true as well
+  // when the number of grains has changed since the build.
+  [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions, std::size_t begin,
+                                   std::size_t end) const;
 
   [[nodiscard]] std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pairs() const { return partners_.size(); }
@@ -38,6 +56,9 @@ class NeighbourList {
   // Position of every grain at the last build (the reference of the rebuild criterion).
   [[nodiscard]] std::span<const Vec3> reference_positions() const { return reference_; }
   [[nodiscard]] std::int64_t builds() const { return builds_; }
+  // Per row, the pairs that touched at the build (the threads' work estimate, force_blocks.hpp);
+  // empty after restore().
+  [[nodiscard]] std::span<const int> touching() const { return touching_; }
   // The entry of pair (i, j) (any order), or -1 if the pair is not listed.
   [[nodiscard]] std::ptrdiff_t find(int i, int j) const;
 
@@ -48,8 +69,9 @@ class NeighbourList {
 
  private:
   double skin_;
-  std::vector<int> offsets_, partners_;
+  std::vector<int> offsets_, partners_, touching_;
   std::vector<Vec3> reference_;
+  std::vector<int> scratch_;  // the rows of a one-thread build
   std::int64_t builds_ = 0;
 };
 

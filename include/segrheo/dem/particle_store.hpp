@@ -32,9 +32,10 @@ class ParticleStore {
   [[nodiscard]] std::size_t size() const { return radius_.size(); }
   [[nodiscard]] bool empty() const { return radius_.empty(); }
 
-  // Sets force and torque of every grain to zero (the start of each force evaluation), on
-  // `threads` OpenMP threads.
-  void clear_forces(int threads = 1);
+  // Sets force and torque of every grain (or of grains [begin, end)) to zero: the start of each
+  // force evaluation.
+  void clear_forces() { clear_forces(0, size()); }
+  void clear_forces(std::size_t begin, std::size_t end);
 
   // Per-quantity arrays; the spans cannot change the number of grains.
   std::span<Vec3> position() { return position_; }

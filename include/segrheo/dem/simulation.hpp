@@ -14,6 +14,16 @@
 // or infinity is caught in the step where it reaches a position: the same step for a velocity,
 // the next one for a force or an angular velocity. Checking every grain each step instead cost 4%.
 //
+// Threads (settings.threads > 1, OpenMP): run(steps) opens one parallel region for all its
+// steps, not one per loop: on a shared machine each fork, join or barrier can cost as much as a
+// few hundred grains' forces (bench/README.md). Each thread owns a fixed range of grains for
+// 1, 2 (test), 3 (clear, gravity) and 5, and a block of rows of the half list for the contacts
+// (ForceBlocks: about equal work), which it adds into its own force and torque arrays; the
+// arrays are summed grain by grain in thread order. A step then has two barriers (after 2, after
+// the contacts), two more when it rebuilds the list (done by one thread) and two more with an
+// external force (applied by one thread). Errors found inside the region stop every thread at the
+// same step and are thrown after it, as from a serial step.
+//
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns
 // them and the step counter. Checkpoints (checkpoint.hpp) save everything a step depends on, so a
 // resumed run continues bit for bit on the same number of threads (the force loop carries no
@@ -23,11 +33,13 @@
 #include <cstdint>
 #include <functional>
 #include <utility>
+#include <vector>
 
 #include "segrheo/dem/box.hpp"
 #include "segrheo/dem/cell_list.hpp"
 #include "segrheo/dem/contact_forces.hpp"
 #include "segrheo/dem/contact_history.hpp"
+#include "segrheo/dem/force_blocks.hpp"
 #include "segrheo/dem/gravity.hpp"
 #include "segrheo/dem/hooke_history.hpp"
 #include "segrheo/dem/neighbour_list.hpp"
@@ -42,7 +54,7 @@ struct SimulationSettings {
   double g = 1.0;                      // units of g
   double skin = 0.2;                   // d_S; list rebuilt when a grain has moved skin/2
   double max_overlap_fraction = 0.05;  // blow-up when delta > this (r_i + r_j)
-  int threads = 1;  // OpenMP threads of the force loop, the integrator and the rebuild test
+  int threads = 1;                     // OpenMP threads of a run (one without OpenMP)
   HookeHistoryParameters contact;
 };
 
@@ -65,7 +77,7 @@ class Simulation {
   // Validates the settings (std::invalid_argument) and runs the setup.
   Simulation(ParticleStore particles, const Box& box, const SimulationSettings& settings);
 
-  void step();
+  void step() { run(1); }
   void run(std::int64_t steps);
 
   [[nodiscard]] std::int64_t step_count() const { return step_; }
@@ -79,11 +91,10 @@ class Simulation {
   [[nodiscard]] const ContactHistory& history() const { return history_; }
   [[nodiscard]] const OverlapReport& last_overlap() const { return overlap_; }
   [[nodiscard]] const HookeHistory& contact_law() const { return forces_.law(); }
-  void set_threads(int threads) {
-    forces_.set_threads(threads);
-    settings_.threads = forces_.threads();
-  }
-  [[nodiscard]] int threads_used() const { return forces_.threads_used(); }
+  // threads >= 1 (std::invalid_argument otherwise); without OpenMP every run uses one.
+  void set_threads(int threads);
+  // Threads the last run actually ran on (OpenMP may grant fewer than asked).
+  [[nodiscard]] int threads_used() const { return threads_used_; }
   // Tilts the chute (the protocol starts at 30 degrees, then runs at 25); the new gravity acts
   // from the next force evaluation, i.e. from the second half kick of the next step.
   void set_incline(double incline_radians);
@@ -98,8 +109,11 @@ class Simulation {
   Simulation(ParticleStore particles, const Box& box, const SimulationSettings& settings, Restored);
   friend class CheckpointReader;
 
+  void serial_step();
+  void threaded_run(std::int64_t steps);
   void rebuild();
   void compute_forces(bool update_history);
+  void check_overlap() const;
   void check_finite() const;
 
   SimulationSettings settings_;
@@ -114,6 +128,11 @@ class Simulation {
   OverlapReport overlap_;
   ExternalForce external_;
   std::int64_t step_ = 0;
+  int threads_used_ = 1;
+  ForceBlocks blocks_;  // the threads' rows of the list, replanned at every build
+  // Contact forces and torques of threads 1..T-1 in a threaded run; zero between steps.
+  std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
+  std::vector<std::vector<int>> row_buffers_;  // each thread's rows of a list build
 };
 
 }  // namespace segrheo::dem

@@ -37,7 +37,13 @@ double kinetic_energy_per_grain(const Simulation& simulation);
 // The number of steps of `duration`; std::invalid_argument unless it is a whole number of steps.
 std::int64_t whole_steps(const Simulation& simulation, double duration);
 
-// Steps `duration`, calling `monitor` every kMonitorEvery steps of the simulation's step count.
+// Runs `steps` steps, calling `monitor` every kMonitorEvery steps of the simulation's step count.
+// The steps go to Simulation::run in runs between the monitor's calls (one parallel region per
+// run when threaded, not one per step).
+void run_monitored(Simulation& simulation, std::int64_t steps, const ProtocolMonitor& monitor,
+                   const std::string& phase, int cycle);
+
+// run_monitored for `duration`.
 void advance(Simulation& simulation, double duration, const ProtocolMonitor& monitor,
              const std::string& phase, int cycle);
 

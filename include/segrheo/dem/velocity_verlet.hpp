@@ -7,9 +7,11 @@
 //
 // Frozen grains are skipped: they keep their position and (zero) velocity. The integrator never
 // computes forces; the caller runs the force classes between the two halves. Each grain's update
-// is independent of the others', so `threads` > 1 splits the grains among OpenMP threads with
-// results identical to one thread.
+// is independent of the others', so threaded callers (Simulation::run) give each thread a range
+// [begin, end) of grains, with results identical to one thread.
 #pragma once
+
+#include <cstddef>
 
 #include "segrheo/dem/particle_store.hpp"
 
@@ -20,8 +22,16 @@ class VelocityVerlet {
   explicit VelocityVerlet(double dt);  // throws std::invalid_argument unless dt > 0
 
   [[nodiscard]] double dt() const { return dt_; }
-  void initial_integrate(ParticleStore& particles, int threads = 1) const;  // (VV1)
-  void final_integrate(ParticleStore& particles, int threads = 1) const;    // (VV2)
+  void initial_integrate(ParticleStore& particles) const {
+    initial_integrate(particles, 0, particles.size());
+  }
+  void final_integrate(ParticleStore& particles) const {
+    final_integrate(particles, 0, particles.size());
+  }
+  void initial_integrate(ParticleStore& particles, std::size_t begin,
+                         std::size_t end) const;  // (VV1)
+  void final_integrate(ParticleStore& particles, std::size_t begin,
+                       std::size_t end) const;  // (VV2)
 
  private:
   double dt_;

@@ -1,0 +1,48 @@
+// ForceBlocks: how a threaded run splits the rows of the half list among its threads for the
+// contact loop: one contiguous block of rows per thread (each thread's grains then stay in its
+// own cache; interleaved chunks of rows were 1.6 times slower on two threads), of about equal
+// estimated work. A row costs its listed pairs plus kTouchingWeight for each pair that touched at
+// the build: the contact law costs several times the distance test every listed pair gets, and a
+// chute is dense at the base and dilute at the surface, in row order, so that equal pair counts
+// left the two threads 1.75 : 1 apart. The plan depends on the list alone (its rows and the
+// positions it was built at), so a given thread count always sums the forces in the same order:
+// the same bits, also in a resumed run.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "segrheo/dem/box.hpp"
+#include "segrheo/dem/neighbour_list.hpp"
+
+namespace segrheo::dem {
+
+class ForceBlocks {
+ public:
+  static constexpr double kTouchingWeight = 3.0;  // bench/README.md: measured balance
+
+  // Plans `threads` blocks of `list`; `radius` (the grains' radii) and `box` recount the touching
+  // pairs of a restored list, which does not carry them.
+  void plan(const NeighbourList& list, std::span<const double> radius, const Box& box, int threads);
+  // Whether the plan is for this build of the list (NeighbourList::builds) and thread count.
+  [[nodiscard]] bool planned_for(const NeighbourList& list, int threads) const {
+    return builds_ == list.builds() && blocks() == threads;
+  }
+
+  [[nodiscard]] int blocks() const { return static_cast<int>(start_.size()) - 1; }
+  // Rows [first, second) of block b (thread b's).
+  [[nodiscard]] std::pair<std::size_t, std::size_t> rows(int block) const {
+    const auto b = static_cast<std::size_t>(block);
+    return {start_[b], start_[b + 1]};
+  }
+
+ private:
+  std::vector<std::size_t> start_{0};
+  std::vector<double> work_;  // scratch: the work of rows 0 .. i-1
+  std::int64_t builds_ = -1;
+};
+
+}  // namespace segrheo::dem
