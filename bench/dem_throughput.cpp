@@ -3,9 +3,10 @@
 // k_n = 2e5, dt = 1e-4, mu = 0.5, e_n = 0.88 through gran/hooke/history's convention
 // gamma_n = 51.43, gamma_t = gamma_n / 2, skin as the engine's default), after a warm-up flow
 // that reaches a sheared dense state. Each thread count is timed `reps` times over `steps` steps,
-// the counts taking turns within each repetition, and the median is printed. With --lammps-data FILE the warmed-up state is also written as a
-// LAMMPS data file (atom_style sphere; type 1 mobile, type 2 the frozen base) for
-// bench/dem_lammps/in.chute, so that LAMMPS runs the very same scene.
+// the counts taking turns within each repetition, and the median is printed. With --lammps-data
+// FILE the warmed-up state is also written as a LAMMPS data file (atom_style sphere; type 1
+// mobile, type 2 the frozen base) for bench/dem_lammps/in.chute, so that LAMMPS runs the very
+// same scene.
 //
 // Usage: bench_dem_throughput [--lx L] [--lz L] [--depth D] [--warmup T] [--steps N] [--reps R]
 //                             [--threads 1,2] [--lammps-data FILE]
