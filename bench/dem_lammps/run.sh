@@ -8,7 +8,9 @@
 #      REPS times on 1 and 2 OpenMP threads, and writes the warmed-up state as a LAMMPS data file;
 #      LAMMPS (lmp, in.chute) then runs the same STEPS steps from that state REPS times on 1 and 2
 #      MPI ranks, and its "Loop time" gives the seconds.
-# Medians of the repetitions are reported. OMP_WAIT_POLICY=PASSIVE throughout.
+# Medians of the repetitions are reported. segrheo is timed under three OpenMP wait policies
+# (how idle threads wait at a barrier): libgomp's default (spin a while, then sleep), PASSIVE
+# (sleep at once) and ACTIVE (spin); the last column says which.
 # Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]
 set -euo pipefail
 
@@ -25,7 +27,6 @@ while [[ $# -gt 0 ]]; do
     *) echo "usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]" >&2; exit 64 ;;
   esac
 done
-export OMP_WAIT_POLICY=PASSIVE
 log() { printf 'dem_lammps/run.sh: %s\n' "$*" >&2; }
 BIN=build-bench/bench/bench_dem_throughput
 OUT=bench/results/dem_throughput.csv
@@ -55,9 +56,13 @@ rows="$WORK/rows.csv"
 for scene in "10 10" "20 20"; do
   read -r lx lz <<<"$scene"
   data="$WORK/chute_${lx}x${lz}.data"
-  log "segrheo, ${lx} x ${lz}"
-  "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
-    --threads 1,2 --lammps-data "$data" | tee -a "$rows"
+  for policy in default PASSIVE ACTIVE; do
+    log "segrheo, ${lx} x ${lz}, OMP_WAIT_POLICY $policy"
+    if [[ "$policy" == default ]]; then unset OMP_WAIT_POLICY; else export OMP_WAIT_POLICY="$policy"; fi
+    "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
+      --threads 1,2 --lammps-data "$data" | sed "s/\$/,$policy/" | tee -a "$rows"
+  done
+  unset OMP_WAIT_POLICY
   atoms="$(awk '/ atoms$/ { print $1; exit }' "$data")"
   for np in 1 2; do
     log "LAMMPS, ${lx} x ${lz}, $np rank(s)"
@@ -69,7 +74,7 @@ for scene in "10 10" "20 20"; do
     done >"$WORK/loop.txt"
     sec="$(median <"$WORK/loop.txt")"
     awk -v n="$atoms" -v np="$np" -v s="$STEPS" -v t="$sec" \
-      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g\n", n, np, s, t, n * s / t }' | tee -a "$rows"
+      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g,-\n", n, np, s, t, n * s / t }' | tee -a "$rows"
   done
 done
 
@@ -78,13 +83,14 @@ done
   echo "# scene: monodisperse chute, bumpy base + depth 20 d_S at rest, theta 25 deg, k_n 2e5, dt 1e-4,"
   echo "#   mu 0.5, gamma_n 51.43 (e_n 0.88), gamma_t gamma_n/2, skin 0.2; warm-up $WARMUP time units by segrheo,"
   echo "#   then both codes run $STEPS steps from the same state; particles include the frozen base"
-  echo "# seconds: median of $REPS repetitions (LAMMPS: its Loop time); OMP_WAIT_POLICY=PASSIVE"
+  echo "# seconds: median of $REPS repetitions (LAMMPS: its Loop time), 1 and 2 threads taking turns"
+  echo "# omp_wait_policy: segrheo's OMP_WAIT_POLICY (default: unset, libgomp spins a while, then sleeps)"
   echo "# command: bench/dem_lammps/run.sh --steps $STEPS --reps $REPS --warmup $WARMUP"
   echo "# date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
   echo "# source: $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (uncommitted changes may apply)"
   echo "# machine: $(nproc) cores, $(uname -m), $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo)"
   echo "# load average before: $load_before; after: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s"
+  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s,omp_wait_policy"
   cat "$rows"
 } >"$OUT"
 log "wrote $OUT"
