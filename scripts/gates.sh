@@ -3,8 +3,9 @@
 #
 #   scripts/gates.sh format          clang-format-14 would change no tracked *.cpp / *.hpp
 #   scripts/gates.sh werror          build with warnings as errors (build-werror/), run ctest
-#   scripts/gates.sh sanitize        build with ASan + UBSan (build-asan/), run ctest; any
-#                                    sanitizer report, even from a child process, fails
+#   scripts/gates.sh sanitize        build with ASan + UBSan (build-asan/), run ctest (less the long
+#                                    DEM runs of SANITIZE_SKIP); any sanitizer report, even from a
+#                                    child process, fails
 #   scripts/gates.sh fuzz [SECONDS]  build the libFuzzer target (build-fuzz/), replay
 #                                    fuzz/regressions/ and fuzz/corpus/, then fuzz for SECONDS
 #                                    (default 60); a crash, leak, timeout or OOM fails and its
@@ -104,6 +105,13 @@ gate_werror() {
 }
 
 # --- sanitize -------------------------------------------------------------------------------
+# Left out under the sanitizers (they still run in the README's ctest and the werror gate): long
+# DEM runs, 17-56 s each under ASan, whose code is covered by shorter tests here (the protocol
+# and its resume by IntruderProtocol.*, the engine by the collision, list and OpenMP tests).
+SANITIZE_SKIP='CalibratePausedAndResumedEqualsUninterrupted|BumpyBase.IsReproducibleForASeed|'\
+'RheologySweep.InclinesGiveBulkFriction|TinyChute.FlowsDownA25DegreeIncline|'\
+'DepthProfiles.StressRatioOfASteadyLayer|ChuteScene.CollapsesOntoTheBase|'\
+'LammpsCalibrationTest.PressureNearTheBase'
 gate_sanitize() {
   local dir="$ROOT/build-asan" cxx="${SEGRHEO_SANITIZE_CXX:-}"
   if [[ -z "$cxx" ]]; then
@@ -122,7 +130,7 @@ gate_sanitize() {
   ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:exitcode=86:log_path=$reports/report" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=$reports/report" \
     LSAN_OPTIONS="exitcode=86" \
-    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" || status=$?
+    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" -E "$SANITIZE_SKIP" || status=$?
   if compgen -G "$reports/*" >/dev/null; then
     log "sanitizer reports:"
     local r
