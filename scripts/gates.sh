@@ -10,7 +10,10 @@
 #                                    fuzz/regressions/ and fuzz/corpus/, then fuzz for SECONDS
 #                                    (default 60); a crash, leak, timeout or OOM fails and its
 #                                    input is saved into fuzz/regressions/
-#   scripts/gates.sh all [SECONDS]   all four in that order; runs every gate, fails if any failed
+#   scripts/gates.sh threads         ThreadSanitizer on the threaded DEM tests (build-tsan/; not in
+#                                    `all`)
+#   scripts/gates.sh all [SECONDS]   the first four in that order; runs every gate, fails if any
+#                                    failed
 #
 # Each gate prints its wall time. Tools: scripts/setup.sh --dev installs them.
 # Environment:
@@ -55,7 +58,7 @@ timed() {
   return "$status"
 }
 
-configure_and_build() {  # dir, then cmake arguments; BUILD_TARGET limits the build
+configure_and_build() {  # dir, then cmake arguments; BUILD_TARGET (targets, space-separated) limits the build
   local dir="$1"
   shift
   mkdir -p "$dir"
@@ -64,7 +67,9 @@ configure_and_build() {  # dir, then cmake arguments; BUILD_TARGET limits the bu
       cat "$dir/configure.log" >&2
       die "cmake configure of $dir failed"
     }
-  cmake --build "$dir" -j "$JOBS" ${BUILD_TARGET:+--target "$BUILD_TARGET"} ||
+  local targets=()
+  [[ -n "${BUILD_TARGET:-}" ]] && read -r -a targets <<<"$BUILD_TARGET"
+  cmake --build "$dir" -j "$JOBS" ${targets[@]+--target "${targets[@]}"} ||
     die "build of $dir failed"
 }
 
@@ -204,6 +209,35 @@ gate_fuzz() {
   rm -rf "$work"
 }
 
+# --- threads (not in `all`: another full build) ---------------------------------------------
+# ThreadSanitizer on the threaded DEM run (Simulation::run's parallel region: the split list
+# build, the force arrays, the barriers, errors raised inside it). clang with LLVM's libomp and
+# its TSan tool (archer), which tells TSan about OpenMP's barriers; reports from inside libomp
+# itself (not instrumented: one on its own mutex initialisation) are left to the log, a report
+# naming segrheo code fails (TSan's own exit code is off: the tests' status is their own).
+gate_threads() {
+  have clang++-14 || die "clang++-14 not found (scripts/setup.sh --dev)"
+  local archer=/usr/lib/llvm-14/lib/libarcher.so
+  [[ -f "$archer" ]] || die "$archer not found (libomp-14-dev)"
+  local dir="$ROOT/build-tsan" log
+  BUILD_TARGET="test_dem_openmp test_dem_chute" configure_and_build "$dir" \
+    -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEGRHEO_SANITIZE=thread \
+    -DSEGRHEO_WERROR=OFF || return 1
+  log="$dir/tsan.log"
+  : >"$log"
+  local status=0
+  export OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=0:exitcode=0"
+  "$dir/tests/dem/test_dem_openmp" >>"$log" 2>&1 || status=1
+  "$dir/tests/dem/test_dem_chute" '--gtest_filter=*BlowUp*' >>"$log" 2>&1 || status=1
+  if grep -A30 'WARNING: ThreadSanitizer' "$log" | grep -q 'segrheo::'; then
+    grep -B2 -A30 'WARNING: ThreadSanitizer' "$log" >&2
+    log "threads: a data race in segrheo code (full log: $log)"
+    return 1
+  fi
+  log "threads: $(grep -c 'WARNING: ThreadSanitizer' "$log") report(s), none in segrheo code"
+  return "$status"
+}
+
 # --- all ------------------------------------------------------------------------------------
 gate_all() {
   local failed=() g
@@ -217,7 +251,7 @@ gate_all() {
 }
 
 case "${1:-}" in
-  format | werror | sanitize)
+  format | werror | sanitize | threads)
     timed "$1" "gate_$1"
     ;;
   fuzz)
@@ -227,7 +261,7 @@ case "${1:-}" in
     timed all gate_all "${2:-60}"
     ;;
   *)
-    sed -n '2,13p' "$0" >&2
+    sed -n '2,16p' "$0" >&2
     exit 64
     ;;
 esac
