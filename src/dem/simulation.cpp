@@ -1,8 +1,11 @@
 #include "segrheo/dem/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -20,6 +23,27 @@ std::string number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g", v);
   return buffer;
+}
+
+// Grains [first, last) of thread t of nt: contiguous shares with equal numbers of mobile grains
+// (the boundaries fall just after a mobile grain, so all threads agree on them).
+std::pair<std::size_t, std::size_t> mobile_share(std::span<const std::uint8_t> frozen,
+                                                 std::size_t t, std::size_t nt) {
+  const std::size_t n = frozen.size();
+  std::size_t mobile = 0;
+  for (const auto f : frozen) mobile += f == 0 ? 1 : 0;
+  // The first grain with `count` mobile grains before it.
+  const auto boundary = [&](std::size_t count) {
+    if (count == 0) return std::size_t{0};
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (frozen[i] == 0 && ++seen == count) return i + 1;
+    }
+    return n;
+  };
+  const std::size_t first = t == 0 ? 0 : boundary(mobile * t / nt);
+  const std::size_t last = t + 1 == nt ? n : boundary(mobile * (t + 1) / nt);
+  return {first, last};
 }
 
 }  // namespace
@@ -149,8 +173,11 @@ void Simulation::threaded_run(std::int64_t steps) {
     const int nt = omp_get_num_threads();
     const auto ut = static_cast<std::size_t>(t);
     const auto unt = static_cast<std::size_t>(nt);
-    const std::size_t first = n * ut / unt;
-    const std::size_t last = n * (ut + 1) / unt;
+    // Rows of the list build: equal numbers. Grains to move: equal numbers of mobile ones (the
+    // frozen base comes first in a chute and costs nothing to integrate).
+    const std::size_t row_first = n * ut / unt;
+    const std::size_t row_last = n * (ut + 1) / unt;
+    const auto [first, last] = mobile_share(particles_.frozen(), ut, unt);
     Vec3* const force = particles_.force().data();
     Vec3* const torque = particles_.torque().data();
     Vec3* const own_force = t == 0 ? force : force_buffers_[ut - 1].data();
@@ -179,7 +206,7 @@ void Simulation::threaded_run(std::int64_t steps) {
         });
 #pragma omp barrier
         if (stop) break;
-        spare_list_.build_rows(particles_, box_, cells_, first, last, row_buffers_[ut]);
+        spare_list_.build_rows(particles_, box_, cells_, row_first, row_last, row_buffers_[ut]);
 #pragma omp barrier
         on_thread_zero(t, [&] {
           spare_list_.count_rows();
@@ -187,8 +214,8 @@ void Simulation::threaded_run(std::int64_t steps) {
         });
 #pragma omp barrier
         if (stop) break;
-        spare_list_.copy_rows(first, last, row_buffers_[ut]);
-        history_.carry_over_rows(list_, spare_list_, first, last);
+        spare_list_.copy_rows(row_first, row_last, row_buffers_[ut]);
+        history_.carry_over_rows(list_, spare_list_, row_first, row_last);
 #pragma omp barrier
         on_thread_zero(t, [&] {
           history_.end_carry_over();
