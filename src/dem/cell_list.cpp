@@ -206,15 +206,4 @@ void CellList::rows(const ParticleStore& particles, const Box& box, double skin,
   }
 }
 
-void CellList::build_half_list(const ParticleStore& particles, const Box& box, double skin,
-                               std::vector<int>& offsets, std::vector<int>& partners) {
-  const std::size_t n = particles.size();
-  bin(particles, box, skin);
-  offsets.assign(n + 1, 0);
-  partners.clear();
-  std::vector<int> touching(n);
-  rows(particles, box, skin, 0, n, partners, offsets.data() + 1, touching.data());
-  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-}
-
 }  // namespace segrheo::dem

@@ -20,7 +20,7 @@ void NeighbourList::build(const ParticleStore& particles, const Box& box, CellLi
   scratch_.clear();
   build_rows(particles, box, cells, 0, particles.size(), scratch_);
   count_rows();
-  copy_rows(0, particles.size(), scratch_);
+  copy_rows(0, scratch_);
 }
 
 void NeighbourList::begin_build(const ParticleStore& particles, const Box& box, CellList& cells,
@@ -46,9 +46,8 @@ void NeighbourList::count_rows() {
   partners_.resize(static_cast<std::size_t>(offsets_.back()));
 }
 
-void NeighbourList::copy_rows(std::size_t begin, std::size_t end, const std::vector<int>& scratch) {
-  // scratch holds exactly rows [begin, end) as build_rows left them, counted by count_rows.
-  (void)end;
+void NeighbourList::copy_rows(std::size_t begin, const std::vector<int>& scratch) {
+  // scratch holds the rows from `begin` on as build_rows left them, counted by count_rows.
   std::copy(scratch.begin(), scratch.end(), partners_.begin() + offsets_[begin]);
 }
 

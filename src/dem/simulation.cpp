@@ -214,7 +214,7 @@ void Simulation::threaded_run(std::int64_t steps) {
         });
 #pragma omp barrier
         if (stop) break;
-        spare_list_.copy_rows(row_first, row_last, row_buffers_[ut]);
+        spare_list_.copy_rows(row_first, row_buffers_[ut]);
         history_.carry_over_rows(list_, spare_list_, row_first, row_last);
 #pragma omp barrier
         on_thread_zero(t, [&] {

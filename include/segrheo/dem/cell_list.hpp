@@ -30,14 +30,11 @@ class CellList {
  public:
   static constexpr double kClassRatio = 1.2;
 
-  // Fills offsets (N + 1 entries) and partners (CSR rows) with the half list for the given skin.
-  // Throws std::invalid_argument if a periodic length is below twice the largest pair cutoff (then
-  // a grain could touch two images of another) or a position is not finite.
-  void build_half_list(const ParticleStore& particles, const Box& box, double skin,
-                       std::vector<int>& offsets, std::vector<int>& partners);
-
-  // The same in two phases, for a build shared among threads (NeighbourList):
-  //   bin:  the size classes and their grids (one thread; throws as above);
+  // The half list for the given skin, in two phases, so that threads can share a build
+  // (NeighbourList::build and its phases):
+  //   bin:  the size classes and their grids (one thread). Throws std::invalid_argument if a
+  //         periodic length is below twice the largest pair cutoff (then a grain could touch two
+  //         images of another) or a position is not finite;
   //   rows: rows [begin, end) of the list, appended to `partners`, with each row's length and
   //         its number of pairs touching now (delta > 0); const, so threads may fill disjoint
   //         ranges at once.

@@ -33,13 +33,13 @@ class NeighbourList {
   //   begin_build (one thread): bins the grains (CellList::bin);
   //   build_rows (each thread, its own range [begin, end) and scratch array): finds the rows;
   //   count_rows (one thread): the offsets, from the row lengths;
-  //   copy_rows (each thread, the same range and scratch): puts the rows in place.
+  //   copy_rows (each thread, the `begin` and scratch of its build_rows): puts the rows in place.
   void begin_build(const ParticleStore& particles, const Box& box, CellList& cells,
                    const NeighbourList* previous);
   void build_rows(const ParticleStore& particles, const Box& box, const CellList& cells,
                   std::size_t begin, std::size_t end, std::vector<int>& scratch);
   void count_rows();
-  void copy_rows(std::size_t begin, std::size_t end, const std::vector<int>& scratch);
+  void copy_rows(std::size_t begin, const std::vector<int>& scratch);
   [[nodiscard]] bool needs_rebuild(std::span<const Vec3> positions) const {
     return needs_rebuild(positions, 0, positions.size());
   }
