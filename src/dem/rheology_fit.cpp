@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -82,30 +83,33 @@ RheologyFit fit_rheology(std::span<const RheologyPoint> points) {
       }
     }
   }
-  if (!converged || !p.allFinite()) {
-    throw std::runtime_error("fit_rheology: the mu(I) fit did not converge");
-  }
-  // J^T J at the final parameters (the loop's is from the start of its last iteration).
-  jtj.setZero();
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const Eigen::Vector3d g = friction_gradient(p, is[k]);
-    jtj += g * g.transpose();
-  }
-  const double s2 = n > 3 ? rss / static_cast<double>(n - 3) : 0.0;
-  const Eigen::Matrix3d cov = s2 * jtj.inverse();
+  fit.friction_converged = converged && p.allFinite();
   fit.mu_s = p(0);
   fit.mu_2 = p(1);
   fit.inertial_scale = p(2);
-  fit.mu_s_error = std::sqrt(std::max(0.0, cov(0, 0)));
-  fit.mu_2_error = std::sqrt(std::max(0.0, cov(1, 1)));
-  fit.inertial_scale_error = std::sqrt(std::max(0.0, cov(2, 2)));
   fit.mu_rms = std::sqrt(rss / static_cast<double>(n));
+  if (fit.friction_converged) {
+    // J^T J at the final parameters (the loop's is from the start of its last iteration).
+    jtj.setZero();
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Eigen::Vector3d g = friction_gradient(p, is[k]);
+      jtj += g * g.transpose();
+    }
+    const double s2 = n > 3 ? rss / static_cast<double>(n - 3) : 0.0;
+    const Eigen::Matrix3d cov = s2 * jtj.inverse();
+    fit.mu_s_error = std::sqrt(std::max(0.0, cov(0, 0)));
+    fit.mu_2_error = std::sqrt(std::max(0.0, cov(1, 1)));
+    fit.inertial_scale_error = std::sqrt(std::max(0.0, cov(2, 2)));
+  } else {
+    fit.mu_s_error = fit.mu_2_error = fit.inertial_scale_error =
+        std::numeric_limits<double>::infinity();
+  }
   const double i_max = sorted.back();
-  fit.friction_determined = fit.mu_2 > fit.mu_s && fit.inertial_scale < 10.0 * i_max &&
-                            std::isfinite(fit.mu_s_error) && std::isfinite(fit.mu_2_error) &&
-                            std::isfinite(fit.inertial_scale_error) && fit.mu_s_error < fit.mu_s &&
-                            fit.mu_2_error < fit.mu_2 - fit.mu_s &&
-                            fit.inertial_scale_error < fit.inertial_scale;
+  fit.friction_determined =
+      fit.friction_converged && fit.mu_2 > fit.mu_s && fit.inertial_scale < 10.0 * i_max &&
+      std::isfinite(fit.mu_s_error) && std::isfinite(fit.mu_2_error) &&
+      std::isfinite(fit.inertial_scale_error) && fit.mu_s_error < fit.mu_s &&
+      fit.mu_2_error < fit.mu_2 - fit.mu_s && fit.inertial_scale_error < fit.inertial_scale;
 
   // (RF2): phi = phi_max - a I.
   double i_bar = 0.0, phi_bar = 0.0;

@@ -39,6 +39,30 @@ TEST(RheologyFit, StraightLineDataDoNotDetermineTheFrictionLaw) {
   EXPECT_NEAR(fit.phi_slope, 0.2, 1e-12);
 }
 
+// The points of a tiny sweep (cases/dem/rheology_tiny.yaml: a 6 x 6 box, one time unit of
+// averaging) scatter so much that Levenberg-Marquardt does not converge (it wanders to I_0 -> 0,
+// where mu_s is free). That is an undetermined law, not an error: phi(I) is still fitted.
+TEST(RheologyFit, ScatteredPointsThatDoNotConvergeLeaveTheLawUndetermined) {
+  const std::vector<RheologyPoint> points{
+      {0.0866936, 0.333985, 0.562028}, {0.0761485, 0.275597, 0.549768},
+      {0.0979811, 0.265134, 0.471635}, {0.122023, 0.268267, 0.423908},
+      {0.192991, 0.352114, 0.369995},  {0.268112, 0.0983404, 0.331451},
+      {0.0202321, 0.310533, 0.315972}, {0.0928766, 0.592952, 0.591639},
+      {0.101041, 0.478472, 0.584203},  {0.119531, 0.502697, 0.55049},
+      {0.129724, 0.353987, 0.579992},  {0.0597047, 0.437859, 0.573275},
+      {0.0963901, 0.458461, 0.589527}, {0.174448, 0.476967, 0.550742},
+      {0.263047, 0.48033, 0.556102},   {0.0815797, 0.465847, 0.574984},
+      {0.123585, 0.45541, 0.587324},   {0.155318, 0.564654, 0.57066},
+      {0.163789, 0.507429, 0.546773}};
+  RheologyFit fit;
+  ASSERT_NO_THROW(fit = fit_rheology(points));
+  EXPECT_FALSE(fit.friction_converged);
+  EXPECT_FALSE(fit.friction_determined);
+  EXPECT_TRUE(std::isinf(fit.mu_s_error));
+  EXPECT_TRUE(std::isfinite(fit.phi_max));
+  EXPECT_GT(fit.phi_max_error, 0.0);
+}
+
 TEST(RheologyFit, NoisyPointsWithinTheirErrors) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 0.005);

@@ -28,14 +28,19 @@ struct RheologyFit {
   double phi_max = 0.0, phi_slope = 0.0, phi_max_error = 0.0, phi_slope_error = 0.0;
   double phi_rms = 0.0;
   int iterations = 0;
+  // Levenberg-Marquardt reached a minimum within its 200 iterations. Scattered points (a short
+  // run in a small box) can send it down a valley where I_0 -> 0 and mu_s is free; then the
+  // parameters are where it stopped, their errors infinite, and the law not determined.
+  bool friction_converged = false;
   // (RF1) is determined by the data: mu_2 > mu_s, I_0 below 10 times the largest I measured, and
   // each of mu_s, mu_2, I_0 known to better than its own size (mu_2 - mu_s for mu_2). Points on
   // a straight line in I, for instance, drive I_0 and mu_2 to infinity together: not determined.
   bool friction_determined = false;
 };
 
-// Throws std::invalid_argument for fewer than four points or non-positive I, and
-// std::runtime_error when (RF1) does not converge (points that a friction law cannot fit).
+// Throws std::invalid_argument for fewer than four points or non-positive I. Points that (RF1)
+// cannot fit are not an error: friction_converged and friction_determined say so, and (RF2) is
+// fitted all the same.
 RheologyFit fit_rheology(std::span<const RheologyPoint> points);
 
 }  // namespace segrheo::dem
