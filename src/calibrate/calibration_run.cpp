@@ -26,7 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string exact(double v) { return fmt_g(v, 10); }
+// Ten digits; YAML's spellings for the non-finite (an error of an unconverged fit is infinite).
+std::string exact(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
+  return fmt_g(v, 10);
+}
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -250,6 +255,7 @@ std::string rheology_calibration_yaml(const DemCase& c, const dem::RheologyFit& 
     << "\n  phi_max_error: " << exact(f.phi_max_error) << "\n  phi_slope: " << exact(f.phi_slope)
     << "\n  phi_slope_error: " << exact(f.phi_slope_error)
     << "\n  phi_rms_residual: " << exact(f.phi_rms)
+    << "\n  friction_converged: " << (f.friction_converged ? "true" : "false")
     << "\n  friction_determined: " << (f.friction_determined ? "true" : "false") << "\n";
   o << "inclines:               # per incline: steady kinetic energy per grain (m_S g d_S)\n";
   for (std::size_t k = 0; k < records.size(); ++k) {
@@ -347,8 +353,10 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
         dem::read_checkpoint(out.staged(numbered("checkpoint", done, ".bin")).string(), settings));
     const auto types = sim->particles().type();
     for (std::size_t i = 0; i < types.size(); ++i) {
-      if (types[i] == dem::kIntruderType) intruders.push_back(i);
+      if (types[i] == dem::kIntruderType) intruders.push_back(sim->particles().id()[i]);
     }
+    // In id order, as make_chute_scene listed them: the masses rotate over this order.
+    std::sort(intruders.begin(), intruders.end());
     // With fewer cycles asked for than are done (--cycles), the analysis takes the first ones.
     for (int k = 0; k < std::min(done, c.cycles); ++k) {
       const fs::path file = out.staged("cycles") / numbered("cycle", k, ".txt");

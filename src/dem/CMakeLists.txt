@@ -12,6 +12,7 @@ add_library(segrheo_dem
   contact_history.cpp
   contact_forces.cpp
   force_blocks.cpp
+  spatial_order.cpp
   gravity.cpp
   velocity_verlet.cpp
   blow_up_error.cpp

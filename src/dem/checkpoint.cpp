@@ -17,7 +17,9 @@ namespace {
 constexpr char kMagic[16] = {'S', 'E', 'G', 'R', 'H', 'E', 'O', '-',
                              'D', 'E', 'M', '-', 'C', 'K', 'P', 'T'};
 constexpr char kEnd[4] = {'E', 'N', 'D', '.'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 added the grains' ids (a sort reorders them, particle_store.hpp); a version 1 file,
+// written before grains were ever sorted, has id = index.
+constexpr std::uint32_t kVersion = 2;
 constexpr std::uint32_t kByteOrder = 0x01020304;
 static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_trivially_copyable_v<Vec3>);
 
@@ -108,6 +110,8 @@ void write_checkpoint(std::ostream& out, const Simulation& simulation) {
   w.array(p.inertia());
   w.array(p.type());
   w.array(p.frozen());
+  std::vector<std::uint64_t> ids(p.id().begin(), p.id().end());
+  w.array(std::span<const std::uint64_t>(ids));
   w.value(static_cast<std::int64_t>(list.builds()));
   w.array(list.offsets());
   w.value(static_cast<std::uint64_t>(list.pairs()));
@@ -137,7 +141,8 @@ Simulation CheckpointReader::read(std::istream& in, const SimulationSettings& se
   char magic[sizeof kMagic];
   r.read(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) Reader::fail("not a segrheo DEM checkpoint");
-  if (r.value<std::uint32_t>() != kVersion) Reader::fail("unsupported version");
+  const auto version = r.value<std::uint32_t>();
+  if (version != 1 && version != kVersion) Reader::fail("unsupported version");
   if (r.value<std::uint32_t>() != kByteOrder) Reader::fail("written with another byte order");
   const auto step = r.value<std::int64_t>();
   require_same(r.value<double>(), settings.dt, "dt");
@@ -161,6 +166,7 @@ Simulation CheckpointReader::read(std::istream& in, const SimulationSettings& se
   const auto inertia = r.array<double>(n);
   const auto type = r.array<int>(n);
   const auto frozen = r.array<std::uint8_t>(n);
+  const auto saved_ids = version >= 2 ? r.array<std::uint64_t>(n) : std::vector<std::uint64_t>{};
 
   // Rebuilt through the public interface; the radius round-trips exactly (d = 2r, r = d/2), and
   // set_mass recomputes the inertia as the original did, which is checked bit for bit.
@@ -175,6 +181,13 @@ Simulation CheckpointReader::read(std::istream& in, const SimulationSettings& se
     particles.angular_velocity()[i] = omega[i];
     particles.force()[i] = force[i];
     particles.torque()[i] = torque[i];
+  }
+  if (version >= 2) {
+    try {
+      particles.set_ids(std::vector<std::size_t>(saved_ids.begin(), saved_ids.end()));
+    } catch (const std::invalid_argument& e) {
+      Reader::fail(e.what());
+    }
   }
 
   const auto builds = r.value<std::int64_t>();

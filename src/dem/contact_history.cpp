@@ -50,7 +50,9 @@ void ContactHistory::carry_over_rows(const NeighbourList& old_list, const Neighb
 
 Vec3 ContactHistory::shear_of(const NeighbourList& list, int i, int j) const {
   const std::ptrdiff_t k = list.find(i, j);
-  return k < 0 ? Vec3{} : shear_[static_cast<std::size_t>(k)];
+  if (k < 0) return Vec3{};
+  const Vec3 s = shear_[static_cast<std::size_t>(k)];
+  return i < j ? s : -s;
 }
 
 std::size_t ContactHistory::nonzero_entries() const {

@@ -19,13 +19,14 @@ IntruderHold::IntruderHold(std::vector<std::size_t> intruders, const IntruderHol
 void IntruderHold::operator()(ParticleStore& particles, const Box& box) const {
   const auto x = particles.position();
   auto f = particles.force();
-  for (const std::size_t i : ids_) {
+  for (const std::size_t id : ids_) {
+    const std::size_t i = particles.index_of(id);
     f[i].y -= settings_.tether_stiffness * (x[i].y - settings_.tether_height);  // (IH1)
   }
   const double range = settings_.repulsion_range;
   for (std::size_t a = 0; a < ids_.size(); ++a) {
     for (std::size_t b = a + 1; b < ids_.size(); ++b) {
-      const std::size_t i = ids_[a], j = ids_[b];
+      const std::size_t i = particles.index_of(ids_[a]), j = particles.index_of(ids_[b]);
       const Vec3 r = box.minimum_image(x[i] - x[j]);
       const double distance = std::sqrt(norm2(r));
       if (!(distance < range) || distance == 0.0) continue;

@@ -64,9 +64,10 @@ IntruderProtocol::IntruderProtocol(Simulation& simulation, std::vector<std::size
       settings_(settings) {
   validate(settings_);
   if (intruders_.empty()) throw std::invalid_argument("IntruderProtocol: no intruders");
-  for (const std::size_t i : intruders_) {
-    if (i >= simulation_.particles().size() || simulation_.particles().frozen()[i] != 0) {
-      throw std::invalid_argument("IntruderProtocol: intruder " + std::to_string(i) +
+  const ParticleStore& p = simulation_.particles();
+  for (const std::size_t id : intruders_) {
+    if (id >= p.size() || p.frozen()[p.index_of(id)] != 0) {
+      throw std::invalid_argument("IntruderProtocol: intruder " + std::to_string(id) +
                                   " is not a mobile grain of the simulation");
     }
   }
@@ -97,7 +98,8 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
   record.cycle = cycle;
 
   // Hold: same-density intruders, tethered and kept apart, until the kinetic energy is steady.
-  for (const std::size_t i : intruders_) {
+  for (const std::size_t id : intruders_) {
+    const std::size_t i = p.index_of(id);
     const double d = 2.0 * p.radius()[i];
     p.set_mass(i, d * d * d);
   }
@@ -120,20 +122,23 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
   simulation_.set_external_force({});
   const std::size_t n_masses = s.masses.size();
   for (std::size_t k = 0; k < intruders_.size(); ++k) {
-    p.set_mass(intruders_[k], s.masses[(k + static_cast<std::size_t>(cycle)) % n_masses]);
+    p.set_mass(p.index_of(intruders_[k]),
+               s.masses[(k + static_cast<std::size_t>(cycle)) % n_masses]);
   }
   record.start_time = simulation_.time();
 
   // The small grains near the tether for the mean-square displacement: every k-th of those in
-  // the band, so that they are spread over the box.
+  // the band, so that they are spread over the box. By id, so that the choice does not depend
+  // on the grains' order in memory.
   std::vector<std::size_t> band;
   const auto x = p.position();
   double top = base_top_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = p.index_of(id);
     if (p.frozen()[i] != 0) continue;
     top = std::max(top, x[i].y + p.radius()[i]);
-    if (std::find(intruders_.begin(), intruders_.end(), i) != intruders_.end()) continue;
-    if (std::abs(x[i].y - tether_y) < s.msd_band) band.push_back(i);
+    if (std::find(intruders_.begin(), intruders_.end(), id) != intruders_.end()) continue;
+    if (std::abs(x[i].y - tether_y) < s.msd_band) band.push_back(id);
   }
   std::vector<std::size_t> followed;
   const std::size_t stride =
@@ -171,8 +176,8 @@ CycleRecord IntruderProtocol::run_cycle(int cycle, const ProtocolMonitor& monito
     IntruderTrajectory trajectory;
     trajectory.cycle = cycle;
     trajectory.intruder = k;
-    trajectory.mass = p.mass()[intruders_[k]];
-    trajectory.diameter = 2.0 * p.radius()[intruders_[k]];
+    trajectory.mass = p.mass()[p.index_of(intruders_[k])];
+    trajectory.diameter = 2.0 * p.radius()[p.index_of(intruders_[k])];
     for (std::size_t f = 0; f < intruders.frames(); ++f) {
       // From the frame index, so that every cycle has the same time grid to the bit.
       trajectory.t.push_back(static_cast<double>(f) * s.sample_interval);

@@ -267,9 +267,12 @@ void write_lammps_dump_frame(std::ostream& out, const Simulation& simulation) {
   out << "ITEM: ATOMS id type radius x y z vx vy vz\n";
   const auto v = p.velocity();
   const auto type = p.type();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // In id order, with LAMMPS id = our id + 1, so that a viewer follows each grain from frame to
+  // frame although the simulation reorders them in memory.
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = p.index_of(id);
     const Vec3 w = box.wrap(x[i]);
-    out << i + 1 << ' ' << type[i] + 1 << ' ' << r[i] << ' ' << w.x << ' ' << w.y << ' ' << w.z
+    out << id + 1 << ' ' << type[i] + 1 << ' ' << r[i] << ' ' << w.x << ' ' << w.y << ' ' << w.z
         << ' ' << v[i].x << ' ' << v[i].y << ' ' << v[i].z << '\n';
   }
   out.precision(precision);

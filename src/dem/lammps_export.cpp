@@ -83,12 +83,14 @@ TypeRoles type_roles(const ParticleStore& p) {
 
 // The LAMMPS type of the intruders, checked to be theirs alone.
 int intruder_type(const ParticleStore& p, const std::vector<std::size_t>& intruders) {
-  for (const std::size_t i : intruders) {
-    if (i >= p.size()) throw std::invalid_argument("LAMMPS export: no grain " + std::to_string(i));
+  for (const std::size_t id : intruders) {
+    if (id >= p.size())
+      throw std::invalid_argument("LAMMPS export: no grain " + std::to_string(id));
   }
-  const int type = p.type()[intruders.front()];
+  const int type = p.type()[p.index_of(intruders.front())];
   std::vector<bool> is_intruder(p.size(), false);
-  for (const std::size_t i : intruders) {
+  for (const std::size_t id : intruders) {
+    const std::size_t i = p.index_of(id);
     if (p.type()[i] != type || p.frozen()[i] != 0) {
       throw std::invalid_argument("LAMMPS export: the intruders must be mobile grains of one type");
     }
@@ -97,7 +99,7 @@ int intruder_type(const ParticleStore& p, const std::vector<std::size_t>& intrud
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!is_intruder[i] && p.type()[i] == type) {
       throw std::invalid_argument(
-          "LAMMPS export: grain " + std::to_string(i) +
+          "LAMMPS export: grain " + std::to_string(p.id()[i]) +
           " has the intruders' type (the repulsion table acts on the type pair)");
     }
   }
@@ -205,18 +207,21 @@ void write_lammps_data(std::ostream& out, const ParticleStore& p, const Box& box
   out << title << "\n\n" << p.size() << " atoms\n" << roles.types << " atom types\n\n";
   const char* names[3] = {"xlo xhi", "ylo yhi", "zlo zhi"};
   for (std::size_t a = 0; a < 3; ++a) out << lo[a] << ' ' << hi[a] << ' ' << names[a] << '\n';
+  // In id order, LAMMPS id = our id + 1 (the protocol's groups and the dumps read back use it).
   out << "\nAtoms # sphere\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = p.index_of(id);
     const Vec3 w = box.wrap(x[i]);
     const double d = 2.0 * p.radius()[i];
-    out << i + 1 << ' ' << p.type()[i] + 1 << ' ' << d << ' ' << density_for(p.mass()[i], d) << ' '
+    out << id + 1 << ' ' << p.type()[i] + 1 << ' ' << d << ' ' << density_for(p.mass()[i], d) << ' '
         << w.x << ' ' << w.y << ' ' << w.z << '\n';
   }
   out << "\nVelocities\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = p.index_of(id);
     const Vec3 v = p.velocity()[i], w = p.angular_velocity()[i];
-    out << i + 1 << ' ' << v.x << ' ' << v.y << ' ' << v.z << ' ' << w.x << ' ' << w.y << ' ' << w.z
-        << '\n';
+    out << id + 1 << ' ' << v.x << ' ' << v.y << ' ' << v.z << ' ' << w.x << ' ' << w.y << ' '
+        << w.z << '\n';
   }
   out.precision(precision);
 }
@@ -355,12 +360,12 @@ void write_lammps_input(std::ostream& out, const ParticleStore& p, const Box& bo
         << "pair_coeff      " << itype << ' ' << itype << " table " << settings.table_file
         << " OFF " << protocol.repulsion_range << '\n';
     for (std::size_t k = 0; k < run.intruders.size(); ++k) {
-      const std::size_t i = run.intruders[k];
+      const std::size_t id = run.intruders[k];
       const double mass =
           protocol.masses[(k + static_cast<std::size_t>(c)) % protocol.masses.size()];
       if (!(mass > 0.0)) throw std::invalid_argument("LAMMPS export: a mass is not positive");
-      out << "set             atom " << i + 1 << " density "
-          << density_for(mass, 2.0 * p.radius()[i]) << "  # m = " << mass << '\n';
+      out << "set             atom " << id + 1 << " density "
+          << density_for(mass, 2.0 * p.radius()[p.index_of(id)]) << "  # m = " << mass << '\n';
     }
     // Frames at release + n sample: a plain "every" follows the multiples of the sample steps
     // since step 0, which are the release's only when the earlier runs fit them.

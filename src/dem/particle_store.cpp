@@ -28,8 +28,61 @@ std::size_t ParticleStore::add_sphere(const Vec3& position, double diameter, int
   inverse_inertia_.push_back(0.0);
   type_.push_back(type);
   frozen_.push_back(frozen ? 1 : 0);
+  id_.push_back(index_.size());
+  index_.push_back(index_.size());
   update_mobility(radius_.size() - 1);
   return radius_.size() - 1;
+}
+
+namespace {
+
+bool is_permutation(std::span<const std::size_t> order, std::size_t n) {
+  if (order.size() != n) return false;
+  std::vector<std::uint8_t> seen(n, 0);
+  for (const std::size_t k : order) {
+    if (k >= n || seen[k] != 0) return false;
+    seen[k] = 1;
+  }
+  return true;
+}
+
+// a[k] = old a[order[k]], in a's own storage.
+template <class T>
+void gather(std::vector<T>& a, std::span<const std::size_t> order, std::vector<T>& scratch) {
+  scratch.resize(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) scratch[k] = a[order[k]];
+  std::copy(scratch.begin(), scratch.end(), a.begin());
+}
+
+}  // namespace
+
+void ParticleStore::permute(std::span<const std::size_t> order) {
+  if (!is_permutation(order, size())) {
+    throw std::invalid_argument("ParticleStore::permute: not a permutation of the grains");
+  }
+  std::vector<Vec3> vectors;
+  for (auto* a : {&position_, &velocity_, &angular_velocity_, &force_, &torque_}) {
+    gather(*a, order, vectors);
+  }
+  std::vector<double> scalars;
+  for (auto* a : {&radius_, &mass_, &inertia_, &inverse_mass_, &inverse_inertia_}) {
+    gather(*a, order, scalars);
+  }
+  std::vector<int> types;
+  gather(type_, order, types);
+  std::vector<std::uint8_t> flags;
+  gather(frozen_, order, flags);
+  std::vector<std::size_t> ids;
+  gather(id_, order, ids);
+  for (std::size_t i = 0; i < id_.size(); ++i) index_[id_[i]] = i;
+}
+
+void ParticleStore::set_ids(std::span<const std::size_t> ids) {
+  if (!is_permutation(ids, size())) {
+    throw std::invalid_argument("ParticleStore::set_ids: the ids are not a permutation");
+  }
+  id_.assign(ids.begin(), ids.end());
+  for (std::size_t i = 0; i < id_.size(); ++i) index_[id_[i]] = i;
 }
 
 void ParticleStore::update_mobility(std::size_t i) {

@@ -8,9 +8,11 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "segrheo/dem/blow_up_error.hpp"
+#include "segrheo/dem/spatial_order.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -58,6 +60,10 @@ Simulation::Simulation(ParticleStore particles, const Box& box, const Simulation
       forces_(HookeHistory(settings.contact)),
       gravity_(settings.incline, settings.g),
       integrator_(settings.dt) {
+  if (settings.sort_every < 0) {
+    throw std::invalid_argument("Simulation: sort_every = " + std::to_string(settings.sort_every) +
+                                ". Violated constraint: sort_every >= 0");
+  }
   if (!(settings.max_overlap_fraction > 0.0)) {
     throw std::invalid_argument(
         "Simulation: max_overlap_fraction = " + number(settings.max_overlap_fraction) +
@@ -87,8 +93,23 @@ Simulation::Simulation(ParticleStore particles, const Box& box, const Simulation
   compute_forces(false);
 }
 
+bool Simulation::sort_due() const {
+  // The build about to happen is number builds() + 1; builds() is saved in checkpoints, so a
+  // resumed run sorts at the same steps.
+  return settings_.sort_every > 0 && (list_.builds() + 1) % settings_.sort_every == 0;
+}
+
+void Simulation::sort_grains() {
+  const auto radius = particles_.radius();
+  const double smallest = *std::min_element(radius.begin(), radius.end());
+  const auto order = spatial_order(particles_, 2.0 * smallest + settings_.skin);
+  particles_.permute(order);
+  renumber(list_, history_, order);
+}
+
 void Simulation::rebuild() {
   box_.wrap(particles_.position());
+  if (sort_due()) sort_grains();
   spare_list_.build(particles_, box_, cells_, &list_);
   history_.carry_over(list_, spare_list_);
   std::swap(list_, spare_list_);
@@ -104,10 +125,13 @@ void Simulation::compute_forces(bool update_history) {
 
 void Simulation::check_overlap() const {
   if (overlap_.deepest > settings_.max_overlap_fraction) {
-    throw BlowUpError(step_, overlap_.i, overlap_.j,
-                      "overlap of particles " + std::to_string(overlap_.i) + " and " +
-                          std::to_string(overlap_.j) + " is " + number(overlap_.deepest) +
-                          " of r_i + r_j (limit " + number(settings_.max_overlap_fraction) +
+    // Reported by id, which a sort does not change (the index may differ between runs).
+    const auto i = static_cast<int>(particles_.id()[static_cast<std::size_t>(overlap_.i)]);
+    const auto j = static_cast<int>(particles_.id()[static_cast<std::size_t>(overlap_.j)]);
+    throw BlowUpError(step_, i, j,
+                      "overlap of particles " + std::to_string(i) + " and " + std::to_string(j) +
+                          " is " + number(overlap_.deepest) + " of r_i + r_j (limit " +
+                          number(settings_.max_overlap_fraction) +
                           "): dt too long for k_n and the impact speed?");
   }
 }
@@ -121,8 +145,9 @@ void Simulation::check_finite() const {
     const double sum =
         x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z + w[i].x + w[i].y + w[i].z;
     if (!std::isfinite(sum)) {
-      throw BlowUpError(step_, static_cast<int>(i), -1,
-                        "particle " + std::to_string(i) +
+      const auto id = static_cast<int>(particles_.id()[i]);
+      throw BlowUpError(step_, id, -1,
+                        "particle " + std::to_string(id) +
                             " has a non-finite position, velocity or angular velocity");
     }
   }
@@ -155,7 +180,8 @@ void Simulation::threaded_run(std::int64_t steps) {
   std::vector<OverlapReport> reports(static_cast<std::size_t>(requested));
   std::vector<unsigned char> moved(static_cast<std::size_t>(requested), 0);
   std::exception_ptr error;
-  bool stop = false;  // written by thread 0 only, read by all after a barrier
+  bool stop = false;    // written by thread 0 only, read by all after a barrier
+  bool sorted = false;  // the same
   int used = 1;
   // Runs `what` on thread 0, turning an exception into a stop of every thread.
   const auto on_thread_zero = [&](int t, const auto& what) {
@@ -177,7 +203,7 @@ void Simulation::threaded_run(std::int64_t steps) {
     // frozen base comes first in a chute and costs nothing to integrate).
     const std::size_t row_first = n * ut / unt;
     const std::size_t row_last = n * (ut + 1) / unt;
-    const auto [first, last] = mobile_share(particles_.frozen(), ut, unt);
+    auto [first, last] = mobile_share(particles_.frozen(), ut, unt);
     Vec3* const force = particles_.force().data();
     Vec3* const torque = particles_.torque().data();
     Vec3* const own_force = t == 0 ? force : force_buffers_[ut - 1].data();
@@ -202,10 +228,14 @@ void Simulation::threaded_run(std::int64_t steps) {
         on_thread_zero(t, [&] {
           check_finite();
           box_.wrap(particles_.position());
+          sorted = sort_due();
+          if (sorted) sort_grains();
           spare_list_.begin_build(particles_, box_, cells_, &list_);
         });
 #pragma omp barrier
         if (stop) break;
+        // A sort moves the frozen grains too: the shares of mobile ones are recounted.
+        if (sorted) std::tie(first, last) = mobile_share(particles_.frozen(), ut, unt);
         spare_list_.build_rows(particles_, box_, cells_, row_first, row_last, row_buffers_[ut]);
 #pragma omp barrier
         on_thread_zero(t, [&] {

@@ -14,17 +14,18 @@ TrajectoryRecorder::TrajectoryRecorder(std::vector<std::size_t> ids) : ids_(std:
 }
 
 void TrajectoryRecorder::record(const Simulation& simulation) {
-  const auto position = simulation.particles().position();
-  for (const std::size_t i : ids_) {
-    if (i >= position.size()) {
-      throw std::out_of_range("TrajectoryRecorder: no grain " + std::to_string(i));
+  const ParticleStore& p = simulation.particles();
+  const auto position = p.position();
+  for (const std::size_t id : ids_) {
+    if (id >= position.size()) {
+      throw std::out_of_range("TrajectoryRecorder: no grain " + std::to_string(id));
     }
   }
   if (!times_.empty() && simulation.time() < times_.back()) {
     throw std::invalid_argument("TrajectoryRecorder: time went backwards");
   }
   times_.push_back(simulation.time());
-  for (const std::size_t i : ids_) y_.push_back(position[i].y);
+  for (const std::size_t id : ids_) y_.push_back(position[p.index_of(id)].y);
 }
 
 void TrajectoryRecorder::record(double t, std::span<const double> y) {

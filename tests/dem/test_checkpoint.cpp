@@ -2,6 +2,8 @@
 // uninterrupted run (one thread), including forces, torques, shear histories and the list.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -44,6 +46,7 @@ void expect_identical(const Simulation& a, const Simulation& b) {
   EXPECT_TRUE(same_bits(p.force(), q.force()));
   EXPECT_TRUE(same_bits(p.torque(), q.torque()));
   EXPECT_TRUE(same_bits(p.mass(), q.mass()));
+  EXPECT_TRUE(same_bits(p.id(), q.id()));  // the grains' order in memory after the sorts
   EXPECT_TRUE(same_bits(a.neighbours().partners(), b.neighbours().partners()));
   EXPECT_TRUE(same_bits(a.history().shear(), b.history().shear()));
   EXPECT_EQ(a.neighbours().builds(), b.neighbours().builds());
@@ -64,6 +67,11 @@ TEST(Checkpoint, ResumedRunIsBitIdenticalToTheUninterruptedOne) {
 
   EXPECT_GT(whole.history().nonzero_entries(), 80u);  // many sliding or sticking contacts
   EXPECT_GT(second.neighbours().builds(), builds_at_checkpoint);  // rebuilt after the restart
+  // The checkpoint holds sorted grains (SimulationSettings::sort_every), and the resumed run sorts
+  // again: at least one sort between checkpoint and end.
+  EXPECT_FALSE(std::is_sorted(first.particles().id().begin(), first.particles().id().end()));
+  EXPECT_GE(second.neighbours().builds() / chute_settings().sort_every,
+            builds_at_checkpoint / chute_settings().sort_every + 1);
   expect_identical(whole, second);
 }
 
@@ -98,6 +106,31 @@ TEST(Checkpoint, RefusesOtherSettingsAndDamagedFiles) {
   garbled[3] = 'x';
   std::stringstream b(garbled);
   EXPECT_THROW((void)read_checkpoint(b, chute_settings()), std::runtime_error);
+}
+
+// A version 1 file (before grains were sorted: no ids) is still read, with id = index, so that a
+// calibration run checkpointed by an older segrheo can be continued; ids that are not a
+// permutation are refused.
+TEST(Checkpoint, ReadsVersionOneFilesAndRefusesBadIds) {
+  Simulation sim = chute();  // not run: every id is its index
+  std::stringstream file(std::ios::in | std::ios::out | std::ios::binary);
+  write_checkpoint(file, sim);
+  const std::string bytes = file.str();
+  const std::size_t n = sim.particles().size();
+  // Header to N: magic 16, version and byte-order marker 8, step 8, dt/skin/incline 24, lengths
+  // 24, periodic 3, N 8; then per grain 5 Vec3, 3 doubles, an int and a byte; then the ids.
+  const std::size_t ids_at = 91 + n * (5 * 24 + 3 * 8 + 4 + 1);
+  std::string v1 = bytes.substr(0, ids_at) + bytes.substr(ids_at + 8 * n);
+  const std::uint32_t one = 1;
+  std::memcpy(v1.data() + 16, &one, sizeof one);
+  std::stringstream old(v1);
+  const Simulation restored = read_checkpoint(old, chute_settings());
+  expect_identical(sim, restored);
+
+  std::string duplicated = bytes;  // grain 1 given grain 0's id
+  std::memcpy(duplicated.data() + ids_at + 8, bytes.data() + ids_at, 8);
+  std::stringstream bad(duplicated);
+  EXPECT_THROW((void)read_checkpoint(bad, chute_settings()), std::runtime_error);
 }
 
 }  // namespace

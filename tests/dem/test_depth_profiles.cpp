@@ -151,10 +151,11 @@ TEST(DepthProfiles, StressOfASettledColumnIsTheWeightAbove) {
   EXPECT_LT(profiles.packing_fraction(2), 0.70);
 }
 
-// Tilted to 15 degrees, below the angle of repose, the settled layer barely creeps (|u_x| ~ 0.03
-// after t = 8), and the momentum balance of a steady uniform layer gives tau / P = tan(theta) at
-// every depth (mu = tan theta, the stress ratio that mu(I) must reach for steady flow). Before
-// t ~ 8 the layer is still decelerating and tau / P is ~8% lower (inertia).
+// Tilted to 15 degrees, below the angle of repose, the settled layer comes to rest, and the
+// momentum balance of a steady uniform layer gives tau / P = tan(theta) at every depth (mu =
+// tan theta, the stress ratio that mu(I) must reach for steady flow). While the layer still
+// creeps or decelerates, tau / P is off by up to 8-15% near the top (inertia); how long that
+// lasts depends on the realization (t = 8 to 10 here), hence the wait for a mean u_x < 5e-4.
 TEST(DepthProfiles, StressRatioOfASteadyLayerOnAnInclineIsTanTheta) {
   ChuteSceneSettings s;
   s.lx = 5.0;
@@ -166,7 +167,17 @@ TEST(DepthProfiles, StressRatioOfASteadyLayerOnAnInclineIsTanTheta) {
   s.seed = 4;
   ChuteSceneResult scene = make_chute_scene(s);
   Simulation& sim = scene.simulation;
+  // Until the layer has stopped decelerating: the mean u_x below 5e-4 (t >= 8; the realization
+  // decides how long it creeps, so a fixed time is not enough).
+  const auto mean_u = [&sim] {
+    const ParticleStore& p = sim.particles();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) sum += p.frozen()[i] == 0 ? p.velocity()[i].x : 0.0;
+    return sum / static_cast<double>(p.mobile_count());
+  };
   sim.run(80000);
+  for (int k = 0; k < 40 && std::fabs(mean_u()) > 5e-4; ++k) sim.run(10000);
+  std::printf("settled at t = %.1f: mean u_x %.1e\n", sim.time(), mean_u());
   DepthProfiles profiles(scene.base_top, 1.0, 8, s.lx, s.lz);
   for (int k = 0; k < 20; ++k) {
     sim.run(100);

@@ -78,7 +78,8 @@ TEST(Diffusivity, RecordsTheGrainsOfASimulation) {
     sim.run(1000);
   }
   ASSERT_EQ(recorder.frames(), 5U);
-  EXPECT_NEAR(recorder.y(4, 1), sim.particles().position()[3].y - 0.3 * 0.1, 1e-12);
+  EXPECT_NEAR(recorder.y(4, 1),
+              sim.particles().position()[sim.particles().index_of(3)].y - 0.3 * 0.1, 1e-12);
   EXPECT_NEAR(recorder.mean_velocity(), 0.3, 1e-12);
   const MeanSquareDisplacement msd = mean_square_displacement(recorder, 2);
   EXPECT_NEAR(msd.msd[1], 0.06 * 0.06, 1e-12);  // ballistic: (v tau)^2

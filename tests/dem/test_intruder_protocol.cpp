@@ -101,7 +101,8 @@ TEST(IntruderProtocol, HoldReleaseAndTrack) {
   }
   // After the release the hold forces are off: a grain's force is contacts and gravity only,
   // which the masses enter only through gravity (checked: the masses were set).
-  EXPECT_DOUBLE_EQ(scene.simulation.particles().mass()[scene.intruders[0]], 16.0);
+  const ParticleStore& grains = scene.simulation.particles();
+  EXPECT_DOUBLE_EQ(grains.mass()[grains.index_of(scene.intruders[0])], 16.0);
 }
 
 TEST(IntruderProtocol, ResumedRunGivesTheSameTrajectories) {

@@ -129,7 +129,10 @@ TEST(ContactHistory, IsCarriedAcrossRebuildsUnchanged) {
     std::vector<Vec3> shear;
     for (int i = 0; i < 120; ++i) {
       sim.step();
-      shear.push_back(sim.history().shear_of(sim.neighbours(), 0, 1));
+      // Of grain 0 relative to grain 1, by id: the sorts may have moved them.
+      const ParticleStore& q = sim.particles();
+      shear.push_back(sim.history().shear_of(sim.neighbours(), static_cast<int>(q.index_of(0)),
+                                             static_cast<int>(q.index_of(1))));
     }
     return std::make_pair(shear, sim.neighbours().builds());
   };

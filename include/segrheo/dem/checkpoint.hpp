@@ -5,15 +5,17 @@
 // Saved: the step counter; dt, skin and incline (checked against the settings on reading, since a
 // different value would change the trajectory); the box; every grain's position, velocity, angular
 // velocity, force and torque (velocity Verlet's first half kick uses the forces of the previous
-// step, so they are state, not something to recompute), radius, mass, type and frozen flag; the
-// neighbour list with its reference positions (the summation order of the forces and the moment of
-// the next rebuild both depend on it); and the shear history of every listed pair.
+// step, so they are state, not something to recompute), radius, mass, type, frozen flag and id
+// (the grains' order in memory, which the spatial sorts change); the neighbour list with its
+// reference positions (the summation order of the forces and the moment of the next rebuild both
+// depend on it); and the shear history of every listed pair.
 //
 // Layout (native byte order and doubles; a marker detects a foreign byte order):
-//   "SEGRHEO-DEM-CKPT" (16 bytes), u32 version = 1, u32 0x01020304,
+//   "SEGRHEO-DEM-CKPT" (16 bytes), u32 version = 2, u32 0x01020304,
 //   i64 step, f64 dt, f64 skin, f64 incline, f64 lengths[3], u8 periodic[3],
 //   u64 N, then per quantity the N values: position, velocity, angular velocity, force, torque
-//   (3 f64 each), radius, mass, inertia (f64), type (i32), frozen (u8),
+//   (3 f64 each), radius, mass, inertia (f64), type (i32), frozen (u8), id (u64; not in version
+//   1, which is still read, with id = index),
 //   i64 list builds, i32 offsets[N + 1], u64 P, i32 partners[P], reference positions (N x 3 f64),
 //   shear (P x 3 f64), "END." (4 bytes).
 // The settings themselves (contact law, threads) are not saved: the case provides them again.

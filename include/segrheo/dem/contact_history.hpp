@@ -31,7 +31,9 @@ class ContactHistory {
 
   [[nodiscard]] std::span<Vec3> shear() { return shear_; }
   [[nodiscard]] std::span<const Vec3> shear() const { return shear_; }
-  // The shear of pair (i, j) in `list` (zero when the pair is not listed).
+  // The shear of grain i relative to grain j (indices), zero when the pair is not listed. The
+  // entry holds it for the row's grain, the one with the smaller index; shear_of(j, i) is its
+  // negative.
   [[nodiscard]] Vec3 shear_of(const NeighbourList& list, int i, int j) const;
   [[nodiscard]] std::size_t nonzero_entries() const;  // entries with a non-zero shear
 

@@ -1,5 +1,9 @@
-// ParticleStore: the state of every grain, one array per quantity (structure of arrays), indexed by
-// particle id 0..size()-1. Ids are stable: the store never reorders or removes grains.
+// ParticleStore: the state of every grain, one array per quantity (structure of arrays), indexed
+// 0..size()-1. Grains are never removed, but they are reordered: Simulation sorts them by position
+// now and then (spatial_order.hpp), so that grains close in space are close in memory. A grain's
+// index therefore changes; its id (the index add_sphere gave it) does not. Code that follows a
+// grain from one step to another (the intruders, the tracked grains) keeps ids and asks
+// index_of(id) for the index each time.
 //
 // Units (physics.md section 1): length d_S, mass m_S, force m_S g, time sqrt(d_S/g). Grains are
 // spheres of density rho_p = 6/pi, so a grain of diameter d has mass m = rho_p pi d^3 / 6 = d^3
@@ -28,6 +32,17 @@ class ParticleStore {
   // and keeps I = (2/5) m r^2 consistent with it. Throws std::invalid_argument unless mass > 0.
   void set_mass(std::size_t i, double mass);
   void set_frozen(std::size_t i, bool frozen);
+
+  // The id of the grain at index i, and the index of the grain with a given id.
+  [[nodiscard]] std::span<const std::size_t> id() const { return id_; }
+  [[nodiscard]] std::size_t index_of(std::size_t id) const { return index_.at(id); }
+  // Reorders the grains: index k then holds the grain that was at index order[k]. The arrays keep
+  // their storage (spans and pointers to them stay valid). Throws std::invalid_argument unless
+  // `order` is a permutation of 0..size()-1.
+  void permute(std::span<const std::size_t> order);
+  // Gives the grains at indices 0..size()-1 these ids (a restored checkpoint's); throws
+  // std::invalid_argument unless `ids` is a permutation of 0..size()-1.
+  void set_ids(std::span<const std::size_t> ids);
 
   [[nodiscard]] std::size_t size() const { return radius_.size(); }
   [[nodiscard]] bool empty() const { return radius_.empty(); }
@@ -70,6 +85,7 @@ class ParticleStore {
   std::vector<double> radius_, mass_, inertia_, inverse_mass_, inverse_inertia_;
   std::vector<int> type_;
   std::vector<std::uint8_t> frozen_;
+  std::vector<std::size_t> id_, index_;  // index_[id_[i]] == i
 };
 
 }  // namespace segrheo::dem

@@ -5,7 +5,9 @@
 //     1. VelocityVerlet::initial_integrate       half kick, drift                  (VV1)
 //     2. if NeighbourList::needs_rebuild:         blow-up check: every position, velocity and
 //                                                 angular velocity finite; wrap positions into
-//                                                 the box, rebuild the list with CellList,
+//                                                 the box; every sort_every-th build, sort the
+//                                                 grains in space (spatial_order.hpp); rebuild
+//                                                 the list with CellList,
 //                                                 ContactHistory::carry_over
 //     3. ParticleStore::clear_forces, ContactForces::add (history advanced), Gravity::add
 //     4. blow-up check: overlap beyond max_overlap_fraction (r_i + r_j)
@@ -55,6 +57,10 @@ struct SimulationSettings {
   double skin = 0.2;                   // d_S; list rebuilt when a grain has moved skin/2
   double max_overlap_fraction = 0.05;  // blow-up when delta > this (r_i + r_j)
   int threads = 1;                     // OpenMP threads of a run (one without OpenMP)
+  // Grains sorted in space before every sort_every-th list build (0: never). The chute rebuilds
+  // every 100-300 steps, so 10 sorts about as often as LAMMPS's default (every 1000 steps); a
+  // sort of 9,000 grains costs about one step. Grain ids do not change (particle_store.hpp).
+  int sort_every = 10;
   HookeHistoryParameters contact;
 };
 
@@ -112,6 +118,8 @@ class Simulation {
   void serial_step();
   void threaded_run(std::int64_t steps);
   void rebuild();
+  [[nodiscard]] bool sort_due() const;
+  void sort_grains();
   void compute_forces(bool update_history);
   void check_overlap() const;
   void check_finite() const;
