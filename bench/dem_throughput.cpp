@@ -8,8 +8,15 @@
 // mobile, type 2 the frozen base) for bench/dem_lammps/in.chute, so that LAMMPS runs the very
 // same scene.
 //
+// A long run scrambles the grains' order in memory (spatial_order.hpp); 8 time units from the
+// lattice do not. --scramble shuffles the grains at random (seeded) before the warm-up, to stand
+// for a run hundreds of time units long, and --sort-every N sets SimulationSettings::sort_every
+// (0: never sorted back), so the cost of disorder and what the sort recovers are measured side by
+// side.
+//
 // Usage: bench_dem_throughput [--lx L] [--lz L] [--depth D] [--warmup T] [--steps N] [--reps R]
-//                             [--threads 1,2] [--lammps-data FILE]
+//                             [--threads 1,2] [--lammps-data FILE] [--scramble 0|1]
+//                             [--sort-every N]
 // Output (stdout), one line per thread count:
 //   segrheo,<particles>,<threads>,<steps>,<median seconds>,<particle-steps/s>
 #include <algorithm>
@@ -19,6 +26,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <numeric>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -39,6 +48,8 @@ struct Options {
   int reps = 3;
   std::vector<int> threads{1, 2};
   std::string lammps_data;
+  bool scramble = false;
+  int sort_every = SimulationSettings{}.sort_every;
 };
 
 std::vector<int> parse_list(const std::string& s) {
@@ -72,6 +83,10 @@ Options parse(int argc, char** argv) {
       o.threads = parse_list(v);
     } else if (a == "--lammps-data") {
       o.lammps_data = v;
+    } else if (a == "--scramble") {
+      o.scramble = std::stoi(v) != 0;
+    } else if (a == "--sort-every") {
+      o.sort_every = std::stoi(v);
     } else {
       throw std::invalid_argument("unknown option " + a);
     }
@@ -101,13 +116,27 @@ int main(int argc, char** argv) {
     s.incline_degrees = 25.0;
     s.simulation.contact = HookeHistoryParameters::lammps(2.0e5, 51.43, 0.5 * 51.43, 0.5);
     s.simulation.threads = 1;
+    s.simulation.sort_every = o.sort_every;
     ChuteSceneResult scene = make_chute_scene(s);
-    Simulation& sim = scene.simulation;
+    Simulation sim = std::move(scene.simulation);
     const std::size_t n = sim.particles().size();
     std::cerr << "bench_dem_throughput: " << o.lx << " x " << o.lz << " d_S, depth " << o.depth
               << ": " << n << " grains (" << sim.particles().mobile_count() << " mobile), skin "
               << sim.settings().skin << ", warm-up " << o.warmup << '\n';
 
+    if (o.scramble) {
+      // A random order before the warm-up, as after a long sheared run: with sort_every > 0 the
+      // warm-up sorts it back (as a long run keeps it sorted), with 0 it stays. A new Simulation
+      // builds its list for the order.
+      ParticleStore shuffled = sim.particles();
+      std::vector<std::size_t> order(n);
+      std::iota(order.begin(), order.end(), std::size_t{0});
+      std::mt19937_64 rng(12345);
+      std::shuffle(order.begin(), order.end(), rng);
+      shuffled.permute(order);
+      sim = Simulation(std::move(shuffled), sim.box(), sim.settings());
+      std::cerr << "  scrambled the grains' order in memory; sort_every " << o.sort_every << '\n';
+    }
     const auto warmup_steps = static_cast<std::int64_t>(std::llround(o.warmup / sim.settings().dt));
     const int warm_threads = *std::max_element(o.threads.begin(), o.threads.end());
     sim.set_threads(warm_threads);

@@ -10,7 +10,11 @@
 #      MPI ranks, and its "Loop time" gives the seconds.
 # Medians of the repetitions are reported. segrheo is timed under three OpenMP wait policies
 # (how idle threads wait at a barrier): libgomp's default (spin a while, then sleep), PASSIVE
-# (sleep at once) and ACTIVE (spin); the last column says which.
+# (sleep at once) and ACTIVE (spin); the column omp_wait_policy says which. With the default policy
+# it is also timed on grains shuffled in memory before the warm-up (bench_dem_throughput
+# --scramble 1), as a long sheared run leaves them, once with the engine's spatial sort
+# (order scrambled_sorted: sort_every 10, the default) and once without (scrambled_unsorted:
+# sort_every 0); the column order says which (lattice: the scene's own order, sorted as well).
 # Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]
 set -euo pipefail
 
@@ -60,9 +64,17 @@ for scene in "10 10" "20 20"; do
     log "segrheo, ${lx} x ${lz}, OMP_WAIT_POLICY $policy"
     if [[ "$policy" == default ]]; then unset OMP_WAIT_POLICY; else export OMP_WAIT_POLICY="$policy"; fi
     "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
-      --threads 1,2 --lammps-data "$data" | sed "s/\$/,$policy/" | tee -a "$rows"
+      --threads 1,2 --lammps-data "$data" | sed "s/\$/,$policy,lattice/" | tee -a "$rows"
   done
   unset OMP_WAIT_POLICY
+  for sort_every in 10 0; do
+    order=scrambled_sorted
+    [[ "$sort_every" == 0 ]] && order=scrambled_unsorted
+    log "segrheo, ${lx} x ${lz}, $order"
+    "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
+      --threads 1,2 --scramble 1 --sort-every "$sort_every" | sed "s/\$/,default,$order/" |
+      tee -a "$rows"
+  done
   atoms="$(awk '/ atoms$/ { print $1; exit }' "$data")"
   for np in 1 2; do
     log "LAMMPS, ${lx} x ${lz}, $np rank(s)"
@@ -74,7 +86,7 @@ for scene in "10 10" "20 20"; do
     done >"$WORK/loop.txt"
     sec="$(median <"$WORK/loop.txt")"
     awk -v n="$atoms" -v np="$np" -v s="$STEPS" -v t="$sec" \
-      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g,-\n", n, np, s, t, n * s / t }' | tee -a "$rows"
+      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g,-,-\n", n, np, s, t, n * s / t }' | tee -a "$rows"
   done
 done
 
@@ -90,7 +102,9 @@ done
   echo "# source: $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (uncommitted changes may apply)"
   echo "# machine: $(nproc) cores, $(uname -m), $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo)"
   echo "# load average before: $load_before; after: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s,omp_wait_policy"
+  echo "# order: segrheo's grains in memory (lattice; scrambled_sorted / scrambled_unsorted: shuffled"
+  echo "#   before the warm-up, then sorted every 10 list builds / never; LAMMPS sorts every 1000 steps)"
+  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s,omp_wait_policy,order"
   cat "$rows"
 } >"$OUT"
 log "wrote $OUT"
