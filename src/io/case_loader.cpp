@@ -175,9 +175,14 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
       v = p.default_real;
     }
     if (!within(*v, p)) {
-      rd.issue(name + "." + p.key, line_of(sec[p.key]),
+      // A calibrated value is not in the case: the message points at the `calibration:` line
+      // and names the file it came from.
+      rd.issue(name + "." + p.key, calibrated ? line_of(sec["calibration"]) : line_of(sec[p.key]),
                p.key + " = " + fmt_g(*v) + " is not allowed; need " + bound_text(p) +
-                   (p.description.empty() ? "" : " (" + p.description + ")"));
+                   (p.description.empty() ? "" : " (" + p.description + ")") +
+                   (calibrated
+                        ? "; the value comes from the calibration file '" + calibration->path + "'"
+                        : ""));
       ok = false;
       continue;
     }

@@ -119,6 +119,28 @@ TEST_F(CalibrationFileTest, OtherSizeRatioIsRefused) {
   }
 }
 
+// A calibrated value outside a parameter's bounds (a file edited by hand, or one from a fit that
+// went wrong): the error names the key, the case's `calibration:` line and the file.
+TEST_F(CalibrationFileTest, CalibratedValueOutOfBoundsNamesTheFile) {
+  std::string cal = read_text(dir_ / "cal.yaml");
+  const auto at = cal.find("    b: ");
+  ASSERT_NE(at, std::string::npos) << cal;
+  cal.replace(at, cal.find('\n', at) - at, "    b: -0.5");
+  write_text(dir_ / "cal.yaml", cal);
+  try {
+    load(case_text_);
+    FAIL() << "accepted b = -0.5 from the calibration file";
+  } catch (const ConfigError& e) {
+    const std::string issue = first_issue(e);
+    EXPECT_NE(issue.find("'diffusion.b'"), std::string::npos) << issue;
+    EXPECT_NE(issue.find("b = -0.5 is not allowed"), std::string::npos) << issue;
+    EXPECT_NE(issue.find("calibration file '" + (dir_ / "cal.yaml").string() + "'"),
+              std::string::npos)
+        << issue;
+    EXPECT_GT(e.issues().front().line, 0);
+  }
+}
+
 TEST_F(CalibrationFileTest, MissingOrForeignFileIsRefused) {
   try {
     load(replaced(case_text_, "  calibration: cal.yaml #", "  calibration: nowhere.yaml #"));
