@@ -48,11 +48,21 @@ void StagedOutput::commit() {
   if (ec)
     throw std::runtime_error("cannot create output directory " + directory_.string() + ": " +
                              ec.message());
-  // The summary moves last: its presence marks a complete set.
+  // The summary moves last: its presence marks a complete set. The previous one goes first.
+  const auto is_summary = [](const fs::path& f) {
+    return f.filename() == "summary.yaml" || f.filename() == "calibration.yaml";
+  };
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(staging_)) files.push_back(entry.path());
   std::stable_partition(files.begin(), files.end(),
-                        [](const fs::path& f) { return f.filename() != "summary.yaml"; });
+                        [&](const fs::path& f) { return !is_summary(f); });
+  for (const auto& file : files) {
+    if (!is_summary(file)) continue;
+    fs::remove(directory_ / file.filename(), ec);
+    if (ec)
+      throw std::runtime_error("cannot replace " + (directory_ / file.filename()).string() + ": " +
+                               ec.message());
+  }
   for (const auto& file : files) {
     // A folder of ours (snapshots/) replaces the previous run's whole, so that no stale
     // snapshot survives next to new ones.
