@@ -391,8 +391,14 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
       : mixture_mode ? c.mixture.start_time + c.cycles * c.mixture.window_time
                      : proto.start_time + proto.start_hold_time - proto.hold_time +
                            c.cycles * (proto.hold_time + proto.track_time);
-  const double time_at_start = sim->time();
-  const std::int64_t step_at_start = sim->step_count();
+  // Progress rates over a window of 30-60 s of wall time: `window` starts it, `next_window`
+  // (taken 30 s into it) starts the next one once it is 60 s long.
+  struct ProgressSample {
+    double wall = 0.0, time = 0.0;
+    std::int64_t step = 0;
+  };
+  ProgressSample window{0.0, sim->time(), sim->step_count()};
+  std::optional<ProgressSample> next_window;
   const double snapshot_every = c.output.snapshot_interval;
   double next_snapshot = snapshot_every > 0.0
                              ? snapshot_every * std::ceil(sim->time() / snapshot_every + 1e-9)
@@ -414,10 +420,17 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     pr.time = time;
     pr.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const double steps = static_cast<double>(sim->step_count() - step_at_start);
-    pr.steps_per_second = pr.wall_seconds > 0.0 ? steps / pr.wall_seconds : 0.0;
+    const ProgressSample now{pr.wall_seconds, time, sim->step_count()};
+    if (!next_window && now.wall - window.wall >= 30.0) next_window = now;
+    if (next_window && now.wall - window.wall >= 60.0) {
+      window = *next_window;
+      next_window = now;
+    }
+    const double span = now.wall - window.wall;
+    const double steps = static_cast<double>(now.step - window.step);
+    pr.steps_per_second = span > 0.0 ? steps / span : 0.0;
     pr.particle_steps_per_second = pr.steps_per_second * static_cast<double>(report.grains);
-    const double rate = pr.wall_seconds > 0.0 ? (time - time_at_start) / pr.wall_seconds : 0.0;
+    const double rate = span > 0.0 ? (now.time - window.time) / span : 0.0;
     pr.eta_seconds = rate > 0.0 ? std::max(0.0, planned - time) / rate : 0.0;
     options.progress(pr);
   };

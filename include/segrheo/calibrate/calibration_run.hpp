@@ -34,6 +34,9 @@ struct CalibrationProgress {
   int cycle = 0, cycles = 0;
   double time = 0.0;          // simulated, sqrt(d_S/g)
   double wall_seconds = 0.0;  // since this process started the run
+  // Rates over the last 30-60 s of wall time (since the start in the first 30 s), so that a
+  // process that was stopped for a while (SIGSTOP, a suspended batch job) shows its current
+  // speed; the ETA uses the same rate.
   double steps_per_second = 0.0;
   double particle_steps_per_second = 0.0;
   double eta_seconds = 0.0;  // estimate from the planned simulated time (holds may run longer)
