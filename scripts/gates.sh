@@ -211,7 +211,7 @@ gate_fuzz() {
 
 # --- threads (not in `all`: another full build) ---------------------------------------------
 # ThreadSanitizer on the threaded DEM run (Simulation::run's parallel region: the split list
-# build, the force arrays, the barriers, errors raised inside it). clang with LLVM's libomp and
+# build, the force arrays, the barriers and work claims, errors raised inside it). clang with LLVM's libomp and
 # its TSan tool (archer), which tells TSan about OpenMP's barriers; reports from inside libomp
 # itself (not instrumented: one on its own mutex initialisation) are left to the log, a report
 # naming segrheo code fails (TSan's own exit code is off: the tests' status is their own).
@@ -220,7 +220,7 @@ gate_threads() {
   local archer=/usr/lib/llvm-14/lib/libarcher.so
   [[ -f "$archer" ]] || die "$archer not found (libomp-14-dev)"
   local dir="$ROOT/build-tsan" log
-  BUILD_TARGET="test_dem_openmp test_dem_chute" configure_and_build "$dir" \
+  BUILD_TARGET="test_dem_openmp test_dem_chute test_dem_thread_sync" configure_and_build "$dir" \
     -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEGRHEO_SANITIZE=thread \
     -DSEGRHEO_WERROR=OFF || return 1
   log="$dir/tsan.log"
@@ -229,6 +229,7 @@ gate_threads() {
   export OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=0:exitcode=0"
   "$dir/tests/dem/test_dem_openmp" >>"$log" 2>&1 || status=1
   "$dir/tests/dem/test_dem_chute" '--gtest_filter=*BlowUp*' >>"$log" 2>&1 || status=1
+  "$dir/tests/dem/test_dem_thread_sync" >>"$log" 2>&1 || status=1
   if grep -A30 'WARNING: ThreadSanitizer' "$log" | grep -q 'segrheo::'; then
     grep -B2 -A30 'WARNING: ThreadSanitizer' "$log" >&2
     log "threads: a data race in segrheo code (full log: $log)"

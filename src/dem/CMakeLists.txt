@@ -12,6 +12,8 @@ add_library(segrheo_dem
   contact_history.cpp
   contact_forces.cpp
   force_blocks.cpp
+  spin_barrier.cpp
+  work_claims.cpp
   spatial_order.cpp
   gravity.cpp
   velocity_verlet.cpp

@@ -14,7 +14,7 @@ OverlapReport merge(const OverlapReport& a, const OverlapReport& b) {
 OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
                                       const NeighbourList& list, ContactHistory& history, double dt,
                                       bool update_history, std::size_t row_begin,
-                                      std::size_t row_end, Vec3* force, Vec3* torque) const {
+                                      std::size_t row_end, const ForceTarget& target) const {
   // Local copies: the force arrays are written through plain pointers, which could otherwise
   // alias the law's and the box's members and force the compiler to reload them every pair.
   const HookeHistory law = law_;
@@ -27,6 +27,11 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
   const int* offsets = list.offsets().data();
   const int* partners = list.partners().data();
   Vec3* shear = history.shear().data();
+  Vec3* const force = target.force;
+  Vec3* const torque = target.torque;
+  Vec3* const own_force = target.own_force;
+  Vec3* const own_torque = target.own_torque;
+  const std::size_t direct_from = target.direct_from;
 
   constexpr std::size_t kChunk = 32;
   Vec3 separation[kChunk];
@@ -76,10 +81,11 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
         const PairForce pf =
             law.evaluate(separation[c], distance2[c], radius_sum, vi - velocity[j],
                          ri * wi + rj * omega[j], m_eff, dt, update_history, shear[k]);
+        const bool direct = j >= direct_from;  // a select, not a branch
         fi += pf.force;
-        force[j] -= pf.force;
+        (direct ? force : own_force)[j] -= pf.force;
         ti -= ri * pf.n_cross_ft;
-        torque[j] -= rj * pf.n_cross_ft;
+        (direct ? torque : own_torque)[j] -= rj * pf.n_cross_ft;
         if (pf.overlap > report.deepest * radius_sum) {  // a division only for a new deepest
           report.deepest = pf.overlap / radius_sum;
           report.i = static_cast<int>(i);
@@ -88,8 +94,9 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
       }
       report.contacts += static_cast<int>(touching);
     }
-    force[i] += fi;
-    torque[i] += ti;
+    const bool direct = i >= direct_from;
+    (direct ? force : own_force)[i] += fi;
+    (direct ? torque : own_torque)[i] += ti;
   }
   return report;
 }
@@ -100,8 +107,10 @@ OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
   if (list.rows() != particles.size() || history.shear().size() != list.pairs()) {
     throw std::logic_error("ContactForces: list or history does not match the particles");
   }
+  Vec3* const force = particles.force().data();
+  Vec3* const torque = particles.torque().data();
   return add_rows(particles, box, list, history, dt, update_history, 0, particles.size(),
-                  particles.force().data(), particles.torque().data());
+                  ForceTarget{force, torque, force, torque, 0});
 }
 
 }  // namespace segrheo::dem

@@ -44,6 +44,21 @@ void ForceBlocks::plan(const NeighbourList& list, std::span<const double> radius
     const auto it = std::lower_bound(work_.begin(), work_.end(), target);
     start_[static_cast<std::size_t>(b)] = static_cast<std::size_t>(it - work_.begin());
   }
+  // Each block's reach (one past its last row or its farthest partner), and the farthest reach
+  // of the blocks before each.
+  const auto partners = list.partners();
+  direct_from_.assign(static_cast<std::size_t>(threads), 0);
+  std::size_t reach = 0;
+  for (std::size_t b = 0; b + 1 < start_.size(); ++b) {
+    direct_from_[b] = reach;
+    reach = std::max(reach, start_[b + 1]);
+    for (std::size_t i = start_[b]; i < start_[b + 1]; ++i) {
+      if (offsets[i + 1] > offsets[i]) {  // rows are sorted: the last partner is the farthest
+        const auto last = static_cast<std::size_t>(offsets[i + 1] - 1);
+        reach = std::max(reach, static_cast<std::size_t>(partners[last]) + 1);
+      }
+    }
+  }
   builds_ = list.builds();
 }
 

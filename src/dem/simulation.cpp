@@ -5,14 +5,16 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <utility>
 
 #include "segrheo/dem/blow_up_error.hpp"
 #include "segrheo/dem/spatial_order.hpp"
+#include "segrheo/dem/spin_barrier.hpp"
+#include "segrheo/dem/work_claims.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -179,9 +181,20 @@ void Simulation::threaded_run(std::int64_t steps) {
   row_buffers_.resize(static_cast<std::size_t>(requested));
   std::vector<OverlapReport> reports(static_cast<std::size_t>(requested));
   std::vector<unsigned char> moved(static_cast<std::size_t>(requested), 0);
+  // Home ranges of the per-grain work: equal numbers of mobile grains (the frozen base comes
+  // first in a chute and costs nothing to integrate); recounted after a sort.
+  std::vector<std::size_t> shares(static_cast<std::size_t>(requested) + 1, 0);
+  const auto share_out = [&] {
+    for (std::size_t t = 0; t < static_cast<std::size_t>(requested); ++t) {
+      shares[t + 1] = mobile_share(particles_.frozen(), t, shares.size() - 1).second;
+    }
+  };
+  share_out();
+  constexpr std::size_t kGrainChunk = 64;  // a few microseconds of per-grain work
+  WorkClaims claims;
+  std::optional<SpinBarrier> barrier;  // for the threads OpenMP grants
   std::exception_ptr error;
-  bool stop = false;    // written by thread 0 only, read by all after a barrier
-  bool sorted = false;  // the same
+  bool stop = false;  // written by thread 0 only, read by all after a barrier
   int used = 1;
   // Runs `what` on thread 0, turning an exception into a stop of every thread.
   const auto on_thread_zero = [&](int t, const auto& what) {
@@ -193,32 +206,61 @@ void Simulation::threaded_run(std::int64_t steps) {
       stop = true;
     }
   };
+  Vec3* const force = particles_.force().data();
+  Vec3* const torque = particles_.torque().data();
+  // The contact sums of grains [b, e) and gravity. Thread k + 1's arrays hold the grains it
+  // shares with earlier blocks, [rows(k + 1).first, direct_from(k + 1)), and zeros elsewhere.
+  const auto sum_forces = [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = 0; k < extra; ++k) {
+      Vec3* const fb = force_buffers_[k].data();
+      Vec3* const tb = torque_buffers_[k].data();
+      const int block = static_cast<int>(k) + 1;
+      const std::size_t from = std::max(b, blocks_.rows(block).first);
+      const std::size_t to = std::min(e, blocks_.direct_from(block));
+      for (std::size_t i = from; i < to; ++i) {
+        force[i] += fb[i];
+        torque[i] += tb[i];
+        fb[i] = Vec3{};
+        tb[i] = Vec3{};
+      }
+    }
+    gravity_.add(particles_, b, e);
+  };
+  // The first half of a step for grains [b, e): kick and drift, their part of the rebuild test,
+  // forces cleared (the other threads' arrays are zero already).
+  const auto first_half = [&](std::size_t b, std::size_t e, unsigned char& any_moved) {
+    integrator_.initial_integrate(particles_, b, e);
+    if (any_moved == 0 && list_.needs_rebuild(particles_.position(), b, e)) any_moved = 1;
+    particles_.clear_forces(b, e);
+  };
 #pragma omp parallel num_threads(requested)
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     const auto ut = static_cast<std::size_t>(t);
     const auto unt = static_cast<std::size_t>(nt);
-    // Rows of the list build: equal numbers. Grains to move: equal numbers of mobile ones (the
-    // frozen base comes first in a chute and costs nothing to integrate).
+    // Rows of the list build: equal numbers.
     const std::size_t row_first = n * ut / unt;
     const std::size_t row_last = n * (ut + 1) / unt;
-    auto [first, last] = mobile_share(particles_.frozen(), ut, unt);
-    Vec3* const force = particles_.force().data();
-    Vec3* const torque = particles_.torque().data();
-    Vec3* const own_force = t == 0 ? force : force_buffers_[ut - 1].data();
-    Vec3* const own_torque = t == 0 ? torque : torque_buffers_[ut - 1].data();
+    ForceTarget target{force, torque, force, torque, 0};
+    if (t > 0) {
+      target.own_force = force_buffers_[ut - 1].data();
+      target.own_torque = torque_buffers_[ut - 1].data();
+    }
     on_thread_zero(t, [&] {
+      barrier.emplace(nt);
+      if (nt != requested) {
+        shares.resize(unt + 1);  // OpenMP granted fewer threads
+        share_out();
+      }
       if (!blocks_.planned_for(list_, nt)) blocks_.plan(list_, particles_.radius(), box_, nt);
     });
 #pragma omp barrier
+    // The first half of the first step, on the home ranges.
+    moved[ut] = 0;
+    if (!stop) first_half(shares[ut], shares[ut + 1], moved[ut]);
     for (std::int64_t s = 0; s < steps && !stop; ++s) {
-      // 1, 2: half kick and drift of the own grains, their part of the rebuild test; forces
-      // cleared for thread 0's contacts (the others' arrays are zero already).
-      integrator_.initial_integrate(particles_, first, last);
-      moved[ut] = list_.needs_rebuild(particles_.position(), first, last) ? 1 : 0;
-      particles_.clear_forces(first, last);
-#pragma omp barrier
+      barrier->arrive_and_wait();
       if (t == 0) ++step_;
       bool rebuild_now = false;
       for (std::size_t b = 0; b < unt; ++b) rebuild_now = rebuild_now || moved[b] != 0;
@@ -228,64 +270,72 @@ void Simulation::threaded_run(std::int64_t steps) {
         on_thread_zero(t, [&] {
           check_finite();
           box_.wrap(particles_.position());
-          sorted = sort_due();
-          if (sorted) sort_grains();
+          if (sort_due()) {
+            sort_grains();
+            share_out();  // a sort moves the frozen grains too
+          }
           spare_list_.begin_build(particles_, box_, cells_, &list_);
         });
-#pragma omp barrier
+        barrier->arrive_and_wait();
         if (stop) break;
-        // A sort moves the frozen grains too: the shares of mobile ones are recounted.
-        if (sorted) std::tie(first, last) = mobile_share(particles_.frozen(), ut, unt);
         spare_list_.build_rows(particles_, box_, cells_, row_first, row_last, row_buffers_[ut]);
-#pragma omp barrier
+        barrier->arrive_and_wait();
         on_thread_zero(t, [&] {
           spare_list_.count_rows();
           history_.begin_carry_over(list_, spare_list_);
         });
-#pragma omp barrier
+        barrier->arrive_and_wait();
         if (stop) break;
         spare_list_.copy_rows(row_first, row_buffers_[ut]);
         history_.carry_over_rows(list_, spare_list_, row_first, row_last);
-#pragma omp barrier
+        barrier->arrive_and_wait();
         on_thread_zero(t, [&] {
           history_.end_carry_over();
           std::swap(list_, spare_list_);
           blocks_.plan(list_, particles_.radius(), box_, nt);
         });
-#pragma omp barrier
+        barrier->arrive_and_wait();
+        if (stop) break;
       }
-      // 3: the contacts of the own block of rows, then (after every thread's) the sum of the
-      // arrays and gravity for the own grains.
+      // Every claim of the last step was made before the barrier above.
+      if (t == 0) claims.reset(shares, kGrainChunk);
+      // The contacts of the own block of rows.
       const auto [row_begin, row_end] = blocks_.rows(t);
+      target.direct_from = blocks_.direct_from(t);
       reports[ut] = forces_.add_rows(particles_, box_, list_, history_, settings_.dt, true,
-                                     row_begin, row_end, own_force, own_torque);
-#pragma omp barrier
-      for (std::size_t b = 0; b + 1 < unt; ++b) {
-        Vec3* const fb = force_buffers_[b].data();
-        Vec3* const tb = torque_buffers_[b].data();
-        for (std::size_t i = first; i < last; ++i) {
-          force[i] += fb[i];
-          torque[i] += tb[i];
-          fb[i] = Vec3{};
-          tb[i] = Vec3{};
-        }
-      }
-      gravity_.add(particles_, first, last);
+                                     row_begin, row_end, target);
+      barrier->arrive_and_wait();
       OverlapReport total;
       for (std::size_t b = 0; b < unt; ++b) total = merge(total, reports[b]);
       if (t == 0) overlap_ = total;
-      // 4: the external force and the overlap check, by one thread, when there is anything to do.
+      const bool last_step = s + 1 == steps;
+      moved[ut] = 0;
+      std::size_t b = 0;
+      std::size_t e = 0;
       if (external_ || total.deepest > settings_.max_overlap_fraction) {
-#pragma omp barrier
+        // The external force and the overlap check, by one thread, need every sum first.
+        sum_forces(shares[ut], shares[ut + 1]);
+        barrier->arrive_and_wait();
         on_thread_zero(t, [&] {
           if (external_) external_(particles_, box_);
           check_overlap();
         });
-#pragma omp barrier
+        barrier->arrive_and_wait();
         if (stop) break;
+        // The second half kick, and the first half of the next step, claimed in chunks.
+        while (claims.claim(t, b, e)) {
+          integrator_.final_integrate(particles_, b, e);
+          if (!last_step) first_half(b, e, moved[ut]);
+        }
+      } else {
+        // Sums, second half kick and the first half of the next step, grain by grain: the
+        // chunks are claimed, so that a thread done early takes over the rest of another's.
+        while (claims.claim(t, b, e)) {
+          sum_forces(b, e);
+          integrator_.final_integrate(particles_, b, e);
+          if (!last_step) first_half(b, e, moved[ut]);
+        }
       }
-      // 5: the second half kick of the own grains.
-      integrator_.final_integrate(particles_, first, last);
     }
     if (t == 0) used = nt;
   }

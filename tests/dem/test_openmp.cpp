@@ -209,6 +209,27 @@ TEST(ForceBlocks, SplitTheRowsIntoContiguousBlocksOfAboutEqualWork) {
     // Each cut falls within one row of where equal shares would put it.
     for (const double w : work) EXPECT_NEAR(w, total / threads, widest_row);
     EXPECT_LT(widest_row, 0.1 * total / 7);
+    // direct_from(b) is the farthest reach (row or partner, plus one) of the blocks before b:
+    // below it a block shares grains with earlier ones, from it on it writes alone.
+    std::size_t reach = 0;
+    for (int b = 0; b < threads; ++b) {
+      EXPECT_EQ(blocks.direct_from(b), reach) << threads << " threads, block " << b;
+      const auto [first, last] = blocks.rows(b);
+      for (std::size_t i = first; i < last; ++i) {
+        reach = std::max(reach, i + 1);
+        for (auto k = static_cast<std::size_t>(list.offsets()[i]);
+             k < static_cast<std::size_t>(list.offsets()[i + 1]); ++k) {
+          reach = std::max(reach, static_cast<std::size_t>(list.partners()[k]) + 1);
+        }
+      }
+    }
+    if (threads == 2) {
+      // The shared stretch is a border layer, not the whole block (the rows are sorted in space;
+      // with more threads this scene's blocks are only a few layers thick).
+      EXPECT_GT(blocks.direct_from(1), blocks.rows(1).first);
+      EXPECT_LT(blocks.direct_from(1) - blocks.rows(1).first,
+                (blocks.rows(1).second - blocks.rows(1).first) / 2);
+    }
   }
 }
 

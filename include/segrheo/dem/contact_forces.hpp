@@ -4,10 +4,12 @@
 // them and moving grains belong to the caller and the integrator.
 //
 // Threads: Simulation::run gives each OpenMP thread one block of rows (ForceBlocks: contiguous
-// rows of about equal work) and its own force and torque arrays, summed afterwards (forces
-// on partner grains may collide). Each pair's history sits in its row, so threads never share it.
-// The result differs from one thread's only by the order of the floating-point sums (round-off);
-// a given thread count always gives the same bits.
+// rows of about equal work). A thread adds the forces on the grains that an earlier block also
+// reaches (the rows are sorted in space, so only grains near the blocks' border) into its own
+// arrays, summed afterwards, and the rest straight into the particles' arrays (ForceTarget). Each
+// pair's history sits in its row, so threads never share it. The result differs from one
+// thread's only by the order of the floating-point sums (round-off); a given thread count always
+// gives the same bits.
 //
 // The loop also reports the deepest overlap delta / (r_i + r_j) it saw, for the blow-up check.
 #pragma once
@@ -29,6 +31,17 @@ struct OverlapReport {
   int contacts = 0;  // touching pairs
 };
 
+// Where a contact loop adds its forces and torques: for grains i >= direct_from into `force` and
+// `torque` (the particles' arrays), for the others into `own_force` and `own_torque` (a thread's
+// arrays of particles.size(), which another thread's block may also reach below direct_from).
+struct ForceTarget {
+  Vec3* force = nullptr;
+  Vec3* torque = nullptr;
+  Vec3* own_force = nullptr;
+  Vec3* own_torque = nullptr;
+  std::size_t direct_from = 0;
+};
+
 // The deeper of two reports, with the contacts of both (to merge the threads' reports).
 OverlapReport merge(const OverlapReport& a, const OverlapReport& b);
 
@@ -44,12 +57,12 @@ class ContactForces {
   OverlapReport add(ParticleStore& particles, const Box& box, const NeighbourList& list,
                     ContactHistory& history, double dt, bool update_history) const;
 
-  // The same for the pairs of rows [row_begin, row_end) only, added into `force` and `torque`
-  // (arrays of particles.size()), for one thread of a threaded caller. No checks.
+  // The same for the pairs of rows [row_begin, row_end) only, added into `target`, for one
+  // thread of a threaded caller. No checks.
   OverlapReport add_rows(ParticleStore& particles, const Box& box, const NeighbourList& list,
                          ContactHistory& history, double dt, bool update_history,
-                         std::size_t row_begin, std::size_t row_end, Vec3* force,
-                         Vec3* torque) const;
+                         std::size_t row_begin, std::size_t row_end,
+                         const ForceTarget& target) const;
 
  private:
   HookeHistory law_;

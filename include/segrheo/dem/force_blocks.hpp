@@ -38,9 +38,16 @@ class ForceBlocks {
     const auto b = static_cast<std::size_t>(block);
     return {start_[b], start_[b + 1]};
   }
+  // The first grain from which on no earlier block's pairs reach: block b's contacts may share
+  // the grains [rows(b).first, direct_from(b)) with earlier blocks, and no others (a half list
+  // has partners j > i only). 0 for block 0.
+  [[nodiscard]] std::size_t direct_from(int block) const {
+    return direct_from_[static_cast<std::size_t>(block)];
+  }
 
  private:
   std::vector<std::size_t> start_{0};
+  std::vector<std::size_t> direct_from_{0};
   std::vector<double> work_;  // scratch: the work of rows 0 .. i-1
   std::int64_t builds_ = -1;
 };

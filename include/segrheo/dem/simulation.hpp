@@ -18,13 +18,17 @@
 //
 // Threads (settings.threads > 1, OpenMP): run(steps) opens one parallel region for all its
 // steps, not one per loop: on a shared machine each fork, join or barrier can cost as much as a
-// few hundred grains' forces (bench/README.md). Each thread owns a fixed range of grains for
-// 1, 2 (test), 3 (clear, gravity) and 5, and a block of rows of the half list for the contacts
-// (ForceBlocks: about equal work), which it adds into its own force and torque arrays; the
-// arrays are summed grain by grain in thread order. A step then has two barriers (after 2, after
-// the contacts), two more when it rebuilds the list (done by one thread) and two more with an
-// external force (applied by one thread). Errors found inside the region stop every thread at the
-// same step and are thrown after it, as from a serial step.
+// few hundred grains' forces (bench/README.md). The contacts: each thread takes a block of rows
+// of the half list (ForceBlocks: about equal work) and adds the forces on the grains it shares
+// with earlier blocks into its own arrays, the rest straight into the particles' (ForceTarget).
+// The per-grain work (the sums of those arrays, gravity, 5, then 1 and 2 of the next step) goes
+// in chunks (WorkClaims): each thread starts on its own range of grains and, once done, takes
+// over the rest of another's, so that a thread the machine slows down does not hold the others
+// at the next barrier; a grain's result does not depend on which thread handles it. A step then
+// has two barriers (SpinBarrier: after the contacts, after the per-grain work), four more when it
+// rebuilds the list (the binning on one thread, the rows on all) and two more with an external
+// force (applied by one thread). Errors found inside the region stop every thread at the same
+// step and are thrown after it, as from a serial step.
 //
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns
 // them and the step counter. Checkpoints (checkpoint.hpp) save everything a step depends on, so a
