@@ -11,6 +11,13 @@ OverlapReport merge(const OverlapReport& a, const OverlapReport& b) {
   return r;
 }
 
+void add_border_terms(std::span<const BorderTerm> terms, Vec3* force, Vec3* torque) {
+  for (const BorderTerm& term : terms) {
+    force[term.grain] += term.force;
+    torque[term.grain] += term.torque;
+  }
+}
+
 OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
                                       const NeighbourList& list, ContactHistory& history, double dt,
                                       bool update_history, std::size_t row_begin,
@@ -29,9 +36,8 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
   Vec3* shear = history.shear().data();
   Vec3* const force = target.force;
   Vec3* const torque = target.torque;
-  Vec3* const own_force = target.own_force;
-  Vec3* const own_torque = target.own_torque;
   const std::size_t direct_from = target.direct_from;
+  std::vector<BorderTerm>* const border = target.border;
 
   constexpr std::size_t kChunk = 32;
   Vec3 separation[kChunk];
@@ -81,11 +87,15 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
         const PairForce pf =
             law.evaluate(separation[c], distance2[c], radius_sum, vi - velocity[j],
                          ri * wi + rj * omega[j], m_eff, dt, update_history, shear[k]);
-        const bool direct = j >= direct_from;  // a select, not a branch
         fi += pf.force;
-        (direct ? force : own_force)[j] -= pf.force;
         ti -= ri * pf.n_cross_ft;
-        (direct ? torque : own_torque)[j] -= rj * pf.n_cross_ft;
+        if (j >= direct_from) [[likely]] {
+          force[j] -= pf.force;
+          torque[j] -= rj * pf.n_cross_ft;
+        } else {
+          // x - y and x + (-y) round alike: the later sum gives the serial loop's bits.
+          border->push_back(BorderTerm{j, -pf.force, -(rj * pf.n_cross_ft)});
+        }
         if (pf.overlap > report.deepest * radius_sum) {  // a division only for a new deepest
           report.deepest = pf.overlap / radius_sum;
           report.i = static_cast<int>(i);
@@ -94,9 +104,12 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
       }
       report.contacts += static_cast<int>(touching);
     }
-    const bool direct = i >= direct_from;
-    (direct ? force : own_force)[i] += fi;
-    (direct ? torque : own_torque)[i] += ti;
+    if (i >= direct_from) [[likely]] {
+      force[i] += fi;
+      torque[i] += ti;
+    } else {
+      border->push_back(BorderTerm{i, fi, ti});
+    }
   }
   return report;
 }
@@ -110,7 +123,7 @@ OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,
   Vec3* const force = particles.force().data();
   Vec3* const torque = particles.torque().data();
   return add_rows(particles, box, list, history, dt, update_history, 0, particles.size(),
-                  ForceTarget{force, torque, force, torque, 0});
+                  ForceTarget{force, torque, 0, nullptr});
 }
 
 }  // namespace segrheo::dem

@@ -36,30 +36,40 @@ void ForceBlocks::plan(const NeighbourList& list, std::span<const double> radius
     work_[i + 1] =
         work_[i] + static_cast<double>(offsets[i + 1] - offsets[i]) + kTouchingWeight * contacts;
   }
-  start_.assign(static_cast<std::size_t>(threads) + 1, rows);
-  start_[0] = 0;
-  for (int b = 1; b < threads; ++b) {
-    // The first row at which b / threads of the work is done.
-    const double target = work_[rows] * b / threads;
-    const auto it = std::lower_bound(work_.begin(), work_.end(), target);
-    start_[static_cast<std::size_t>(b)] = static_cast<std::size_t>(it - work_.begin());
-  }
-  // Each block's reach (one past its last row or its farthest partner), and the farthest reach
-  // of the blocks before each.
+  // reach_[i]: one past the farthest grain rows 0 .. i-1 touch (a row, or its last partner:
+  // rows are sorted), so that any split's direct_from is a look-up.
   const auto partners = list.partners();
-  direct_from_.assign(static_cast<std::size_t>(threads), 0);
-  std::size_t reach = 0;
-  for (std::size_t b = 0; b + 1 < start_.size(); ++b) {
-    direct_from_[b] = reach;
-    reach = std::max(reach, start_[b + 1]);
-    for (std::size_t i = start_[b]; i < start_[b + 1]; ++i) {
-      if (offsets[i + 1] > offsets[i]) {  // rows are sorted: the last partner is the farthest
-        const auto last = static_cast<std::size_t>(offsets[i + 1] - 1);
-        reach = std::max(reach, static_cast<std::size_t>(partners[last]) + 1);
-      }
+  reach_.assign(rows + 1, 0);
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::size_t reach = std::max(reach_[i], i + 1);
+    if (offsets[i + 1] > offsets[i]) {
+      const auto last = static_cast<std::size_t>(offsets[i + 1] - 1);
+      reach = std::max(reach, static_cast<std::size_t>(partners[last]) + 1);
     }
+    reach_[i + 1] = reach;
   }
+  const std::vector<double> equal(static_cast<std::size_t>(threads), 1.0);
+  split(equal);
   builds_ = list.builds();
+}
+
+void ForceBlocks::split(std::span<const double> speeds) {
+  const std::size_t rows = work_.size() - 1;
+  const std::size_t threads = speeds.size();
+  double total_speed = 0.0;
+  for (const double v : speeds) total_speed += v;
+  start_.assign(threads + 1, rows);
+  start_[0] = 0;
+  double before = 0.0;
+  for (std::size_t b = 1; b < threads; ++b) {
+    // The first row at which block b's share of the work begins.
+    before += speeds[b - 1];
+    const double target = work_[rows] * before / total_speed;
+    const auto it = std::lower_bound(work_.begin(), work_.end(), target);
+    start_[b] = std::max(start_[b - 1], static_cast<std::size_t>(it - work_.begin()));
+  }
+  direct_from_.resize(threads);
+  for (std::size_t b = 0; b < threads; ++b) direct_from_[b] = reach_[start_[b]];
 }
 
 }  // namespace segrheo::dem

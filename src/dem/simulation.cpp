@@ -1,6 +1,7 @@
 #include "segrheo/dem/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -166,20 +167,24 @@ void Simulation::serial_step() {
   integrator_.final_integrate(particles_);
 }
 
+void Simulation::split_blocks() {
+  const bool measured =
+      std::all_of(speeds_.begin(), speeds_.end(), [](double v) { return v > 0.0; });
+  if (measured) {
+    blocks_.split(speeds_);
+  } else {
+    blocks_.split(std::vector<double>(speeds_.size(), 1.0));
+  }
+}
+
 void Simulation::threaded_run(std::int64_t steps) {
 #ifdef _OPENMP
   const std::size_t n = particles_.size();
   const int requested = settings_.threads;
-  const auto extra = static_cast<std::size_t>(requested - 1);
-  force_buffers_.resize(extra);
-  torque_buffers_.resize(extra);
-  for (std::size_t b = 0; b < extra; ++b) {
-    // Zero between steps (the sum zeroes what it has read), so only a new size needs clearing.
-    if (force_buffers_[b].size() != n) force_buffers_[b].assign(n, Vec3{});
-    if (torque_buffers_[b].size() != n) torque_buffers_[b].assign(n, Vec3{});
-  }
+  border_terms_.resize(static_cast<std::size_t>(requested));
   row_buffers_.resize(static_cast<std::size_t>(requested));
   std::vector<OverlapReport> reports(static_cast<std::size_t>(requested));
+  std::vector<double> seconds(static_cast<std::size_t>(requested), 0.0);  // contact loop times
   std::vector<unsigned char> moved(static_cast<std::size_t>(requested), 0);
   // Home ranges of the per-grain work: equal numbers of mobile grains (the frozen base comes
   // first in a chute and costs nothing to integrate); recounted after a sort.
@@ -208,24 +213,6 @@ void Simulation::threaded_run(std::int64_t steps) {
   };
   Vec3* const force = particles_.force().data();
   Vec3* const torque = particles_.torque().data();
-  // The contact sums of grains [b, e) and gravity. Thread k + 1's arrays hold the grains it
-  // shares with earlier blocks, [rows(k + 1).first, direct_from(k + 1)), and zeros elsewhere.
-  const auto sum_forces = [&](std::size_t b, std::size_t e) {
-    for (std::size_t k = 0; k < extra; ++k) {
-      Vec3* const fb = force_buffers_[k].data();
-      Vec3* const tb = torque_buffers_[k].data();
-      const int block = static_cast<int>(k) + 1;
-      const std::size_t from = std::max(b, blocks_.rows(block).first);
-      const std::size_t to = std::min(e, blocks_.direct_from(block));
-      for (std::size_t i = from; i < to; ++i) {
-        force[i] += fb[i];
-        torque[i] += tb[i];
-        fb[i] = Vec3{};
-        tb[i] = Vec3{};
-      }
-    }
-    gravity_.add(particles_, b, e);
-  };
   // The first half of a step for grains [b, e): kick and drift, their part of the rebuild test,
   // forces cleared (the other threads' arrays are zero already).
   const auto first_half = [&](std::size_t b, std::size_t e, unsigned char& any_moved) {
@@ -242,11 +229,7 @@ void Simulation::threaded_run(std::int64_t steps) {
     // Rows of the list build: equal numbers.
     const std::size_t row_first = n * ut / unt;
     const std::size_t row_last = n * (ut + 1) / unt;
-    ForceTarget target{force, torque, force, torque, 0};
-    if (t > 0) {
-      target.own_force = force_buffers_[ut - 1].data();
-      target.own_torque = torque_buffers_[ut - 1].data();
-    }
+    ForceTarget target{force, torque, 0, &border_terms_[ut]};
     on_thread_zero(t, [&] {
       barrier.emplace(nt);
       if (nt != requested) {
@@ -254,6 +237,8 @@ void Simulation::threaded_run(std::int64_t steps) {
         share_out();
       }
       if (!blocks_.planned_for(list_, nt)) blocks_.plan(list_, particles_.radius(), box_, nt);
+      if (speeds_.size() != unt) speeds_.assign(unt, 0.0);  // not measured yet
+      split_blocks();
     });
 #pragma omp barrier
     // The first half of the first step, on the home ranges.
@@ -293,17 +278,44 @@ void Simulation::threaded_run(std::int64_t steps) {
           history_.end_carry_over();
           std::swap(list_, spare_list_);
           blocks_.plan(list_, particles_.radius(), box_, nt);
+          split_blocks();
         });
         barrier->arrive_and_wait();
         if (stop) break;
       }
       // Every claim of the last step was made before the barrier above.
       if (t == 0) claims.reset(shares, kGrainChunk);
-      // The contacts of the own block of rows.
+      // The contacts of the own block of rows, timed for the next split.
       const auto [row_begin, row_end] = blocks_.rows(t);
       target.direct_from = blocks_.direct_from(t);
+      border_terms_[ut].clear();
+      const auto started = std::chrono::steady_clock::now();
       reports[ut] = forces_.add_rows(particles_, box_, list_, history_, settings_.dt, true,
                                      row_begin, row_end, target);
+      seconds[ut] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      barrier->arrive_and_wait();
+      // The border terms after all direct ones, in thread order: the serial loop's order. Two
+      // threads: the second adds its own (they are in its cache).
+      if (nt == 2 ? t == 1 : t == 0) {
+        for (std::size_t b = 1; b < unt; ++b) add_border_terms(border_terms_[b], force, torque);
+      }
+      if (t == 0) {
+        // Next step's split: each thread's share of the work in proportion to its speed (work
+        // per second), smoothed over some tens of steps. The sums do not depend on the split.
+        for (std::size_t b = 0; b < unt; ++b) {
+          const auto [first, last] = blocks_.rows(static_cast<int>(b));
+          const double work = blocks_.work(first, last);
+          if (work > 0.0 && seconds[b] > 0.0) {
+            const double measured = work / seconds[b];
+            const double old = speeds_[b];
+            // A step where the thread lost its processor counts as half speed at most.
+            speeds_[b] = old > 0.0 ? 0.95 * old + 0.05 * std::clamp(measured, 0.5 * old, 2.0 * old)
+                                   : measured;
+          }
+        }
+        split_blocks();
+      }
       barrier->arrive_and_wait();
       OverlapReport total;
       for (std::size_t b = 0; b < unt; ++b) total = merge(total, reports[b]);
@@ -314,7 +326,7 @@ void Simulation::threaded_run(std::int64_t steps) {
       std::size_t e = 0;
       if (external_ || total.deepest > settings_.max_overlap_fraction) {
         // The external force and the overlap check, by one thread, need every sum first.
-        sum_forces(shares[ut], shares[ut + 1]);
+        gravity_.add(particles_, shares[ut], shares[ut + 1]);
         barrier->arrive_and_wait();
         on_thread_zero(t, [&] {
           if (external_) external_(particles_, box_);
@@ -331,7 +343,7 @@ void Simulation::threaded_run(std::int64_t steps) {
         // Sums, second half kick and the first half of the next step, grain by grain: the
         // chunks are claimed, so that a thread done early takes over the rest of another's.
         while (claims.claim(t, b, e)) {
-          sum_forces(b, e);
+          gravity_.add(particles_, b, e);
           integrator_.final_integrate(particles_, b, e);
           if (!last_step) first_half(b, e, moved[ut]);
         }

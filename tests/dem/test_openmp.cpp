@@ -1,7 +1,7 @@
 // Threaded runs (Simulation::run with threads > 1: one parallel region, the list built by all
-// threads, ForceBlocks) against serial ones: the same forces up to round-off, trajectories that
-// agree to round-off over runs with list rebuilds and an external force, the same list as a
-// serial build, and the same bits on every run with the same threads however the run is split.
+// threads, ForceBlocks split by the threads' speeds) against serial ones: the same bits as one
+// thread over runs with list rebuilds and with an external force, the same list as a serial
+// build, and the same bits on every run however the run is split into pieces.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,49 +49,44 @@ double max_difference(std::span<const Vec3> a, std::span<const Vec3> b) {
   return worst;
 }
 
-double max_norm(std::span<const Vec3> a) {
-  double worst = 0.0;
-  for (const Vec3& v : a) worst = std::max(worst, norm(v));
-  return worst;
-}
-
-TEST(OpenMP, TwoThreadsAgreeWithOneToRoundOff) {
+TEST(OpenMP, TwoAndThreeThreadsGiveTheBitsOfOne) {
 #ifndef _OPENMP
   GTEST_SKIP() << "built without OpenMP";
 #endif
+  // Every grain's force terms are added in the serial loop's order whatever the split of the rows
+  // (contact_forces.hpp), and the split follows the threads' measured speeds: the same bits
+  // however the machine runs.
   const std::string state = flowing_state();
   Simulation serial = restore(state, 1);
-  Simulation threaded = restore(state, 2);
-  ASSERT_EQ(threaded.settings().threads, 2);  // set_threads overrides the restored settings
+  Simulation two = restore(state, 2);
+  Simulation three = restore(state, 3);
+  ASSERT_EQ(two.settings().threads, 2);  // set_threads overrides the restored settings
   serial.step();
-  threaded.step();
+  two.step();
+  three.step();
   EXPECT_GT(serial.last_overlap().contacts, 150);
-  EXPECT_EQ(serial.last_overlap().contacts, threaded.last_overlap().contacts);
+  EXPECT_EQ(serial.last_overlap().contacts, two.last_overlap().contacts);
   EXPECT_EQ(serial.threads_used(), 1);
-  EXPECT_EQ(threaded.threads_used(), 2);
-  const double force_error =
-      max_difference(serial.particles().force(), threaded.particles().force()) /
-      max_norm(serial.particles().force());
-  const double torque_error =
-      max_difference(serial.particles().torque(), threaded.particles().torque()) /
-      max_norm(serial.particles().torque());
+  EXPECT_EQ(two.threads_used(), 2);
+  EXPECT_EQ(max_difference(serial.particles().force(), two.particles().force()), 0.0);
+  EXPECT_EQ(max_difference(serial.particles().torque(), two.particles().torque()), 0.0);
   const std::int64_t builds = serial.neighbours().builds();
-  serial.run(999);
-  threaded.run(999);
-  EXPECT_GT(serial.neighbours().builds(), builds);  // the comparison spans list rebuilds
-  EXPECT_EQ(threaded.neighbours().builds(), serial.neighbours().builds());
-  const double position_error =
-      max_difference(serial.particles().position(), threaded.particles().position());
-  const double velocity_error =
-      max_difference(serial.particles().velocity(), threaded.particles().velocity());
-  std::printf(
-      "1 vs 2 threads: force %.1e, torque %.1e (relative, one step); after 1000 steps "
-      "position %.1e, velocity %.1e\n",
-      force_error, torque_error, position_error, velocity_error);
-  EXPECT_LT(force_error, 1e-13);
-  EXPECT_LT(torque_error, 1e-13);
-  EXPECT_LT(position_error, 1e-12);
-  EXPECT_LT(velocity_error, 1e-9);
+  serial.run(1999);
+  two.run(1999);
+  three.run(1999);
+  EXPECT_GT(serial.neighbours().builds(), builds + 1);  // the comparison spans list rebuilds
+  for (const Simulation* threaded : {&two, &three}) {
+    EXPECT_EQ(threaded->neighbours().builds(), serial.neighbours().builds());
+    EXPECT_EQ(max_difference(serial.particles().position(), threaded->particles().position()), 0.0);
+    EXPECT_EQ(max_difference(serial.particles().velocity(), threaded->particles().velocity()), 0.0);
+    EXPECT_EQ(max_difference(serial.particles().angular_velocity(),
+                             threaded->particles().angular_velocity()),
+              0.0);
+    EXPECT_EQ(max_difference(serial.particles().force(), threaded->particles().force()), 0.0);
+    EXPECT_EQ(max_difference(serial.history().shear(), threaded->history().shear()), 0.0);
+  }
+  std::printf("1 vs 2 and 3 threads over 2000 steps, %lld list builds: the same bits\n",
+              static_cast<long long>(serial.neighbours().builds() - builds));
 }
 
 TEST(OpenMP, AGivenThreadCountIsDeterministic) {
@@ -170,8 +165,8 @@ TEST(OpenMP, AnExternalForceActsAsOnOneThread) {
   const double unpulled = free_run.particles().velocity()[100].x;
   // 3 m_S g for 0.03 time units would take 0.09 off u_x of a free grain; its contacts take part.
   EXPECT_LT(pulled, unpulled - 0.02);
-  EXPECT_LT(max_difference(serial.particles().position(), threaded.particles().position()), 1e-12);
-  EXPECT_LT(max_difference(serial.particles().velocity(), threaded.particles().velocity()), 1e-9);
+  EXPECT_EQ(max_difference(serial.particles().position(), threaded.particles().position()), 0.0);
+  EXPECT_EQ(max_difference(serial.particles().velocity(), threaded.particles().velocity()), 0.0);
 }
 
 TEST(ForceBlocks, SplitTheRowsIntoContiguousBlocksOfAboutEqualWork) {
@@ -224,6 +219,24 @@ TEST(ForceBlocks, SplitTheRowsIntoContiguousBlocksOfAboutEqualWork) {
       }
     }
     if (threads == 2) {
+      // Speeds move the border: a thread three times as fast gets three quarters of the work,
+      // and direct_from follows.
+      ForceBlocks moved = blocks;
+      moved.split(std::vector<double>{1.0, 3.0});
+      const auto [first, last] = moved.rows(0);
+      EXPECT_EQ(first, 0u);
+      EXPECT_EQ(moved.rows(1).first, last);
+      EXPECT_EQ(moved.rows(1).second, list.rows());
+      EXPECT_NEAR(moved.work(first, last), 0.25 * total, widest_row);
+      std::size_t moved_reach = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        moved_reach = std::max(moved_reach, i + 1);
+        if (list.offsets()[i + 1] > list.offsets()[i]) {
+          const auto k = static_cast<std::size_t>(list.offsets()[i + 1] - 1);
+          moved_reach = std::max(moved_reach, static_cast<std::size_t>(list.partners()[k]) + 1);
+        }
+      }
+      EXPECT_EQ(moved.direct_from(1), moved_reach);
       // The shared stretch is a border layer, not the whole block (the rows are sorted in space;
       // with more threads this scene's blocks are only a few layers thick).
       EXPECT_GT(blocks.direct_from(1), blocks.rows(1).first);
@@ -235,7 +248,7 @@ TEST(ForceBlocks, SplitTheRowsIntoContiguousBlocksOfAboutEqualWork) {
 
 TEST(ForceBlocks, ARestoredListIsSplitAsTheBuiltOne) {
   // A checkpoint does not carry the touching counts; the plan recounts them from the reference
-  // positions and must find what the build found, or a resumed run would sum in another order.
+  // positions and must find what the build found (the work estimate the split starts from).
   const std::string state = flowing_state();
   Simulation built = restore(state, 1);
   const std::int64_t restored_builds = built.neighbours().builds();

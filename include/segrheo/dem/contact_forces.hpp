@@ -4,12 +4,12 @@
 // them and moving grains belong to the caller and the integrator.
 //
 // Threads: Simulation::run gives each OpenMP thread one block of rows (ForceBlocks: contiguous
-// rows of about equal work). A thread adds the forces on the grains that an earlier block also
-// reaches (the rows are sorted in space, so only grains near the blocks' border) into its own
-// arrays, summed afterwards, and the rest straight into the particles' arrays (ForceTarget). Each
-// pair's history sits in its row, so threads never share it. The result differs from one
-// thread's only by the order of the floating-point sums (round-off); a given thread count always
-// gives the same bits.
+// rows). A thread adds the forces on grains no earlier block reaches straight into the particles'
+// arrays; those on the others (the rows are sorted in space, so only grains near the block's
+// lower border) it lists in row order (ForceTarget), and the lists are added after every thread's
+// loop, in thread order. Each grain then gets its terms in the order one thread adds them, row by
+// row, so a threaded run gives the same bits as a serial one, wherever the blocks' borders are.
+// Each pair's history sits in its row, so threads never share it.
 //
 // The loop also reports the deepest overlap delta / (r_i + r_j) it saw, for the blow-up check.
 #pragma once
@@ -31,16 +31,25 @@ struct OverlapReport {
   int contacts = 0;  // touching pairs
 };
 
+// A term of a grain's force and torque, kept to be added later (ForceTarget).
+struct BorderTerm {
+  std::size_t grain = 0;
+  Vec3 force;
+  Vec3 torque;
+};
+
 // Where a contact loop adds its forces and torques: for grains i >= direct_from into `force` and
-// `torque` (the particles' arrays), for the others into `own_force` and `own_torque` (a thread's
-// arrays of particles.size(), which another thread's block may also reach below direct_from).
+// `torque` (the particles' arrays); the terms for the others are appended to `border`, in the
+// order a serial loop would add them (needed only when direct_from > 0).
 struct ForceTarget {
   Vec3* force = nullptr;
   Vec3* torque = nullptr;
-  Vec3* own_force = nullptr;
-  Vec3* own_torque = nullptr;
   std::size_t direct_from = 0;
+  std::vector<BorderTerm>* border = nullptr;
 };
+
+// Adds the listed terms to the particles' forces and torques, in order.
+void add_border_terms(std::span<const BorderTerm> terms, Vec3* force, Vec3* torque);
 
 // The deeper of two reports, with the contacts of both (to merge the threads' reports).
 OverlapReport merge(const OverlapReport& a, const OverlapReport& b);

@@ -19,21 +19,22 @@
 // Threads (settings.threads > 1, OpenMP): run(steps) opens one parallel region for all its
 // steps, not one per loop: on a shared machine each fork, join or barrier can cost as much as a
 // few hundred grains' forces (bench/README.md). The contacts: each thread takes a block of rows
-// of the half list (ForceBlocks: about equal work) and adds the forces on the grains it shares
-// with earlier blocks into its own arrays, the rest straight into the particles' (ForceTarget).
-// The per-grain work (the sums of those arrays, gravity, 5, then 1 and 2 of the next step) goes
-// in chunks (WorkClaims): each thread starts on its own range of grains and, once done, takes
-// over the rest of another's, so that a thread the machine slows down does not hold the others
-// at the next barrier; a grain's result does not depend on which thread handles it. A step then
-// has two barriers (SpinBarrier: after the contacts, after the per-grain work), four more when it
-// rebuilds the list (the binning on one thread, the rows on all) and two more with an external
-// force (applied by one thread). Errors found inside the region stop every thread at the same
-// step and are thrown after it, as from a serial step.
+// of the half list (ForceBlocks), adds the forces on grains no earlier block reaches straight
+// into the particles' arrays and lists the others (a border layer), added after every thread's
+// loop in thread order, so every grain gets its terms in the serial loop's order (ForceTarget):
+// any number of threads gives the bits of one. The borders between the blocks therefore need not
+// be fixed: after each step they move by the threads' measured speeds (work per second, smoothed),
+// since the two cores of a shared machine often run at different speeds for seconds. The
+// per-grain work (gravity, 5, then 1 and 2 of the next step) goes in chunks (WorkClaims): each
+// thread starts on its own range of grains and, once done, takes over the rest of another's. A
+// step has three barriers (SpinBarrier: after the contacts, after the border terms, after the
+// per-grain work), four more when it rebuilds the list (the binning on one thread, the rows on
+// all) and two more with an external force (applied by one thread). Errors found inside the
+// region stop every thread at the same step and are thrown after it, as from a serial step.
 //
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns
 // them and the step counter. Checkpoints (checkpoint.hpp) save everything a step depends on, so a
-// resumed run continues bit for bit on the same number of threads (the force loop carries no
-// state of its own from step to step); on another number, to round-off.
+// resumed run continues bit for bit, on any number of threads.
 #pragma once
 
 #include <cstdint>
@@ -121,6 +122,7 @@ class Simulation {
 
   void serial_step();
   void threaded_run(std::int64_t steps);
+  void split_blocks();  // by speeds_ once every thread's is measured, else equal work
   void rebuild();
   [[nodiscard]] bool sort_due() const;
   void sort_grains();
@@ -142,9 +144,11 @@ class Simulation {
   std::int64_t step_ = 0;
   int threads_used_ = 1;
   ForceBlocks blocks_;  // the threads' rows of the list, replanned at every build
-  // Contact forces and torques of threads 1..T-1 in a threaded run; zero between steps.
-  std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
-  std::vector<std::vector<int>> row_buffers_;  // each thread's rows of a list build
+  // Each thread's contact speed (estimated work per second, 0 until measured), for the split of
+  // the rows; the split does not change the results, so this is not saved in checkpoints.
+  std::vector<double> speeds_;
+  std::vector<std::vector<BorderTerm>> border_terms_;  // each thread's (contact_forces.hpp)
+  std::vector<std::vector<int>> row_buffers_;          // each thread's rows of a list build
 };
 
 }  // namespace segrheo::dem
