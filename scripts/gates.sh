@@ -211,10 +211,11 @@ gate_fuzz() {
 
 # --- threads (not in `all`: another full build) ---------------------------------------------
 # ThreadSanitizer on the threaded DEM run (Simulation::run's parallel region: the split list
-# build, the force arrays, the barriers and work claims, errors raised inside it). clang with LLVM's libomp and
-# its TSan tool (archer), which tells TSan about OpenMP's barriers; reports from inside libomp
-# itself (not instrumented: one on its own mutex initialisation) are left to the log, a report
-# naming segrheo code fails (TSan's own exit code is off: the tests' status is their own).
+# build, the force arrays and border terms, the barriers and work claims, errors raised inside
+# it) and on SpinBarrier and WorkClaims alone. clang with LLVM's libomp and its TSan tool
+# (archer), which tells TSan about OpenMP's own barriers; reports from inside libomp itself (not
+# instrumented: one on its own mutex initialisation) are left to the log, a race with an access in
+# segrheo code fails (TSan's own exit code is off: the tests' status is their own).
 gate_threads() {
   have clang++-14 || die "clang++-14 not found (scripts/setup.sh --dev)"
   local archer=/usr/lib/llvm-14/lib/libarcher.so
@@ -230,7 +231,12 @@ gate_threads() {
   "$dir/tests/dem/test_dem_openmp" >>"$log" 2>&1 || status=1
   "$dir/tests/dem/test_dem_chute" '--gtest_filter=*BlowUp*' >>"$log" 2>&1 || status=1
   "$dir/tests/dem/test_dem_thread_sync" >>"$log" 2>&1 || status=1
-  if grep -A30 'WARNING: ThreadSanitizer' "$log" | grep -q 'segrheo::'; then
+  # A race is ours when one of its two accesses happens in segrheo code: the first frame of the
+  # access's stack outside the standard library (std::, __gnu_cxx::) is a segrheo one. libomp's
+  # own mutex report has segrheo frames only further down (the region that starts the team).
+  if awk '/^ +(Previous )?([Aa]tomic )?([Rr]ead|[Ww]rite) of size/ { look = 1; next }
+          look && /^ +#[0-9]+ / { if ($0 ~ /segrheo::/) ours = 1; else if ($0 ~ /(std|__gnu_cxx)::/) next; look = 0 }
+          END { exit ours ? 0 : 1 }' "$log"; then
     grep -B2 -A30 'WARNING: ThreadSanitizer' "$log" >&2
     log "threads: a data race in segrheo code (full log: $log)"
     return 1
