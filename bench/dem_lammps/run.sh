@@ -9,8 +9,9 @@
 #      LAMMPS (lmp, in.chute) then runs the same STEPS steps from that state REPS times on 1 and 2
 #      MPI ranks, and its "Loop time" gives the seconds.
 # Medians of the repetitions are reported. segrheo is timed under three OpenMP wait policies
-# (how idle threads wait at a barrier): libgomp's default (spin a while, then sleep), PASSIVE
-# (sleep at once) and ACTIVE (spin); the column omp_wait_policy says which. With the default policy
+# (how idle threads wait at a barrier; the engine's SpinBarrier follows OMP_WAIT_POLICY as
+# libgomp does): the default (spin about 1 ms, then sleep), PASSIVE (sleep at once) and ACTIVE
+# (spin); the column omp_wait_policy says which. With the default policy
 # it is also timed on grains shuffled in memory before the warm-up (bench_dem_throughput
 # --scramble 1), as a long sheared run leaves them, once with the engine's spatial sort
 # (order scrambled_sorted: sort_every 10, the default) and once without (scrambled_unsorted:
@@ -96,7 +97,7 @@ done
   echo "#   mu 0.5, gamma_n 51.43 (e_n 0.88), gamma_t gamma_n/2, skin 0.2; warm-up $WARMUP time units by segrheo,"
   echo "#   then both codes run $STEPS steps from the same state; particles include the frozen base"
   echo "# seconds: median of $REPS repetitions (LAMMPS: its Loop time), 1 and 2 threads taking turns"
-  echo "# omp_wait_policy: segrheo's OMP_WAIT_POLICY (default: unset, libgomp spins a while, then sleeps)"
+  echo "# omp_wait_policy: segrheo's OMP_WAIT_POLICY (default: unset, its barrier spins about 1 ms, then sleeps)"
   echo "# command: bench/dem_lammps/run.sh --steps $STEPS --reps $REPS --warmup $WARMUP"
   echo "# date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
   echo "# source: $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (uncommitted changes may apply)"
