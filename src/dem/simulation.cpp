@@ -1,6 +1,7 @@
 #include "segrheo/dem/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -197,7 +198,9 @@ void Simulation::threaded_run(std::int64_t steps) {
   share_out();
   constexpr std::size_t kGrainChunk = 64;  // a few microseconds of per-grain work
   WorkClaims claims;
-  std::optional<SpinBarrier> barrier;  // for the threads OpenMP grants
+  std::vector<std::size_t> homes(static_cast<std::size_t>(requested) + 1, n);
+  std::atomic<std::int64_t> border_added{-1};  // the last step whose border terms are added
+  std::optional<SpinBarrier> barrier;          // for the threads OpenMP grants
   std::exception_ptr error;
   bool stop = false;  // written by thread 0 only, read by all after a barrier
   int used = 1;
@@ -213,6 +216,22 @@ void Simulation::threaded_run(std::int64_t steps) {
   };
   Vec3* const force = particles_.force().data();
   Vec3* const torque = particles_.torque().data();
+  // The next step's split: each thread's share of the work in proportion to its speed (work per
+  // second of its contact loop), smoothed over some tens of steps. The sums do not depend on it.
+  const auto update_split = [&](std::size_t threads, const std::vector<double>& loop_seconds) {
+    for (std::size_t k = 0; k < threads; ++k) {
+      const auto [first, last] = blocks_.rows(static_cast<int>(k));
+      const double work = blocks_.work(first, last);
+      if (work > 0.0 && loop_seconds[k] > 0.0) {
+        const double measured = work / loop_seconds[k];
+        const double old = speeds_[k];
+        // A step where the thread lost its processor counts as half speed at most.
+        speeds_[k] =
+            old > 0.0 ? 0.95 * old + 0.05 * std::clamp(measured, 0.5 * old, 2.0 * old) : measured;
+      }
+    }
+    split_blocks();
+  };
   // The first half of a step for grains [b, e): kick and drift, their part of the rebuild test,
   // forces cleared (the other threads' arrays are zero already).
   const auto first_half = [&](std::size_t b, std::size_t e, unsigned char& any_moved) {
@@ -234,6 +253,7 @@ void Simulation::threaded_run(std::int64_t steps) {
       barrier.emplace(nt);
       if (nt != requested) {
         shares.resize(unt + 1);  // OpenMP granted fewer threads
+        homes.resize(unt + 1);
         share_out();
       }
       if (!blocks_.planned_for(list_, nt)) blocks_.plan(list_, particles_.radius(), box_, nt);
@@ -283,8 +303,14 @@ void Simulation::threaded_run(std::int64_t steps) {
         barrier->arrive_and_wait();
         if (stop) break;
       }
-      // Every claim of the last step was made before the barrier above.
-      if (t == 0) claims.reset(shares, kGrainChunk);
+      // Every claim of the last step was made before the barrier above. Each thread's home range
+      // for the per-grain work is its block of rows: the grains whose contacts it has just
+      // computed (in its cache), and on two threads the border grains in the second's range.
+      if (t == 0) {
+        for (int k = 0; k < nt; ++k) homes[static_cast<std::size_t>(k)] = blocks_.rows(k).first;
+        homes[unt] = n;
+        claims.reset(homes, kGrainChunk);
+      }
       // The contacts of the own block of rows, timed for the next split.
       const auto [row_begin, row_end] = blocks_.rows(t);
       target.direct_from = blocks_.direct_from(t);
@@ -295,36 +321,42 @@ void Simulation::threaded_run(std::int64_t steps) {
       seconds[ut] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       barrier->arrive_and_wait();
-      // The border terms after all direct ones, in thread order: the serial loop's order. Two
-      // threads: the second adds its own (they are in its cache).
-      if (nt == 2 ? t == 1 : t == 0) {
-        for (std::size_t b = 1; b < unt; ++b) add_border_terms(border_terms_[b], force, torque);
-      }
-      if (t == 0) {
-        // Next step's split: each thread's share of the work in proportion to its speed (work
-        // per second), smoothed over some tens of steps. The sums do not depend on the split.
-        for (std::size_t b = 0; b < unt; ++b) {
-          const auto [first, last] = blocks_.rows(static_cast<int>(b));
-          const double work = blocks_.work(first, last);
-          if (work > 0.0 && seconds[b] > 0.0) {
-            const double measured = work / seconds[b];
-            const double old = speeds_[b];
-            // A step where the thread lost its processor counts as half speed at most.
-            speeds_[b] = old > 0.0 ? 0.95 * old + 0.05 * std::clamp(measured, 0.5 * old, 2.0 * old)
-                                   : measured;
-          }
-        }
-        split_blocks();
-      }
-      barrier->arrive_and_wait();
       OverlapReport total;
       for (std::size_t b = 0; b < unt; ++b) total = merge(total, reports[b]);
       if (t == 0) overlap_ = total;
       const bool last_step = s + 1 == steps;
+      const bool check_all = external_ || total.deepest > settings_.max_overlap_fraction;
       moved[ut] = 0;
       std::size_t b = 0;
       std::size_t e = 0;
-      if (external_ || total.deepest > settings_.max_overlap_fraction) {
+      int owner = 0;
+      // The border terms go after all direct ones, in thread order: the serial loop's order.
+      if (nt == 2 && !check_all) {
+        // Two threads, no whole-state step in between: the second adds its own terms (they are
+        // in its cache) and marks them added; the first updates the split meanwhile and takes
+        // chunks of the second's grains (where the border grains are) only after the mark.
+        if (t == 1) {
+          add_border_terms(border_terms_[1], force, torque);
+          border_added.store(s, std::memory_order_release);
+        } else {
+          update_split(unt, seconds);
+        }
+        while (claims.claim(t, b, e, owner)) {
+          if (owner != t && t == 0) {
+            while (border_added.load(std::memory_order_acquire) != s) spin_pause();
+          }
+          gravity_.add(particles_, b, e);
+          integrator_.final_integrate(particles_, b, e);
+          if (!last_step) first_half(b, e, moved[ut]);
+        }
+        continue;
+      }
+      if (t == 0) {
+        for (std::size_t k = 1; k < unt; ++k) add_border_terms(border_terms_[k], force, torque);
+        update_split(unt, seconds);
+      }
+      barrier->arrive_and_wait();
+      if (check_all) {
         // The external force and the overlap check, by one thread, need every sum first.
         gravity_.add(particles_, shares[ut], shares[ut + 1]);
         barrier->arrive_and_wait();

@@ -10,12 +10,6 @@
 namespace segrheo::dem {
 namespace {
 
-void pause_briefly() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();  // tells the core (and a hypervisor) that this is a spin loop
-#endif
-}
-
 // OMP_WAIT_POLICY, upper-cased ("" when unset).
 std::string wait_policy() {
   const char* value = std::getenv("OMP_WAIT_POLICY");
@@ -58,7 +52,7 @@ void SpinBarrier::arrive_and_wait() {
   }
   for (std::int64_t spins = 0; spins < spins_before_sleep_; ++spins) {
     if (generation_.load(std::memory_order_acquire) != generation) return;
-    pause_briefly();
+    spin_pause();
   }
   // wait() returns when the value differs from `generation` (it may also wake spuriously).
   while (generation_.load(std::memory_order_acquire) == generation) {

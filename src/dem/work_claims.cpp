@@ -68,16 +68,18 @@ bool WorkClaims::claim_back(Range& range, std::size_t& begin, std::size_t& end) 
   }
 }
 
-bool WorkClaims::claim(int thread, std::size_t& begin, std::size_t& end) {
+bool WorkClaims::claim(int thread, std::size_t& begin, std::size_t& end, int& owner) {
   if (thread < 0 || thread >= threads_) {
     throw std::out_of_range("WorkClaims::claim: thread " + std::to_string(thread) + " of " +
                             std::to_string(threads_));
   }
+  owner = thread;
   if (claim_front(ranges_[static_cast<std::size_t>(thread)], begin, end)) return true;
   // Then the others, nearest first: t + 1, t - 1, t + 2, ... (modulo the number of threads).
   for (int distance = 1; distance < threads_; ++distance) {
     for (const int sign : {1, -1}) {
       const int other = ((thread + sign * distance) % threads_ + threads_) % threads_;
+      owner = other;
       if (claim_back(ranges_[static_cast<std::size_t>(other)], begin, end)) return true;
       if (2 * distance == threads_) break;  // t + d and t - d are the same thread
     }

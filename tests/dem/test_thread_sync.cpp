@@ -42,6 +42,17 @@ TEST(WorkClaims, OneThreadTakesItsOwnRangeFrontFirstThenTheOthersFromTheBack) {
   EXPECT_EQ(chunks, expected);
   std::size_t b = 0, e = 0;
   EXPECT_FALSE(claims.claim(0, b, e));
+  // Each chunk names the range it came from.
+  claims.reset(starts, 4);
+  int owner = -1;
+  ASSERT_TRUE(claims.claim(0, b, e, owner));
+  EXPECT_EQ(owner, 0);
+  for (int k = 0; k < 2; ++k) ASSERT_TRUE(claims.claim(0, b, e, owner));
+  EXPECT_EQ(b, 8u);  // the last of its own: [8, 10)
+  ASSERT_TRUE(claims.claim(0, b, e, owner));
+  EXPECT_EQ(owner, 1);
+  EXPECT_EQ(b, 21u);  // thread 1's, from the back
+  EXPECT_EQ(e, 25u);
   // A reset hands everything out again.
   claims.reset(starts, 100);
   EXPECT_EQ(claim_all(claims, 0),

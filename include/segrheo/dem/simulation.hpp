@@ -26,10 +26,12 @@
 // be fixed: after each step they move by the threads' measured speeds (work per second, smoothed),
 // since the two cores of a shared machine often run at different speeds for seconds. The
 // per-grain work (gravity, 5, then 1 and 2 of the next step) goes in chunks (WorkClaims): each
-// thread starts on its own range of grains and, once done, takes over the rest of another's. A
-// step has three barriers (SpinBarrier: after the contacts, after the border terms, after the
-// per-grain work), four more when it rebuilds the list (the binning on one thread, the rows on
-// all) and two more with an external force (applied by one thread). Errors found inside the
+// thread starts on its own block's grains and, once done, takes over the rest of another's. A
+// step has two barriers (SpinBarrier: after the contacts, after the per-grain work) on two
+// threads, where the second adds its border terms while the first goes on with its own grains;
+// three on more threads (one more after the border terms); four more when it rebuilds the list
+// (the binning on one thread, the rows on all) and two more with an external force (applied by
+// one thread). Errors found inside the
 // region stop every thread at the same step and are thrown after it, as from a serial step.
 //
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns

@@ -15,6 +15,14 @@
 
 namespace segrheo::dem {
 
+// One pause of a spin loop: x86's PAUSE, which tells the core (and a hypervisor) that the thread
+// is waiting; nothing on other processors.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
 class SpinBarrier {
  public:
   // threads >= 1 take part; each calls arrive_and_wait() the same number of times.

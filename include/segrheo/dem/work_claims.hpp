@@ -23,8 +23,13 @@ class WorkClaims {
   // on one thread, with a barrier between it and any claim.
   void reset(std::span<const std::size_t> starts, std::size_t chunk);
 
-  // The next chunk [begin, end) for `thread`; false once every grain is claimed. Thread-safe.
-  bool claim(int thread, std::size_t& begin, std::size_t& end);
+  // The next chunk [begin, end) for `thread`, from the home range of thread `owner`; false once
+  // every grain is claimed. Thread-safe.
+  bool claim(int thread, std::size_t& begin, std::size_t& end, int& owner);
+  bool claim(int thread, std::size_t& begin, std::size_t& end) {
+    int owner = 0;
+    return claim(thread, begin, end, owner);
+  }
 
   [[nodiscard]] int threads() const { return threads_; }
 
