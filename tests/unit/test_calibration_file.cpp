@@ -17,23 +17,15 @@
 #include "segrheo/calibrate/cycle_record_io.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace segrheo {
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using testing::read_text;
+using testing::write_text;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

@@ -26,18 +26,14 @@
 #include "segrheo/calibrate/lammps_case_export.hpp"
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/depth_profiles.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace segrheo {
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

@@ -13,24 +13,15 @@
 #include <string>
 
 #include "segrheo/io/staged_output.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace segrheo {
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using testing::read_text;
+using testing::write_text;
 
 class StagedOutputTest : public ::testing::Test {
  protected:
