@@ -187,12 +187,14 @@ void Simulation::threaded_run(std::int64_t steps) {
   std::vector<OverlapReport> reports(static_cast<std::size_t>(requested));
   std::vector<double> seconds(static_cast<std::size_t>(requested), 0.0);  // contact loop times
   std::vector<unsigned char> moved(static_cast<std::size_t>(requested), 0);
-  // Home ranges of the per-grain work: equal numbers of mobile grains (the frozen base comes
-  // first in a chute and costs nothing to integrate); recounted after a sort.
+  // Fixed shares of the per-grain work where it is not claimed (the first half of a run's first
+  // step, gravity before an external force): equal numbers of mobile grains (the frozen base
+  // comes first in a chute and costs nothing to integrate); recounted after a sort.
   std::vector<std::size_t> shares(static_cast<std::size_t>(requested) + 1, 0);
   const auto share_out = [&] {
-    for (std::size_t t = 0; t < static_cast<std::size_t>(requested); ++t) {
-      shares[t + 1] = mobile_share(particles_.frozen(), t, shares.size() - 1).second;
+    const std::size_t threads = shares.size() - 1;
+    for (std::size_t t = 0; t < threads; ++t) {
+      shares[t + 1] = mobile_share(particles_.frozen(), t, threads).second;
     }
   };
   share_out();
@@ -233,7 +235,7 @@ void Simulation::threaded_run(std::int64_t steps) {
     split_blocks();
   };
   // The first half of a step for grains [b, e): kick and drift, their part of the rebuild test,
-  // forces cleared (the other threads' arrays are zero already).
+  // forces cleared.
   const auto first_half = [&](std::size_t b, std::size_t e, unsigned char& any_moved) {
     integrator_.initial_integrate(particles_, b, e);
     if (any_moved == 0 && list_.needs_rebuild(particles_.position(), b, e)) any_moved = 1;
