@@ -17,6 +17,7 @@ add_library(segrheo_dem
   spatial_order.cpp
   gravity.cpp
   velocity_verlet.cpp
+  step_seam.cpp
   blow_up_error.cpp
   simulation.cpp
   checkpoint.cpp

@@ -16,6 +16,7 @@
 #include "segrheo/dem/blow_up_error.hpp"
 #include "segrheo/dem/spatial_order.hpp"
 #include "segrheo/dem/spin_barrier.hpp"
+#include "segrheo/dem/step_seam.hpp"
 #include "segrheo/dem/work_claims.hpp"
 
 #ifdef _OPENMP
@@ -157,15 +158,33 @@ void Simulation::check_finite() const {
   }
 }
 
-void Simulation::serial_step() {
+void Simulation::serial_run(std::int64_t steps) {
+  // The first half of the first step; the rest of each step and the first half of the next one
+  // go in one pass (step_seam.hpp) unless the step needs every sum first.
   integrator_.initial_integrate(particles_);
-  ++step_;
-  if (list_.needs_rebuild(particles_.position())) {
-    check_finite();
-    rebuild();
+  bool moved = list_.needs_rebuild(particles_.position());
+  particles_.clear_forces();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    ++step_;
+    if (moved) {
+      check_finite();
+      rebuild();
+    }
+    overlap_ = forces_.add(particles_, box_, list_, history_, settings_.dt, true);
+    const bool last_step = s + 1 == steps;
+    if (last_step || external_ || overlap_.deepest > settings_.max_overlap_fraction) {
+      gravity_.add(particles_);
+      if (external_) external_(particles_, box_);
+      check_overlap();
+      integrator_.final_integrate(particles_);
+      if (last_step) break;
+      integrator_.initial_integrate(particles_);
+      moved = list_.needs_rebuild(particles_.position());
+      particles_.clear_forces();
+    } else {
+      moved = close_and_open_step(particles_, 0, particles_.size(), gravity_, integrator_, list_);
+    }
   }
-  compute_forces(true);
-  integrator_.final_integrate(particles_);
 }
 
 void Simulation::split_blocks() {
@@ -240,6 +259,17 @@ void Simulation::threaded_run(std::int64_t steps) {
     integrator_.initial_integrate(particles_, b, e);
     if (any_moved == 0 && list_.needs_rebuild(particles_.position(), b, e)) any_moved = 1;
     particles_.clear_forces(b, e);
+  };
+  // Gravity and the second half kick for grains [b, e), and unless it is the run's last step the
+  // first half of the next one, in one pass (step_seam.hpp).
+  const auto close_step = [&](std::size_t b, std::size_t e, bool last_step,
+                              unsigned char& any_moved) {
+    if (last_step) {
+      gravity_.add(particles_, b, e);
+      integrator_.final_integrate(particles_, b, e);
+    } else if (close_and_open_step(particles_, b, e, gravity_, integrator_, list_)) {
+      any_moved = 1;
+    }
   };
 #pragma omp parallel num_threads(requested)
   {
@@ -347,9 +377,7 @@ void Simulation::threaded_run(std::int64_t steps) {
           if (owner != t && t == 0) {
             while (border_added.load(std::memory_order_acquire) != s) spin_pause();
           }
-          gravity_.add(particles_, b, e);
-          integrator_.final_integrate(particles_, b, e);
-          if (!last_step) first_half(b, e, moved[ut]);
+          close_step(b, e, last_step, moved[ut]);
         }
         continue;
       }
@@ -376,11 +404,7 @@ void Simulation::threaded_run(std::int64_t steps) {
       } else {
         // Sums, second half kick and the first half of the next step, grain by grain: the
         // chunks are claimed, so that a thread done early takes over the rest of another's.
-        while (claims.claim(t, b, e)) {
-          gravity_.add(particles_, b, e);
-          integrator_.final_integrate(particles_, b, e);
-          if (!last_step) first_half(b, e, moved[ut]);
-        }
+        while (claims.claim(t, b, e)) close_step(b, e, last_step, moved[ut]);
       }
     }
     if (t == 0) used = nt;
@@ -388,7 +412,7 @@ void Simulation::threaded_run(std::int64_t steps) {
   threads_used_ = used;
   if (error) std::rethrow_exception(error);
 #else
-  for (std::int64_t s = 0; s < steps; ++s) serial_step();
+  serial_run(steps);
 #endif
 }
 
@@ -403,7 +427,7 @@ void Simulation::run(std::int64_t steps) {
     return;
   }
   threads_used_ = 1;
-  for (std::int64_t s = 0; s < steps; ++s) serial_step();
+  if (steps > 0) serial_run(steps);
 }
 
 EnergyBreakdown Simulation::energy() const {

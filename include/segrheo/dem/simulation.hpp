@@ -12,6 +12,10 @@
 //     3. ParticleStore::clear_forces, ContactForces::add (history advanced), Gravity::add
 //     4. blow-up check: overlap beyond max_overlap_fraction (r_i + r_j)
 //     5. VelocityVerlet::final_integrate          half kick                         (VV2)
+// Within a run, gravity (3), 5 and the next step's 1, its rebuild test and its clearing of the
+// forces go grain by grain in one pass (step_seam.hpp: the same bits, one pass over the arrays
+// instead of five), except in a step with an external force or an overlap beyond the limit,
+// which need every sum first.
 // A non-finite position always asks for a rebuild (the displacement test fails on it), so a NaN
 // or infinity is caught in the step where it reaches a position: the same step for a velocity,
 // the next one for a force or an angular velocity. Checking every grain each step instead cost 4%.
@@ -122,7 +126,7 @@ class Simulation {
   Simulation(ParticleStore particles, const Box& box, const SimulationSettings& settings, Restored);
   friend class CheckpointReader;
 
-  void serial_step();
+  void serial_run(std::int64_t steps);  // steps > 0
   void threaded_run(std::int64_t steps);
   void split_blocks();  // by speeds_ once every thread's is measured, else equal work
   void rebuild();
