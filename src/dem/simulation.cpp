@@ -1,6 +1,7 @@
 #include "segrheo/dem/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -205,7 +206,18 @@ void Simulation::threaded_run(std::int64_t steps) {
   row_buffers_.resize(static_cast<std::size_t>(requested));
   std::vector<OverlapReport> reports(static_cast<std::size_t>(requested));
   std::vector<double> seconds(static_cast<std::size_t>(requested), 0.0);  // contact loop times
-  std::vector<unsigned char> moved(static_cast<std::size_t>(requested), 0);
+  // Whether a grain of thread t moved beyond skin/2: step s writes row s % 2 and the next step
+  // reads it, so a thread that runs ahead into the next step does not clear what another still
+  // reads (the two-thread step has no barrier between the two).
+  std::vector<unsigned char> moved_rows(2 * static_cast<std::size_t>(requested), 0);
+  const auto moved = [&](std::int64_t step, std::size_t t) -> unsigned char& {
+    return moved_rows[static_cast<std::size_t>(step & 1) * moved_rows.size() / 2 + t];
+  };
+  // The two-thread step: the first thread's work and busy time of step s, in slot s % 2, read by
+  // the second during step s + 1.
+  std::array<double, 2> first_work{0.0, 0.0};
+  std::array<double, 2> first_seconds{0.0, 0.0};
+  std::atomic<std::int64_t> contacts_done{-1};  // the last step whose first block is done
   // Fixed shares of the per-grain work where it is not claimed (the first half of a run's first
   // step, gravity before an external force): equal numbers of mobile grains (the frozen base
   // comes first in a chute and costs nothing to integrate); recounted after a sort.
@@ -220,10 +232,12 @@ void Simulation::threaded_run(std::int64_t steps) {
   constexpr std::size_t kGrainChunk = 64;  // a few microseconds of per-grain work
   WorkClaims claims;
   std::vector<std::size_t> homes(static_cast<std::size_t>(requested) + 1, n);
-  std::atomic<std::int64_t> border_added{-1};  // the last step whose border terms are added
-  std::optional<SpinBarrier> barrier;          // for the threads OpenMP grants
+  std::optional<SpinBarrier> barrier;  // for the threads OpenMP grants
   std::exception_ptr error;
   bool stop = false;  // written by thread 0 only, read by all after a barrier
+  // Written by thread 1 of two only, before the barrier that starts the next step, and read by all
+  // after it: the two-thread step has no barrier of its own where `stop` could be read.
+  bool step_failed = false;
   int used = 1;
   // Runs `what` on thread 0, turning an exception into a stop of every thread.
   const auto on_thread_zero = [&](int t, const auto& what) {
@@ -238,18 +252,24 @@ void Simulation::threaded_run(std::int64_t steps) {
   Vec3* const force = particles_.force().data();
   Vec3* const torque = particles_.torque().data();
   // The next step's split: each thread's share of the work in proportion to its speed (work per
-  // second of its contact loop), smoothed over some tens of steps. The sums do not depend on it.
+  // second of its contact loop; on two threads of its whole step), smoothed over some tens of
+  // steps. The sums do not depend on it.
+  const auto update_speed = [&](std::size_t k, double work, double busy_seconds) {
+    if (work > 0.0 && busy_seconds > 0.0) {
+      const double measured = work / busy_seconds;
+      const double old = speeds_[k];
+      // A step where the thread lost its processor counts as half speed at most.
+      speeds_[k] =
+          old > 0.0 ? 0.95 * old + 0.05 * std::clamp(measured, 0.5 * old, 2.0 * old) : measured;
+    }
+  };
+  const auto block_work = [&](int k) {
+    const auto [first, last] = blocks_.rows(k);
+    return blocks_.work(first, last);
+  };
   const auto update_split = [&](std::size_t threads, const std::vector<double>& loop_seconds) {
     for (std::size_t k = 0; k < threads; ++k) {
-      const auto [first, last] = blocks_.rows(static_cast<int>(k));
-      const double work = blocks_.work(first, last);
-      if (work > 0.0 && loop_seconds[k] > 0.0) {
-        const double measured = work / loop_seconds[k];
-        const double old = speeds_[k];
-        // A step where the thread lost its processor counts as half speed at most.
-        speeds_[k] =
-            old > 0.0 ? 0.95 * old + 0.05 * std::clamp(measured, 0.5 * old, 2.0 * old) : measured;
-      }
+      update_speed(k, block_work(static_cast<int>(k)), loop_seconds[k]);
     }
     split_blocks();
   };
@@ -294,13 +314,14 @@ void Simulation::threaded_run(std::int64_t steps) {
     });
 #pragma omp barrier
     // The first half of the first step, on the home ranges.
-    moved[ut] = 0;
-    if (!stop) first_half(shares[ut], shares[ut + 1], moved[ut]);
+    moved(-1, ut) = 0;
+    if (!stop) first_half(shares[ut], shares[ut + 1], moved(-1, ut));
     for (std::int64_t s = 0; s < steps && !stop; ++s) {
       barrier->arrive_and_wait();
+      if (step_failed) break;
       if (t == 0) ++step_;
       bool rebuild_now = false;
-      for (std::size_t b = 0; b < unt; ++b) rebuild_now = rebuild_now || moved[b] != 0;
+      for (std::size_t b = 0; b < unt; ++b) rebuild_now = rebuild_now || moved(s - 1, b) != 0;
       if (rebuild_now) {
         // The blow-up check and the binning on one thread; rows found, copied and their history
         // carried over by each thread for its own grains.
@@ -335,9 +356,74 @@ void Simulation::threaded_run(std::int64_t steps) {
         barrier->arrive_and_wait();
         if (stop) break;
       }
-      // Every claim of the last step was made before the barrier above. Each thread's home range
-      // for the per-grain work is its block of rows: the grains whose contacts it has just
-      // computed (in its cache), and on two threads the border grains in the second's range.
+      const bool last_step = s + 1 == steps;
+      if (nt == 2 && !external_) {
+        // Two threads, no external force: each thread's own grains as soon as its contacts are
+        // done, no barrier in between. Block 0's pairs reach the grains [0, d1), block 1's the
+        // grains [r1, n) (r1 <= d1: ForceBlocks). So the first thread alone writes and reads the
+        // grains [0, r1), the second the grains [d1, n). The border grains [r1, d1) get the
+        // first's terms directly and the second's listed; the second adds those and integrates
+        // the border grains once the first's contacts are done: every grain gets the serial order
+        // of terms. The border grains stay with the thread whose rows they are (the first only
+        // reads them as partners, which the processor overlaps; rows read from the other's cache
+        // cost 12% more contact time), and no grain changes thread (a grain integrated by the
+        // other thread cost 8 times as much: bench/README.md). The split balances the threads'
+        // whole busy time (contacts and grains), measured.
+        const auto [row_begin, row_end] = blocks_.rows(t);
+        const std::size_t r1 = blocks_.rows(1).first;
+        const std::size_t d1 = blocks_.direct_from(1);
+        const double work = block_work(t);
+        target.direct_from = blocks_.direct_from(t);
+        border_terms_[ut].clear();
+        const auto started = std::chrono::steady_clock::now();
+        const auto since = [](std::chrono::steady_clock::time_point from) {
+          return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+        };
+        reports[ut] = forces_.add_rows(particles_, box_, list_, history_, settings_.dt, true,
+                                       row_begin, row_end, target);
+        const double limit = settings_.max_overlap_fraction;
+        if (t == 0) contacts_done.store(s, std::memory_order_release);
+        moved(s, ut) = 0;
+        // Past the overlap limit the run stops at this step (below): nothing more is integrated.
+        if (reports[ut].deepest <= limit) {
+          close_step(t == 0 ? 0 : d1, t == 0 ? r1 : n, last_step, moved(s, ut));
+        }
+        if (t == 0) {
+          first_work[static_cast<std::size_t>(s & 1)] = work;
+          first_seconds[static_cast<std::size_t>(s & 1)] = since(started);
+          continue;
+        }
+        // The wait is not work: the split must not see it as a slow thread.
+        const double before_wait = since(started);
+        while (contacts_done.load(std::memory_order_acquire) != s) spin_pause();
+        const auto resumed = std::chrono::steady_clock::now();
+        overlap_ = merge(reports[0], reports[1]);
+        if (overlap_.deepest > limit) {
+          // The run stops at this step; the first thread learns it after the next barrier.
+          try {
+            check_overlap();
+          } catch (...) {
+            error = std::current_exception();
+          }
+          step_failed = true;
+          continue;
+        }
+        add_border_terms(border_terms_[1], force, torque);
+        close_step(r1, d1, last_step, moved(s, 1));
+        // The first thread has read this step's blocks (before its contacts were done), so the
+        // split may move; its busy time is that of the step before (that slot is not written
+        // again before the next barrier).
+        update_speed(1, work, before_wait + since(resumed));
+        if (s > 0) {
+          const auto previous = static_cast<std::size_t>((s - 1) & 1);
+          update_speed(0, first_work[previous], first_seconds[previous]);
+        }
+        split_blocks();
+        continue;
+      }
+      // More than two threads, or an external force. Every claim of the last step was made before
+      // the barrier above. Each thread's home range for the per-grain work is its block of rows:
+      // the grains whose contacts it has just computed (in its cache).
       if (t == 0) {
         for (int k = 0; k < nt; ++k) homes[static_cast<std::size_t>(k)] = blocks_.rows(k).first;
         homes[unt] = n;
@@ -356,31 +442,11 @@ void Simulation::threaded_run(std::int64_t steps) {
       OverlapReport total;
       for (std::size_t b = 0; b < unt; ++b) total = merge(total, reports[b]);
       if (t == 0) overlap_ = total;
-      const bool last_step = s + 1 == steps;
       const bool check_all = external_ || total.deepest > settings_.max_overlap_fraction;
-      moved[ut] = 0;
+      moved(s, ut) = 0;
       std::size_t b = 0;
       std::size_t e = 0;
-      int owner = 0;
       // The border terms go after all direct ones, in thread order: the serial loop's order.
-      if (nt == 2 && !check_all) {
-        // Two threads, no whole-state step in between: the second adds its own terms (they are
-        // in its cache) and marks them added; the first updates the split meanwhile and takes
-        // chunks of the second's grains (where the border grains are) only after the mark.
-        if (t == 1) {
-          add_border_terms(border_terms_[1], force, torque);
-          border_added.store(s, std::memory_order_release);
-        } else {
-          update_split(unt, seconds);
-        }
-        while (claims.claim(t, b, e, owner)) {
-          if (owner != t && t == 0) {
-            while (border_added.load(std::memory_order_acquire) != s) spin_pause();
-          }
-          close_step(b, e, last_step, moved[ut]);
-        }
-        continue;
-      }
       if (t == 0) {
         for (std::size_t k = 1; k < unt; ++k) add_border_terms(border_terms_[k], force, torque);
         update_split(unt, seconds);
@@ -399,12 +465,12 @@ void Simulation::threaded_run(std::int64_t steps) {
         // The second half kick, and the first half of the next step, claimed in chunks.
         while (claims.claim(t, b, e)) {
           integrator_.final_integrate(particles_, b, e);
-          if (!last_step) first_half(b, e, moved[ut]);
+          if (!last_step) first_half(b, e, moved(s, ut));
         }
       } else {
         // Sums, second half kick and the first half of the next step, grain by grain: the
         // chunks are claimed, so that a thread done early takes over the rest of another's.
-        while (claims.claim(t, b, e)) close_step(b, e, last_step, moved[ut]);
+        while (claims.claim(t, b, e)) close_step(b, e, last_step, moved(s, ut));
       }
     }
     if (t == 0) used = nt;

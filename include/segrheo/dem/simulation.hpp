@@ -28,15 +28,17 @@
 // loop in thread order, so every grain gets its terms in the serial loop's order (ForceTarget):
 // any number of threads gives the bits of one. The borders between the blocks therefore need not
 // be fixed: after each step they move by the threads' measured speeds (work per second, smoothed),
-// since the two cores of a shared machine often run at different speeds for seconds. The
-// per-grain work (gravity, 5, then 1 and 2 of the next step) goes in chunks (WorkClaims): each
-// thread starts on its own block's grains and, once done, takes over the rest of another's. A
-// step has two barriers (SpinBarrier: after the contacts, after the per-grain work) on two
-// threads, where the second adds its border terms while the first goes on with its own grains;
-// three on more threads (one more after the border terms); four more when it rebuilds the list
-// (the binning on one thread, the rows on all) and two more with an external force (applied by
-// one thread). Errors found inside the
-// region stop every thread at the same step and are thrown after it, as from a serial step.
+// since the two cores of a shared machine often run at different speeds for seconds. On two
+// threads (no external force) a step has one barrier (SpinBarrier, at its end): each thread
+// integrates the grains only it touches (gravity, 5, then 1 and 2 of the next step) as soon as
+// its contacts are done, and the second, once the first's contacts are done (an atomic flag),
+// adds its border terms and integrates the border grains; the split balances the two threads'
+// whole busy time. On more threads, or with an external force, the per-grain work goes in chunks
+// (WorkClaims) after a barrier: each thread starts on its own block's grains and, once done,
+// takes over the rest of another's; three barriers a step, two more with an external force
+// (applied by one thread). A list rebuild adds four (the binning on one thread, the rows on all).
+// Errors found inside the region stop every thread at the same step and are thrown after it, as
+// from a serial step.
 //
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns
 // them and the step counter. Checkpoints (checkpoint.hpp) save everything a step depends on, so a
