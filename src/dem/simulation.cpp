@@ -232,7 +232,8 @@ void Simulation::threaded_run(std::int64_t steps) {
   constexpr std::size_t kGrainChunk = 64;  // a few microseconds of per-grain work
   WorkClaims claims;
   std::vector<std::size_t> homes(static_cast<std::size_t>(requested) + 1, n);
-  std::optional<SpinBarrier> barrier;  // for the threads OpenMP grants
+  std::atomic<std::int64_t> border_added{-1};  // the last step whose border terms are added
+  std::optional<SpinBarrier> barrier;          // for the threads OpenMP grants
   std::exception_ptr error;
   bool stop = false;  // written by thread 0 only, read by all after a barrier
   // Written by thread 1 of two only, before the barrier that starts the next step, and read by all
@@ -357,7 +358,13 @@ void Simulation::threaded_run(std::int64_t steps) {
         if (stop) break;
       }
       const bool last_step = s + 1 == steps;
-      if (nt == 2 && !external_) {
+      // The border grains are a thin layer when the grains are sorted in space (a fifth of the
+      // second block at 2,443 grains); unsorted, block 0's pairs reach nearly every grain, the
+      // second thread would integrate its grains only after the first's contacts, and the
+      // chunked step below shares them instead.
+      const std::size_t r1 = blocks_.rows(1 % nt).first;
+      const std::size_t d1 = blocks_.direct_from(1 % nt);
+      if (nt == 2 && !external_ && 2 * (d1 - r1) <= n - r1) {
         // Two threads, no external force: each thread's own grains as soon as its contacts are
         // done, no barrier in between. Block 0's pairs reach the grains [0, d1), block 1's the
         // grains [r1, n) (r1 <= d1: ForceBlocks). So the first thread alone writes and reads the
@@ -370,8 +377,6 @@ void Simulation::threaded_run(std::int64_t steps) {
         // other thread cost 8 times as much: bench/README.md). The split balances the threads'
         // whole busy time (contacts and grains), measured.
         const auto [row_begin, row_end] = blocks_.rows(t);
-        const std::size_t r1 = blocks_.rows(1).first;
-        const std::size_t d1 = blocks_.direct_from(1);
         const double work = block_work(t);
         target.direct_from = blocks_.direct_from(t);
         border_terms_[ut].clear();
@@ -446,7 +451,27 @@ void Simulation::threaded_run(std::int64_t steps) {
       moved(s, ut) = 0;
       std::size_t b = 0;
       std::size_t e = 0;
+      int owner = 0;
       // The border terms go after all direct ones, in thread order: the serial loop's order.
+      if (nt == 2 && !check_all) {
+        // Two threads with grains unsorted in space: the second adds its own terms (they are in
+        // its cache, and nearly all of its terms are border terms then) and marks them added; the
+        // first updates the split meanwhile and takes chunks of the second's grains only after
+        // the mark.
+        if (t == 1) {
+          add_border_terms(border_terms_[1], force, torque);
+          border_added.store(s, std::memory_order_release);
+        } else {
+          update_split(unt, seconds);
+        }
+        while (claims.claim(t, b, e, owner)) {
+          if (owner != t && t == 0) {
+            while (border_added.load(std::memory_order_acquire) != s) spin_pause();
+          }
+          close_step(b, e, last_step, moved(s, ut));
+        }
+        continue;
+      }
       if (t == 0) {
         for (std::size_t k = 1; k < unt; ++k) add_border_terms(border_terms_[k], force, torque);
         update_split(unt, seconds);
