@@ -426,9 +426,10 @@ void Simulation::threaded_run(std::int64_t steps) {
         split_blocks();
         continue;
       }
-      // More than two threads, or an external force. Every claim of the last step was made before
-      // the barrier above. Each thread's home range for the per-grain work is its block of rows:
-      // the grains whose contacts it has just computed (in its cache).
+      // More than two threads, an external force, or two threads on grains unsorted in space.
+      // Every claim of the last step was made before the barrier above. Each thread's home range
+      // for the per-grain work is its block of rows: the grains whose contacts it has just
+      // computed (in its cache).
       if (t == 0) {
         for (int k = 0; k < nt; ++k) homes[static_cast<std::size_t>(k)] = blocks_.rows(k).first;
         homes[unt] = n;
