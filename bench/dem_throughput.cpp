@@ -14,11 +14,20 @@
 // (0: never sorted back), so the cost of disorder and what the sort recovers are measured side by
 // side.
 //
+// The two processors of a shared virtual machine need not be equally fast: on the 2-core VM of
+// bench/README.md one ran 1.28 times slower than the other for minutes at a time, so a one-thread
+// time depended on the processor the scheduler happened to pick. With --pin-one 1 (the default
+// when the process may use two processors or more) each repetition times one thread once on every
+// allowed processor, pinned there, and prints one line per processor; more threads run unpinned.
+//
 // Usage: bench_dem_throughput [--lx L] [--lz L] [--depth D] [--warmup T] [--steps N] [--reps R]
 //                             [--threads 1,2] [--lammps-data FILE] [--scramble 0|1]
-//                             [--sort-every N]
-// Output (stdout), one line per thread count:
-//   segrheo,<particles>,<threads>,<steps>,<median seconds>,<particle-steps/s>
+//                             [--sort-every N] [--pin-one 0|1]
+// Output (stdout), one line per thread count (one thread: per processor if pinned):
+//   segrheo,<particles>,<threads>,<steps>,<median seconds>,<particle-steps/s>,<cpu>
+// where <cpu> is the processor a pinned one-thread run used, or "any".
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,6 +59,7 @@ struct Options {
   std::string lammps_data;
   bool scramble = false;
   int sort_every = SimulationSettings{}.sort_every;
+  int pin_one = -1;  // -1: pin when two processors or more are allowed
 };
 
 std::vector<int> parse_list(const std::string& s) {
@@ -87,6 +97,8 @@ Options parse(int argc, char** argv) {
       o.scramble = std::stoi(v) != 0;
     } else if (a == "--sort-every") {
       o.sort_every = std::stoi(v);
+    } else if (a == "--pin-one") {
+      o.pin_one = std::stoi(v) != 0 ? 1 : 0;
     } else {
       throw std::invalid_argument("unknown option " + a);
     }
@@ -102,6 +114,25 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The processors this process may run on (its affinity mask as started, e.g. under taskset).
+std::vector<int> allowed_processors(cpu_set_t& mask) {
+  if (sched_getaffinity(0, sizeof(mask), &mask) != 0) return {};
+  std::vector<int> out;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &mask)) out.push_back(c);
+  return out;
+}
+
+// Pins the calling thread to one processor (cpu >= 0) or gives it back the whole mask.
+void pin_calling_thread(int cpu, const cpu_set_t& whole) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  if (cpu >= 0) CPU_SET(cpu, &one);
+  if (sched_setaffinity(0, sizeof(cpu_set_t), cpu >= 0 ? &one : &whole) != 0) {
+    throw std::runtime_error("sched_setaffinity failed for processor " + std::to_string(cpu));
+  }
 }
 
 }  // namespace
@@ -156,25 +187,47 @@ int main(int argc, char** argv) {
     }
 
     // The thread counts take turns within each repetition, so that a slow spell of the shared
-    // machine falls on all of them alike (the ratios are measured side by side).
-    std::vector<std::vector<double>> times(o.threads.size());
+    // machine falls on all of them alike (the ratios are measured side by side). A pinned
+    // one-thread run is one "slot" per processor; the OpenMP threads of the warm-up were started
+    // with the whole mask, and the calling thread gets it back before each run on more threads.
+    cpu_set_t whole;
+    CPU_ZERO(&whole);
+    const std::vector<int> cpus = allowed_processors(whole);
+    const bool pin = o.pin_one == 1 || (o.pin_one == -1 && cpus.size() >= 2);
+    struct Slot {
+      int threads;
+      int cpu;  // -1: unpinned
+    };
+    std::vector<Slot> slots;
+    for (int t : o.threads) {
+      if (t == 1 && pin) {
+        for (int c : cpus) slots.push_back({1, c});
+      } else {
+        slots.push_back({t, -1});
+      }
+    }
+    std::vector<std::vector<double>> times(slots.size());
     for (int r = 0; r < o.reps; ++r) {
-      for (std::size_t k = 0; k < o.threads.size(); ++k) {
+      for (std::size_t k = 0; k < slots.size(); ++k) {
         // Every repetition starts from the same state, so the timings see the same flow.
         Simulation copy = sim;
-        copy.set_threads(o.threads[k]);
+        copy.set_threads(slots[k].threads);
+        pin_calling_thread(slots[k].cpu, whole);
         const double t0 = seconds_now();
         copy.run(o.steps);
         times[k].push_back(seconds_now() - t0);
-        std::cerr << "  threads " << o.threads[k] << " (used " << copy.threads_used() << ") rep "
-                  << r << ": " << times[k].back() << " s\n";
+        pin_calling_thread(-1, whole);
+        std::cerr << "  threads " << slots[k].threads << " (used " << copy.threads_used();
+        if (slots[k].cpu >= 0) std::cerr << ", processor " << slots[k].cpu;
+        std::cerr << ") rep " << r << ": " << times[k].back() << " s\n";
       }
     }
-    for (std::size_t k = 0; k < o.threads.size(); ++k) {
+    for (std::size_t k = 0; k < slots.size(); ++k) {
       const double sec = median(times[k]);
-      std::printf("segrheo,%zu,%d,%lld,%.4f,%.4g\n", n, o.threads[k],
+      const std::string cpu = slots[k].cpu >= 0 ? std::to_string(slots[k].cpu) : "any";
+      std::printf("segrheo,%zu,%d,%lld,%.4f,%.4g,%s\n", n, slots[k].threads,
                   static_cast<long long>(o.steps), sec,
-                  static_cast<double>(n) * static_cast<double>(o.steps) / sec);
+                  static_cast<double>(n) * static_cast<double>(o.steps) / sec, cpu.c_str());
     }
     std::fflush(stdout);
     return 0;

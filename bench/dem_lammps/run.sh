@@ -16,6 +16,8 @@
 # --scramble 1), as a long sheared run leaves them, once with the engine's spatial sort
 # (order scrambled_sorted: sort_every 10, the default) and once without (scrambled_unsorted:
 # sort_every 0); the column order says which (lattice: the scene's own order, sorted as well).
+# One thread (one rank) is timed pinned to each processor in turn, two unpinned; the column cpu
+# says which (the two processors of the shared VM were at times 1.28 times apart in speed).
 # Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]
 set -euo pipefail
 
@@ -77,17 +79,24 @@ for scene in "10 10" "20 20"; do
       tee -a "$rows"
   done
   atoms="$(awk '/ atoms$/ { print $1; exit }' "$data")"
-  for np in 1 2; do
-    log "LAMMPS, ${lx} x ${lz}, $np rank(s)"
+  # One rank pinned to each processor in turn, as segrheo's one thread (bench_dem_throughput
+  # --pin-one): the processors of the shared VM need not be equally fast. Two ranks unpinned.
+  for slot in $(nproc | awk '{ for (c = 0; c < $1; ++c) printf "1:%d ", c }') 2:any; do
+    np="${slot%%:*}"
+    cpu="${slot#*:}"
+    log "LAMMPS, ${lx} x ${lz}, $np rank(s), processor $cpu"
+    pin=()
+    [[ "$cpu" != any ]] && pin=(taskset -c "$cpu")
     for _ in $(seq "$REPS"); do
-      mpirun --allow-run-as-root -np "$np" lmp -in bench/dem_lammps/in.chute -var data "$data" \
-        -var steps "$STEPS" -log none -echo none -screen "$WORK/screen.txt" >/dev/null 2>&1 || {
-          cat "$WORK/screen.txt" >&2; exit 1; }
+      mpirun --allow-run-as-root --bind-to none -np "$np" "${pin[@]}" lmp \
+        -in bench/dem_lammps/in.chute -var data "$data" -var steps "$STEPS" -log none -echo none \
+        -screen "$WORK/screen.txt" >/dev/null 2>&1 || { cat "$WORK/screen.txt" >&2; exit 1; }
       awk '/^Loop time of/ { print $4 }' "$WORK/screen.txt"
     done >"$WORK/loop.txt"
     sec="$(median <"$WORK/loop.txt")"
-    awk -v n="$atoms" -v np="$np" -v s="$STEPS" -v t="$sec" \
-      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g,-,-\n", n, np, s, t, n * s / t }' | tee -a "$rows"
+    awk -v n="$atoms" -v np="$np" -v s="$STEPS" -v t="$sec" -v cpu="$cpu" \
+      'BEGIN { printf "lammps,%d,%d,%d,%.4f,%.4g,%s,-,-\n", n, np, s, t, n * s / t, cpu }' |
+      tee -a "$rows"
   done
 done
 
@@ -97,6 +106,7 @@ done
   echo "#   mu 0.5, gamma_n 51.43 (e_n 0.88), gamma_t gamma_n/2, skin 0.2; warm-up $WARMUP time units by segrheo,"
   echo "#   then both codes run $STEPS steps from the same state; particles include the frozen base"
   echo "# seconds: median of $REPS repetitions (LAMMPS: its Loop time), 1 and 2 threads taking turns"
+  echo "#   (one thread: one run on each processor per repetition)"
   echo "# omp_wait_policy: segrheo's OMP_WAIT_POLICY (default: unset, its barrier spins about 1 ms, then sleeps)"
   echo "# command: bench/dem_lammps/run.sh --steps $STEPS --reps $REPS --warmup $WARMUP"
   echo "# date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
@@ -105,7 +115,9 @@ done
   echo "# load average before: $load_before; after: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "# order: segrheo's grains in memory (lattice; scrambled_sorted / scrambled_unsorted: shuffled"
   echo "#   before the warm-up, then sorted every 10 list builds / never; LAMMPS sorts every 1000 steps)"
-  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s,omp_wait_policy,order"
+  echo "# cpu: the processor a one-thread (one-rank) run was pinned to, each in turn within a repetition;"
+  echo "#   any: unpinned (two threads or ranks)"
+  echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s,cpu,omp_wait_policy,order"
   cat "$rows"
 } >"$OUT"
 log "wrote $OUT"
