@@ -18,6 +18,7 @@ add_library(segrheo_dem
   gravity.cpp
   velocity_verlet.cpp
   step_seam.cpp
+  threaded_run.cpp
   blow_up_error.cpp
   simulation.cpp
   checkpoint.cpp

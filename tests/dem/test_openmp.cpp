@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -144,6 +145,43 @@ TEST(OpenMP, TheThreadsBuildTheListASerialBuildGives) {
   EXPECT_TRUE(std::ranges::equal(serial.touching(), built.touching()));
   // The history was carried over: touching pairs kept a shear, as in the serial run.
   EXPECT_GT(threaded.history().nonzero_entries(), 100u);
+}
+
+TEST(OpenMP, TwoThreadsOnGrainsUnsortedInSpaceGiveTheBitsOfOne) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+  // Grains shuffled in memory and never sorted back: block 0's pairs then reach most of block 1,
+  // and two threads take the chunked step, where the second adds its own border terms and marks
+  // them added before the first takes over its grains (threaded_run.hpp).
+  const std::string state = flowing_state();
+  const Simulation flowing = restore(state, 1);
+  ParticleStore shuffled = flowing.particles();
+  std::vector<std::size_t> order(shuffled.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = (k * 337) % order.size();
+  ASSERT_EQ(std::gcd(order.size(), std::size_t{337}), 1u);  // a permutation
+  shuffled.permute(order);
+  SimulationSettings unsorted = settings();
+  unsorted.sort_every = 0;
+  Simulation serial(shuffled, flowing.box(), unsorted);
+  Simulation two(shuffled, flowing.box(), unsorted);
+  two.set_threads(2);
+  ForceBlocks blocks;
+  blocks.plan(two.neighbours(), two.particles().radius(), two.box(), 2);
+  const std::size_t r1 = blocks.rows(1).first;
+  const std::size_t d1 = blocks.direct_from(1);
+  ASSERT_GT(2 * (d1 - r1), shuffled.size() - r1);  // the border layer is most of block 1
+  const std::int64_t builds = serial.neighbours().builds();
+  serial.run(1500);
+  two.run(1500);
+  EXPECT_EQ(two.threads_used(), 2);
+  EXPECT_GT(serial.neighbours().builds(), builds + 1);
+  EXPECT_EQ(max_difference(serial.particles().position(), two.particles().position()), 0.0);
+  EXPECT_EQ(max_difference(serial.particles().velocity(), two.particles().velocity()), 0.0);
+  EXPECT_EQ(
+      max_difference(serial.particles().angular_velocity(), two.particles().angular_velocity()),
+      0.0);
+  EXPECT_EQ(max_difference(serial.history().shear(), two.history().shear()), 0.0);
 }
 
 TEST(OpenMP, AnExternalForceActsAsOnOneThread) {
