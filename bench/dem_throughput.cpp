@@ -188,8 +188,9 @@ int main(int argc, char** argv) {
 
     // The thread counts take turns within each repetition, so that a slow spell of the shared
     // machine falls on all of them alike (the ratios are measured side by side). A pinned
-    // one-thread run is one "slot" per processor; the OpenMP threads of the warm-up were started
-    // with the whole mask, and the calling thread gets it back before each run on more threads.
+    // one-thread run is one "slot" per processor; the OpenMP threads of the warm-up (on the most
+    // threads asked for) were started with the whole mask, and the calling thread gets it back
+    // after each pinned run.
     cpu_set_t whole;
     CPU_ZERO(&whole);
     const std::vector<int> cpus = allowed_processors(whole);
@@ -212,11 +213,12 @@ int main(int argc, char** argv) {
         // Every repetition starts from the same state, so the timings see the same flow.
         Simulation copy = sim;
         copy.set_threads(slots[k].threads);
-        pin_calling_thread(slots[k].cpu, whole);
+        const bool pinned = slots[k].cpu >= 0;
+        if (pinned) pin_calling_thread(slots[k].cpu, whole);
         const double t0 = seconds_now();
         copy.run(o.steps);
         times[k].push_back(seconds_now() - t0);
-        pin_calling_thread(-1, whole);
+        if (pinned) pin_calling_thread(-1, whole);
         std::cerr << "  threads " << slots[k].threads << " (used " << copy.threads_used();
         if (slots[k].cpu >= 0) std::cerr << ", processor " << slots[k].cpu;
         std::cerr << ") rep " << r << ": " << times[k].back() << " s\n";
