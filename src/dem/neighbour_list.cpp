@@ -54,7 +54,7 @@ void NeighbourList::copy_rows(std::size_t begin, const std::vector<int>& scratch
 bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, std::size_t begin,
                                   std::size_t end) const {
   if (positions.size() != reference_.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  const double limit2 = rebuild_distance2();
   for (std::size_t i = begin; i < end; ++i) {
     // Written as !(d2 <= limit) so that a NaN position also triggers the rebuild.
     if (!(norm2(positions[i] - reference_[i]) <= limit2)) return true;

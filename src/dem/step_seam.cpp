@@ -18,7 +18,7 @@ bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_
   const auto frozen = particles.frozen();
   const auto reference = list.reference_positions();
   const Vec3 g = gravity.acceleration();
-  const double limit2 = 0.25 * list.skin() * list.skin();  // as NeighbourList::needs_rebuild
+  const double limit2 = list.rebuild_distance2();
   bool moved = reference.size() != x.size();
   for (std::size_t i = begin; i < end; ++i) {
     if (frozen[i] == 0) {

@@ -171,7 +171,7 @@ void ThreadedRun::run(std::int64_t steps) {
       const std::size_t r1 = sim_.blocks_.rows(1 % nt).first;
       const std::size_t d1 = sim_.blocks_.direct_from(1 % nt);
       if (nt == 2 && !sim_.external_ && 2 * (d1 - r1) <= n_ - r1) {
-        two_thread_step(t, s, last_step);
+        two_thread_step(t, s, last_step, r1, d1);
       } else if (!chunked_step(t, nt, s, last_step)) {
         break;
       }
@@ -226,7 +226,8 @@ bool ThreadedRun::rebuild_list(int t, int nt) {
   return !stop_;
 }
 
-void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step) {
+void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::size_t r1,
+                                  std::size_t d1) {
   // Each thread's own grains as soon as its contacts are done, no barrier in between. Block 0's
   // pairs reach the grains [0, d1), block 1's the grains [r1, n) (r1 <= d1: ForceBlocks). So the
   // first thread alone writes and reads the grains [0, r1), the second the grains [d1, n). The
@@ -238,8 +239,6 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step) {
   // the other thread cost 8 times as much: bench/README.md). The split balances the threads'
   // whole busy time (contacts and grains), measured.
   const auto ut = static_cast<std::size_t>(t);
-  const std::size_t r1 = sim_.blocks_.rows(1).first;
-  const std::size_t d1 = sim_.blocks_.direct_from(1);
   const auto [row_begin, row_end] = sim_.blocks_.rows(t);
   const double work = block_work(t);
   const ForceTarget target{force_, torque_, sim_.blocks_.direct_from(t), &sim_.border_terms_[ut]};

@@ -37,8 +37,9 @@ class ThreadedRun {
   void start_team(int nt);
   // A list rebuild, by thread t of nt; false if the run stops (an error on thread 0).
   bool rebuild_list(int t, int nt);
-  // Step s on two threads, one barrier (at its end, in run()).
-  void two_thread_step(int t, std::int64_t s, bool last_step);
+  // Step s on two threads, one barrier (at its end, in run()); r1 and d1: block 1's first row and
+  // the first grain block 0 does not reach.
+  void two_thread_step(int t, std::int64_t s, bool last_step, std::size_t r1, std::size_t d1);
   // Step s in chunks, by thread t of nt; false if the run stops.
   bool chunked_step(int t, int nt, std::int64_t s, bool last_step);
 

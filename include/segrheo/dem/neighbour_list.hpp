@@ -23,6 +23,9 @@ class NeighbourList {
   explicit NeighbourList(double skin);  // throws std::invalid_argument unless skin > 0
 
   [[nodiscard]] double skin() const { return skin_; }
+  // The rebuild criterion: a grain has moved too far once its squared displacement since the
+  // build exceeds this, (skin/2)^2.
+  [[nodiscard]] double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
 
   // Positions must already be wrapped into the box along its periodic axes. builds() counts on
   // from `previous` when given (two lists that take turns keep one count).
