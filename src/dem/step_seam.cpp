@@ -1,10 +1,22 @@
 #include "segrheo/dem/step_seam.hpp"
 
-namespace segrheo::dem {
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#define SEGRHEO_HAVE_PREFETCHW 1
+#endif
 
-bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_t end,
-                         const Gravity& gravity, const VelocityVerlet& integrator,
-                         const NeighbourList& list) {
+namespace segrheo::dem {
+namespace {
+
+// Grains a prefetch is ahead of the loop: a few lines of each array (bench/README.md: 6 to 24
+// gave the same).
+constexpr std::size_t kPrefetchAhead = 8;
+
+template <bool kPrefetch>
+[[gnu::always_inline]] inline bool close_and_open(ParticleStore& particles, std::size_t begin,
+                                                  std::size_t end, const Gravity& gravity,
+                                                  const VelocityVerlet& integrator,
+                                                  const NeighbourList& list) {
   const double dt = integrator.dt();
   const double half = 0.5 * dt;
   const auto x = particles.position();
@@ -21,6 +33,13 @@ bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_
   const double limit2 = list.rebuild_distance2();
   bool moved = reference.size() != x.size();
   for (std::size_t i = begin; i < end; ++i) {
+    if constexpr (kPrefetch) {
+      if (i + kPrefetchAhead < end) {
+        for (const Vec3* a : {x.data(), v.data(), w.data(), f.data(), t.data()}) {
+          __builtin_prefetch(a + i + kPrefetchAhead, 1, 3);
+        }
+      }
+    }
     if (frozen[i] == 0) {
       // Locals, so that the compiler keeps them in registers (the arrays may alias, as far as it
       // knows); the operations are those of the separate passes, in their order.
@@ -46,6 +65,37 @@ bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_
     t[i] = Vec3{};
   }
   return moved;
+}
+
+#ifdef SEGRHEO_HAVE_PREFETCHW
+bool has_prefetchw() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(0x80000001U, &a, &b, &c, &d) != 0 && (c & bit_PRFCHW) != 0;
+}
+
+// Compiled for PREFETCHW: without it GCC turns a prefetch for write into a read prefetch, which
+// leaves the line shared and the store still waiting.
+__attribute__((target("prfchw"))) bool close_and_open_prefetching(
+    ParticleStore& particles, std::size_t begin, std::size_t end, const Gravity& gravity,
+    const VelocityVerlet& integrator, const NeighbourList& list) {
+  return close_and_open<true>(particles, begin, end, gravity, integrator, list);
+}
+#endif
+
+}  // namespace
+
+bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_t end,
+                         const Gravity& gravity, const VelocityVerlet& integrator,
+                         const NeighbourList& list, bool lines_elsewhere) {
+#ifdef SEGRHEO_HAVE_PREFETCHW
+  static const bool prefetchw = has_prefetchw();
+  if (lines_elsewhere && prefetchw) {
+    return close_and_open_prefetching(particles, begin, end, gravity, integrator, list);
+  }
+#else
+  (void)lines_elsewhere;
+#endif
+  return close_and_open<false>(particles, begin, end, gravity, integrator, list);
 }
 
 }  // namespace segrheo::dem

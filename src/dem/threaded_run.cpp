@@ -115,13 +115,13 @@ void ThreadedRun::first_half(std::size_t b, std::size_t e, unsigned char& any_mo
 
 // Gravity and the second half kick for grains [b, e), and unless it is the run's last step the
 // first half of the next one, in one pass (step_seam.hpp).
-void ThreadedRun::close_step(std::size_t b, std::size_t e, bool last_step,
-                             unsigned char& any_moved) {
+void ThreadedRun::close_step(std::size_t b, std::size_t e, bool last_step, unsigned char& any_moved,
+                             bool lines_elsewhere) {
   if (last_step) {
     sim_.gravity_.add(sim_.particles_, b, e);
     sim_.integrator_.final_integrate(sim_.particles_, b, e);
-  } else if (close_and_open_step(sim_.particles_, b, e, sim_.gravity_, sim_.integrator_,
-                                 sim_.list_)) {
+  } else if (close_and_open_step(sim_.particles_, b, e, sim_.gravity_, sim_.integrator_, sim_.list_,
+                                 lines_elsewhere)) {
     any_moved = 1;
   }
 }
@@ -274,7 +274,8 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
     return;
   }
   add_border_terms(sim_.border_terms_[1], force_, torque_);
-  close_step(r1, d1, last_step, moved(s, 1));
+  // The first thread has read these grains and written their forces.
+  close_step(r1, d1, last_step, moved(s, 1), true);
   // The first thread has read this step's blocks (before its contacts were done), so the split
   // may move; its busy time is that of the step before (that slot is not written again before
   // the next barrier).

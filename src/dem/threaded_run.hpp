@@ -53,7 +53,9 @@ class ThreadedRun {
   [[nodiscard]] double block_work(int k) const;
   void update_split(std::size_t threads);
   void first_half(std::size_t b, std::size_t e, unsigned char& any_moved);
-  void close_step(std::size_t b, std::size_t e, bool last_step, unsigned char& any_moved);
+  // lines_elsewhere: close_and_open_step's (the grains' lines are in the other thread's cache).
+  void close_step(std::size_t b, std::size_t e, bool last_step, unsigned char& any_moved,
+                  bool lines_elsewhere = false);
 
   static constexpr std::size_t kGrainChunk = 64;  // a few microseconds of per-grain work
 

@@ -1,7 +1,8 @@
 // close_and_open_step (step_seam.hpp): the one pass between two steps gives the bits of the
 // separate passes it replaces (gravity, VV2, VV1, the rebuild test, cleared forces), on mobile
-// and frozen grains of two sizes, on a range and on all grains; and it asks for a rebuild when,
-// and only when, a grain of its range has moved more than skin/2 or is not finite.
+// and frozen grains of two sizes, on ranges and on all grains, with and without its prefetches;
+// and it asks for a rebuild when, and only when, a grain of its range has moved more than skin/2
+// or is not finite.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,18 +65,22 @@ void expect_same_bits(const ParticleStore& a, const ParticleStore& b) {
 TEST(StepSeam, GivesTheBitsOfTheSeparatePasses) {
   const Gravity gravity = Gravity::from_degrees(25.0);
   const VelocityVerlet integrator(1e-3);
-  for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 60}, {7, 41}}) {
-    Scene separate = scene(3);
-    Scene fused = scene(3);
-    ParticleStore& p = separate.particles;
-    gravity.add(p, begin, end);
-    integrator.final_integrate(p, begin, end);
-    integrator.initial_integrate(p, begin, end);
-    const bool moved = separate.list.needs_rebuild(p.position(), begin, end);
-    p.clear_forces(begin, end);
-    EXPECT_EQ(close_and_open_step(fused.particles, begin, end, gravity, integrator, fused.list),
-              moved);
-    expect_same_bits(separate.particles, fused.particles);
+  // With lines_elsewhere the loop prefetches 8 grains ahead of itself: the last range is shorter.
+  for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 60}, {7, 41}, {50, 55}}) {
+    for (const bool lines_elsewhere : {false, true}) {
+      Scene separate = scene(3);
+      Scene fused = scene(3);
+      ParticleStore& p = separate.particles;
+      gravity.add(p, begin, end);
+      integrator.final_integrate(p, begin, end);
+      integrator.initial_integrate(p, begin, end);
+      const bool moved = separate.list.needs_rebuild(p.position(), begin, end);
+      p.clear_forces(begin, end);
+      EXPECT_EQ(close_and_open_step(fused.particles, begin, end, gravity, integrator, fused.list,
+                                    lines_elsewhere),
+                moved);
+      expect_same_bits(separate.particles, fused.particles);
+    }
   }
 }
 
