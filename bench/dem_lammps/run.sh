@@ -57,6 +57,11 @@ fi
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# The processor ids of this shell's affinity mask, one a line ("0-2,5" gives 0 1 2 5).
+allowed_processors() {
+  taskset -pc $$ | sed 's/.*: //' | tr ',' '\n' |
+    awk -F- '{ if (NF == 2) { for (c = $1; c <= $2; ++c) print c } else print $1 }'
+}
 
 rows="$WORK/rows.csv"
 : >"$rows"
@@ -79,9 +84,10 @@ for scene in "10 10" "20 20"; do
       tee -a "$rows"
   done
   atoms="$(awk '/ atoms$/ { print $1; exit }' "$data")"
-  # One rank pinned to each processor in turn, as segrheo's one thread (bench_dem_throughput
-  # --pin-one): the processors of the shared VM need not be equally fast. Two ranks unpinned.
-  for slot in $(nproc | awk '{ for (c = 0; c < $1; ++c) printf "1:%d ", c }') 2:any; do
+  # One rank pinned to each processor this shell may run on, in turn, as segrheo's one thread
+  # (bench_dem_throughput --pin-one): the processors of the shared VM need not be equally fast.
+  # Two ranks unpinned.
+  for slot in $(allowed_processors | sed 's/^/1:/') 2:any; do
     np="${slot%%:*}"
     cpu="${slot#*:}"
     log "LAMMPS, ${lx} x ${lz}, $np rank(s), processor $cpu"
