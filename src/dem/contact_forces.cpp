@@ -18,13 +18,16 @@ void add_border_terms(std::span<const BorderTerm> terms, Vec3* force, Vec3* torq
   }
 }
 
-OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
-                                      const NeighbourList& list, ContactHistory& history, double dt,
-                                      bool update_history, std::size_t row_begin,
-                                      std::size_t row_end, const ForceTarget& target) const {
+namespace {
+
+template <bool kSums>
+OverlapReport add_rows_to(const HookeHistory& contact_law, ParticleStore& particles, const Box& box,
+                          const NeighbourList& list, ContactHistory& history, double dt,
+                          bool update_history, std::size_t row_begin, std::size_t row_end,
+                          const ForceTarget& target) {
   // Local copies: the force arrays are written through plain pointers, which could otherwise
   // alias the law's and the box's members and force the compiler to reload them every pair.
-  const HookeHistory law = law_;
+  const HookeHistory law = contact_law;
   const Box local_box = box;
   const Vec3* position = particles.position().data();
   const Vec3* velocity = particles.velocity().data();
@@ -38,6 +41,7 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
   Vec3* const torque = target.torque;
   const std::size_t direct_from = target.direct_from;
   std::vector<BorderTerm>* const border = target.border;
+  const PartialSums sums = kSums ? *target.sums : PartialSums{};
 
   constexpr std::size_t kChunk = 32;
   Vec3 separation[kChunk];
@@ -89,7 +93,17 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
                          ri * wi + rj * omega[j], m_eff, dt, update_history, shear[k]);
         fi += pf.force;
         ti -= ri * pf.n_cross_ft;
-        if (j >= direct_from) [[likely]] {
+        if (kSums && j >= sums.from) {
+          const std::size_t slot = j - sums.from;
+          if (sums.seen[slot] == 0) {
+            sums.seen[slot] = 1;
+            sums.force[slot] = Vec3{} - pf.force;
+            sums.torque[slot] = Vec3{} - rj * pf.n_cross_ft;
+          } else {
+            sums.force[slot] -= pf.force;
+            sums.torque[slot] -= rj * pf.n_cross_ft;
+          }
+        } else if (j >= direct_from) [[likely]] {
           force[j] -= pf.force;
           torque[j] -= rj * pf.n_cross_ft;
         } else {
@@ -112,6 +126,20 @@ OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
     }
   }
   return report;
+}
+
+}  // namespace
+
+OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
+                                      const NeighbourList& list, ContactHistory& history, double dt,
+                                      bool update_history, std::size_t row_begin,
+                                      std::size_t row_end, const ForceTarget& target) const {
+  if (target.sums != nullptr) {
+    return add_rows_to<true>(law_, particles, box, list, history, dt, update_history, row_begin,
+                             row_end, target);
+  }
+  return add_rows_to<false>(law_, particles, box, list, history, dt, update_history, row_begin,
+                            row_end, target);
 }
 
 OverlapReport ContactForces::add(ParticleStore& particles, const Box& box,

@@ -35,7 +35,7 @@ template <bool kPrefetch>
   for (std::size_t i = begin; i < end; ++i) {
     if constexpr (kPrefetch) {
       if (i + kPrefetchAhead < end) {
-        for (const Vec3* a : {x.data(), v.data(), w.data(), f.data(), t.data()}) {
+        for (const Vec3* a : {x.data(), v.data(), w.data()}) {
           __builtin_prefetch(a + i + kPrefetchAhead, 1, 3);
         }
       }

@@ -231,19 +231,34 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
   // Each thread's own grains as soon as its contacts are done, no barrier in between. Block 0's
   // pairs reach the grains [0, d1), block 1's the grains [r1, n) (r1 <= d1: ForceBlocks). So the
   // first thread alone writes and reads the grains [0, r1), the second the grains [d1, n). The
-  // border grains [r1, d1) get the first's terms directly and the second's listed; the second
-  // adds those and integrates the border grains once the first's contacts are done: every grain
-  // gets the serial order of terms. The border grains stay with the thread whose rows they are
-  // (the first only reads them as partners, which the processor overlaps; rows read from the
-  // other's cache cost 12% more contact time), and no grain changes thread (a grain integrated by
-  // the other thread cost 8 times as much: bench/README.md). The split balances the threads'
-  // whole busy time (contacts and grains), measured.
+  // first thread sums its terms on the border grains [r1, d1) in partial sums of its own
+  // (PartialSums: their force lines stay with the second thread), the second lists its terms on
+  // them; once the first's contacts are done, the second takes the sums, adds its terms and
+  // integrates the border grains: every grain gets the serial order of terms. The border grains
+  // stay with the thread whose rows they are (the first only reads them as partners, which the
+  // processor overlaps; rows read from the other's cache cost 12% more contact time), and no
+  // grain changes thread (a grain integrated by the other thread cost 8 times as much:
+  // bench/README.md). The split balances the threads' whole busy time (contacts and grains),
+  // measured.
   const auto ut = static_cast<std::size_t>(t);
   const auto [row_begin, row_end] = sim_.blocks_.rows(t);
   const double work = block_work(t);
-  const ForceTarget target{force_, torque_, sim_.blocks_.direct_from(t), &sim_.border_terms_[ut]};
+  ForceTarget target{force_, torque_, sim_.blocks_.direct_from(t), &sim_.border_terms_[ut]};
   sim_.border_terms_[ut].clear();
   const auto started = std::chrono::steady_clock::now();
+  PartialSums sums;
+  if (t == 0) {
+    // Only the marks are cleared: clearing the sums, whose lines the second thread read last,
+    // cost the first thread 0.8-4.2k cycles a step (bench/README.md).
+    if (border_force_.size() < d1 - r1) {
+      border_force_.resize(d1 - r1);
+      border_torque_.resize(d1 - r1);
+      border_seen_.resize(d1 - r1);
+    }
+    std::fill_n(border_seen_.begin(), d1 - r1, 0);
+    sums = PartialSums{r1, border_force_.data(), border_torque_.data(), border_seen_.data()};
+    target.sums = &sums;
+  }
   reports_[ut] = sim_.forces_.add_rows(sim_.particles_, sim_.box_, sim_.list_, sim_.history_,
                                        sim_.settings_.dt, true, row_begin, row_end, target);
   const double limit = sim_.settings_.max_overlap_fraction;
@@ -273,8 +288,16 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
     step_failed_ = true;
     return;
   }
+  // The first thread's sums, then the second's terms: the serial loop's order. The border grains'
+  // forces were cleared (close_step), and nothing else was added to them.
+  for (std::size_t k = 0; k < d1 - r1; ++k) {
+    if (border_seen_[k] != 0) {
+      force_[r1 + k] = border_force_[k];
+      torque_[r1 + k] = border_torque_[k];
+    }
+  }
   add_border_terms(sim_.border_terms_[1], force_, torque_);
-  // The first thread has read these grains and written their forces.
+  // The first thread has read these grains.
   close_step(r1, d1, last_step, moved(s, 1), true);
   // The first thread has read this step's blocks (before its contacts were done), so the split
   // may move; its busy time is that of the step before (that slot is not written again before

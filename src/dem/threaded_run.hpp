@@ -75,6 +75,11 @@ class ThreadedRun {
   std::array<double, 2> first_work_{0.0, 0.0};
   std::array<double, 2> first_seconds_{0.0, 0.0};
   std::atomic<std::int64_t> contacts_done_{-1};  // the last step whose first block is done
+  // The two-thread step: the first thread's partial sums on the border grains [r1, d1), grain r1
+  // first (contact_forces.hpp), written by it and read by the second.
+  std::vector<Vec3> border_force_;
+  std::vector<Vec3> border_torque_;
+  std::vector<unsigned char> border_seen_;
   // Fixed shares of the per-grain work where it is not claimed (the first half of a run's first
   // step, gravity before an external force): equal numbers of mobile grains (the frozen base
   // comes first in a chute and costs nothing to integrate); recounted after a sort.

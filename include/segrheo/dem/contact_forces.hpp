@@ -41,11 +41,25 @@ struct BorderTerm {
 // Where a contact loop adds its forces and torques: for grains i >= direct_from into `force` and
 // `torque` (the particles' arrays); the terms for the others are appended to `border`, in the
 // order a serial loop would add them (needed only when direct_from > 0).
+//
+// With `sums`, the terms for partners j >= sums.from (grains another thread integrates, whose
+// force lines it keeps in its cache) are summed, in the same order, into sums.force[j - from] and
+// sums.torque[j - from] instead. A grain's first term is stored as 0 - term, as the loop would
+// subtract it from a cleared force, and marks sums.seen[j - from]: the caller clears `seen` only
+// and reads only the marked sums, which then equal the serial loop's partial sums.
+struct PartialSums {
+  std::size_t from = 0;
+  Vec3* force = nullptr;
+  Vec3* torque = nullptr;
+  unsigned char* seen = nullptr;
+};
+
 struct ForceTarget {
   Vec3* force = nullptr;
   Vec3* torque = nullptr;
   std::size_t direct_from = 0;
   std::vector<BorderTerm>* border = nullptr;
+  const PartialSums* sums = nullptr;  // rows i >= sums->from must not be in the loop's range
 };
 
 // Adds the listed terms to the particles' forces and torques, in order.

@@ -31,15 +31,16 @@
 // second, smoothed), since the two cores of a shared machine often run at different speeds for
 // seconds. On two threads (no external force) a step has one barrier (SpinBarrier, at its end):
 // each thread integrates the grains only it touches (gravity, 5, then 1 and 2 of the next step) as
-// soon as its contacts are done, and the second, once the first's contacts are done (an atomic
-// flag), adds its border terms and integrates the border grains; the split balances the two
-// threads' whole busy time. On more threads, with an external force, or on two threads when the
-// grains are unsorted in space (the border layer is then most of the second block), the per-grain
-// work goes in chunks (WorkClaims) after a barrier: each thread starts on its own block's grains
-// and, once done, takes over the rest of another's; two barriers a step on two threads, three on
-// more, two more with an external force (applied by one thread). A list rebuild adds four (the
-// binning on one thread, the rows on all). Errors found inside the region stop every thread at
-// the same step and are thrown after it, as from a serial step.
+// soon as its contacts are done (the first sums its terms on the border grains apart, so that
+// their lines stay with the second), and the second, once the first's contacts are done (an
+// atomic flag), takes those sums, adds its border terms and integrates the border grains; the
+// split balances the two threads' whole busy time. On more threads, with an external force, or on
+// two threads when the grains are unsorted in space (the border layer is then most of the second
+// block), the per-grain work goes in chunks (WorkClaims) after a barrier: each thread starts on
+// its own block's grains and, once done, takes over the rest of another's; two barriers a step on
+// two threads, three on more, two more with an external force (applied by one thread). A list
+// rebuild adds four (the binning on one thread, the rows on all). Errors found inside the region
+// stop every thread at the same step and are thrown after it, as from a serial step.
 //
 // Contact laws, neighbour search and integration stay in their own classes; this one only owns
 // them and the step counter. Checkpoints (checkpoint.hpp) save everything a step depends on, so a

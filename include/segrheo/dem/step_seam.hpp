@@ -23,11 +23,12 @@ namespace segrheo::dem {
 // Grains [begin, end); returns whether one of them has moved more than skin/2 since the list's
 // build (or is not finite), i.e. whether the next step must rebuild the list.
 //
-// lines_elsewhere: the grains' lines were last read or written by another processor (the border
-// grains of the two-thread step, threaded_run.hpp). Then the stores wait for their lines to be
-// taken over, a few at a time; the loop asks for the lines some grains ahead instead, with intent
-// to write (PREFETCHW, where the processor has it): the border grains' pass at 2,443 grains took
-// 5.5-6.3k cycles a step instead of 9.0-9.4k (bench/README.md). The results do not depend on it.
+// lines_elsewhere: the grains' positions and velocities were last read by another processor (the
+// border grains of the two-thread step, threaded_run.hpp). Then the stores wait for their lines
+// to be taken over, a few at a time; the loop asks for the lines of x, v and omega some grains
+// ahead instead, with intent to write (PREFETCHW, where the processor has it): the border grains'
+// pass at 2,443 grains took 5.5-6.3k cycles a step instead of 9.0-9.4k (bench/README.md). The
+// results do not depend on it.
 bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_t end,
                          const Gravity& gravity, const VelocityVerlet& integrator,
                          const NeighbourList& list, bool lines_elsewhere = false);
