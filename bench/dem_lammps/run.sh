@@ -18,6 +18,8 @@
 # sort_every 0); the column order says which (lattice: the scene's own order, sorted as well).
 # One thread (one rank) is timed pinned to each processor in turn, two unpinned; the column cpu
 # says which (the two processors of the shared VM were at times 1.28 times apart in speed).
+# Before and after, bench_machine_jitter measures the time the machine takes from each processor
+# (the CSV's header says it, with the two-thread ratio that leaves at most).
 # Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]
 set -euo pipefail
 
@@ -43,8 +45,9 @@ trap 'rm -rf "$WORK"' EXIT
 log "building $BIN"
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DSEGRHEO_BUILD_BENCH=ON \
   -DSEGRHEO_BUILD_TESTS=OFF >"$WORK/configure.log" 2>&1 || { cat "$WORK/configure.log" >&2; exit 1; }
-cmake --build build-bench -j2 --target bench_dem_throughput >"$WORK/build.log" 2>&1 ||
-  { cat "$WORK/build.log" >&2; exit 1; }
+cmake --build build-bench -j2 --target bench_dem_throughput bench_machine_jitter \
+  >"$WORK/build.log" 2>&1 || { cat "$WORK/build.log" >&2; exit 1; }
+JITTER=build-bench/bench/bench_machine_jitter
 
 load1() { cut -d' ' -f1 /proc/loadavg; }
 if [[ "${SEGRHEO_BENCH_WAIT:-1}" != 0 ]]; then
@@ -55,6 +58,10 @@ if [[ "${SEGRHEO_BENCH_WAIT:-1}" != 0 ]]; then
   done
 fi
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+# What the machine takes from each processor, before and after (bench/machine_jitter.cpp): two
+# threads in lock step lose the gaps of both processors.
+log "machine jitter"
+"$JITTER" --seconds 2 >"$WORK/jitter_before.csv"
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 # The processor ids of this shell's affinity mask, one a line ("0-2,5" gives 0 1 2 5).
@@ -106,6 +113,15 @@ for scene in "10 10" "20 20"; do
   done
 done
 
+log "machine jitter"
+"$JITTER" --seconds 2 >"$WORK/jitter_after.csv"
+jitter() {  # one comment line per row of bench_machine_jitter's output
+  awk -F, -v when="$2" 'NR == 1 { next } $1 == "lockstep_ceiling" {
+      printf "#   %s: two threads in lock step can reach about %sx one thread\n", when, $2; next }
+    { printf "#   %s, %s, processor %s: %.2f%% of the time lost, %.0f gaps/s over 5 us (median %.1f us)\n",
+      when, $1, $2, $8, $4, $7 }' "$1"
+}
+
 {
   echo "# DEM throughput (issue 4 item 6): segrheo (OpenMP threads) vs LAMMPS $(lmp -h 2>/dev/null | awk '/^Large-scale/ { sub(/.*Simulator - /, ""); print; exit }') (MPI ranks)"
   echo "# scene: monodisperse chute, bumpy base + depth 20 d_S at rest, theta 25 deg, k_n 2e5, dt 1e-4,"
@@ -123,6 +139,10 @@ done
   echo "#   before the warm-up, then sorted every 10 list builds / never; LAMMPS sorts every 1000 steps)"
   echo "# cpu: the processor a one-thread (one-rank) run was pinned to, each in turn within a repetition;"
   echo "#   any: unpinned (two threads or ranks)"
+  echo "# machine jitter (bench_machine_jitter: gaps in a thread spinning on each processor, alone and"
+  echo "#   together; a lock-step two-thread run loses the gaps of both processors):"
+  jitter "$WORK/jitter_before.csv" before
+  jitter "$WORK/jitter_after.csv" after
   echo "code,particles,threads_or_ranks,steps,seconds,particle_steps_per_s,cpu,omp_wait_policy,order"
   cat "$rows"
 } >"$OUT"
