@@ -130,6 +130,15 @@ OverlapReport add_rows_to(const HookeHistory& contact_law, ParticleStore& partic
 
 }  // namespace
 
+void store_partial_sums(const PartialSums& sums, std::size_t count, Vec3* force, Vec3* torque) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (sums.seen[k] != 0) {
+      force[sums.from + k] = sums.force[k];
+      torque[sums.from + k] = sums.torque[k];
+    }
+  }
+}
+
 OverlapReport ContactForces::add_rows(ParticleStore& particles, const Box& box,
                                       const NeighbourList& list, ContactHistory& history, double dt,
                                       bool update_history, std::size_t row_begin,

@@ -290,12 +290,9 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
   }
   // The first thread's sums, then the second's terms: the serial loop's order. The border grains'
   // forces were cleared (close_step), and nothing else was added to them.
-  for (std::size_t k = 0; k < d1 - r1; ++k) {
-    if (border_seen_[k] != 0) {
-      force_[r1 + k] = border_force_[k];
-      torque_[r1 + k] = border_torque_[k];
-    }
-  }
+  store_partial_sums(
+      PartialSums{r1, border_force_.data(), border_torque_.data(), border_seen_.data()}, d1 - r1,
+      force_, torque_);
   add_border_terms(sim_.border_terms_[1], force_, torque_);
   // The first thread has read these grains.
   close_step(r1, d1, last_step, moved(s, 1), true);

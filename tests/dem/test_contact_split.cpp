@@ -74,16 +74,10 @@ TEST(ContactSplit, PartialSumsAndListedTermsGiveTheBitsOfOneLoop) {
     forces.add_rows(split, sim.box(), list, split_history, dt, true, r1, n,
                     ForceTarget{split.force().data(), split.torque().data(), d1, &terms});
 
-    std::size_t marked = 0;
-    for (std::size_t k = 0; k < d1 - r1; ++k) {
-      if (seen[k] != 0) {
-        split.force()[r1 + k] = sum_force[k];
-        split.torque()[r1 + k] = sum_torque[k];
-        ++marked;
-      }
-    }
+    const auto marked = std::count_if(seen.begin(), seen.end(), [](auto m) { return m != 0; });
+    store_partial_sums(sums, d1 - r1, split.force().data(), split.torque().data());
     add_border_terms(terms, split.force().data(), split.torque().data());
-    EXPECT_GT(marked, 0U);
+    EXPECT_GT(marked, 0);
     EXPECT_FALSE(terms.empty());
 
     for (std::size_t i = 0; i < n; ++i) {

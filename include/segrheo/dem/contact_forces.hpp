@@ -65,6 +65,10 @@ struct ForceTarget {
 // Adds the listed terms to the particles' forces and torques, in order.
 void add_border_terms(std::span<const BorderTerm> terms, Vec3* force, Vec3* torque);
 
+// Stores the marked sums of grains [sums.from, sums.from + count) as their force and torque,
+// which must be cleared and have no other terms yet (the serial loop's partial sums go first).
+void store_partial_sums(const PartialSums& sums, std::size_t count, Vec3* force, Vec3* torque);
+
 // The deeper of two reports, with the contacts of both (to merge the threads' reports).
 OverlapReport merge(const OverlapReport& a, const OverlapReport& b);
 
