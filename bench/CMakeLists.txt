@@ -23,10 +23,12 @@ endif()
 # DEM throughput against LAMMPS (issue 4 item 6); bench/dem_lammps/run.sh runs both codes.
 if(TARGET segrheo_dem)
   add_executable(bench_dem_throughput dem_throughput.cpp)
-  target_link_libraries(bench_dem_throughput PRIVATE segrheo_dem segrheo_warnings)
+  target_link_libraries(bench_dem_throughput PRIVATE segrheo_dem segrheo_bench_common
+                                                     segrheo_warnings)
 endif()
 
 # What the machine takes from each processor (gaps in a spinning thread), for the two-thread ratio.
 find_package(Threads REQUIRED)
 add_executable(bench_machine_jitter machine_jitter.cpp)
-target_link_libraries(bench_machine_jitter PRIVATE Threads::Threads segrheo_warnings)
+target_link_libraries(bench_machine_jitter PRIVATE segrheo_bench_common Threads::Threads
+                                                   segrheo_warnings)

@@ -66,6 +66,24 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+std::vector<int> allowed_processors(cpu_set_t& mask) {
+  if (sched_getaffinity(0, sizeof(mask), &mask) != 0) return {};
+  std::vector<int> out;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &mask)) out.push_back(c);
+  }
+  return out;
+}
+
+void pin_calling_thread(int cpu, const cpu_set_t& whole) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  if (cpu >= 0) CPU_SET(cpu, &one);
+  if (sched_setaffinity(0, sizeof(cpu_set_t), cpu >= 0 ? &one : &whole) != 0) {
+    throw std::runtime_error("sched_setaffinity failed for processor " + std::to_string(cpu));
+  }
+}
+
 std::string format(const char* fmt, ...) {
   va_list args;
   va_start(args, fmt);

@@ -3,6 +3,8 @@
 // (machine, date, command) every results file starts with.
 #pragma once
 
+#include <sched.h>
+
 #include <string>
 #include <vector>
 
@@ -41,6 +43,13 @@ std::string quick_output_dir();
 double now_seconds();
 
 double median(std::vector<double> v);
+
+// The processors this process may run on (its affinity mask as started, e.g. under taskset),
+// with the mask itself in `mask`; empty if it cannot be read.
+std::vector<int> allowed_processors(cpu_set_t& mask);
+// Pins the calling thread to one processor (cpu >= 0) or gives it back `whole`; throws
+// std::runtime_error.
+void pin_calling_thread(int cpu, const cpu_set_t& whole);
 
 // "# key: value" lines: command, date (UTC), source (git commit), machine (nproc, uname -m, CPU
 // model from /proc/cpuinfo), load average; each line starts with "# ".

@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/lammps_export.hpp"
 #include "segrheo/dem/simulation.hpp"
@@ -49,6 +50,9 @@
 namespace {
 
 using namespace segrheo::dem;
+using bench::allowed_processors;
+using bench::median;
+using bench::pin_calling_thread;
 
 struct Options {
   double lx = 20.0, lz = 20.0, depth = 20.0;
@@ -108,31 +112,6 @@ Options parse(int argc, char** argv) {
 
 double seconds_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// The processors this process may run on (its affinity mask as started, e.g. under taskset).
-std::vector<int> allowed_processors(cpu_set_t& mask) {
-  if (sched_getaffinity(0, sizeof(mask), &mask) != 0) return {};
-  std::vector<int> out;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &mask)) out.push_back(c);
-  return out;
-}
-
-// Pins the calling thread to one processor (cpu >= 0) or gives it back the whole mask.
-void pin_calling_thread(int cpu, const cpu_set_t& whole) {
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  if (cpu >= 0) CPU_SET(cpu, &one);
-  if (sched_setaffinity(0, sizeof(cpu_set_t), cpu >= 0 ? &one : &whole) != 0) {
-    throw std::runtime_error("sched_setaffinity failed for processor " + std::to_string(cpu));
-  }
 }
 
 }  // namespace

@@ -15,16 +15,16 @@
 //   mode,cpu,seconds,gaps_over_5us_per_s,gaps_over_20us_per_s,gaps_over_50us_per_s,
 //   median_gap_us,lost_percent
 // then one row "lockstep_ceiling,<value>" from the "together" rows of the first two processors.
-#include <pthread.h>
 #include <sched.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "bench_common.hpp"
 
 namespace {
 
@@ -40,28 +40,8 @@ struct Gaps {
   std::vector<double> lengths_us;  // every gap over 5 us
 };
 
-std::vector<int> allowed_processors() {
-  cpu_set_t mask;
-  CPU_ZERO(&mask);
-  if (sched_getaffinity(0, sizeof(mask), &mask) != 0) return {};
-  std::vector<int> cpus;
-  for (int c = 0; c < CPU_SETSIZE; ++c) {
-    if (CPU_ISSET(c, &mask)) cpus.push_back(c);
-  }
-  return cpus;
-}
-
-void pin_to(int cpu) {
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(cpu, &one);
-  if (pthread_setaffinity_np(pthread_self(), sizeof(one), &one) != 0) {
-    throw std::runtime_error("cannot pin a thread to processor " + std::to_string(cpu));
-  }
-}
-
-void measure(Gaps& g, double seconds) {
-  pin_to(g.cpu);
+void measure(Gaps& g, double seconds, const cpu_set_t& whole) {
+  bench::pin_calling_thread(g.cpu, whole);
   const auto start = Clock::now();
   const auto end =
       start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
@@ -82,18 +62,11 @@ void measure(Gaps& g, double seconds) {
   g.seconds = std::chrono::duration<double>(previous - start).count();
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 double lost_fraction(const Gaps& g) { return g.seconds > 0.0 ? g.lost_seconds / g.seconds : 0.0; }
 
 void print(const char* mode, const Gaps& g) {
   std::printf("%s,%d,%.3f,%.1f,%.1f,%.1f,%.1f,%.2f\n", mode, g.cpu, g.seconds, g.over5 / g.seconds,
-              g.over20 / g.seconds, g.over50 / g.seconds, median(g.lengths_us),
+              g.over20 / g.seconds, g.over50 / g.seconds, bench::median(g.lengths_us),
               100.0 * lost_fraction(g));
 }
 
@@ -112,7 +85,9 @@ int main(int argc, char** argv) {
       }
     }
     if (!(seconds > 0.0)) throw std::invalid_argument("--seconds must be > 0");
-    const std::vector<int> cpus = allowed_processors();
+    cpu_set_t whole;
+    CPU_ZERO(&whole);
+    const std::vector<int> cpus = bench::allowed_processors(whole);
     if (cpus.empty()) throw std::runtime_error("no processor in the affinity mask");
     std::printf(
         "mode,cpu,seconds,gaps_over_5us_per_s,gaps_over_20us_per_s,gaps_over_50us_per_s,"
@@ -120,14 +95,14 @@ int main(int argc, char** argv) {
     for (const int cpu : cpus) {
       Gaps g;
       g.cpu = cpu;
-      std::thread([&] { measure(g, seconds); }).join();
+      std::thread([&] { measure(g, seconds, whole); }).join();
       print("alone", g);
     }
     std::vector<Gaps> together(cpus.size());
     std::vector<std::thread> threads;
     for (std::size_t k = 0; k < cpus.size(); ++k) {
       together[k].cpu = cpus[k];
-      threads.emplace_back([&, k] { measure(together[k], seconds); });
+      threads.emplace_back([&, k] { measure(together[k], seconds, whole); });
     }
     for (auto& t : threads) t.join();
     for (const Gaps& g : together) print("together", g);
