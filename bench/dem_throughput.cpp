@@ -63,8 +63,7 @@ struct Options {
   std::string lammps_data;
   bool scramble = false;
   int sort_every = SimulationSettings{}.sort_every;
-  int pin_one = -1;         // -1: pin when two processors or more are allowed
-  std::int64_t prerun = 0;  // untimed steps before each timed run, on the same threads
+  int pin_one = -1;  // -1: pin when two processors or more are allowed
 };
 
 std::vector<int> parse_list(const std::string& s) {
@@ -102,8 +101,6 @@ Options parse(int argc, char** argv) {
       o.scramble = std::stoi(v) != 0;
     } else if (a == "--sort-every") {
       o.sort_every = std::stoi(v);
-    } else if (a == "--prerun") {
-      o.prerun = std::stoll(v);
     } else if (a == "--pin-one") {
       o.pin_one = std::stoi(v) != 0 ? 1 : 0;
     } else {
@@ -197,21 +194,13 @@ int main(int argc, char** argv) {
         copy.set_threads(slots[k].threads);
         const bool pinned = slots[k].cpu >= 0;
         if (pinned) pin_calling_thread(slots[k].cpu, whole);
-        if (o.prerun > 0) copy.run(o.prerun);
         const double t0 = seconds_now();
         copy.run(o.steps);
         times[k].push_back(seconds_now() - t0);
         if (pinned) pin_calling_thread(-1, whole);
         std::cerr << "  threads " << slots[k].threads << " (used " << copy.threads_used();
         if (slots[k].cpu >= 0) std::cerr << ", processor " << slots[k].cpu;
-        std::cerr << ") rep " << r << ": " << times[k].back() << " s";
-        if (copy.rows_done_ahead() > 0) {
-          std::cerr << ", rows done ahead: "
-                    << static_cast<double>(copy.rows_done_ahead()) /
-                           (static_cast<double>(n) * static_cast<double>(o.steps))
-                    << " of all";
-        }
-        std::cerr << "\n";
+        std::cerr << ") rep " << r << ": " << times[k].back() << " s\n";
       }
     }
     for (std::size_t k = 0; k < slots.size(); ++k) {

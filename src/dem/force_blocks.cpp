@@ -53,33 +53,20 @@ void ForceBlocks::plan(const NeighbourList& list, std::span<const double> radius
   builds_ = list.builds();
 }
 
-std::size_t ForceBlocks::rows_below(std::size_t grain) const {
-  const auto it = std::upper_bound(reach_.begin(), reach_.end(), grain);
-  return static_cast<std::size_t>(it - reach_.begin()) - 1;  // reach_[0] = 0 <= grain
-}
-
-void ForceBlocks::split(std::span<const double> speeds, std::size_t max_move) {
+void ForceBlocks::split(std::span<const double> speeds) {
   const std::size_t rows = work_.size() - 1;
   const std::size_t threads = speeds.size();
   double total_speed = 0.0;
   for (const double v : speeds) total_speed += v;
-  // In place: block b's old border is read before it is overwritten.
-  const bool limited = max_move != kAnyMove && start_.size() == threads + 1;
-  start_.resize(threads + 1);
+  start_.assign(threads + 1, rows);
   start_[0] = 0;
-  start_[threads] = rows;
   double before = 0.0;
   for (std::size_t b = 1; b < threads; ++b) {
     // The first row at which block b's share of the work begins.
     before += speeds[b - 1];
     const double target = work_[rows] * before / total_speed;
     const auto it = std::lower_bound(work_.begin(), work_.end(), target);
-    auto start = static_cast<std::size_t>(it - work_.begin());
-    if (limited) {
-      const std::size_t was = std::min(start_[b], rows);
-      start = std::clamp(start, was - std::min(was, max_move), std::min(rows, was + max_move));
-    }
-    start_[b] = std::max(start_[b - 1], start);
+    start_[b] = std::max(start_[b - 1], static_cast<std::size_t>(it - work_.begin()));
   }
   direct_from_.resize(threads);
   for (std::size_t b = 0; b < threads; ++b) direct_from_[b] = reach_[start_[b]];

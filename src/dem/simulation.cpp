@@ -156,13 +156,13 @@ void Simulation::serial_run(std::int64_t steps) {
   }
 }
 
-void Simulation::split_blocks(std::size_t max_move) {
+void Simulation::split_blocks() {
   const bool measured =
       std::all_of(speeds_.begin(), speeds_.end(), [](double v) { return v > 0.0; });
   if (measured) {
-    blocks_.split(speeds_, max_move);
+    blocks_.split(speeds_);
   } else {
-    blocks_.split(std::vector<double>(speeds_.size(), 1.0), max_move);
+    blocks_.split(std::vector<double>(speeds_.size(), 1.0));
   }
 }
 
@@ -177,7 +177,6 @@ void Simulation::run(std::int64_t steps) {
     return;
   }
   threads_used_ = 1;
-  rows_done_ahead_ = 0;
   if (steps > 0) serial_run(steps);
 }
 

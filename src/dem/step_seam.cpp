@@ -12,11 +12,11 @@ namespace {
 // gave the same).
 constexpr std::size_t kPrefetchAhead = 8;
 
-template <bool kPrefetch, bool kNear>
+template <bool kPrefetch>
 [[gnu::always_inline]] inline bool close_and_open(ParticleStore& particles, std::size_t begin,
                                                   std::size_t end, const Gravity& gravity,
                                                   const VelocityVerlet& integrator,
-                                                  const NeighbourList& list, bool* near) {
+                                                  const NeighbourList& list) {
   const double dt = integrator.dt();
   const double half = 0.5 * dt;
   const auto x = particles.position();
@@ -32,9 +32,6 @@ template <bool kPrefetch, bool kNear>
   const Vec3 g = gravity.acceleration();
   const double limit2 = list.rebuild_distance2();
   bool moved = reference.size() != x.size();
-  const double near_distance = (1.0 - kNearMargin) * 0.5 * list.skin();
-  const double near2 = near_distance * near_distance;
-  bool any_near = moved;
   for (std::size_t i = begin; i < end; ++i) {
     if constexpr (kPrefetch) {
       if (i + kPrefetchAhead < end) {
@@ -61,21 +58,12 @@ template <bool kPrefetch, bool kNear>
       v[i] = vi;
       w[i] = wi;
       x[i] = xi;
-      if constexpr (kNear) {
-        const Vec3 d = xi - reference[i];
-        moved |= !(norm2(d) <= limit2);
-        any_near |= !(norm2(d + dt * vi) <= near2);
-      } else {
-        if (!moved && !(norm2(x[i] - reference[i]) <= limit2)) moved = true;
-      }
-    } else {
-      // Written as !(d2 <= limit) so that a NaN position also asks for the rebuild (and the check).
-      if (!moved && !(norm2(x[i] - reference[i]) <= limit2)) moved = true;
     }
+    // Written as !(d2 <= limit) so that a NaN position also asks for the rebuild (and the check).
+    if (!moved && !(norm2(x[i] - reference[i]) <= limit2)) moved = true;
     f[i] = Vec3{};
     t[i] = Vec3{};
   }
-  if constexpr (kNear) *near = *near || any_near || moved;
   return moved;
 }
 
@@ -87,11 +75,10 @@ bool has_prefetchw() {
 
 // Compiled for PREFETCHW: without it GCC turns a prefetch for write into a read prefetch, which
 // leaves the line shared and the store still waiting.
-template <bool kNear>
 __attribute__((target("prfchw"))) bool close_and_open_prefetching(
     ParticleStore& particles, std::size_t begin, std::size_t end, const Gravity& gravity,
-    const VelocityVerlet& integrator, const NeighbourList& list, bool* near) {
-  return close_and_open<true, kNear>(particles, begin, end, gravity, integrator, list, near);
+    const VelocityVerlet& integrator, const NeighbourList& list) {
+  return close_and_open<true>(particles, begin, end, gravity, integrator, list);
 }
 #endif
 
@@ -99,21 +86,16 @@ __attribute__((target("prfchw"))) bool close_and_open_prefetching(
 
 bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_t end,
                          const Gravity& gravity, const VelocityVerlet& integrator,
-                         const NeighbourList& list, bool lines_elsewhere, bool* near) {
+                         const NeighbourList& list, bool lines_elsewhere) {
 #ifdef SEGRHEO_HAVE_PREFETCHW
   static const bool prefetchw = has_prefetchw();
   if (lines_elsewhere && prefetchw) {
-    return near != nullptr ? close_and_open_prefetching<true>(particles, begin, end, gravity,
-                                                              integrator, list, near)
-                           : close_and_open_prefetching<false>(particles, begin, end, gravity,
-                                                               integrator, list, near);
+    return close_and_open_prefetching(particles, begin, end, gravity, integrator, list);
   }
 #else
   (void)lines_elsewhere;
 #endif
-  return near != nullptr
-             ? close_and_open<false, true>(particles, begin, end, gravity, integrator, list, near)
-             : close_and_open<false, false>(particles, begin, end, gravity, integrator, list, near);
+  return close_and_open<false>(particles, begin, end, gravity, integrator, list);
 }
 
 }  // namespace segrheo::dem

@@ -4,10 +4,8 @@
 #include <chrono>
 #include <cstdint>
 #include <span>
-#include <string>
 #include <utility>
 
-#include "segrheo/dem/blow_up_error.hpp"
 #include "segrheo/dem/step_seam.hpp"
 
 #ifdef _OPENMP
@@ -53,7 +51,6 @@ ThreadedRun::ThreadedRun(Simulation& simulation)
       reports_(static_cast<std::size_t>(requested_)),
       seconds_(static_cast<std::size_t>(requested_), 0.0),
       moved_rows_(2 * static_cast<std::size_t>(requested_), 0),
-      near_rows_(2 * static_cast<std::size_t>(requested_), 1),
       shares_(static_cast<std::size_t>(requested_) + 1, 0),
       homes_(static_cast<std::size_t>(requested_) + 1, n_) {
   sim_.border_terms_.resize(static_cast<std::size_t>(requested_));
@@ -74,10 +71,6 @@ void ThreadedRun::on_thread_zero(int t, const What& what) {
 
 unsigned char& ThreadedRun::moved(std::int64_t step, std::size_t t) {
   return moved_rows_[static_cast<std::size_t>(step & 1) * moved_rows_.size() / 2 + t];
-}
-
-unsigned char& ThreadedRun::near(std::int64_t step, std::size_t t) {
-  return near_rows_[static_cast<std::size_t>(step & 1) * near_rows_.size() / 2 + t];
 }
 
 void ThreadedRun::share_out() {
@@ -123,18 +116,14 @@ void ThreadedRun::first_half(std::size_t b, std::size_t e, unsigned char& any_mo
 // Gravity and the second half kick for grains [b, e), and unless it is the run's last step the
 // first half of the next one, in one pass (step_seam.hpp).
 void ThreadedRun::close_step(std::size_t b, std::size_t e, bool last_step, unsigned char& any_moved,
-                             bool lines_elsewhere, unsigned char* any_near) {
+                             bool lines_elsewhere) {
   if (last_step) {
     sim_.gravity_.add(sim_.particles_, b, e);
     sim_.integrator_.final_integrate(sim_.particles_, b, e);
-    return;
-  }
-  bool near_rebuild = false;
-  if (close_and_open_step(sim_.particles_, b, e, sim_.gravity_, sim_.integrator_, sim_.list_,
-                          lines_elsewhere, any_near != nullptr ? &near_rebuild : nullptr)) {
+  } else if (close_and_open_step(sim_.particles_, b, e, sim_.gravity_, sim_.integrator_, sim_.list_,
+                                 lines_elsewhere)) {
     any_moved = 1;
   }
-  if (near_rebuild) *any_near = 1;
 }
 
 void ThreadedRun::start_team(int nt) {
@@ -164,7 +153,6 @@ void ThreadedRun::run(std::int64_t steps) {
 #pragma omp barrier
     // The first half of the first step, on the home ranges.
     moved(-1, ut) = 0;
-    near(-1, ut) = 1;
     if (!stop_) first_half(shares_[ut], shares_[ut + 1], moved(-1, ut));
     for (std::int64_t s = 0; s < steps && !stop_; ++s) {
       barrier_->arrive_and_wait();
@@ -174,16 +162,6 @@ void ThreadedRun::run(std::int64_t steps) {
       for (std::size_t b = 0; b < static_cast<std::size_t>(nt); ++b) {
         rebuild_now = rebuild_now || moved(s - 1, b) != 0;
       }
-      // Rows done ahead were promised no rebuild (step_seam.hpp); both threads see the same.
-      // Each thread empties its slot for the next step, whichever step this is (the other reads
-      // it only after the next barrier).
-      if (ut < 2) ahead_[static_cast<std::size_t>((s + 1) & 1)][ut] = AheadRows{};
-      const auto& ahead = ahead_[static_cast<std::size_t>(s & 1)];
-      const bool done_ahead = ahead[0].last > ahead[0].first || ahead[1].last > ahead[1].first;
-      if (rebuild_now && done_ahead) {
-        on_thread_zero(t, [&] { fail_rebuild_after_look_ahead(); });
-        break;
-      }
       if (rebuild_now && !rebuild_list(t, nt)) break;
       const bool last_step = s + 1 == steps;
       // The border grains are a thin layer when the grains are sorted in space (a fifth of the
@@ -192,7 +170,7 @@ void ThreadedRun::run(std::int64_t steps) {
       // chunked step shares them instead.
       const std::size_t r1 = sim_.blocks_.rows(1 % nt).first;
       const std::size_t d1 = sim_.blocks_.direct_from(1 % nt);
-      if (nt == 2 && !sim_.external_ && (done_ahead || 2 * (d1 - r1) <= n_ - r1)) {
+      if (nt == 2 && !sim_.external_ && 2 * (d1 - r1) <= n_ - r1) {
         two_thread_step(t, s, last_step, r1, d1);
       } else if (!chunked_step(t, nt, s, last_step)) {
         break;
@@ -201,7 +179,6 @@ void ThreadedRun::run(std::int64_t steps) {
     if (t == 0) used = nt;
   }
   sim_.threads_used_ = used;
-  sim_.rows_done_ahead_ = rows_ahead_[0] + rows_ahead_[1];
   if (error_) std::rethrow_exception(error_);
 #else
   sim_.serial_run(steps);
@@ -263,25 +240,13 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
   // grain changes thread (a grain integrated by the other thread cost 8 times as much:
   // bench/README.md). The split balances the threads' whole busy time (contacts and grains),
   // measured.
-  //
-  // A thread that waits for the other (the first at the barrier, the second for the first's
-  // contacts) starts the next step's contacts on rows whose pairs stay among its own integrated
-  // grains, at the far end of its block (look_ahead): the virtual machine takes 20-35 us from
-  // one processor or the other about 1,300 times a second (bench/README.md), and a step in lock
-  // step waits for both. The next step then does the rest of its rows. Rows done ahead were
-  // promised that the next step does not rebuild the list (near(), step_seam.hpp).
   const auto ut = static_cast<std::size_t>(t);
   const auto [row_begin, row_end] = sim_.blocks_.rows(t);
   const double work = block_work(t);
   ForceTarget target{force_, torque_, sim_.blocks_.direct_from(t), &sim_.border_terms_[ut]};
   sim_.border_terms_[ut].clear();
   const auto started = std::chrono::steady_clock::now();
-  const AheadRows done = ahead_[static_cast<std::size_t>(s & 1)][ut];
-  // Rows ahead only if no grain of either thread is near a rebuild (their flags of the step
-  // before: this step's are not all known yet), and not into the step after the run.
-  const bool may_look_ahead = !last_step && near(s - 1, 0) == 0 && near(s - 1, 1) == 0;
-  const std::size_t ahead_first = done.last > done.first ? done.first : row_end;
-  const std::size_t ahead_last = done.last > done.first ? done.last : row_end;
+  PartialSums sums;
   if (t == 0) {
     // Only the marks are cleared: clearing the sums, whose lines the second thread read last,
     // cost the first thread 0.8-4.2k cycles a step (bench/README.md).
@@ -291,45 +256,25 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
       border_seen_.resize(d1 - r1);
     }
     std::fill_n(border_seen_.begin(), d1 - r1, 0);
-    const PartialSums sums{r1, border_force_.data(), border_torque_.data(), border_seen_.data()};
+    sums = PartialSums{r1, border_force_.data(), border_torque_.data(), border_seen_.data()};
     target.sums = &sums;
-    // Rows [0, done.last) were done ahead; the others follow them, in row order.
-    reports_[0] =
-        merge(done.report, sim_.forces_.add_rows(sim_.particles_, sim_.box_, sim_.list_,
-                                                 sim_.history_, sim_.settings_.dt, true,
-                                                 std::max(row_begin, done.last), row_end, target));
-  } else {
-    // Rows [ahead_first, ahead_last) were done ahead, their terms on grains that the rows below
-    // reach kept in ahead_terms_: those go after the rows below, and before the rows above.
-    reports_[1] = sim_.forces_.add_rows(sim_.particles_, sim_.box_, sim_.list_, sim_.history_,
-                                        sim_.settings_.dt, true, row_begin, ahead_first, target);
-    if (done.last > done.first) {
-      add_border_terms(ahead_terms_, force_, torque_);
-      reports_[1] =
-          merge(merge(reports_[1], done.report),
-                sim_.forces_.add_rows(sim_.particles_, sim_.box_, sim_.list_, sim_.history_,
-                                      sim_.settings_.dt, true, ahead_last, row_end, target));
-    }
   }
+  reports_[ut] = sim_.forces_.add_rows(sim_.particles_, sim_.box_, sim_.list_, sim_.history_,
+                                       sim_.settings_.dt, true, row_begin, row_end, target);
   const double limit = sim_.settings_.max_overlap_fraction;
   if (t == 0) contacts_done_.store(s, std::memory_order_release);
   moved(s, ut) = 0;
-  near(s, ut) = 0;
   // Past the overlap limit the run stops at this step (below): nothing more is integrated.
-  const bool within_limit = reports_[ut].deepest <= limit;
-  if (within_limit) {
-    close_step(t == 0 ? 0 : d1, t == 0 ? r1 : n_, last_step, moved(s, ut), false, &near(s, ut));
+  if (reports_[ut].deepest <= limit) {
+    close_step(t == 0 ? 0 : d1, t == 0 ? r1 : n_, last_step, moved(s, ut));
   }
   if (t == 0) {
     first_work_[static_cast<std::size_t>(s & 1)] = work;
-    first_seconds_[static_cast<std::size_t>(s & 1)] = seconds_since(started) + done.seconds;
-    if (may_look_ahead && within_limit) look_ahead(0, s, r1);
+    first_seconds_[static_cast<std::size_t>(s & 1)] = seconds_since(started);
     return;
   }
-  // The wait is not work: the split must not see it as a slow thread; nor are the rows ahead
-  // (they count for the next step).
-  const double before_wait = seconds_since(started) + done.seconds;
-  if (may_look_ahead && within_limit) look_ahead(1, s, r1);
+  // The wait is not work: the split must not see it as a slow thread.
+  const double before_wait = seconds_since(started);
   while (contacts_done_.load(std::memory_order_acquire) != s) spin_pause();
   const auto resumed = std::chrono::steady_clock::now();
   sim_.overlap_ = merge(reports_[0], reports_[1]);
@@ -341,7 +286,6 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
       error_ = std::current_exception();
     }
     step_failed_ = true;
-    step_closed_.store(s, std::memory_order_release);
     return;
   }
   // The first thread's sums, then the second's terms: the serial loop's order. The border grains'
@@ -351,70 +295,16 @@ void ThreadedRun::two_thread_step(int t, std::int64_t s, bool last_step, std::si
       force_, torque_);
   add_border_terms(sim_.border_terms_[1], force_, torque_);
   // The first thread has read these grains.
-  close_step(r1, d1, last_step, moved(s, 1), true, &near(s, 1));
+  close_step(r1, d1, last_step, moved(s, 1), true);
   // The first thread has read this step's blocks (before its contacts were done), so the split
-  // may move, by max_move_ rows at most (the rows ahead of both threads stay inside their
-  // blocks); its busy time is that of the step before (that slot is not written again before
+  // may move; its busy time is that of the step before (that slot is not written again before
   // the next barrier).
   update_speed(1, work, before_wait + seconds_since(resumed));
   if (s > 0) {
     const auto previous = static_cast<std::size_t>((s - 1) & 1);
     update_speed(0, first_work_[previous], first_seconds_[previous]);
   }
-  sim_.split_blocks(max_move_);
-  step_closed_.store(s, std::memory_order_release);
-}
-
-void ThreadedRun::look_ahead(int t, std::int64_t s, std::size_t r1) {
-  const auto ut = static_cast<std::size_t>(t);
-  std::size_t first = 0;
-  std::size_t last = n_;
-  ForceTarget target{force_, torque_, 0, nullptr};
-  const std::atomic<std::int64_t>* other_done = &step_closed_;
-  if (t == 0) {
-    // Rows [0, last) reach only grains below r1 - max_move_: grains the first thread has just
-    // integrated, which stay its own next step (the split keeps block 1 from r1 - max_move_ on).
-    // Their terms go straight into the force lines, before those of the next step's other rows.
-    last = sim_.blocks_.rows_below(r1 - std::min(r1, max_move_));
-  } else {
-    // Rows from first = reach(r1 + max_move_) on reach only grains the second thread has just
-    // integrated ([d1, n)), and stay in its block next step, off its border grains (the split
-    // keeps block 1's start below r1 + max_move_, so the next d1 <= first). Their terms on grains
-    // that rows below `first` reach are kept (ahead_terms_), the others go straight into the
-    // lines.
-    first = std::min(n_, sim_.blocks_.reach(std::min(n_, r1 + max_move_)));
-    ahead_terms_.clear();
-    target = ForceTarget{force_, torque_, sim_.blocks_.reach(first), &ahead_terms_};
-    other_done = &contacts_done_;
-  }
-  const auto began = std::chrono::steady_clock::now();
-  AheadRows& next = ahead_[static_cast<std::size_t>((s + 1) & 1)][ut];
-  std::size_t row = first;
-  while (row < last && other_done->load(std::memory_order_acquire) != s) {
-    const std::size_t end = std::min(last, row + kAheadRows);
-    next.report = merge(next.report,
-                        sim_.forces_.add_rows(sim_.particles_, sim_.box_, sim_.list_, sim_.history_,
-                                              sim_.settings_.dt, true, row, end, target));
-    row = end;
-  }
-  next.first = first;
-  next.last = row;
-  next.seconds = seconds_since(began);
-  rows_ahead_[ut] += static_cast<std::int64_t>(row - first);
-}
-
-void ThreadedRun::fail_rebuild_after_look_ahead() const {
-  sim_.check_finite();
-  const auto x = sim_.particles_.position();
-  const auto reference = sim_.list_.reference_positions();
-  std::size_t i = 0;
-  while (i + 1 < x.size() && norm2(x[i] - reference[i]) <= sim_.list_.rebuild_distance2()) ++i;
-  const auto id = static_cast<int>(sim_.particles_.id()[i]);
-  throw BlowUpError(sim_.step_, id, -1,
-                    "particle " + std::to_string(id) +
-                        " moved from inside the list's skin to beyond skin/2 in one step, an "
-                        "acceleration beyond the threaded step's margin (step_seam.hpp): dt too "
-                        "long?");
+  sim_.split_blocks();
 }
 
 bool ThreadedRun::chunked_step(int t, int nt, std::int64_t s, bool last_step) {
@@ -445,7 +335,6 @@ bool ThreadedRun::chunked_step(int t, int nt, std::int64_t s, bool last_step) {
   if (t == 0) sim_.overlap_ = total;
   const bool check_all = sim_.external_ || total.deepest > sim_.settings_.max_overlap_fraction;
   moved(s, ut) = 0;
-  near(s, ut) = 1;  // no rows ahead after this step
   std::size_t b = 0;
   std::size_t e = 0;
   int owner = 0;

@@ -4,9 +4,7 @@
 // region, and gives each phase of a step its own member function, which every thread of the team
 // calls with its number:
 //   rebuild_list     a list rebuild (the binning on one thread, the rows on all);
-//   two_thread_step  two threads, no external force, grains sorted in space: one barrier a step,
-//                    and a thread that waits for the other meanwhile starts the next step's
-//                    contacts on rows far from the other's grains (look_ahead);
+//   two_thread_step  two threads, no external force, grains sorted in space: one barrier a step;
 //   chunked_step     any other case: the per-grain work in claimed chunks after a barrier.
 // Internal to the DEM library (a friend of Simulation); without OpenMP, run() is the serial run.
 #pragma once
@@ -42,13 +40,6 @@ class ThreadedRun {
   // Step s on two threads, one barrier (at its end, in run()); r1 and d1: block 1's first row and
   // the first grain block 0 does not reach.
   void two_thread_step(int t, std::int64_t s, bool last_step, std::size_t r1, std::size_t d1);
-  // Thread t, while the other is still in step s: the next step's contacts of the first thread's
-  // lowest rows (until the second has finished step s) or of the second's highest (until the
-  // first's contacts of step s are done), in chunks of kAheadRows; r1 is step s's block 1 start.
-  void look_ahead(int t, std::int64_t s, std::size_t r1);
-  // A list rebuild after a step whose rows were done ahead (an acceleration beyond the margin,
-  // step_seam.hpp): the BlowUpError, naming the grain.
-  [[noreturn]] void fail_rebuild_after_look_ahead() const;
   // Step s in chunks, by thread t of nt; false if the run stops.
   bool chunked_step(int t, int nt, std::int64_t s, bool last_step);
 
@@ -57,9 +48,6 @@ class ThreadedRun {
   void on_thread_zero(int t, const What& what);
   // Whether a grain of thread t moved beyond skin/2 in step `step` (a row per step parity).
   unsigned char& moved(std::int64_t step, std::size_t t);
-  // Whether one may do so in the step after (close_and_open_step's `near`); 1 unless the
-  // two-thread step measured it.
-  unsigned char& near(std::int64_t step, std::size_t t);
   void share_out();
   void update_speed(std::size_t k, double work, double busy_seconds);
   [[nodiscard]] double block_work(int k) const;
@@ -67,19 +55,9 @@ class ThreadedRun {
   void first_half(std::size_t b, std::size_t e, unsigned char& any_moved);
   // lines_elsewhere: close_and_open_step's (the grains' lines are in the other thread's cache).
   void close_step(std::size_t b, std::size_t e, bool last_step, unsigned char& any_moved,
-                  bool lines_elsewhere = false, unsigned char* any_near = nullptr);
+                  bool lines_elsewhere = false);
 
   static constexpr std::size_t kGrainChunk = 64;  // a few microseconds of per-grain work
-  static constexpr std::size_t kAheadRows = 32;   // about 5 us of contacts
-
-  // Rows [first, last) of a step's contacts that a thread did during the step before (the
-  // two-thread step), with their overlap report and the time they took.
-  struct AheadRows {
-    std::size_t first = 0;
-    std::size_t last = 0;
-    OverlapReport report;
-    double seconds = 0.0;
-  };
 
   Simulation& sim_;
   std::size_t n_;
@@ -92,23 +70,11 @@ class ThreadedRun {
   // ahead into the next step does not clear what another still reads (the two-thread step has no
   // barrier between the two).
   std::vector<unsigned char> moved_rows_;
-  std::vector<unsigned char> near_rows_;
   // The two-thread step: the first thread's work and busy time of step s, in slot s % 2, read by
   // the second during step s + 1.
   std::array<double, 2> first_work_{0.0, 0.0};
   std::array<double, 2> first_seconds_{0.0, 0.0};
   std::atomic<std::int64_t> contacts_done_{-1};  // the last step whose first block is done
-  std::atomic<std::int64_t> step_closed_{-1};    // the last step the second thread has finished
-  // The rows done ahead for step s, in slot s % 2, thread by thread: written during step s - 1 by
-  // their thread, read by both at the top of step s.
-  std::array<std::array<AheadRows, 2>, 2> ahead_{};
-  // The second thread's terms of its rows done ahead on grains that earlier rows also reach
-  // (ForceBlocks::reach): added after those rows, in the serial loop's order.
-  std::vector<BorderTerm> ahead_terms_;
-  std::array<std::int64_t, 2> rows_ahead_{0, 0};  // each thread's, for Simulation::rows_done_ahead
-  // How far the split may move the border in a step (ForceBlocks::split): rows done ahead stay in
-  // their thread's block, and off its other grains.
-  std::size_t max_move_ = n_ / 64 + 16;
   // The two-thread step: the first thread's partial sums on the border grains [r1, d1), grain r1
   // first (contact_forces.hpp), written by it and read by the second.
   std::vector<Vec3> border_force_;

@@ -86,17 +86,8 @@ TEST(OpenMP, TwoAndThreeThreadsGiveTheBitsOfOne) {
     EXPECT_EQ(max_difference(serial.particles().force(), threaded->particles().force()), 0.0);
     EXPECT_EQ(max_difference(serial.history().shear(), threaded->history().shear()), 0.0);
   }
-  // A thread waiting for the other did some of the next step's rows (threaded_run.hpp), so the
-  // bits above include rows done ahead; three threads take the chunked step, which does none.
-  EXPECT_GT(two.rows_done_ahead(), 0);
-  EXPECT_EQ(three.rows_done_ahead(), 0);
-  EXPECT_EQ(serial.rows_done_ahead(), 0);
-  std::printf(
-      "1 vs 2 and 3 threads over 2000 steps, %lld list builds: the same bits; two threads "
-      "did %.1f%% of the rows a step ahead\n",
-      static_cast<long long>(serial.neighbours().builds() - builds),
-      100.0 * static_cast<double>(two.rows_done_ahead()) /
-          (1999.0 * static_cast<double>(serial.particles().size())));
+  std::printf("1 vs 2 and 3 threads over 2000 steps, %lld list builds: the same bits\n",
+              static_cast<long long>(serial.neighbours().builds() - builds));
 }
 
 TEST(OpenMP, AGivenThreadCountIsDeterministic) {
@@ -291,54 +282,6 @@ TEST(ForceBlocks, SplitTheRowsIntoContiguousBlocksOfAboutEqualWork) {
                 (blocks.rows(1).second - blocks.rows(1).first) / 2);
     }
   }
-}
-
-TEST(ForceBlocks, ABorderMovesByAtMostMaxMoveRowsAndReachIsALookUp) {
-  // The two-thread step's rows done ahead rely on both (threaded_run.hpp).
-  const std::string state = flowing_state();
-  Simulation sim = restore(state, 1);
-  const std::int64_t restored_builds = sim.neighbours().builds();
-  while (sim.neighbours().builds() == restored_builds) sim.run(10);
-  const NeighbourList& list = sim.neighbours();
-  ForceBlocks blocks;
-  blocks.plan(list, sim.particles().radius(), sim.box(), 2);
-  // reach(k): one past the farthest grain rows [0, k) touch, by brute force.
-  std::size_t reach = 0;
-  for (std::size_t k = 0; k <= list.rows(); ++k) {
-    EXPECT_EQ(blocks.reach(k), reach) << "rows [0, " << k << ")";
-    if (k == list.rows()) break;
-    reach = std::max(reach, k + 1);
-    for (auto e = static_cast<std::size_t>(list.offsets()[k]);
-         e < static_cast<std::size_t>(list.offsets()[k + 1]); ++e) {
-      reach = std::max(reach, static_cast<std::size_t>(list.partners()[e]) + 1);
-    }
-  }
-  // rows_below(g): the most leading rows that stay below grain g.
-  for (std::size_t g = 0; g <= list.rows(); g += 7) {
-    const std::size_t k = blocks.rows_below(g);
-    EXPECT_LE(blocks.reach(k), g);
-    if (k < list.rows()) {
-      EXPECT_GT(blocks.reach(k + 1), g);
-    }
-  }
-  // A thread nine times as fast wants the border far away; with max_move it gets there 25 rows a
-  // step, then stays where the unlimited split puts it.
-  ForceBlocks free_split = blocks;
-  free_split.split(std::vector<double>{9.0, 1.0});
-  const std::size_t target = free_split.rows(1).first;
-  const std::size_t start = blocks.rows(1).first;
-  ASSERT_GT(target, start + 100);
-  for (int step = 1; step * 25 < static_cast<int>(target - start) + 50; ++step) {
-    const std::size_t was = blocks.rows(1).first;
-    blocks.split(std::vector<double>{9.0, 1.0}, 25);
-    EXPECT_EQ(blocks.rows(1).first, std::min(target, was + 25)) << "step " << step;
-    EXPECT_EQ(blocks.rows(0).second, blocks.rows(1).first);
-    EXPECT_EQ(blocks.direct_from(1), blocks.reach(blocks.rows(1).first));
-  }
-  EXPECT_EQ(blocks.rows(1).first, target);
-  // And back.
-  blocks.split(std::vector<double>{1.0, 9.0}, 25);
-  EXPECT_EQ(blocks.rows(1).first, target - 25);
 }
 
 TEST(ForceBlocks, ARestoredListIsSplitAsTheBuiltOne) {

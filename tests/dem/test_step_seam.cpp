@@ -2,8 +2,7 @@
 // separate passes it replaces (gravity, VV2, VV1, the rebuild test, cleared forces), on mobile
 // and frozen grains of two sizes, on ranges and on all grains, with and without its prefetches;
 // and it asks for a rebuild when, and only when, a grain of its range has moved more than skin/2
-// or is not finite; its `near` flag warns one step earlier, from the drift velocity, and covers
-// every rebuild.
+// or is not finite.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,11 +67,9 @@ TEST(StepSeam, GivesTheBitsOfTheSeparatePasses) {
   const VelocityVerlet integrator(1e-3);
   // With lines_elsewhere the loop prefetches 8 grains ahead of itself: the last range is shorter.
   for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 60}, {7, 41}, {50, 55}}) {
-    for (const auto& [lines_elsewhere, with_near] :
-         {std::pair{false, false}, {true, false}, {false, true}, {true, true}}) {
+    for (const bool lines_elsewhere : {false, true}) {
       Scene separate = scene(3);
       Scene fused = scene(3);
-      bool near = false;
       ParticleStore& p = separate.particles;
       gravity.add(p, begin, end);
       integrator.final_integrate(p, begin, end);
@@ -80,12 +77,9 @@ TEST(StepSeam, GivesTheBitsOfTheSeparatePasses) {
       const bool moved = separate.list.needs_rebuild(p.position(), begin, end);
       p.clear_forces(begin, end);
       EXPECT_EQ(close_and_open_step(fused.particles, begin, end, gravity, integrator, fused.list,
-                                    lines_elsewhere, with_near ? &near : nullptr),
+                                    lines_elsewhere),
                 moved);
       expect_same_bits(separate.particles, fused.particles);
-      if (moved) {
-        EXPECT_EQ(near, with_near);
-      }
     }
   }
 }
@@ -102,41 +96,6 @@ TEST(StepSeam, AsksForARebuildOnlyWhenAGrainOfItsRangeMovedHalfTheSkin) {
   EXPECT_FALSE(close_and_open_step(s.particles, 2, 60, gravity, integrator, s.list));
   s.particles.position()[mobile].y = std::nan("");
   EXPECT_TRUE(close_and_open_step(s.particles, 0, 2, gravity, integrator, s.list));
-}
-
-TEST(StepSeam, WarnsOfARebuildOneDriftAhead) {
-  // skin/2 = 0.1; the near distance is (1 - kNearMargin) 0.1. A grain between the two is near; so
-  // is one just inside the near distance drifting outward across it, and not one drifting inward;
-  // a grain beyond skin/2 is near whatever its drift.
-  const double near_distance = (1.0 - kNearMargin) * 0.1;
-  const Gravity gravity = Gravity::from_degrees(0.0);
-  const double dt = 1e-3;
-  const VelocityVerlet integrator(dt);
-  const std::size_t mobile = 1;
-  const auto after_pass = [&](double offset, double drift) {
-    Scene s = scene(5);
-    EXPECT_EQ(s.particles.frozen()[mobile], 0);
-    for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      // At rest and without forces: gravity alone moves the grains, by dt^2 g = 1e-6.
-      s.particles.velocity()[i] = {};
-      s.particles.angular_velocity()[i] = {};
-      s.particles.force()[i] = {};
-      s.particles.torque()[i] = {};
-    }
-    // The pass drifts the grain by dt v to `offset` from its build position, then warns about
-    // where the next drift takes it.
-    s.particles.position()[mobile].y += offset - drift;
-    s.particles.velocity()[mobile] = {0.0, drift / dt, 0.0};
-    bool near = false;
-    const bool moved =
-        close_and_open_step(s.particles, 0, 60, gravity, integrator, s.list, false, &near);
-    return std::pair{moved, near};
-  };
-  EXPECT_EQ(after_pass(0.0, 0.0), std::pair(false, false));
-  EXPECT_EQ(after_pass(0.5 * (near_distance + 0.1), 0.0), std::pair(false, true));
-  EXPECT_EQ(after_pass(near_distance - 0.001, 0.002), std::pair(false, true));
-  EXPECT_EQ(after_pass(near_distance - 0.001, -0.002), std::pair(false, false));
-  EXPECT_EQ(after_pass(0.101, -0.05), std::pair(true, true));  // a fast grain coming back
 }
 
 }  // namespace

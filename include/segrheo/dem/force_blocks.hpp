@@ -29,10 +29,8 @@ class ForceBlocks {
   // recount the touching pairs of a restored list, which does not carry them.
   void plan(const NeighbourList& list, std::span<const double> radius, const Box& box, int threads);
   // Moves the borders so that block b gets the share speeds[b] / sum(speeds) of the work (one
-  // speed > 0 per block of the plan): threads that run faster get more rows. With max_move, no
-  // border moves by more than max_move rows from where it was (the two-thread step's rows done
-  // ahead must stay in their block, threaded_run.hpp).
-  void split(std::span<const double> speeds, std::size_t max_move = kAnyMove);
+  // speed > 0 per block of the plan): threads that run faster get more rows.
+  void split(std::span<const double> speeds);
   // The estimated work of rows [first, last).
   [[nodiscard]] double work(std::size_t first, std::size_t last) const {
     return work_[last] - work_[first];
@@ -54,14 +52,6 @@ class ForceBlocks {
   [[nodiscard]] std::size_t direct_from(int block) const {
     return direct_from_[static_cast<std::size_t>(block)];
   }
-  // One past the farthest grain that the pairs of rows [0, rows) reach (rows sorted: a row is a
-  // grain); nondecreasing in rows.
-  [[nodiscard]] std::size_t reach(std::size_t rows) const { return reach_[rows]; }
-  // The most leading rows whose pairs reach only grains below `grain`: the largest k with
-  // reach(k) <= grain.
-  [[nodiscard]] std::size_t rows_below(std::size_t grain) const;
-
-  static constexpr std::size_t kAnyMove = static_cast<std::size_t>(-1);
 
  private:
   std::vector<std::size_t> start_{0};

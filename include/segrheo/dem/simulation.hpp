@@ -116,9 +116,6 @@ class Simulation {
   void set_threads(int threads);
   // Threads the last run actually ran on (OpenMP may grant fewer than asked).
   [[nodiscard]] int threads_used() const { return threads_used_; }
-  // Contact rows of the last run that a thread did while it waited for the other, a step early
-  // (the two-thread step, threaded_run.hpp): how much of the machine's gaps it absorbed.
-  [[nodiscard]] std::int64_t rows_done_ahead() const { return rows_done_ahead_; }
   // Tilts the chute (the protocol starts at 30 degrees, then runs at 25); the new gravity acts
   // from the next force evaluation, i.e. from the second half kick of the next step.
   void set_incline(double incline_radians);
@@ -135,8 +132,7 @@ class Simulation {
   friend class ThreadedRun;  // a run on threads > 1 (src/dem/threaded_run.hpp)
 
   void serial_run(std::int64_t steps);  // steps > 0
-  // By speeds_ once every thread's is measured, else equal work; max_move: ForceBlocks::split.
-  void split_blocks(std::size_t max_move = ForceBlocks::kAnyMove);
+  void split_blocks();  // by speeds_ once every thread's is measured, else equal work
   void rebuild();
   [[nodiscard]] bool sort_due() const;
   void sort_grains();
@@ -157,7 +153,6 @@ class Simulation {
   ExternalForce external_;
   std::int64_t step_ = 0;
   int threads_used_ = 1;
-  std::int64_t rows_done_ahead_ = 0;
   ForceBlocks blocks_;  // the threads' rows of the list, replanned at every build
   // Each thread's contact speed (estimated work per second, 0 until measured), for the split of
   // the rows; the split does not change the results, so this is not saved in checkpoints.

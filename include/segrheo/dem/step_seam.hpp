@@ -29,18 +29,8 @@ namespace segrheo::dem {
 // ahead instead, with intent to write (PREFETCHW, where the processor has it): the border grains'
 // pass at 2,443 grains took 5.5-6.3k cycles a step instead of 9.0-9.4k (bench/README.md). The
 // results do not depend on it.
-//
-// near (when given) is set if a grain has moved beyond skin/2 or if its position one step on,
-// extrapolated at its drift velocity (x + dt v), is within kNearMargin skin/2 of it: without it,
-// the step after the next cannot rebuild the list either, unless a grain's acceleration exceeds
-// kNearMargin (skin/2) / dt^2 (5e5 g for the defaults, while the overlap limit of 5% holds a
-// small grain's contacts below 1e4 g each). The two-thread step uses it to start the next step's
-// contacts early (threaded_run.hpp).
-constexpr double kNearMargin = 0.05;
-
 bool close_and_open_step(ParticleStore& particles, std::size_t begin, std::size_t end,
                          const Gravity& gravity, const VelocityVerlet& integrator,
-                         const NeighbourList& list, bool lines_elsewhere = false,
-                         bool* near = nullptr);
+                         const NeighbourList& list, bool lines_elsewhere = false);
 
 }  // namespace segrheo::dem
