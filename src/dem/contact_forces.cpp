@@ -20,11 +20,15 @@ void add_border_terms(std::span<const BorderTerm> terms, Vec3* force, Vec3* torq
 
 namespace {
 
+// Aligned to a cache line: placed 16 bytes off one, where the linker happened to put it, the loop
+// ran 3-4% slower on one thread (bench/README.md); aligned, it runs alike wherever it lands.
 template <bool kSums>
-OverlapReport add_rows_to(const HookeHistory& contact_law, ParticleStore& particles, const Box& box,
-                          const NeighbourList& list, ContactHistory& history, double dt,
-                          bool update_history, std::size_t row_begin, std::size_t row_end,
-                          const ForceTarget& target) {
+[[gnu::aligned(64)]] OverlapReport add_rows_to(const HookeHistory& contact_law,
+                                               ParticleStore& particles, const Box& box,
+                                               const NeighbourList& list, ContactHistory& history,
+                                               double dt, bool update_history,
+                                               std::size_t row_begin, std::size_t row_end,
+                                               const ForceTarget& target) {
   // Local copies: the force arrays are written through plain pointers, which could otherwise
   // alias the law's and the box's members and force the compiler to reload them every pair.
   const HookeHistory law = contact_law;
