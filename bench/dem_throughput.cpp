@@ -20,9 +20,16 @@
 // when the process may use two processors or more) each repetition times one thread once on every
 // allowed processor, pinned there, and prints one line per processor; more threads run unpinned.
 //
+// A run timed right after the other configuration ran is slower than in a long run: two threads
+// after one thread's runs, with the second processor idle meanwhile, ran at 2.5e7 particle-steps/s
+// where back-to-back two-thread runs gave 2.8-3.1e7 (bench/README.md), and an untimed run of
+// 3,000 steps before did not remove it, one of 10,000 did. --prerun N runs N untimed steps in the
+// same configuration (threads, pinning) before each timed run, so that each is timed in the state
+// a long run of it is in.
+//
 // Usage: bench_dem_throughput [--lx L] [--lz L] [--depth D] [--warmup T] [--steps N] [--reps R]
 //                             [--threads 1,2] [--lammps-data FILE] [--scramble 0|1]
-//                             [--sort-every N] [--pin-one 0|1]
+//                             [--sort-every N] [--pin-one 0|1] [--prerun N]
 // Output (stdout), one line per thread count (one thread: per processor if pinned):
 //   segrheo,<particles>,<threads>,<steps>,<median seconds>,<particle-steps/s>,<cpu>
 // where <cpu> is the processor a pinned one-thread run used, or "any".
@@ -63,7 +70,8 @@ struct Options {
   std::string lammps_data;
   bool scramble = false;
   int sort_every = SimulationSettings{}.sort_every;
-  int pin_one = -1;  // -1: pin when two processors or more are allowed
+  int pin_one = -1;         // -1: pin when two processors or more are allowed
+  std::int64_t prerun = 0;  // untimed steps before each timed run, in the same configuration
 };
 
 std::vector<int> parse_list(const std::string& s) {
@@ -101,6 +109,8 @@ Options parse(int argc, char** argv) {
       o.scramble = std::stoi(v) != 0;
     } else if (a == "--sort-every") {
       o.sort_every = std::stoi(v);
+    } else if (a == "--prerun") {
+      o.prerun = std::stoll(v);
     } else if (a == "--pin-one") {
       o.pin_one = std::stoi(v) != 0 ? 1 : 0;
     } else {
@@ -194,6 +204,7 @@ int main(int argc, char** argv) {
         copy.set_threads(slots[k].threads);
         const bool pinned = slots[k].cpu >= 0;
         if (pinned) pin_calling_thread(slots[k].cpu, whole);
+        if (o.prerun > 0) copy.run(o.prerun);
         const double t0 = seconds_now();
         copy.run(o.steps);
         times[k].push_back(seconds_now() - t0);

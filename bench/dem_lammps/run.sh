@@ -20,7 +20,10 @@
 # says which (the two processors of the shared VM were at times 1.28 times apart in speed).
 # Before and after, bench_machine_jitter measures the time the machine takes from each processor
 # (the CSV's header says it, with the two-thread ratio that leaves at most).
-# Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]
+# Each timed run follows an untimed one of PRERUN steps in the same configuration (threads or
+# ranks, pinning; PRERUN for the 10 x 10 scene, a quarter of it for 20 x 20): a run timed right
+# after the other configuration is slower than a long run (bench_dem_throughput.cpp).
+# Usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T] [--prerun N]
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -28,12 +31,15 @@ cd "$ROOT"
 STEPS=5000
 REPS=3
 WARMUP=8
+PRERUN=10000
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --steps) STEPS="$2"; shift 2 ;;
     --reps) REPS="$2"; shift 2 ;;
     --warmup) WARMUP="$2"; shift 2 ;;
-    *) echo "usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T]" >&2; exit 64 ;;
+    --prerun) PRERUN="$2"; shift 2 ;;
+    *) echo "usage: bench/dem_lammps/run.sh [--steps N] [--reps R] [--warmup T] [--prerun N]" >&2
+       exit 64 ;;
   esac
 done
 log() { printf 'dem_lammps/run.sh: %s\n' "$*" >&2; }
@@ -74,12 +80,14 @@ rows="$WORK/rows.csv"
 : >"$rows"
 for scene in "10 10" "20 20"; do
   read -r lx lz <<<"$scene"
+  prerun=$((PRERUN * 100 / (lx * lz)))
   data="$WORK/chute_${lx}x${lz}.data"
   for policy in default PASSIVE ACTIVE; do
     log "segrheo, ${lx} x ${lz}, OMP_WAIT_POLICY $policy"
     if [[ "$policy" == default ]]; then unset OMP_WAIT_POLICY; else export OMP_WAIT_POLICY="$policy"; fi
     "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
-      --threads 1,2 --lammps-data "$data" | sed "s/\$/,$policy,lattice/" | tee -a "$rows"
+      --threads 1,2 --prerun "$prerun" --lammps-data "$data" | sed "s/\$/,$policy,lattice/" |
+      tee -a "$rows"
   done
   unset OMP_WAIT_POLICY
   for sort_every in 10 0; do
@@ -87,8 +95,8 @@ for scene in "10 10" "20 20"; do
     [[ "$sort_every" == 0 ]] && order=scrambled_unsorted
     log "segrheo, ${lx} x ${lz}, $order"
     "$BIN" --lx "$lx" --lz "$lz" --depth 20 --warmup "$WARMUP" --steps "$STEPS" --reps "$REPS" \
-      --threads 1,2 --scramble 1 --sort-every "$sort_every" | sed "s/\$/,default,$order/" |
-      tee -a "$rows"
+      --threads 1,2 --prerun "$prerun" --scramble 1 --sort-every "$sort_every" |
+      sed "s/\$/,default,$order/" | tee -a "$rows"
   done
   atoms="$(awk '/ atoms$/ { print $1; exit }' "$data")"
   # One rank pinned to each processor this shell may run on, in turn, as segrheo's one thread
@@ -102,9 +110,10 @@ for scene in "10 10" "20 20"; do
     [[ "$cpu" != any ]] && pin=(taskset -c "$cpu")
     for _ in $(seq "$REPS"); do
       mpirun --allow-run-as-root --bind-to none -np "$np" "${pin[@]}" lmp \
-        -in bench/dem_lammps/in.chute -var data "$data" -var steps "$STEPS" -log none -echo none \
+        -in bench/dem_lammps/in.chute -var data "$data" -var steps "$STEPS" -var prerun "$prerun" \
+        -log none -echo none \
         -screen "$WORK/screen.txt" >/dev/null 2>&1 || { cat "$WORK/screen.txt" >&2; exit 1; }
-      awk '/^Loop time of/ { print $4 }' "$WORK/screen.txt"
+      awk '/^Loop time of/ { t = $4 } END { print t }' "$WORK/screen.txt"
     done >"$WORK/loop.txt"
     sec="$(median <"$WORK/loop.txt")"
     awk -v n="$atoms" -v np="$np" -v s="$STEPS" -v t="$sec" -v cpu="$cpu" \
@@ -128,9 +137,10 @@ jitter() {  # one comment line per row of bench_machine_jitter's output
   echo "#   mu 0.5, gamma_n 51.43 (e_n 0.88), gamma_t gamma_n/2, skin 0.2; warm-up $WARMUP time units by segrheo,"
   echo "#   then both codes run $STEPS steps from the same state; particles include the frozen base"
   echo "# seconds: median of $REPS repetitions (LAMMPS: its Loop time), 1 and 2 threads taking turns"
-  echo "#   (one thread: one run on each processor per repetition)"
+  echo "#   (one thread: one run on each processor per repetition), each timed run after an untimed one"
+  echo "#   of $PRERUN steps (10 x 10; a quarter of it for 20 x 20) in the same configuration"
   echo "# omp_wait_policy: segrheo's OMP_WAIT_POLICY (default: unset, its barrier spins about 1 ms, then sleeps)"
-  echo "# command: bench/dem_lammps/run.sh --steps $STEPS --reps $REPS --warmup $WARMUP"
+  echo "# command: bench/dem_lammps/run.sh --steps $STEPS --reps $REPS --warmup $WARMUP --prerun $PRERUN"
   echo "# date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
   echo "# source: $(git rev-parse --short HEAD 2>/dev/null || echo unknown) (uncommitted changes may apply)"
   echo "# machine: $(nproc) cores, $(uname -m), $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo)"
