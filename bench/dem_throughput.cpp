@@ -36,7 +36,6 @@
 #include <sched.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -59,6 +58,7 @@ namespace {
 using namespace segrheo::dem;
 using bench::allowed_processors;
 using bench::median;
+using bench::now_seconds;
 using bench::pin_calling_thread;
 
 struct Options {
@@ -118,10 +118,6 @@ Options parse(int argc, char** argv) {
     }
   }
   return o;
-}
-
-double seconds_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -205,9 +201,9 @@ int main(int argc, char** argv) {
         const bool pinned = slots[k].cpu >= 0;
         if (pinned) pin_calling_thread(slots[k].cpu, whole);
         if (o.prerun > 0) copy.run(o.prerun);
-        const double t0 = seconds_now();
+        const double t0 = now_seconds();
         copy.run(o.steps);
-        times[k].push_back(seconds_now() - t0);
+        times[k].push_back(now_seconds() - t0);
         if (pinned) pin_calling_thread(-1, whole);
         std::cerr << "  threads " << slots[k].threads << " (used " << copy.threads_used();
         if (slots[k].cpu >= 0) std::cerr << ", processor " << slots[k].cpu;

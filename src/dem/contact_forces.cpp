@@ -20,8 +20,9 @@ void add_border_terms(std::span<const BorderTerm> terms, Vec3* force, Vec3* torq
 
 namespace {
 
-// Aligned to a cache line: placed 16 bytes off one, where the linker happened to put it, the loop
-// ran 3-4% slower on one thread (bench/README.md); aligned, it runs alike wherever it lands.
+// Aligned to a cache line: placed 16 bytes off one, where the linker happened to put it, one
+// thread ran at 1.45-1.55e7 particle-steps/s instead of 1.59-1.61e7 (bench/README.md); aligned,
+// it runs alike wherever it lands.
 template <bool kSums>
 [[gnu::aligned(64)]] OverlapReport add_rows_to(const HookeHistory& contact_law,
                                                ParticleStore& particles, const Box& box,
