@@ -155,6 +155,15 @@ std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, doub
 
 namespace {
 
+const char* mixture_start_name(dem::MixtureStart start) {
+  switch (start) {
+    case dem::MixtureStart::small_near_base: return "small_near_base";
+    case dem::MixtureStart::large_near_base: return "large_near_base";
+    case dem::MixtureStart::lattice_layers: return "lattice_layers";
+    default: return "well_mixed";
+  }
+}
+
 std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
   std::ostringstream out;
   out << "# mixture depth profiles, one block per window. t_start: sqrt(d_S/g); y: d_S above "
@@ -194,7 +203,7 @@ std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRec
     << "conditions: {size_ratio: " << exact(s.size_ratio)
     << ", large_fraction: " << exact(s.large_fraction)
     << ", inclination_deg: " << exact(s.incline_degrees) << ", depth: " << exact(s.depth)
-    << ", box: [" << exact(s.lx) << ", " << exact(s.lz) << "], seed: " << s.seed
+    << ", start: " << mixture_start_name(s.mixture_start) << ", box: [" << exact(s.lx) << ", " << exact(s.lz) << "], seed: " << s.seed
     << ", grains: " << grains << "}\n"
     << "windows:\n";
   for (const auto& w : windows) {

@@ -245,9 +245,19 @@ class DemCaseParser {
     long windows = 1;
     whole(s, "mixture", "windows", windows, 1, true);
     c.cycles = static_cast<int>(windows);
+    if (const auto start = rd_.choice(
+            s, "mixture", "start",
+            {"well_mixed", "small_near_base", "large_near_base", "lattice_layers"}, false,
+            line_of(s))) {
+      using dem::MixtureStart;
+      sc.mixture_start = *start == "small_near_base"   ? MixtureStart::small_near_base
+                         : *start == "large_near_base" ? MixtureStart::large_near_base
+                         : *start == "lattice_layers"  ? MixtureStart::lattice_layers
+                                                       : MixtureStart::well_mixed;
+    }
     rd_.unknown_keys(s, "mixture",
                      {"size_ratio", "large_fraction", "inclination_deg", "start_time",
-                      "window_time", "windows"});
+                      "window_time", "windows", "start"});
     sc.intruder_heights.clear();
   }
 

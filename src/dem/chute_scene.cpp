@@ -49,6 +49,70 @@ int sites_per_row(double length, double d, double spacing) {
   return std::max(1, static_cast<int>(std::floor(length / (spacing * d))));
 }
 
+// Random sequential insertion of the mixture's grains into a loose column above y0: each grain at a
+// uniformly random place that keeps a gap to every grain placed before (no jitter is added to
+// these), large grains first because they are the harder to fit. well_mixed
+// spreads both species over the whole column; a layered start gives the species at the base the
+// lower part of the column, in proportion to its volume. At the default packing fraction of 0.3,
+// well below random sequential insertion's jamming limit (about 0.38), few tries fail.
+template <class Forbidden>
+std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, double y0,
+                                 long n_small, long n_large, const Forbidden& forbidden,
+                                 std::mt19937_64& rng) {
+  if (!(s.insertion_fraction > 0.0) || s.insertion_fraction > 0.35) {
+    throw std::invalid_argument("ChuteScene: insertion_fraction must be in (0, 0.35]");
+  }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // The gap counts as part of a grain's volume, so insertion_fraction is the fraction the
+  // insertion has to reach.
+  const double gap = 0.02;
+  const double r = s.size_ratio, sphere = std::numbers::pi / 6.0, area = s.lx * s.lz;
+  const double v_small = sphere * std::pow(1.0 + gap, 3) * static_cast<double>(n_small);
+  const double v_large = sphere * std::pow(r + gap, 3) * static_cast<double>(n_large);
+  const double height = (v_small + v_large) / (s.insertion_fraction * area);
+  const double split = height * (s.mixture_start == MixtureStart::small_near_base
+                                     ? v_small / (v_small + v_large)
+                                     : v_large / (v_small + v_large));
+  // The y range of each species' centres: [low, high] before the grain's radius is taken off.
+  const auto range = [&](bool large) -> std::pair<double, double> {
+    switch (s.mixture_start) {
+      case MixtureStart::small_near_base:
+        return large ? std::pair{split, height} : std::pair{0.0, split};
+      case MixtureStart::large_near_base:
+        return large ? std::pair{0.0, split} : std::pair{split, height};
+      default:
+        return {0.0, height};
+    }
+  };
+  std::vector<Site> sites;
+  sites.reserve(static_cast<std::size_t>(n_small + n_large));
+  for (const bool large : {true, false}) {
+    const double d = large ? r : 1.0;
+    const auto [low, high] = range(large);
+    const double y_low = y0 + low + 0.5 * d + 0.5 * gap;
+    const double y_high = std::max(y_low, y0 + high - 0.5 * d - 0.5 * gap);
+    const long n = large ? n_large : n_small;
+    const long max_tries = 10000 + 2000 * n;
+    long tries = 0;
+    for (long placed = 0; placed < n;) {
+      if (++tries > max_tries) {
+        throw std::runtime_error("ChuteScene: random insertion found no room (lower "
+                                 "insertion_fraction)");
+      }
+      const Vec3 x{s.lx * u(rng), y_low + (y_high - y_low) * u(rng), s.lz * u(rng)};
+      if (forbidden(x, d)) continue;
+      const bool clear = std::none_of(sites.begin(), sites.end(), [&](const Site& o) {
+        const double reach = 0.5 * (d + o.d) + gap;
+        return norm2(box.minimum_image(x - o.x)) < reach * reach;
+      });
+      if (!clear) continue;
+      sites.push_back({x, d, large ? kLargeType : kSmallType});
+      ++placed;
+    }
+  }
+  return sites;
+}
+
 }  // namespace
 
 ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
@@ -73,41 +137,8 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
   auto small_left = static_cast<long>(std::lround(solid * (1.0 - s.large_fraction) / sphere));
   auto large_left = static_cast<long>(std::lround(solid * s.large_fraction / (sphere * r * r * r)));
 
-  // Layers, bottom up. A layer is all small or all large; large with probability equal to the
-  // large grains' share of the volume still to place, so the mixture is well mixed on average.
-  std::vector<Site> sites;
-  double y_cursor = base_top + 0.1;  // top of the previous layer
-  int layer = 0;
-  while (small_left > 0 || large_left > 0) {
-    const double v_small = static_cast<double>(small_left);
-    const double v_large = static_cast<double>(large_left) * r * r * r;
-    const bool large = u(rng) * (v_small + v_large) < v_large;
-    const double d = large ? r : 1.0;
-    const double spacing = s.lattice_spacing * d;
-    const int nx = sites_per_row(s.lx, d, s.lattice_spacing);
-    const int nz = sites_per_row(s.lz, d, s.lattice_spacing);
-    const double dx = s.lx / nx, dz = s.lz / nz;
-    const double shift = layer % 2 == 0 ? 0.5 : 0.0;
-    long& left = large ? large_left : small_left;
-    std::vector<Vec3> layer_sites;
-    for (int ix = 0; ix < nx; ++ix) {
-      for (int iz = 0; iz < nz; ++iz) {
-        layer_sites.push_back({(ix + shift) * dx, y_cursor + 0.5 * spacing, (iz + shift) * dz});
-      }
-    }
-    // A partial last layer takes a random subset of the sites.
-    std::shuffle(layer_sites.begin(), layer_sites.end(), rng);
-    const auto take = static_cast<std::size_t>(std::min<long>(left, std::ssize(layer_sites)));
-    for (std::size_t k = 0; k < take; ++k) {
-      sites.push_back({layer_sites[k], d, large ? kLargeType : kSmallType});
-    }
-    left -= static_cast<long>(take);
-    y_cursor += spacing;
-    ++layer;
-  }
-
-  // Intruders, spread in x (evenly) and z (golden-ratio sequence), at the given heights; lattice
-  // sites they would touch are removed.
+  // Intruders, spread in x (evenly) and z (golden-ratio sequence), at the given heights; no grain
+  // is placed where it would touch one.
   std::vector<Vec3> intruder_positions;
   const double d_i = s.intruder_ratio;
   const std::size_t n_i = s.intruder_heights.size();
@@ -124,21 +155,61 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
     }
     intruder_positions.push_back(x);
   }
-  std::erase_if(sites, [&](const Site& site) {
-    for (const Vec3& x : intruder_positions) {
-      const double reach = 0.5 * (d_i + site.d) + 0.1;
-      if (norm2(box.minimum_image(site.x - x)) < reach * reach) return true;
+  const auto touches_intruder = [&](const Vec3& x, double d) {
+    for (const Vec3& other : intruder_positions) {
+      const double reach = 0.5 * (d_i + d) + 0.1;
+      if (norm2(box.minimum_image(x - other)) < reach * reach) return true;
     }
     return false;
-  });
+  };
+
+  std::vector<Site> sites;
+  const bool inserted = s.large_fraction > 0.0 && s.mixture_start != MixtureStart::lattice_layers;
+  if (inserted) {
+    sites = inserted_sites(s, box, base_top + 0.1, small_left, large_left, touches_intruder, rng);
+  } else {
+    // Layers, bottom up. A layer is all small or all large; large with probability equal to the
+    // large grains' share of the volume still to place, so the mixture is well mixed on average.
+    double y_cursor = base_top + 0.1;  // top of the previous layer
+    int layer = 0;
+    while (small_left > 0 || large_left > 0) {
+      const double v_small = static_cast<double>(small_left);
+      const double v_large = static_cast<double>(large_left) * r * r * r;
+      const bool large = u(rng) * (v_small + v_large) < v_large;
+      const double d = large ? r : 1.0;
+      const double spacing = s.lattice_spacing * d;
+      const int nx = sites_per_row(s.lx, d, s.lattice_spacing);
+      const int nz = sites_per_row(s.lz, d, s.lattice_spacing);
+      const double dx = s.lx / nx, dz = s.lz / nz;
+      const double shift = layer % 2 == 0 ? 0.5 : 0.0;
+      long& left = large ? large_left : small_left;
+      std::vector<Vec3> layer_sites;
+      for (int ix = 0; ix < nx; ++ix) {
+        for (int iz = 0; iz < nz; ++iz) {
+          layer_sites.push_back({(ix + shift) * dx, y_cursor + 0.5 * spacing, (iz + shift) * dz});
+        }
+      }
+      // A partial last layer takes a random subset of the sites.
+      std::shuffle(layer_sites.begin(), layer_sites.end(), rng);
+      const auto take = static_cast<std::size_t>(std::min<long>(left, std::ssize(layer_sites)));
+      for (std::size_t k = 0; k < take; ++k) {
+        sites.push_back({layer_sites[k], d, large ? kLargeType : kSmallType});
+      }
+      left -= static_cast<long>(take);
+      y_cursor += spacing;
+      ++layer;
+    }
+    std::erase_if(sites, [&](const Site& site) { return touches_intruder(site.x, site.d); });
+  }
 
   const auto random_velocity = [&] {
     const double a = 2.0 * s.velocity_amplitude;
     return Vec3{a * (u(rng) - 0.5), a * (u(rng) - 0.5), a * (u(rng) - 0.5)};
   };
   for (const Site& site : sites) {
-    const Vec3 jitter{s.jitter * (2.0 * u(rng) - 1.0), s.jitter * (2.0 * u(rng) - 1.0),
-                      s.jitter * (2.0 * u(rng) - 1.0)};
+    const Vec3 jitter = inserted ? Vec3{} : Vec3{s.jitter * (2.0 * u(rng) - 1.0),
+                                                  s.jitter * (2.0 * u(rng) - 1.0),
+                                                  s.jitter * (2.0 * u(rng) - 1.0)};
     const std::size_t i = particles.add_sphere(box.wrap(site.x + jitter), site.d, site.type);
     particles.velocity()[i] = random_velocity();
   }

@@ -2,8 +2,14 @@
 // periodic x-z cell and above it, on loose staggered lattices, the flowing grains:
 //   - small grains (d = 1, type kSmallType) filling a layer `depth` d_S deep at rest;
 //   - optionally a bidisperse mixture: a volume fraction `large_fraction` (f_L) of the grains'
-//     volume in grains of diameter `size_ratio` (type kLargeType), in whole lattice layers of their
-//     own interleaved at random with the small ones (well mixed on the scale of a few layers);
+//     volume in grains of diameter `size_ratio` (type kLargeType), started as `mixture_start` says:
+//       well_mixed       each grain at a uniformly random place in a loose column (random
+//                        sequential insertion at packing fraction `insertion_fraction`), so the
+//                        species are mixed grain by grain, not only on average;
+//       small_near_base  the same insertion, small grains in the lower part of the column and
+//       large_near_base  large grains above (or the inverse), each part of its species' volume;
+//       lattice_layers   whole lattice layers of one species, stacked in random order (the start of
+//                        earlier versions; mixed only on the scale of several layers);
 //   - optionally intruders of diameter `intruder_ratio` (type kIntruderType) centred at the given
 //     heights above the base, spread in x and z, with the small lattice sites they would overlap
 //     removed (the paper's intruders start between two lattices of small grains).
@@ -28,6 +34,8 @@ inline constexpr int kBaseType = 1;
 inline constexpr int kLargeType = 2;
 inline constexpr int kIntruderType = 3;
 
+enum class MixtureStart { well_mixed, small_near_base, large_near_base, lattice_layers };
+
 struct ChuteSceneSettings {
   double lx = 20.0;  // periodic lengths, d_S [paper]
   double lz = 20.0;
@@ -36,6 +44,8 @@ struct ChuteSceneSettings {
   double rest_fraction = 0.6;     // phi at rest, to turn depth into grain counts
   double large_fraction = 0.0;    // f_L, volume fraction of large grains in the mixture
   double size_ratio = 2.0;        // r = d_L / d_S of the mixture
+  MixtureStart mixture_start = MixtureStart::well_mixed;
+  double insertion_fraction = 0.3;  // packing fraction of the loose column of the random starts
   std::vector<double> intruder_heights;  // centres, d_S above the top of the base
   double intruder_ratio = 2.0;           // d of the intruders
   double lattice_spacing = 1.15;         // in units of the lattice's grain diameter
