@@ -3,6 +3,8 @@
 //   segrheo run CASE.yaml [--out DIR] [--no-plot]
 //   segrheo calibrate DEM_CASE.yaml [--out DIR] [--resume | --restart] [--threads N]
 //                     [--cycles N] [--stop-after N]
+//   segrheo compare CASE|RUN_DIR REFERENCE [--out DIR] [range and steadiness options]
+//   segrheo fit CASE REFERENCE --free KEY[,KEY...] [--on f_L|f_L,u] [--out DIR] [...]
 //   segrheo dem export-lammps DEM_CASE.yaml --out DIR
 //   segrheo dem analyse-lammps DEM_CASE.yaml RUN_DIR [--out DIR]
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
@@ -10,9 +12,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -22,8 +26,10 @@
 #include "segrheo/calibrate/lammps_case_export.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
-#include "segrheo/io/case_runner.hpp"
 #include "segrheo/io/result_writer.hpp"
+#include "segrheo/study/case_parameters.hpp"
+#include "segrheo/study/case_runner.hpp"
+#include "segrheo/study/compare_case.hpp"
 
 namespace {
 
@@ -147,6 +153,154 @@ int calibrate(const CalibrateArgs& args) {
   return kOk;
 }
 
+// Options shared by compare and fit.
+struct StudyArgs {
+  std::string case_path, reference, out_dir, height_from = "case", free, on = "f_L";
+  std::optional<double> y_min, y_max, steady_from;
+  double block_time = 100.0;
+  bool no_plot = false;
+};
+
+void add_study_options(CLI::App* cmd, StudyArgs& a) {
+  cmd->add_option("reference", a.reference,
+                  "DEM mixture run directory, or CSV with columns y, f_L [, u, phi, f_L_se, "
+                  "u_se, phi_se]")
+      ->required();
+  cmd->add_option("--out", a.out_dir, "output directory");
+  cmd->add_option("--y-min", a.y_min, "lowest reference bin to use, d_S above the base (0)");
+  cmd->add_option("--y-max", a.y_max, "highest reference bin to use, d_S (the layer height)");
+  cmd->add_option("--height-from", a.height_from,
+                  "layer height of the prediction: the case's flow.height, or the reference's "
+                  "surface (where phi falls to half its bulk value)")
+      ->check(CLI::IsMember({"case", "reference"}));
+  cmd->add_option("--steady-from", a.steady_from,
+                  "DEM run: average the windows from this time on (default: where the plateau "
+                  "fit of the species' separation has made 98% of its approach)");
+  cmd->add_option("--block-time", a.block_time,
+                  "DEM run: length of the blocks the standard errors are taken over (100)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-plot", a.no_plot, "do not call gnuplot");
+}
+
+std::string default_out(const std::string& case_dir, const char* suffix) {
+  std::string d = case_dir;
+  while (d.size() > 1 && d.back() == '/') d.pop_back();
+  return d + suffix;
+}
+
+segrheo::LoadedReference study_reference(const StudyArgs& a) {
+  segrheo::SteadyAverageOptions steady;
+  steady.block_time = a.block_time;
+  steady.steady_from = a.steady_from;
+  auto ref = segrheo::load_reference(a.reference, steady);
+  if (!ref.shown_steady) {
+    std::cerr << "warning: " << a.reference
+              << ": the DEM run is not shown steady (comparison.yaml: steady_shown)\n";
+  }
+  return ref;
+}
+
+segrheo::CompareOptions compare_options(const StudyArgs& a) {
+  segrheo::CompareOptions o;
+  o.range.y_min = a.y_min;
+  o.range.y_max = a.y_max;
+  o.height_from_reference = a.height_from == "reference";
+  return o;
+}
+
+void print_comparison(const segrheo::ProfileComparison& c, const segrheo::LoadedReference& ref,
+                      const std::string& height_from) {
+  std::cout << "  layer height h = " << c.height << " d_S (from the " << height_from << ")";
+  if (ref.profile.surface_height) {
+    std::cout << "; reference surface " << *ref.profile.surface_height << " d_S";
+  }
+  std::cout << "\n  " << c.bins.size() << " reference bins in [" << c.y_min << ", " << c.y_max
+            << "] d_S (" << c.skipped << " outside)\n"
+            << "  f_L: rms " << c.f_L.rms << ", max |diff| " << c.f_L.max_abs;
+  if (c.f_L.chi2_per_point) std::cout << ", chi2/point " << *c.f_L.chi2_per_point;
+  std::cout << "; rms above y = 1: " << c.f_L_above_base.rms << "\n";
+  if (c.u) {
+    std::cout << "  u:   rms " << c.u->rms << ", max |diff| " << c.u->max_abs;
+    if (c.u->chi2_per_point) std::cout << ", chi2/point " << *c.u->chi2_per_point;
+    std::cout << "\n";
+  }
+  if (c.separation_rms) {
+    std::cout << "  separation y_L - y_S: rms " << *c.separation_rms << " d_S over " << c.t.size()
+              << " times\n";
+  }
+}
+
+int compare(const StudyArgs& a) {
+  const auto ref = study_reference(a);
+  const auto options = compare_options(a);
+  const bool run_dir = std::filesystem::is_directory(a.case_path);
+  segrheo::CaseComparison c;
+  std::string out = a.out_dir;
+  if (run_dir) {
+    c = segrheo::compare_run_directory(a.case_path, ref, options);
+    if (out.empty()) out = default_out(a.case_path, "_compare");
+  } else {
+    const auto loaded = load(a.case_path);
+    c = segrheo::compare_case(loaded.value, ref, options);
+    if (out.empty()) out = default_out(loaded.value.output.directory, "_compare");
+  }
+  const auto notices = segrheo::write_comparison(out, c, ref.profile, !a.no_plot);
+  std::cout << "segrheo compare " << a.case_path << " " << a.reference << "\n";
+  print_comparison(c.comparison, ref, a.height_from);
+  for (const auto& n : c.context.notes) std::cout << "note: " << n << "\n";
+  for (const auto& n : notices) std::cout << "notice: " << n << "\n";
+  std::cout << "  output: " << out << "/comparison.yaml\n";
+  return kOk;
+}
+
+int fit(const StudyArgs& a) {
+  const auto ref = study_reference(a);
+  const auto loaded = load(a.case_path);
+  segrheo::FitOptions f;
+  std::stringstream keys(a.free);
+  for (std::string k; std::getline(keys, k, ',');) {
+    if (k.empty()) continue;
+    try {
+      (void)segrheo::case_parameter(loaded.value, k);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--free", e.what());
+    }
+    f.free.push_back(k);
+  }
+  if (f.free.empty()) throw CLI::ValidationError("--free", "name at least one case key");
+  f.on_u = a.on == "f_L,u";
+  const auto options = compare_options(a);
+  f.range = options.range;
+  segrheo::Case start = loaded.value;
+  if (options.height_from_reference) {
+    // The height is taken once, as compare takes it; the fit then moves the free keys only.
+    start = segrheo::compare_case(loaded.value, ref, options).solved;
+  }
+  segrheo::check_same_scene(start, ref.profile);
+  const auto result = segrheo::fit_case(start, ref.profile, f);
+  auto fitted = segrheo::compare_case(result.fitted, ref, segrheo::CompareOptions{f.range, false});
+  fitted.context.height_from = options.height_from_reference ? "reference's surface" : "case";
+  const std::string out =
+      a.out_dir.empty() ? default_out(loaded.value.output.directory, "_fit") : a.out_dir;
+  const auto notices = segrheo::write_fit(out, result, fitted, ref.profile, !a.no_plot);
+  std::cout << "segrheo fit " << a.case_path << " " << a.reference << "\n";
+  for (const auto& p : result.parameters) {
+    std::cout << "  " << p.key << " = " << p.value << "  [" << p.ci_low << ", " << p.ci_high
+              << "] (95%), from " << p.start << "\n";
+  }
+  if (result.A) {
+    std::cout << "  A = " << *result.A;
+    if (result.A_low) std::cout << "  [" << *result.A_low << ", " << *result.A_high << "] (95%)";
+    std::cout << "\n";
+  }
+  std::cout << "  f_L rms " << result.before.f_L.rms << " -> " << result.after.f_L.rms << " over "
+            << result.points << " bins" << (result.converged ? "" : " (not converged)") << "\n";
+  for (const auto& n : result.notes) std::cout << "note: " << n << "\n";
+  for (const auto& n : notices) std::cout << "notice: " << n << "\n";
+  std::cout << "  output: " << out << "/fit.yaml, " << out << "/fitted_case.yaml\n";
+  return kOk;
+}
+
 }  // namespace
 
 namespace {
@@ -193,6 +347,25 @@ int run_cli(int argc, char** argv) {
                    "pause after this many cycles (continue later with --resume)")
       ->check(CLI::PositiveNumber);
 
+  StudyArgs cmp;
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "Measure a prediction against reference data (DEM mixture run or CSV)");
+  compare_cmd->add_option("case", cmp.case_path, "case file, or the output directory of a run")
+      ->required();
+  add_study_options(compare_cmd, cmp);
+
+  StudyArgs fit_args;
+  auto* fit_cmd = app.add_subcommand(
+      "fit", "Fit case parameters to reference data by least squares, with 95% intervals");
+  fit_cmd->add_option("case", fit_args.case_path, "case file")->required();
+  add_study_options(fit_cmd, fit_args);
+  fit_cmd
+      ->add_option("--free", fit_args.free,
+                   "the case keys to fit, comma-separated (e.g. segregation.k,diffusion.b)")
+      ->required();
+  fit_cmd->add_option("--on", fit_args.on, "what to fit: f_L, or f_L and u (f_L,u)")
+      ->check(CLI::IsMember({"f_L", "f_L,u"}));
+
   std::string export_path, export_dir;
   auto* dem_cmd =
       app.add_subcommand("dem", "DEM tools: export a DEM case to LAMMPS, analyse its run");
@@ -223,6 +396,8 @@ int run_cli(int argc, char** argv) {
 
   try {
     if (*calibrate_cmd) return calibrate(cal);
+    if (*compare_cmd) return compare(cmp);
+    if (*fit_cmd) return fit(fit_args);
     if (*export_cmd) {
       const auto c = segrheo::load_dem_case_file(export_path);
       const auto e = segrheo::export_lammps_case(c, export_dir);

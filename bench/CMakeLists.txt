@@ -1,7 +1,7 @@
 # Benchmarks (not part of CI): configure with -DSEGRHEO_BUILD_BENCH=ON; bench/run.sh runs them
 # all and regenerates bench/results/.
 add_library(segrheo_bench_common STATIC bench_common.cpp)
-target_link_libraries(segrheo_bench_common PUBLIC segrheo::segrheo PRIVATE yaml-cpp
+target_link_libraries(segrheo_bench_common PUBLIC segrheo::segrheo segrheo_study PRIVATE yaml-cpp
                                                   segrheo_warnings)
 target_compile_definitions(segrheo_bench_common PUBLIC SEGRHEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

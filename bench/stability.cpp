@@ -34,7 +34,7 @@
 #include "segrheo/errors.hpp"
 #include "segrheo/fv/face_flux.hpp"
 #include "segrheo/fv/grid.hpp"
-#include "segrheo/io/case_runner.hpp"
+#include "segrheo/study/case_runner.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_common.hpp"
-#include "segrheo/io/case_runner.hpp"
+#include "segrheo/study/case_runner.hpp"
 
 namespace {
 

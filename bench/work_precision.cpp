@@ -20,7 +20,7 @@
 
 #include "bench_common.hpp"
 #include "segrheo/errors.hpp"
-#include "segrheo/io/case_runner.hpp"
+#include "segrheo/study/case_runner.hpp"
 
 namespace {
 

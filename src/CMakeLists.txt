@@ -9,6 +9,7 @@ add_library(segrheo_lib
   closures/registry.cpp
   closures/regularised_friction.cpp
   model/case.cpp
+  model/reference_profile.cpp
   model/profile.cpp
   analytic/quadrature.cpp
   analytic/steady_concentration.cpp
@@ -19,8 +20,8 @@ add_library(segrheo_lib
   io/staged_output.cpp
   io/result_writer.cpp
   io/gnuplot_plot.cpp
-  io/case_runner.cpp
   io/profile_reader.cpp
+  io/reference_reader.cpp
   fv/grid.cpp
   fv/face_flux.cpp
   dae/segregation_dae.cpp
@@ -41,3 +42,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
 add_subdirectory(calibrate)
+# Studies above the solvers: running a case, comparing it with reference data, fitting it.
+add_subdirectory(study)

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 function(segrheo_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE segrheo::segrheo GTest::gtest_main yaml-cpp segrheo_warnings)
+  target_link_libraries(${name} PRIVATE segrheo::segrheo segrheo_study GTest::gtest_main yaml-cpp segrheo_warnings)
   target_compile_definitions(${name} PRIVATE SEGRHEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SEGRHEO_CLI="$<TARGET_FILE:segrheo>")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@ add_library(segrheo_calibrate
   calibration_run.cpp
   lammps_case_export.cpp
   lammps_calibration.cpp
+  mixture_run_reader.cpp
 )
 target_include_directories(segrheo_calibrate PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(segrheo_calibrate PUBLIC segrheo_dem segrheo_lib PRIVATE yaml-cpp segrheo_warnings)

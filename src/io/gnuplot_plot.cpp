@@ -12,6 +12,18 @@ namespace segrheo {
 
 namespace fs = std::filesystem;
 
+std::string gnuplot_quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char ch : text) {
+    if (ch == '\'') {
+      out += "''";
+    } else if (ch != '`' && static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f) {
+      out += ch;
+    }
+  }
+  return out + "'";
+}
+
 std::string profile_plot_script(const std::string& title) {
   std::ostringstream s;
   s << "# gnuplot script written by segrheo: run `gnuplot plot.gp` in this directory.\n"
@@ -21,7 +33,7 @@ std::string profile_plot_script(const std::string& title) {
     << "set key autotitle columnhead bottom right\n"
     << "set grid\n"
     << "set ylabel 'y / d_S'\n"
-    << "set title '" << title << "' noenhanced\n"
+    << "set title " << gnuplot_quoted(title) << " noenhanced\n"
     << "set output 'f_L.png'\n"
     << "set xlabel 'f_L (large-grain volume fraction)'\n"
     << "set xrange [0:1]\n"
@@ -37,7 +49,7 @@ std::string profile_plot_script(const std::string& title) {
 std::string transient_plot_script(const std::string& title) {
   std::ostringstream s;
   s << profile_plot_script(title) << "set output 'spacetime.png'\n"
-    << "set title 'f_L(y, t): " << title << "' noenhanced\n"
+    << "set title " << gnuplot_quoted("f_L(y, t): " + title) << " noenhanced\n"
     << "set logscale x\n"
     << "set xlabel 't / sqrt(d_S/g)'\n"
     << "set ylabel 'y / d_S'\n"
@@ -50,7 +62,7 @@ std::string transient_plot_script(const std::string& title) {
     << "splot 'spacetime.csv' using ($1 > 0 ? $1 : 1/0):2:3 with pm3d\n"
     << "unset view\n"
     << "set output 'timeseries.png'\n"
-    << "set title 'segregation in time: " << title << "' noenhanced\n"
+    << "set title " << gnuplot_quoted("segregation in time: " + title) << " noenhanced\n"
     << "set key autotitle columnhead top left\n"
     << "set xrange [0.01:*]\n"
     << "set ylabel 'segregation intensity'\n"

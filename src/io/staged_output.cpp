@@ -50,7 +50,9 @@ void StagedOutput::commit() {
                              ec.message());
   // The summary moves last: its presence marks a complete set. The previous one goes first.
   const auto is_summary = [](const fs::path& f) {
-    return f.filename() == "summary.yaml" || f.filename() == "calibration.yaml";
+    const auto name = f.filename();
+    return name == "summary.yaml" || name == "calibration.yaml" || name == "comparison.yaml" ||
+           name == "fit.yaml";
   };
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(staging_)) files.push_back(entry.path());

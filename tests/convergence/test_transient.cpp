@@ -22,7 +22,7 @@
 #include "segrheo/dae/transient_solver.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
-#include "segrheo/io/case_runner.hpp"
+#include "segrheo/study/case_runner.hpp"
 
 namespace {
 

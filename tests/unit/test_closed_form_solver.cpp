@@ -12,7 +12,7 @@
 #include "segrheo/analytic/quadrature.hpp"
 #include "segrheo/analytic/steady_concentration.hpp"
 #include "segrheo/io/case_loader.hpp"
-#include "segrheo/io/case_runner.hpp"
+#include "segrheo/study/case_runner.hpp"
 
 namespace {
 

@@ -8,6 +8,11 @@
 
 namespace segrheo {
 
+// `text` as a gnuplot single-quoted string literal, quotes included: a quote is doubled, and
+// backquotes (gnuplot's command substitution) and control characters are dropped, so no title or
+// file name can run a command.
+std::string gnuplot_quoted(const std::string& text);
+
 // The gnuplot script that turns profile.csv (in the current directory) into f_L.png and u.png.
 std::string profile_plot_script(const std::string& title);
 

@@ -6,9 +6,10 @@
 //
 // A reused <dir> cannot be replaced in one rename without deleting the user's other files, so the
 // set is marked instead: the summary file (summary.yaml of `run`, calibration.yaml of
-// `calibrate`) says the files beside it belong to it. commit() first removes the previous run's
-// summary, then moves the other files, and the new summary last: a commit that stops half way
-// (killed, a failed move) leaves files without a summary, never a summary with stale files.
+// `calibrate`, comparison.yaml and fit.yaml of `compare` and `fit`) says the files beside it belong
+// to it. commit() first removes the previous run's summary, then moves the other files, and the new
+// summary last: a commit that stops half way (killed, a failed move) leaves files without a
+// summary, never a summary with stale files.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "segrheo/io/case_runner.hpp"
+#include "segrheo/study/case_runner.hpp"
 
 #include <chrono>
 #include <filesystem>

@@ -1,0 +1,37 @@
+// Nonlinear least squares for the studies (profile fits, the approach to a plateau): Eigen's
+// Levenberg-Marquardt (unsupported/Eigen/LevenbergMarquardt, MINPACK's lmder) on a residual
+// function, with central-difference Jacobians, and the usual linearised covariance at the
+// minimum, s^2 (J^T J)^-1 with s^2 = RSS / (m - n).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <functional>
+#include <string>
+
+namespace segrheo {
+
+// Residuals r(x) of length m for parameters x; may throw to say x is outside the model's range
+// (the step is then refused, as if the residuals were huge).
+using ResidualFunction = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
+
+struct LeastSquaresResult {
+  Eigen::VectorXd x;           // the minimum
+  Eigen::VectorXd residual;    // r(x)
+  Eigen::MatrixXd jacobian;    // dr/dx at x (central differences)
+  Eigen::MatrixXd covariance;  // s^2 (J^T J)^-1; infinite entries when J^T J is singular
+  double rss = 0.0;            // sum of squared residuals
+  int dof = 0;                 // m - n
+  bool converged = false;
+  double condition = 0.0;  // of J^T J scaled to unit diagonal (large: parameters not separate)
+  std::string status;      // what Eigen's solver said
+};
+
+// `step`: the finite-difference step of each parameter (absolute).
+LeastSquaresResult least_squares(const ResidualFunction& residual, const Eigen::VectorXd& start,
+                                 Eigen::Index values, const Eigen::VectorXd& step);
+
+// Two-sided 95% Student-t quantile for `dof` >= 1 degrees of freedom.
+double t_quantile_975(int dof);
+
+}  // namespace segrheo

@@ -1,0 +1,70 @@
+// A prediction measured against reference data, bin by bin: the prediction is interpolated
+// linearly to each reference bin's height, and the differences d = prediction - reference give
+//   rms = sqrt(mean d^2),  max_abs = max |d|,  chi2_per_point = mean (d / se)^2            (PC1)
+// over the bins in [y_min, y_max] (by default every reference bin inside the layer, 0 <= y <= h).
+// The rms is given also without the bins below `base_layer` (1 d_S): DEM layers the grains against
+// a bumpy base, which a continuum does not describe (docs/validation.md). When both give the
+// species' centres of mass against time, their separation s = y_L - y_S is compared the same way
+// at the reference's times within the prediction's.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "segrheo/model/profile.hpp"
+#include "segrheo/model/reference_profile.hpp"
+
+namespace segrheo {
+
+// What a prediction offers for comparison: the profile on [0, h] and, for a transient, the
+// centres of mass of the species against time.
+struct Prediction {
+  std::vector<double> y, f_L, u;  // u may be empty
+  double height = 0.0;            // h
+  std::vector<double> t, separation;
+  // Optional band (study/uncertainty_band): lower and upper f_L and u on y.
+  std::vector<double> f_L_low, f_L_high, u_low, u_high;
+};
+
+Prediction prediction_of(const SolverResult& result, double height);
+
+struct ComparisonOptions {
+  std::optional<double> y_min, y_max;
+  double base_layer = 1.0;  // d_S; the rms is given also for y >= base_layer
+};
+
+struct ComparedBin {
+  double y = 0.0;
+  int line = 0;                                  // in the reference file (0: derived)
+  double f_ref = 0.0, f_se = 0.0, f_pred = 0.0;  // f_se NaN when not given
+  double u_ref = 0.0, u_se = 0.0, u_pred = 0.0;  // NaN when not given
+  // Within the prediction's band widened by the reference's own 95% interval (1.96 se).
+  bool f_in_band = false, u_in_band = false;
+};
+
+struct SeriesStats {
+  double rms = 0.0, max_abs = 0.0;
+  std::optional<double> chi2_per_point;
+};
+
+struct ProfileComparison {
+  std::vector<ComparedBin> bins;
+  double height = 0.0, y_min = 0.0, y_max = 0.0;
+  int skipped = 0;  // reference bins outside [y_min, y_max]
+  SeriesStats f_L, f_L_above_base;
+  std::optional<SeriesStats> u;
+  std::optional<double> f_in_band_share, u_in_band_share;
+  // Transient: the separation at the reference's times.
+  std::vector<double> t, s_ref, s_pred;
+  std::optional<double> separation_rms;
+};
+
+// Throws ConfigError naming the reference for an empty range or a range beyond the layer.
+ProfileComparison compare_profiles(const Prediction& prediction, const ReferenceProfile& reference,
+                                   const ComparisonOptions& options = {});
+
+// Linear interpolation of (x, v) at q, constant beyond the ends; x increasing.
+double interpolate(const std::vector<double>& x, const std::vector<double>& v, double q);
+
+}  // namespace segrheo

@@ -1,0 +1,57 @@
+// The steady profile of a DEM mixture run, shown steady rather than assumed: the centre-of-mass
+// separation of the species s(t) = y_L - y_S of every window is fitted with an approach to a
+// plateau,
+//   s(t) = s_inf - (s_inf - s_0) exp(-(t - t_1) / T)                                     (SA1)
+// (t_1 the first window's midpoint), the profile is averaged over the windows after the fit has
+// made 98% of its approach, t >= t_1 + T ln 50, and its standard error is taken over blocks of
+// consecutive windows (100 time units by default; successive blocks of that length are nearly
+// independent at 25 deg, docs/validation.md):
+//   x_bin = mean over blocks of X_block,   se = sd over blocks / sqrt(blocks)            (SA2)
+// with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
+// the slab are. A bin enters only if at least half the blocks have grains in it.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "segrheo/dem/intruder_protocol.hpp"
+#include "segrheo/model/reference_profile.hpp"
+
+namespace segrheo {
+
+struct PlateauFit {
+  double s_inf = 0.0, s_0 = 0.0, time_constant = 0.0;  // (SA1), d_S and sqrt(d_S/g)
+  double s_inf_se = 0.0, time_constant_se = 0.0;
+  double t_first = 0.0, t_last = 0.0;  // the series' first and last times
+  double approach = 0.0;  // 1 - exp(-(t_last - t_first) / T): the share of the approach made
+  double rms = 0.0;       // of the residuals
+  bool converged = false;
+};
+
+// Throws std::invalid_argument for fewer than four points.
+PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s);
+
+struct SteadyAverageOptions {
+  double block_time = 100.0;          // SA2's blocks, sqrt(d_S/g)
+  double approach_share = 0.98;       // the share of the fitted approach that counts as steady
+  std::optional<double> steady_from;  // override: average windows starting at or after this
+};
+
+struct SteadyAverage {
+  ReferenceProfile profile;  // y, phi, f_L, u with their _se, the centres against time
+  PlateauFit plateau;
+  double steady_from = 0.0;  // first averaged window's start
+  int blocks = 0, windows = 0;
+  bool shown_steady = false;  // the plateau fit reached approach_share within the run
+  std::vector<std::string> notes;
+};
+
+// `windows`: the run's records in order (CycleRecord::start_time, profile with large_fraction),
+// each `window_time` long. Throws std::invalid_argument when fewer than two blocks are left to
+// average.
+SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double window_time,
+                             const SteadyAverageOptions& options = {});
+
+}  // namespace segrheo

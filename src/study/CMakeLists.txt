@@ -1,0 +1,15 @@
+# Studies (docs/architecture in README.md "Layout"): running a case, the steady average of a DEM
+# mixture run, comparison with reference data, fits. Above the solvers and the DEM calibration;
+# nothing below depends on it.
+add_library(segrheo_study
+  case_runner.cpp
+  least_squares.cpp
+  steady_average.cpp
+  profile_comparison.cpp
+  case_parameters.cpp
+  profile_fit.cpp
+  comparison_files.cpp
+  compare_case.cpp
+)
+target_include_directories(segrheo_study PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(segrheo_study PUBLIC segrheo_calibrate segrheo_lib PRIVATE segrheo_warnings)

@@ -1,0 +1,62 @@
+#include "segrheo/study/case_parameters.hpp"
+
+#include <stdexcept>
+
+namespace segrheo {
+namespace {
+
+// C is Case or const Case; the pointer is as const as the case.
+template <class C>
+auto field(C& c, const std::string& key) -> decltype(&c.flow.height) {
+  if (key == "flow.inclination_deg") return &c.flow.inclination_deg;
+  if (key == "flow.height") return &c.flow.height;
+  if (key == "flow.base_slip") return &c.flow.base_slip;
+  if (key == "mixture.size_ratio") return &c.mixture.size_ratio;
+  if (key == "mixture.large_fraction") return &c.mixture.large_fraction;
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return nullptr;
+  const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+  auto* closure = section == "segregation" ? &c.segregation
+                  : section == "diffusion" ? &c.diffusion
+                  : section == "rheology"  ? &c.rheology
+                                           : nullptr;
+  if (closure == nullptr) return nullptr;
+  const auto it = closure->parameters.reals.find(name);
+  return it == closure->parameters.reals.end() ? nullptr : &it->second;
+}
+
+[[noreturn]] void unknown(const Case& c, const std::string& key) {
+  std::string known;
+  for (const auto& k : case_parameter_keys(c)) known += (known.empty() ? "" : ", ") + k;
+  throw std::invalid_argument("'" + key +
+                              "' is not a real parameter of this case; it has: " + known);
+}
+
+}  // namespace
+
+std::vector<std::string> case_parameter_keys(const Case& c) {
+  std::vector<std::string> keys = {"flow.inclination_deg", "flow.height", "flow.base_slip",
+                                   "mixture.size_ratio", "mixture.large_fraction"};
+  const std::pair<const char*, const ClosureChoice*> closures[] = {
+      {"segregation", &c.segregation}, {"diffusion", &c.diffusion}, {"rheology", &c.rheology}};
+  for (const auto& [section, closure] : closures) {
+    for (const auto& [name, value] : closure->parameters.reals) {
+      keys.push_back(std::string(section) + "." + name);
+    }
+  }
+  return keys;
+}
+
+double case_parameter(const Case& c, const std::string& key) {
+  const double* v = field(c, key);
+  if (v == nullptr) unknown(c, key);
+  return *v;
+}
+
+void set_case_parameter(Case& c, const std::string& key, double value) {
+  double* v = field(c, key);
+  if (v == nullptr) unknown(c, key);
+  *v = value;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,188 @@
+#include "segrheo/study/compare_case.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "segrheo/calibrate/mixture_run_reader.hpp"
+#include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
+#include "segrheo/io/case_loader.hpp"
+#include "segrheo/io/gnuplot_plot.hpp"
+#include "segrheo/io/profile_reader.hpp"
+#include "segrheo/io/reference_reader.hpp"
+#include "segrheo/io/staged_output.hpp"
+#include "segrheo/study/case_runner.hpp"
+
+namespace segrheo {
+namespace fs = std::filesystem;
+
+LoadedReference load_reference(const std::string& path, const SteadyAverageOptions& steady) {
+  LoadedReference out;
+  if (!is_dem_run_directory(path)) {
+    if (fs::is_directory(path)) {
+      throw ConfigError({{path, "", 0,
+                          "a directory, but not a DEM run (no case.yaml and cycles/): give a "
+                          "DEM mixture run directory or a CSV file with columns y, f_L"}});
+    }
+    out.profile = read_reference_csv(path);
+    return out;
+  }
+  const MixtureRunRecords run = read_mixture_run(path);
+  const SteadyAverage avg = steady_average(run.windows, run.dem_case.mixture.window_time, steady);
+  out.profile = avg.profile;
+  out.profile.source = path;
+  out.profile.size_ratio = run.dem_case.scene.size_ratio;
+  out.profile.large_fraction = run.dem_case.scene.large_fraction;
+  out.profile.inclination_deg = run.dem_case.scene.incline_degrees;
+  out.notes = avg.notes;
+  if (!run.complete) {
+    out.notes.push_back("the DEM run is not finished: " + std::to_string(run.windows.size()) +
+                        " of " + std::to_string(run.dem_case.cycles) + " windows (" +
+                        run.directory + ")");
+  }
+  out.shown_steady = avg.shown_steady;
+  const auto& p = avg.plateau;
+  out.steadiness = {
+      {"steady_shown", avg.shown_steady ? "true" : "false"},
+      {"plateau_fit", "{s_inf: " + fmt_g(p.s_inf) + ", s_inf_se: " + fmt_g(p.s_inf_se) +
+                          ", time_constant: " + fmt_g(p.time_constant) + ", time_constant_se: " +
+                          fmt_g(p.time_constant_se) + ", approach_made: " + fmt_g(p.approach, 4) +
+                          ", rms: " + fmt_g(p.rms, 3) + "}   # (SA1): s = y_L - y_S, d_S"},
+      {"averaged_from", fmt_g(avg.steady_from) + "   # sqrt(d_S/g)"},
+      {"averaged_blocks", std::to_string(avg.blocks)},
+      {"dem_windows", std::to_string(run.windows.size())}};
+  return out;
+}
+
+void check_same_scene(const Case& c, const ReferenceProfile& ref) {
+  const auto differs = [](double a, double b, double tol) { return std::abs(a - b) > tol; };
+  std::vector<ConfigIssue> issues;
+  if (ref.size_ratio && differs(*ref.size_ratio, c.mixture.size_ratio, 1e-9)) {
+    issues.push_back({ref.source, "mixture.size_ratio", 0,
+                      "the DEM run has r = " + fmt_g(*ref.size_ratio) + ", the case " + c.source +
+                          " r = " + fmt_g(c.mixture.size_ratio)});
+  }
+  if (ref.large_fraction && differs(*ref.large_fraction, c.mixture.large_fraction, 1e-9)) {
+    issues.push_back({ref.source, "mixture.large_fraction", 0,
+                      "the DEM run has f_T = " + fmt_g(*ref.large_fraction) + ", the case " +
+                          c.source + " f_T = " + fmt_g(c.mixture.large_fraction)});
+  }
+  if (ref.inclination_deg && differs(*ref.inclination_deg, c.flow.inclination_deg, 1e-9)) {
+    issues.push_back({ref.source, "mixture.inclination_deg", 0,
+                      "the DEM run is at " + fmt_g(*ref.inclination_deg) + " deg, the case " +
+                          c.source + " at " + fmt_g(c.flow.inclination_deg) + " deg"});
+  }
+  if (!issues.empty()) throw ConfigError(issues);
+}
+
+namespace {
+
+ComparisonContext context_for(const std::string& case_source, const LoadedReference& ref,
+                              bool from_reference) {
+  ComparisonContext x;
+  x.case_source = case_source;
+  x.reference_source = ref.profile.source;
+  x.height_from =
+      from_reference ? "reference's surface (--height-from reference)" : "case (flow.height)";
+  x.notes = ref.notes;
+  x.extra = ref.steadiness;
+  return x;
+}
+
+}  // namespace
+
+CaseComparison compare_case(const Case& c, const LoadedReference& ref,
+                            const CompareOptions& options) {
+  check_same_scene(c, ref.profile);
+  CaseComparison out;
+  out.solved = c;
+  if (options.height_from_reference) {
+    if (!ref.profile.surface_height) {
+      throw ConfigError({{ref.profile.source, "phi", 0,
+                          "--height-from reference needs the reference's phi(y) falling to "
+                          "half its bulk value at the surface"}});
+    }
+    out.solved.flow.height = *ref.profile.surface_height;
+  }
+  out.result = solve_case(out.solved);
+  out.prediction = prediction_of(out.result, out.solved.flow.height);
+  out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
+  out.context = context_for(c.source, ref, options.height_from_reference);
+  if (ref.profile.surface_height && std::abs(*ref.profile.surface_height - out.solved.flow.height) >
+                                        0.03 * out.solved.flow.height) {
+    out.context.notes.push_back(
+        "the reference's surface (" + fmt_g(*ref.profile.surface_height, 4) +
+        " d_S) differs from the layer height h = " + fmt_g(out.solved.flow.height, 4) +
+        " by more than 3% (--height-from reference uses it)");
+  }
+  return out;
+}
+
+CaseComparison compare_run_directory(const std::string& dir, const LoadedReference& ref,
+                                     const CompareOptions& options) {
+  const fs::path case_file = fs::path(dir) / "case.resolved.yaml";
+  if (!fs::exists(case_file) || !fs::exists(fs::path(dir) / "profile.csv")) {
+    throw ConfigError({{dir, "", 0,
+                        "not a run directory of `segrheo run` (no case.resolved.yaml and "
+                        "profile.csv)"}});
+  }
+  if (options.height_from_reference) {
+    throw ConfigError({{dir, "--height-from", 0,
+                        "a finished run cannot take the reference's height: give its case "
+                        "file instead"}});
+  }
+  CaseComparison out;
+  out.solved = load_case_file(case_file.string()).value;
+  check_same_scene(out.solved, ref.profile);
+  const InitialProfile p = read_profile_csv((fs::path(dir) / "profile.csv").string());
+  out.prediction.y = p.y;
+  out.prediction.f_L = p.f;
+  out.prediction.u = p.u;
+  out.prediction.height = out.solved.flow.height;
+  out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
+  out.context = context_for(dir, ref, false);
+  return out;
+}
+
+namespace {
+
+std::vector<std::string> write_overlays(StagedOutput& out, const CaseComparison& c,
+                                        const std::string& title, bool plot) {
+  std::vector<std::string> notices;
+  out.write("comparison.csv", comparison_csv(c.comparison));
+  out.write("prediction.csv", prediction_csv(c.prediction));
+  const bool transient = !c.comparison.t.empty();
+  if (transient) out.write("separation.csv", separation_csv(c.comparison));
+  if (plot) {
+    out.write("plot.gp", comparison_plot_script(title, c.comparison, transient));
+    const std::string notice = render_plots(out.staged(""), "plot.gp");
+    if (!notice.empty()) notices.push_back(notice);
+  }
+  return notices;
+}
+
+}  // namespace
+
+std::vector<std::string> write_comparison(const std::string& directory, const CaseComparison& c,
+                                          const ReferenceProfile& ref, bool plot) {
+  StagedOutput out(directory);
+  auto notices = write_overlays(out, c, c.context.case_source + " against " + ref.source, plot);
+  out.write("comparison.yaml", comparison_yaml(c.comparison, ref, c.context));
+  out.commit();
+  return notices;
+}
+
+std::vector<std::string> write_fit(const std::string& directory, const ProfileFit& fit,
+                                   const CaseComparison& fitted, const ReferenceProfile& ref,
+                                   bool plot) {
+  StagedOutput out(directory);
+  auto notices = write_overlays(out, fitted,
+                                "fit of " + fitted.context.case_source + " to " + ref.source, plot);
+  out.write("fitted_case.yaml", resolved_case_yaml(fit.fitted));
+  out.write("comparison.yaml", comparison_yaml(fitted.comparison, ref, fitted.context));
+  out.write("fit.yaml", fit_yaml(fit, fitted.context));
+  out.commit();
+  return notices;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,198 @@
+#include "segrheo/study/comparison_files.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "segrheo/format.hpp"
+#include "segrheo/io/gnuplot_plot.hpp"
+
+namespace segrheo {
+namespace {
+
+std::string num(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
+  return fmt_g(v, 8);
+}
+std::string csv(double v) { return std::isfinite(v) ? fmt_g(v, 10) : "nan"; }
+
+// A YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (static_cast<unsigned char>(ch) >= 0x20) out += ch;
+  }
+  return out + "\"";
+}
+
+void stats_yaml(std::ostringstream& o, const std::string& name, const SeriesStats& s) {
+  o << name << "_rms: " << num(s.rms) << "\n" << name << "_max_abs: " << num(s.max_abs) << "\n";
+  if (s.chi2_per_point) o << name << "_chi2_per_point: " << num(*s.chi2_per_point) << "\n";
+}
+
+}  // namespace
+
+std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& ref,
+                            const ComparisonContext& x) {
+  std::ostringstream o;
+  o << "# segrheo compare: prediction - reference per reference bin (comparison.csv).\n"
+       "# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.\n"
+       "# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.\n"
+    << "case: " << quoted(x.case_source) << "\n"
+    << "reference: " << quoted(x.reference_source) << "\n";
+  if (!ref.averaging.empty()) o << "reference_averaging: " << quoted(ref.averaging) << "\n";
+  o << "layer_height: " << num(c.height) << "   # h of the prediction, from the " << x.height_from
+    << "\n";
+  if (ref.surface_height) {
+    o << "reference_surface: " << num(*ref.surface_height)
+      << "   # where the reference's phi falls to half its bulk value\n";
+  }
+  o << "y_range: [" << num(c.y_min) << ", " << num(c.y_max) << "]\n"
+    << "points: " << c.bins.size() << "\n"
+    << "points_outside_range: " << c.skipped << "\n";
+  stats_yaml(o, "f_L", c.f_L);
+  o << "f_L_rms_above_base_layer: " << num(c.f_L_above_base.rms)
+    << "   # bins with y >= 1 d_S only\n";
+  if (c.u) stats_yaml(o, "u", *c.u);
+  if (c.f_in_band_share) {
+    o << "f_L_in_band_share: " << num(*c.f_in_band_share)
+      << "   # bins whose reference lies in the prediction's band (+- 1.96 se)\n";
+  }
+  if (c.u_in_band_share) o << "u_in_band_share: " << num(*c.u_in_band_share) << "\n";
+  if (c.separation_rms) {
+    o << "separation_rms: " << num(*c.separation_rms)
+      << "   # y_L - y_S against time, over the reference's " << c.t.size() << " times (d_S)\n";
+  }
+  for (const auto& [k, v] : x.extra) o << k << ": " << v << "\n";
+  if (!x.notes.empty()) {
+    o << "notes:\n";
+    for (const auto& n : x.notes) o << "  - " << quoted(n) << "\n";
+  }
+  return o.str();
+}
+
+std::string comparison_csv(const ProfileComparison& c) {
+  std::ostringstream o;
+  o << "# per reference bin: y (d_S above the base), f_L (1) and u (sqrt(g d_S)) of the reference "
+       "with their standard errors (nan: not given), the prediction at y, prediction - "
+       "reference\n"
+    << "y,f_L_ref,f_L_se,f_L_pred,f_L_diff,u_ref,u_se,u_pred,u_diff\n";
+  for (const auto& b : c.bins) {
+    o << csv(b.y) << ',' << csv(b.f_ref) << ',' << csv(b.f_se) << ',' << csv(b.f_pred) << ','
+      << csv(b.f_pred - b.f_ref) << ',' << csv(b.u_ref) << ',' << csv(b.u_se) << ','
+      << csv(b.u_pred) << ',' << csv(b.u_pred - b.u_ref) << '\n';
+  }
+  return o.str();
+}
+
+std::string prediction_csv(const Prediction& p) {
+  const bool band = p.f_L_low.size() == p.y.size();
+  const bool u_band = p.u_low.size() == p.y.size();
+  std::ostringstream o;
+  o << "# the prediction: y (d_S), f_L (1), u (sqrt(g d_S)); _low, _high: its band (nan: none)\n"
+    << "y,f_L,u,f_L_low,f_L_high,u_low,u_high\n";
+  for (std::size_t k = 0; k < p.y.size(); ++k) {
+    o << csv(p.y[k]) << ',' << csv(p.f_L[k]) << ',' << csv(p.u.empty() ? NAN : p.u[k]) << ','
+      << csv(band ? p.f_L_low[k] : NAN) << ',' << csv(band ? p.f_L_high[k] : NAN) << ','
+      << csv(u_band ? p.u_low[k] : NAN) << ',' << csv(u_band ? p.u_high[k] : NAN) << '\n';
+  }
+  return o.str();
+}
+
+std::string separation_csv(const ProfileComparison& c) {
+  std::ostringstream o;
+  o << "# centre-of-mass separation y_L - y_S of the species (d_S) at time t (sqrt(d_S/g))\n"
+    << "t,s_ref,s_pred\n";
+  for (std::size_t k = 0; k < c.t.size(); ++k) {
+    o << csv(c.t[k]) << ',' << csv(c.s_ref[k]) << ',' << csv(c.s_pred[k]) << '\n';
+  }
+  return o.str();
+}
+
+std::string comparison_plot_script(const std::string& title, const ProfileComparison& c,
+                                   bool transient) {
+  const bool band = c.f_in_band_share.has_value();
+  std::ostringstream s;
+  s << "# gnuplot script written by segrheo compare: run `gnuplot plot.gp` in this directory.\n"
+    << "set terminal pngcairo size 640,720 enhanced font 'Sans,11'\n"
+    << "set datafile separator ','\n"
+    << "set datafile commentschars '#'\n"
+    << "set datafile missing 'nan'\n"
+    << "set key bottom right\n"
+    << "set grid\n"
+    << "set ylabel 'y / d_S'\n"
+    << "set title " << gnuplot_quoted(title) << " noenhanced\n"
+    << "set output 'f_L.png'\n"
+    << "set xlabel 'f_L (large-grain volume fraction)'\n"
+    << "set xrange [0:1]\n"
+    << "plot "
+    << (band ? "'prediction.csv' using 4:1:5 with filledcurves lc rgb '#c0d8f0' title 'band', "
+             : "")
+    << "'prediction.csv' using 2:1 with lines lw 2 lc rgb '#1f5fa8' title "
+    << gnuplot_quoted("prediction (rms " + fmt_g(c.f_L.rms, 3) + ")") << ", "
+    << "'comparison.csv' using 2:1:(column(3) == column(3) ? 1.96*column(3) : 0) with xerrorbars "
+       "pt 7 ps 0.6 lc rgb '#c03020' title 'reference (95%)'\n";
+  if (c.u) {
+    s << "set output 'u.png'\n"
+      << "set xlabel 'u / sqrt(g d_S)'\n"
+      << "set xrange [0:*]\n"
+      << "plot "
+      << (band ? "'prediction.csv' using 6:1:7 with filledcurves lc rgb '#c0d8f0' title 'band', "
+               : "")
+      << "'prediction.csv' using 3:1 with lines lw 2 lc rgb '#1f5fa8' title "
+      << gnuplot_quoted("prediction (rms " + fmt_g(c.u->rms, 3) + ")") << ", "
+      << "'comparison.csv' using 6:1:(column(7) == column(7) ? 1.96*column(7) : 0) with "
+         "xerrorbars pt 7 ps 0.6 lc rgb '#c03020' title 'reference (95%)'\n";
+  }
+  if (transient && !c.t.empty()) {
+    s << "set output 'separation.png'\n"
+      << "set key bottom right\n"
+      << "set xlabel 't / sqrt(d_S/g)'\n"
+      << "set ylabel 'y_L - y_S / d_S'\n"
+      << "set xrange [*:*]\n"
+      << "plot 'separation.csv' using 1:3 with lines lw 2 lc rgb '#1f5fa8' title "
+      << gnuplot_quoted("prediction (rms " + fmt_g(c.separation_rms.value_or(NAN), 3) + ")")
+      << ", 'separation.csv' using 1:2 with points pt 7 ps 0.5 lc rgb '#c03020' title "
+         "'reference'\n";
+  }
+  s << "unset output\n";
+  return s.str();
+}
+
+std::string fit_yaml(const ProfileFit& f, const ComparisonContext& x) {
+  std::ostringstream o;
+  o << "# segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).\n"
+       "# ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.\n"
+       "# Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).\n"
+    << "case: " << quoted(x.case_source) << "\n"
+    << "reference: " << quoted(x.reference_source) << "\n"
+    << "points: " << f.points << "\n"
+    << "converged: " << (f.converged ? "true" : "false") << "   # " << f.status << "\n"
+    << "condition: " << num(f.condition) << "   # of the scaled J^T J\n"
+    << "parameters:\n";
+  for (const auto& p : f.parameters) {
+    o << "  " << p.key << ": {value: " << num(p.value) << ", ci95: [" << num(p.ci_low) << ", "
+      << num(p.ci_high) << "], se: " << num(p.se) << ", start: " << num(p.start)
+      << ", determined: " << (p.determined ? "true" : "false") << "}\n";
+  }
+  if (f.A) {
+    o << "A: {value: " << num(*f.A);
+    if (f.A_low) o << ", ci95: [" << num(*f.A_low) << ", " << num(*f.A_high) << "]";
+    o << "}   # Eq. 7's segregation number at the fit\n";
+  }
+  o << "rms_before: {f_L: " << num(f.before.f_L.rms);
+  if (f.before.u) o << ", u: " << num(f.before.u->rms);
+  o << "}\nrms_after: {f_L: " << num(f.after.f_L.rms);
+  if (f.after.u) o << ", u: " << num(f.after.u->rms);
+  o << "}\n";
+  std::vector<std::string> notes = x.notes;
+  notes.insert(notes.end(), f.notes.begin(), f.notes.end());
+  if (!notes.empty()) {
+    o << "notes:\n";
+    for (const auto& n : notes) o << "  - " << quoted(n) << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace segrheo

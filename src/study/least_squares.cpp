@@ -1,0 +1,123 @@
+#include "segrheo/study/least_squares.hpp"
+
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "segrheo/dem/neutral_mass_fit.hpp"
+
+namespace segrheo {
+namespace {
+
+// A refused point: residuals this large make the solver step back.
+constexpr double kRefused = 1e10;
+
+struct Problem : Eigen::DenseFunctor<double> {
+  Problem(const ResidualFunction& f, const Eigen::VectorXd& h, Eigen::Index m)
+      : DenseFunctor(static_cast<int>(h.size()), static_cast<int>(m)), f_(&f), h_(h) {}
+
+  Eigen::VectorXd safe(const Eigen::VectorXd& x) const {
+    try {
+      Eigen::VectorXd r = (*f_)(x);
+      if (r.size() != values()) throw std::logic_error("least_squares: residual of wrong length");
+      if (!r.allFinite()) return Eigen::VectorXd::Constant(values(), kRefused);
+      return r;
+    } catch (const std::logic_error&) {
+      throw;
+    } catch (const std::exception&) {
+      return Eigen::VectorXd::Constant(values(), kRefused);
+    }
+  }
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
+    r = safe(x);
+    return 0;
+  }
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& j) const {
+    j = jacobian(x);
+    return 0;
+  }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& x) const {
+    Eigen::MatrixXd j(values(), inputs());
+    for (int k = 0; k < inputs(); ++k) {
+      Eigen::VectorXd up = x, down = x;
+      up[k] += h_[k];
+      down[k] -= h_[k];
+      j.col(k) = (safe(up) - safe(down)) / (2.0 * h_[k]);
+    }
+    return j;
+  }
+
+  const ResidualFunction* f_;
+  Eigen::VectorXd h_;
+};
+
+}  // namespace
+
+double t_quantile_975(int dof) { return dem::student_t_975(dof); }
+
+LeastSquaresResult least_squares(const ResidualFunction& residual, const Eigen::VectorXd& start,
+                                 Eigen::Index values, const Eigen::VectorXd& step) {
+  const Eigen::Index n = start.size();
+  if (n < 1 || values < n || step.size() != n || !(step.array() > 0.0).all()) {
+    throw std::invalid_argument("least_squares: need values >= parameters >= 1 and steps > 0");
+  }
+  Problem problem(residual, step, values);
+  Eigen::LevenbergMarquardt<Problem> lm(problem);
+  lm.setMaxfev(200 * (n + 1));
+  lm.setXtol(1e-10);
+  lm.setFtol(1e-12);
+  LeastSquaresResult out;
+  out.x = start;
+  const auto status = lm.minimize(out.x);
+  out.converged = lm.info() == Eigen::Success;
+  switch (status) {
+    case Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall:
+      out.status = "ftol";
+      break;
+    case Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall:
+      out.status = "xtol";
+      break;
+    case Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall:
+      out.status = "ftol and xtol";
+      break;
+    case Eigen::LevenbergMarquardtSpace::CosinusTooSmall:
+      out.status = "gradient";
+      break;
+    case Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation:
+      out.status = "too many evaluations";
+      out.converged = false;
+      break;
+    default:
+      out.status = "no progress (tolerances too small)";
+      break;
+  }
+  out.residual = problem.safe(out.x);
+  if ((out.residual.array().abs() >= kRefused).any()) {
+    throw std::runtime_error("least_squares: the model cannot be evaluated at the minimum");
+  }
+  out.rss = out.residual.squaredNorm();
+  out.dof = static_cast<int>(values - n);
+  out.jacobian = problem.jacobian(out.x);
+  const Eigen::MatrixXd jtj = out.jacobian.transpose() * out.jacobian;
+  const Eigen::VectorXd d = jtj.diagonal().cwiseSqrt();
+  out.covariance = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity());
+  if ((d.array() > 0.0).all()) {
+    const Eigen::MatrixXd scaled =
+        d.cwiseInverse().asDiagonal() * jtj * d.cwiseInverse().asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
+    const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
+    out.condition = lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
+    if (out.condition < 1e14 && out.dof > 0) {
+      const double s2 = out.rss / out.dof;
+      out.covariance =
+          s2 * d.cwiseInverse().asDiagonal() * scaled.inverse() * d.cwiseInverse().asDiagonal();
+    }
+  } else {
+    out.condition = std::numeric_limits<double>::infinity();
+  }
+  return out;
+}
+
+}  // namespace segrheo

@@ -1,0 +1,170 @@
+#include "segrheo/study/profile_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
+
+namespace segrheo {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+SeriesStats stats(const std::vector<double>& d, const std::vector<double>& se) {
+  SeriesStats s;
+  double sum2 = 0.0, chi2 = 0.0;
+  bool all_se = !se.empty();
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    sum2 += d[k] * d[k];
+    s.max_abs = std::max(s.max_abs, std::abs(d[k]));
+    if (all_se && std::isfinite(se[k]) && se[k] > 0.0) {
+      chi2 += (d[k] / se[k]) * (d[k] / se[k]);
+    } else {
+      all_se = false;
+    }
+  }
+  s.rms = d.empty() ? kNaN : std::sqrt(sum2 / static_cast<double>(d.size()));
+  if (all_se && !d.empty()) s.chi2_per_point = chi2 / static_cast<double>(d.size());
+  return s;
+}
+
+// Centres of mass of the large and the small grains' volume fractions f and 1 - f on y
+// (trapezoids; the continuum's phi is nearly uniform, so f stands for the volume share).
+double separation_of(const std::vector<double>& y, const std::vector<double>& f) {
+  double vl = 0.0, yl = 0.0, vs = 0.0, ys = 0.0;
+  for (std::size_t k = 1; k < y.size(); ++k) {
+    const double dy = y[k] - y[k - 1];
+    const double fm = 0.5 * (f[k] + f[k - 1]), ym = 0.5 * (y[k] + y[k - 1]);
+    vl += fm * dy;
+    yl += fm * ym * dy;
+    vs += (1.0 - fm) * dy;
+    ys += (1.0 - fm) * ym * dy;
+  }
+  return (vl > 0.0 ? yl / vl : 0.0) - (vs > 0.0 ? ys / vs : 0.0);
+}
+
+}  // namespace
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& v, double q) {
+  if (x.empty()) return kNaN;
+  if (q <= x.front()) return v.front();
+  if (q >= x.back()) return v.back();
+  const auto it = std::upper_bound(x.begin(), x.end(), q);
+  const auto k = static_cast<std::size_t>(it - x.begin());
+  const double w = (q - x[k - 1]) / (x[k] - x[k - 1]);
+  return v[k - 1] + w * (v[k] - v[k - 1]);
+}
+
+Prediction prediction_of(const SolverResult& result, double height) {
+  Prediction p;
+  p.y = result.profile.y;
+  p.f_L = result.profile.f_L;
+  p.u = result.profile.u;
+  p.height = height;
+  const auto& map = result.map;
+  for (std::size_t k = 0; k < map.times.size(); ++k) {
+    // The map holds cell centres; the walls' values are the nearest cells'.
+    std::vector<double> y{0.0}, f{map.f[k].front()};
+    y.insert(y.end(), map.y.begin(), map.y.end());
+    f.insert(f.end(), map.f[k].begin(), map.f[k].end());
+    y.push_back(height);
+    f.push_back(map.f[k].back());
+    p.t.push_back(map.times[k]);
+    p.separation.push_back(separation_of(y, f));
+  }
+  return p;
+}
+
+ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfile& ref,
+                                   const ComparisonOptions& options) {
+  ProfileComparison out;
+  out.height = pred.height;
+  out.y_min = options.y_min.value_or(0.0);
+  out.y_max = options.y_max.value_or(pred.height);
+  if (out.y_max > pred.height * (1.0 + 1e-12)) {
+    throw ConfigError({{ref.source, "--y-max", 0,
+                        "y_max = " + fmt_g(out.y_max) +
+                            " lies above the layer (h = " + fmt_g(pred.height) + ")"}});
+  }
+  if (!(out.y_max > out.y_min)) {
+    throw ConfigError(
+        {{ref.source, "--y-min", 0,
+          "empty range: y_min = " + fmt_g(out.y_min) + " >= y_max = " + fmt_g(out.y_max)}});
+  }
+  const bool has_f_se = ref.f_L_se.size() == ref.size();
+  const bool has_u = ref.u.size() == ref.size() && !pred.u.empty();
+  const bool has_u_se = has_u && ref.u_se.size() == ref.size();
+  const bool band = pred.f_L_low.size() == pred.y.size() && !pred.y.empty();
+  std::vector<double> df, dfse, df_base, dfse_base, du, duse;
+  int f_in = 0, u_in = 0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const double y = ref.y[k];
+    if (y < out.y_min || y > out.y_max) {
+      ++out.skipped;
+      continue;
+    }
+    ComparedBin b;
+    b.y = y;
+    b.line = k < ref.lines.size() ? ref.lines[k] : 0;
+    b.f_ref = ref.f_L[k];
+    b.f_se = has_f_se ? ref.f_L_se[k] : kNaN;
+    b.f_pred = interpolate(pred.y, pred.f_L, y);
+    b.u_ref = has_u ? ref.u[k] : kNaN;
+    b.u_se = has_u_se ? ref.u_se[k] : kNaN;
+    b.u_pred = has_u ? interpolate(pred.y, pred.u, y) : kNaN;
+    if (band) {
+      const double se = has_f_se ? ref.f_L_se[k] : 0.0;
+      b.f_in_band = b.f_ref >= interpolate(pred.y, pred.f_L_low, y) - 1.96 * se &&
+                    b.f_ref <= interpolate(pred.y, pred.f_L_high, y) + 1.96 * se;
+      f_in += b.f_in_band ? 1 : 0;
+      if (has_u && pred.u_low.size() == pred.y.size()) {
+        const double use = has_u_se ? ref.u_se[k] : 0.0;
+        b.u_in_band = b.u_ref >= interpolate(pred.y, pred.u_low, y) - 1.96 * use &&
+                      b.u_ref <= interpolate(pred.y, pred.u_high, y) + 1.96 * use;
+        u_in += b.u_in_band ? 1 : 0;
+      }
+    }
+    df.push_back(b.f_pred - b.f_ref);
+    dfse.push_back(b.f_se);
+    if (y >= options.base_layer) {
+      df_base.push_back(b.f_pred - b.f_ref);
+      dfse_base.push_back(b.f_se);
+    }
+    if (has_u) {
+      du.push_back(b.u_pred - b.u_ref);
+      duse.push_back(b.u_se);
+    }
+    out.bins.push_back(b);
+  }
+  if (out.bins.empty()) {
+    throw ConfigError({{ref.source, "y", 0,
+                        "no reference bin in the range [" + fmt_g(out.y_min) + ", " +
+                            fmt_g(out.y_max) + "] d_S"}});
+  }
+  out.f_L = stats(df, has_f_se ? dfse : std::vector<double>{});
+  out.f_L_above_base = stats(df_base, has_f_se ? dfse_base : std::vector<double>{});
+  if (has_u) out.u = stats(du, has_u_se ? duse : std::vector<double>{});
+  if (band) {
+    const auto n = static_cast<double>(out.bins.size());
+    out.f_in_band_share = f_in / n;
+    if (has_u && pred.u_low.size() == pred.y.size()) out.u_in_band_share = u_in / n;
+  }
+  if (!ref.t.empty() && !pred.t.empty()) {
+    double sum2 = 0.0;
+    for (std::size_t k = 0; k < ref.t.size(); ++k) {
+      if (ref.t[k] < pred.t.front() || ref.t[k] > pred.t.back()) continue;
+      const double s_ref = ref.centre_large[k] - ref.centre_small[k];
+      const double s_pred = interpolate(pred.t, pred.separation, ref.t[k]);
+      out.t.push_back(ref.t[k]);
+      out.s_ref.push_back(s_ref);
+      out.s_pred.push_back(s_pred);
+      sum2 += (s_pred - s_ref) * (s_pred - s_ref);
+    }
+    if (!out.t.empty()) out.separation_rms = std::sqrt(sum2 / static_cast<double>(out.t.size()));
+  }
+  return out;
+}
+
+}  // namespace segrheo

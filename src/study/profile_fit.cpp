@@ -1,0 +1,142 @@
+#include "segrheo/study/profile_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
+#include "segrheo/study/case_parameters.hpp"
+#include "segrheo/study/case_runner.hpp"
+#include "segrheo/study/least_squares.hpp"
+
+namespace segrheo {
+namespace {
+
+Case with(const Case& c, const std::vector<std::string>& keys, const Eigen::VectorXd& x) {
+  Case out = c;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    set_case_parameter(out, keys[k], x[static_cast<Eigen::Index>(k)]);
+  }
+  return out;
+}
+
+std::optional<double> summary_A(const SolverResult& r) {
+  for (const auto& item : r.summary) {
+    if (item.key == "A") return item.value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions& options) {
+  if (options.free.empty()) throw std::invalid_argument("fit: no free parameter (--free)");
+  ProfileFit out;
+  const auto n = static_cast<Eigen::Index>(options.free.size());
+  Eigen::VectorXd start(n), step(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    start[k] = case_parameter(c, options.free[static_cast<std::size_t>(k)]);
+    step[k] = 1e-3 * std::max(std::abs(start[k]), 1e-2);
+  }
+  const SolverResult first = solve_case(c);
+  out.before = compare_profiles(prediction_of(first, c.flow.height), ref, options.range);
+  const auto bins = static_cast<Eigen::Index>(out.before.bins.size());
+  const bool on_u = options.on_u && out.before.u.has_value();
+  if (options.on_u && !on_u) {
+    out.notes.push_back("the reference has no u: fitted on f_L alone");
+  }
+  double u_scale = 0.0;
+  for (const auto& b : out.before.bins) u_scale = std::max(u_scale, std::abs(b.u_ref));
+  if (on_u && !(u_scale > 0.0)) u_scale = 1.0;
+  const Eigen::Index m = on_u ? 2 * bins : bins;
+  if (m <= n) {
+    throw ConfigError({{ref.source, "y", 0,
+                        std::to_string(m) + " residuals for " + std::to_string(n) +
+                            " free parameters: too few reference bins in the range"}});
+  }
+  const auto residual = [&](const Eigen::VectorXd& x) {
+    const Case trial = with(c, options.free, x);
+    const SolverResult r = solve_case(trial);
+    const ProfileComparison cmp =
+        compare_profiles(prediction_of(r, trial.flow.height), ref, options.range);
+    if (static_cast<Eigen::Index>(cmp.bins.size()) != bins) {
+      throw std::runtime_error("fit: the bins in range changed with the parameters");
+    }
+    Eigen::VectorXd res(m);
+    for (Eigen::Index k = 0; k < bins; ++k) {
+      const auto& b = cmp.bins[static_cast<std::size_t>(k)];
+      res[k] = b.f_pred - b.f_ref;
+      if (on_u) res[bins + k] = (b.u_pred - b.u_ref) / u_scale;
+    }
+    return res;
+  };
+  const LeastSquaresResult lsq = least_squares(residual, start, m, step);
+  out.converged = lsq.converged;
+  out.status = lsq.status;
+  out.condition = lsq.condition;
+  out.points = static_cast<int>(bins);
+  out.fitted = with(c, options.free, lsq.x);
+  const double t = t_quantile_975(std::max(1, lsq.dof));
+  std::vector<std::string> undetermined;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    FittedParameter p;
+    p.key = options.free[static_cast<std::size_t>(k)];
+    p.start = start[k];
+    p.value = lsq.x[k];
+    p.se = std::sqrt(lsq.covariance(k, k));
+    p.determined = std::isfinite(p.se);
+    p.ci_low = p.determined ? p.value - t * p.se : -INFINITY;
+    p.ci_high = p.determined ? p.value + t * p.se : INFINITY;
+    if (!p.determined) undetermined.push_back(p.key);
+    out.parameters.push_back(p);
+  }
+  // Pairs the data cannot tell apart: |correlation| > 0.99.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const double corr =
+          lsq.covariance(i, j) / std::sqrt(lsq.covariance(i, i) * lsq.covariance(j, j));
+      if (std::isfinite(corr) && std::abs(corr) > 0.99) {
+        out.notes.push_back(options.free[static_cast<std::size_t>(i)] + " and " +
+                            options.free[static_cast<std::size_t>(j)] +
+                            " are nearly not separately determined (correlation " + fmt_g(corr, 4) +
+                            ")");
+      }
+    }
+  }
+  if (!undetermined.empty()) {
+    std::string keys;
+    for (const auto& k : undetermined) keys += (keys.empty() ? "" : ", ") + k;
+    out.notes.push_back(
+        "not separately determined by these data (J^T J singular, condition " +
+        fmt_g(lsq.condition, 3) + "): " + keys +
+        "; the steady f_L depends on m_N, c and b only through A (Eq. 7): free one of them, "
+        "or A's combination, with the others fixed");
+  }
+  const SolverResult best = solve_case(out.fitted);
+  out.after = compare_profiles(prediction_of(best, out.fitted.flow.height), ref, options.range);
+  out.A = summary_A(best);
+  if (out.A) {
+    // Delta method: var A = g^T C g with g = dA/dx by central differences.
+    Eigen::VectorXd g(n);
+    bool ok = lsq.covariance.allFinite();
+    for (Eigen::Index k = 0; k < n && ok; ++k) {
+      Eigen::VectorXd up = lsq.x, down = lsq.x;
+      up[k] += step[k];
+      down[k] -= step[k];
+      const auto a_up = summary_A(solve_case(with(c, options.free, up)));
+      const auto a_down = summary_A(solve_case(with(c, options.free, down)));
+      ok = a_up && a_down;
+      if (ok) g[k] = (*a_up - *a_down) / (2.0 * step[k]);
+    }
+    if (ok) {
+      const double se = std::sqrt(g.dot(lsq.covariance * g));
+      out.A_low = *out.A - t * se;
+      out.A_high = *out.A + t * se;
+    }
+  }
+  if (!out.converged) out.notes.push_back("the fit did not converge (" + out.status + ")");
+  return out;
+}
+
+}  // namespace segrheo

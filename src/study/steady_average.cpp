@@ -1,0 +1,170 @@
+#include "segrheo/study/steady_average.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "segrheo/dem/mixture_run.hpp"
+#include "segrheo/format.hpp"
+#include "segrheo/study/least_squares.hpp"
+
+namespace segrheo {
+
+PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s) {
+  const auto m = static_cast<Eigen::Index>(t.size());
+  if (m < 4 || s.size() != t.size()) {
+    throw std::invalid_argument("fit_plateau: need at least four (t, s) points");
+  }
+  PlateauFit fit;
+  fit.t_first = t.front();
+  fit.t_last = t.back();
+  const double span = fit.t_last - fit.t_first;
+  // Parameters (s_inf, s_0, log T): the logarithm keeps T positive.
+  const auto residual = [&](const Eigen::VectorXd& p) {
+    const double time_constant = std::exp(p[2]);
+    Eigen::VectorXd r(m);
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      r[k] = p[0] - (p[0] - p[1]) * std::exp(-(t[i] - fit.t_first) / time_constant) - s[i];
+    }
+    return r;
+  };
+  const double scale = std::max(1e-3, std::abs(s.back() - s.front()));
+  Eigen::VectorXd start(3);
+  start << s.back(), s.front(), std::log(std::max(1e-6, span / 3.0));
+  Eigen::VectorXd step(3);
+  step << 1e-4 * scale, 1e-4 * scale, 1e-4;
+  const LeastSquaresResult r = least_squares(residual, start, m, step);
+  fit.s_inf = r.x[0];
+  fit.s_0 = r.x[1];
+  fit.time_constant = std::exp(r.x[2]);
+  fit.s_inf_se = std::sqrt(r.covariance(0, 0));
+  fit.time_constant_se = fit.time_constant * std::sqrt(r.covariance(2, 2));
+  fit.approach = 1.0 - std::exp(-span / fit.time_constant);
+  fit.rms = std::sqrt(r.rss / static_cast<double>(m));
+  fit.converged = r.converged;
+  return fit;
+}
+
+SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double window_time,
+                             const SteadyAverageOptions& options) {
+  if (!(window_time > 0.0) || !(options.block_time >= window_time)) {
+    throw std::invalid_argument("steady_average: block time shorter than a window");
+  }
+  SteadyAverage out;
+  ReferenceProfile& ref = out.profile;
+  std::vector<double> separation;
+  for (const auto& w : windows) {
+    const auto centres = dem::species_centres(w.profile);
+    ref.t.push_back(w.start_time + 0.5 * window_time);
+    ref.centre_large.push_back(centres.large);
+    ref.centre_small.push_back(centres.small);
+    separation.push_back(centres.large - centres.small);
+  }
+  if (windows.size() >= 4) {
+    out.plateau = fit_plateau(ref.t, separation);
+    out.shown_steady = out.plateau.converged && out.plateau.approach >= options.approach_share;
+  } else {
+    out.notes.push_back("fewer than four windows: no plateau fit");
+  }
+  const double t98 = out.plateau.t_first +
+                     out.plateau.time_constant * std::log(1.0 / (1.0 - options.approach_share));
+  double from = options.steady_from.value_or(t98);
+  if (!options.steady_from && !out.shown_steady) {
+    // Not steady by the fit's own measure: the last half, said as such.
+    from = windows.empty() ? 0.0
+                           : windows.front().start_time +
+                                 0.5 * (windows.back().start_time - windows.front().start_time);
+    out.notes.push_back("the run has not made " + fmt_g(100.0 * options.approach_share, 3) +
+                        "% of its fitted approach to the plateau (made " +
+                        fmt_g(100.0 * out.plateau.approach, 3) +
+                        "%); averaged over its last half, which is not shown steady");
+  }
+  const auto per_block = static_cast<std::size_t>(std::lround(options.block_time / window_time));
+  std::vector<const dem::CycleRecord*> used;
+  for (const auto& w : windows) {
+    if (w.start_time >= from - 1e-9 * std::max(1.0, std::abs(from))) used.push_back(&w);
+  }
+  const std::size_t blocks = used.size() / per_block;
+  if (blocks < 2) {
+    throw std::invalid_argument("steady_average: fewer than two blocks of " +
+                                fmt_g(options.block_time) + " time units after t = " + fmt_g(from) +
+                                " (a longer run, or an earlier --steady-from)");
+  }
+  if (used.size() % per_block != 0) {
+    out.notes.push_back(std::to_string(used.size() % per_block) +
+                        " window(s) at the end left out (not a whole block)");
+  }
+  out.steady_from = used.front()->start_time;
+  out.blocks = static_cast<int>(blocks);
+  out.windows = static_cast<int>(blocks * per_block);
+
+  std::size_t bins = 0;
+  const std::vector<double>* grid = nullptr;
+  for (const auto* w : used) {
+    if (w->profile.y.size() > bins) {
+      bins = w->profile.y.size();
+      grid = &w->profile.y;
+    }
+  }
+  // Per block and bin: mean phi, phi-weighted f_L and u.
+  std::vector<std::vector<double>> phi(blocks, std::vector<double>(bins, 0.0));
+  auto f = phi, u = phi;
+  for (std::size_t k = 0; k < blocks; ++k) {
+    std::vector<double> volume(bins, 0.0), large(bins, 0.0), flow(bins, 0.0);
+    for (std::size_t j = 0; j < per_block; ++j) {
+      const auto& p = used[k * per_block + j]->profile;
+      if (p.large_fraction.size() != p.y.size()) {
+        throw std::invalid_argument("steady_average: a window without f_L (not a mixture run)");
+      }
+      for (std::size_t b = 0; b < p.y.size(); ++b) {
+        volume[b] += p.phi[b];
+        large[b] += p.phi[b] * p.large_fraction[b];
+        flow[b] += p.phi[b] * p.u[b];
+      }
+    }
+    for (std::size_t b = 0; b < bins; ++b) {
+      phi[k][b] = volume[b] / static_cast<double>(per_block);
+      f[k][b] = volume[b] > 0.0 ? large[b] / volume[b] : std::nan("");
+      u[k][b] = volume[b] > 0.0 ? flow[b] / volume[b] : std::nan("");
+    }
+  }
+  const auto mean_se = [&](const std::vector<std::vector<double>>& x, std::size_t b) {
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      if (std::isnan(x[k][b])) continue;
+      sum += x[k][b];
+      ++n;
+    }
+    const double mean = sum / n;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      if (!std::isnan(x[k][b])) sum2 += (x[k][b] - mean) * (x[k][b] - mean);
+    }
+    return std::pair{mean, n > 1 ? std::sqrt(sum2 / (n - 1) / n) : std::nan("")};
+  };
+  for (std::size_t b = 0; b < bins; ++b) {
+    int present = 0;
+    for (std::size_t k = 0; k < blocks; ++k) present += std::isnan(f[k][b]) ? 0 : 1;
+    if (2 * present < static_cast<int>(blocks) || present < 2) continue;
+    const auto [p, p_se] = mean_se(phi, b);
+    const auto [fl, fl_se] = mean_se(f, b);
+    const auto [ux, ux_se] = mean_se(u, b);
+    ref.y.push_back((*grid)[b]);
+    ref.phi.push_back(p);
+    ref.phi_se.push_back(p_se);
+    ref.f_L.push_back(fl);
+    ref.f_L_se.push_back(fl_se);
+    ref.u.push_back(ux);
+    ref.u_se.push_back(ux_se);
+    ref.lines.push_back(0);
+  }
+  ref.surface_height = half_bulk_height(ref.y, ref.phi);
+  ref.averaging = std::to_string(out.windows) + " windows from t = " + fmt_g(out.steady_from) +
+                  " to " + fmt_g(out.steady_from + out.windows * window_time) + " in " +
+                  std::to_string(blocks) + " blocks of " + fmt_g(options.block_time) +
+                  " (standard errors over blocks)";
+  return out;
+}
+
+}  // namespace segrheo
