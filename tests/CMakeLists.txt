@@ -16,10 +16,13 @@ segrheo_test(test_regularised_friction unit unit/test_regularised_friction.cpp)
 segrheo_test(test_transient convergence convergence/test_transient.cpp)
 segrheo_test(test_case_loader unit unit/test_case_loader.cpp)
 segrheo_test(test_staged_output unit unit/test_staged_output.cpp)
+segrheo_test(test_study unit unit/test_study.cpp)
 segrheo_test(test_cli cli cli/test_cli.cpp)
 add_dependencies(test_cli segrheo)
 segrheo_test(test_calibrate_cli cli cli/test_calibrate_cli.cpp)
 add_dependencies(test_calibrate_cli segrheo)
+segrheo_test(test_compare_cli cli cli/test_compare_cli.cpp)
+add_dependencies(test_compare_cli segrheo)
 
 # DEM tests (tests/dem/CMakeLists.txt registers them with the label dem).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)

@@ -1,6 +1,7 @@
 #include "segrheo/dem/chute_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -51,8 +52,10 @@ int sites_per_row(double length, double d, double spacing) {
 
 // Random sequential insertion of the mixture's grains into a loose column above y0: each grain at a
 // uniformly random place that keeps a gap to every grain placed before (no jitter is added to
-// these), large grains first because they are the harder to fit. well_mixed
-// spreads both species over the whole column; a layered start gives the species at the base the
+// these), large grains first because they are the harder to fit. well_mixed spreads both species
+// over the whole column, each in proportion over strata of about two large diameters, so that
+// the species' centres of mass start together (unstratified, ~400 large grains in a 50 d_S column
+// put their centre ~0.7 d_S off by chance); a layered start gives the species at the base the
 // lower part of the column, in proportion to its volume. At the default packing fraction of 0.3,
 // well below random sequential insertion's jamming limit (about 0.38), few tries fail.
 template <class Forbidden>
@@ -70,9 +73,9 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
   const double v_small = sphere * std::pow(1.0 + gap, 3) * static_cast<double>(n_small);
   const double v_large = sphere * std::pow(r + gap, 3) * static_cast<double>(n_large);
   const double height = (v_small + v_large) / (s.insertion_fraction * area);
-  const double split = height * (s.mixture_start == MixtureStart::small_near_base
-                                     ? v_small / (v_small + v_large)
-                                     : v_large / (v_small + v_large));
+  const double split =
+      height * (s.mixture_start == MixtureStart::small_near_base ? v_small / (v_small + v_large)
+                                                                 : v_large / (v_small + v_large));
   // The y range of each species' centres: [low, high] before the grain's radius is taken off.
   const auto range = [&](bool large) -> std::pair<double, double> {
     switch (s.mixture_start) {
@@ -84,28 +87,66 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
         return {0.0, height};
     }
   };
+  const int strata = s.mixture_start == MixtureStart::well_mixed
+                         ? std::max(1, static_cast<int>(height / (2.0 * r)))
+                         : 1;
+  // Placed grains binned in cells at least a largest diameter plus the gap wide: a grain's
+  // neighbours lie in the 27 cells around its own (periodic in x and z).
+  const double reach_max = std::max(1.0, r) + gap;
+  const int cx = std::max(1, static_cast<int>(s.lx / reach_max));
+  const int cz = std::max(1, static_cast<int>(s.lz / reach_max));
+  const int cy = std::max(1, static_cast<int>(height / reach_max) + 2);
+  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(cx * cy * cz));
+  const auto cell_of = [&](const Vec3& x) {
+    const int ix = std::clamp(static_cast<int>(x.x / s.lx * cx), 0, cx - 1);
+    const int iy = std::clamp(static_cast<int>((x.y - y0) / height * (cy - 2)) + 1, 0, cy - 1);
+    const int iz = std::clamp(static_cast<int>(x.z / s.lz * cz), 0, cz - 1);
+    return std::array<int, 3>{ix, iy, iz};
+  };
+  const auto index = [&](int ix, int iy, int iz) {
+    return static_cast<std::size_t>((iy * cz + iz) * cx + ix);
+  };
   std::vector<Site> sites;
   sites.reserve(static_cast<std::size_t>(n_small + n_large));
+  const auto clear = [&](const Vec3& x, double d) {
+    const auto [ix, iy, iz] = cell_of(x);
+    for (int dy = -1; dy <= 1; ++dy) {
+      if (iy + dy < 0 || iy + dy >= cy) continue;
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (const std::size_t k :
+               cells[index((ix + dx + cx) % cx, iy + dy, (iz + dz + cz) % cz)]) {
+            const Site& o = sites[k];
+            const double reach = 0.5 * (d + o.d) + gap;
+            if (norm2(box.minimum_image(x - o.x)) < reach * reach) return false;
+          }
+        }
+      }
+    }
+    return true;
+  };
   for (const bool large : {true, false}) {
     const double d = large ? r : 1.0;
     const auto [low, high] = range(large);
-    const double y_low = y0 + low + 0.5 * d + 0.5 * gap;
-    const double y_high = std::max(y_low, y0 + high - 0.5 * d - 0.5 * gap);
     const long n = large ? n_large : n_small;
     const long max_tries = 10000 + 2000 * n;
     long tries = 0;
     for (long placed = 0; placed < n;) {
       if (++tries > max_tries) {
-        throw std::runtime_error("ChuteScene: random insertion found no room (lower "
-                                 "insertion_fraction)");
+        throw std::runtime_error(
+            "ChuteScene: random insertion found no room (lower "
+            "insertion_fraction)");
       }
-      const Vec3 x{s.lx * u(rng), y_low + (y_high - y_low) * u(rng), s.lz * u(rng)};
-      if (forbidden(x, d)) continue;
-      const bool clear = std::none_of(sites.begin(), sites.end(), [&](const Site& o) {
-        const double reach = 0.5 * (d + o.d) + gap;
-        return norm2(box.minimum_image(x - o.x)) < reach * reach;
-      });
-      if (!clear) continue;
+      // Grain `placed` goes to stratum placed * strata / n: each stratum its share.
+      const long stratum = placed * strata / n;
+      const double slab = (high - low) / strata;
+      const double y_low = y0 + low + static_cast<double>(stratum) * slab;
+      const double y_min = std::max(y_low, y0 + low + 0.5 * d + 0.5 * gap);
+      const double y_max = std::max(y_min, std::min(y_low + slab, y0 + high - 0.5 * d - 0.5 * gap));
+      const Vec3 x{s.lx * u(rng), y_min + (y_max - y_min) * u(rng), s.lz * u(rng)};
+      if (forbidden(x, d) || !clear(x, d)) continue;
+      const auto [ix, iy, iz] = cell_of(x);
+      cells[index(ix, iy, iz)].push_back(sites.size());
       sites.push_back({x, d, large ? kLargeType : kSmallType});
       ++placed;
     }
@@ -207,9 +248,10 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
     return Vec3{a * (u(rng) - 0.5), a * (u(rng) - 0.5), a * (u(rng) - 0.5)};
   };
   for (const Site& site : sites) {
-    const Vec3 jitter = inserted ? Vec3{} : Vec3{s.jitter * (2.0 * u(rng) - 1.0),
-                                                  s.jitter * (2.0 * u(rng) - 1.0),
-                                                  s.jitter * (2.0 * u(rng) - 1.0)};
+    const Vec3 jitter = inserted
+                            ? Vec3{}
+                            : Vec3{s.jitter * (2.0 * u(rng) - 1.0), s.jitter * (2.0 * u(rng) - 1.0),
+                                   s.jitter * (2.0 * u(rng) - 1.0)};
     const std::size_t i = particles.add_sphere(box.wrap(site.x + jitter), site.d, site.type);
     particles.velocity()[i] = random_velocity();
   }

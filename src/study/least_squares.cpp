@@ -19,16 +19,15 @@ struct Problem : Eigen::DenseFunctor<double> {
       : DenseFunctor(static_cast<int>(h.size()), static_cast<int>(m)), f_(&f), h_(h) {}
 
   Eigen::VectorXd safe(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd r;
     try {
-      Eigen::VectorXd r = (*f_)(x);
-      if (r.size() != values()) throw std::logic_error("least_squares: residual of wrong length");
-      if (!r.allFinite()) return Eigen::VectorXd::Constant(values(), kRefused);
-      return r;
-    } catch (const std::logic_error&) {
-      throw;
+      r = (*f_)(x);
     } catch (const std::exception&) {
       return Eigen::VectorXd::Constant(values(), kRefused);
     }
+    if (r.size() != values()) throw std::logic_error("least_squares: residual of wrong length");
+    if (!r.allFinite()) return Eigen::VectorXd::Constant(values(), kRefused);
+    return r;
   }
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
     r = safe(x);

@@ -18,6 +18,7 @@ Case with(const Case& c, const std::vector<std::string>& keys, const Eigen::Vect
   for (std::size_t k = 0; k < keys.size(); ++k) {
     set_case_parameter(out, keys[k], x[static_cast<Eigen::Index>(k)]);
   }
+  check_case_parameters(out);  // a trial outside the models' ranges is refused
   return out;
 }
 
@@ -124,10 +125,14 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
       Eigen::VectorXd up = lsq.x, down = lsq.x;
       up[k] += step[k];
       down[k] -= step[k];
-      const auto a_up = summary_A(solve_case(with(c, options.free, up)));
-      const auto a_down = summary_A(solve_case(with(c, options.free, down)));
-      ok = a_up && a_down;
-      if (ok) g[k] = (*a_up - *a_down) / (2.0 * step[k]);
+      try {
+        const auto a_up = summary_A(solve_case(with(c, options.free, up)));
+        const auto a_down = summary_A(solve_case(with(c, options.free, down)));
+        ok = a_up && a_down;
+        if (ok) g[k] = (*a_up - *a_down) / (2.0 * step[k]);
+      } catch (const std::exception&) {
+        ok = false;  // at a bound: no interval for A
+      }
     }
     if (ok) {
       const double se = std::sqrt(g.dot(lsq.covariance * g));

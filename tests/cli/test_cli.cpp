@@ -72,18 +72,6 @@ BadCase bad_case() {
   return {text, line_number(text, height), line_number(text, unknown)};
 }
 
-std::optional<fs::path> gnuplot_on_path() {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return std::nullopt;
-  std::istringstream dirs(path);
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / "gnuplot";
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return std::nullopt;
-}
-
 // ---------------------------------------------------------------- check
 
 TEST_F(CliTest, CheckGoodCaseExitsZero) {

@@ -100,6 +100,72 @@ TEST(ChuteScene, MixtureHasItsVolumeFractionAndIntrudersSitAtTheirHeights) {
   }
 }
 
+// Centres of mass (volume-weighted heights) of the small and the large grains.
+std::pair<double, double> species_heights(const ParticleStore& p) {
+  double vs = 0.0, ys = 0.0, vl = 0.0, yl = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v = std::pow(p.radius()[i], 3);
+    if (p.type()[i] == kSmallType) {
+      vs += v;
+      ys += v * p.position()[i].y;
+    } else if (p.type()[i] == kLargeType) {
+      vl += v;
+      yl += v * p.position()[i].y;
+    }
+  }
+  return {ys / vs, yl / vl};
+}
+
+TEST(ChuteScene, WellMixedStartMixesGrainByGrainAndLayeredStartsStack) {
+  // The 10 x 10 box of the Fig. 2(a) reference, r = 1.5, f_T = 0.5, 25 d_S deep at rest.
+  ChuteSceneSettings s;
+  s.lx = 10.0;
+  s.lz = 10.0;
+  s.depth = 25.0;
+  s.size_ratio = 1.5;
+  s.large_fraction = 0.5;
+  double max_offset = 0.0, column = 0.0;
+  for (const std::uint64_t seed : {1U, 2U}) {
+    s.seed = seed;
+    s.mixture_start = MixtureStart::well_mixed;
+    ChuteSceneResult scene = make_chute_scene(s);
+    const ParticleStore& p = scene.simulation.particles();
+    const auto [y_small, y_large] = species_heights(p);
+    double top = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position()[i].y);
+    column = top - scene.base_top;
+    max_offset = std::max(max_offset, std::abs(y_large - y_small));
+    EXPECT_GT(smallest_gap(scene.simulation), 0.0);
+    // The grain counts of the depth at rest: N_S = phi (1 - f_T) A h / (pi/6), N_L with r^3.
+    EXPECT_EQ(count_type(p, kSmallType), 1432);
+    EXPECT_EQ(count_type(p, kLargeType), 424);
+  }
+  std::printf("well mixed, 2 seeds: column %.1f d_S, |y_L - y_S| <= %.3f d_S\n", column,
+              max_offset);
+  // Lattice layers in random order gave up to 4.5 d_S (seed 1); an unstratified random insertion
+  // ~1 d_S; stratified, the centres start within a tenth of a diameter of each other.
+  EXPECT_LT(max_offset, 0.2);
+  for (const auto start : {MixtureStart::small_near_base, MixtureStart::large_near_base}) {
+    s.mixture_start = start;
+    ChuteSceneResult scene = make_chute_scene(s);
+    const auto [y_small, y_large] = species_heights(scene.simulation.particles());
+    const double sign = start == MixtureStart::small_near_base ? 1.0 : -1.0;
+    // Each species fills its share of the column: the centres lie a quarter column apart.
+    EXPECT_GT(sign * (y_large - y_small), 0.4 * 0.5 * column) << y_large << " " << y_small;
+    EXPECT_GT(smallest_gap(scene.simulation), 0.0);
+  }
+  // The earlier start, kept by name: whole lattice layers of one species.
+  ChuteSceneSettings lattice = small_scene();
+  lattice.size_ratio = 1.5;
+  lattice.large_fraction = 0.5;
+  lattice.mixture_start = MixtureStart::lattice_layers;
+  const ChuteSceneResult layered = make_chute_scene(lattice);
+  const ParticleStore& p = layered.simulation.particles();
+  EXPECT_EQ(count_type(p, kLargeType),
+            static_cast<int>(
+                std::lround(0.6 * 0.5 * 6 * 6 * 8 / (std::numbers::pi / 6.0) / (1.5 * 1.5 * 1.5))));
+}
+
 TEST(ChuteScene, CollapsesOntoTheBaseAndFlowsAt25Degrees) {
   ChuteSceneResult scene = make_chute_scene(small_scene());
   Simulation& sim = scene.simulation;

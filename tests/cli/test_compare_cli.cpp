@@ -1,0 +1,153 @@
+// `segrheo compare` and `segrheo fit` end to end: a prediction against a CSV reference and
+// against a DEM mixture run directory (a tiny one, run here), the files written, the errors on
+// bad references (exit 1, file and line named, nothing written), a scene that differs from the
+// case's, and a case file whose name would break out of a gnuplot string.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "cli_fixture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace segrheo_cli_test;  // NOLINT(google-build-using-namespace): the fixture
+
+const std::string kQuadratic = (kCases / "fig2a_quadratic.yaml").string();
+
+// The closed form's own profile, every 10th point, as a reference with se 0.01: rms 0 by
+// construction, and a fit that must stay where it started.
+std::string self_reference(const fs::path& run_dir) {
+  const auto lines = lines_of(read_text(run_dir / "profile.csv"));
+  std::string out = "# from profile.csv\ny,f_L,u,f_L_se\n";
+  int row = 0;
+  for (const auto& line : lines) {
+    if (line.empty() || line[0] == '#' || line[0] == 'y') continue;
+    if (row++ % 10 != 0) continue;
+    std::stringstream ss(line);
+    std::string y, f, u;
+    std::getline(ss, y, ',');
+    std::getline(ss, f, ',');
+    std::getline(ss, u, ',');
+    out += y + "," + f + "," + u + ",0.01\n";
+  }
+  return out;
+}
+
+TEST_F(CliTest, CompareAgainstACsvWritesTheComparisonWhole) {
+  ASSERT_EQ(segrheo("run " + quote(kQuadratic) + " --out run --no-plot").status, 0);
+  write_text(work() / "ref.csv", self_reference(work() / "run"));
+  const Result r = segrheo("compare " + quote(kQuadratic) + " ref.csv --out cmp --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "layer height h = 25 d_S")) << r.out;
+  const YAML::Node y = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
+  EXPECT_LT(y["f_L_rms"].as<double>(), 1e-9);
+  EXPECT_LT(y["u_rms"].as<double>(), 1e-9);
+  EXPECT_EQ(y["points"].as<int>(), 21);
+  EXPECT_TRUE(y["f_L_chi2_per_point"]);
+  EXPECT_FALSE(y["u_chi2_per_point"]);  // no u_se given
+  EXPECT_EQ(joined(listing(work() / "cmp")), "[comparison.csv, comparison.yaml, prediction.csv]");
+  // The run directory as the prediction gives the same numbers.
+  const Result again = segrheo("compare run ref.csv --out cmp2 --no-plot");
+  ASSERT_EQ(again.status, 0) << shown(again);
+  EXPECT_LT(YAML::LoadFile((work() / "cmp2" / "comparison.yaml").string())["f_L_rms"].as<double>(),
+            1e-9);
+}
+
+TEST_F(CliTest, CompareRefusesBadReferencesAndWritesNothing) {
+  const std::pair<std::string, std::string> bad[] = {
+      {"y,u\n1,2\n", "ref.csv:1: the header must name columns y and f_L"},
+      {"y,f_L\n1,0.2\n2,x\n", "ref.csv:3: 'f_L': 'x' is not a number"},
+      {"y,f_L\n30,0.2\n31,0.3\n", "no reference bin in the range [0, 25]"}};
+  for (const auto& [text, message] : bad) {
+    write_text(work() / "ref.csv", text);
+    const Result r = segrheo("compare " + quote(kQuadratic) + " ref.csv --out cmp --no-plot");
+    EXPECT_EQ(r.status, 1) << shown(r);
+    EXPECT_TRUE(contains(r.err, message)) << shown(r) << "\nlacks: " << message;
+    EXPECT_FALSE(fs::exists(work() / "cmp"));
+    EXPECT_FALSE(fs::exists(work() / "cmp.incomplete"));
+  }
+  write_text(work() / "ref.csv", "y,f_L\n1,0.2\n2,0.3\n");
+  const Result range = segrheo("compare " + quote(kQuadratic) + " ref.csv --y-max 30 --no-plot");
+  EXPECT_EQ(range.status, 1) << shown(range);
+  EXPECT_TRUE(contains(range.err, "lies above the layer")) << shown(range);
+}
+
+TEST_F(CliTest, CompareWithATinyDemRunAndASceneThatDiffers) {
+  // mixture_tiny: r = 1.5, f_T = 0.5 at 27 deg, three windows of 0.5 (seconds).
+  const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
+  const Result dem = segrheo("calibrate " + quote(tiny) + " --out tiny");
+  ASSERT_EQ(dem.status, 0) << shown(dem);
+  // The Fig. 2(a) case is at 25 deg: refused, naming the key.
+  const Result differs =
+      segrheo("compare " + quote(kQuadratic) + " tiny --block-time 0.5 --steady-from 1 --no-plot");
+  EXPECT_EQ(differs.status, 1) << shown(differs);
+  EXPECT_TRUE(contains(differs.err, "'mixture.inclination_deg': the DEM run is at 27 deg"))
+      << shown(differs);
+  // The same scene at 27 deg: averaged over windows 1-2 (from t = 1.5: two blocks of one window).
+  std::string text = read_text(kQuadratic);
+  text.replace(text.find("inclination_deg: 25"), 19, "inclination_deg: 27");
+  text.replace(text.find("height: 25 "), 11, "height: 8  ");
+  write_text(work() / "tiny27.yaml", text);
+  const Result r =
+      segrheo("compare tiny27.yaml tiny --block-time 0.5 --steady-from 1.5 --out cmp --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.err, "not shown steady")) << shown(r);
+  const YAML::Node y = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
+  EXPECT_EQ(y["averaged_blocks"].as<int>(), 2);
+  EXPECT_TRUE(y["reference_surface"]);
+  EXPECT_TRUE(y["u_chi2_per_point"]);
+  const double rms = y["f_L_rms"].as<double>();
+  EXPECT_TRUE(std::isfinite(rms) && rms > 0.0 && rms < 1.0) << rms;
+  // --height-from reference solves on the measured surface, and says so.
+  const Result h = segrheo(
+      "compare tiny27.yaml tiny --block-time 0.5 --steady-from 1.5 --out cmp "
+      "--no-plot --height-from reference");
+  ASSERT_EQ(h.status, 0) << shown(h);
+  const YAML::Node yh = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
+  EXPECT_DOUBLE_EQ(yh["layer_height"].as<double>(), yh["reference_surface"].as<double>());
+}
+
+TEST_F(CliTest, FitRecoversTheCaseItsReferenceCameFrom) {
+  // Reference from k = 0.8; the fit starts from the case's k = 1.5.
+  std::string text = read_text(kQuadratic);
+  text.replace(text.find("k: 1.5 "), 7, "k: 0.8 ");
+  write_text(work() / "truth.yaml", text);
+  ASSERT_EQ(segrheo("run truth.yaml --out truth --no-plot").status, 0);
+  write_text(work() / "ref.csv", self_reference(work() / "truth"));
+  const Result r =
+      segrheo("fit " + quote(kQuadratic) + " ref.csv --free segregation.k --out fit --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const YAML::Node y = YAML::LoadFile((work() / "fit" / "fit.yaml").string());
+  EXPECT_NEAR(y["parameters"]["segregation.k"]["value"].as<double>(), 0.8, 1e-4);
+  EXPECT_LT(y["rms_after"]["f_L"].as<double>(), 1e-5);
+  EXPECT_GT(y["rms_before"]["f_L"].as<double>(), 0.01);
+  // The fitted case runs as it is.
+  EXPECT_EQ(segrheo("run fit/fitted_case.yaml --out again --no-plot").status, 0);
+  const Result bad = segrheo("fit " + quote(kQuadratic) + " ref.csv --free segregation.kk");
+  EXPECT_EQ(bad.status, 64) << shown(bad);
+  EXPECT_TRUE(contains(bad.err, "'segregation.kk' is not a real parameter")) << shown(bad);
+}
+
+TEST_F(CliTest, ACaseNamedToBreakOutOfAGnuplotStringRunsNoCommand) {
+  if (!gnuplot_on_path()) GTEST_SKIP() << "gnuplot is not on PATH";
+  const std::string name = "q'; system('touch PWNED'); x='`touch PWNED2`.yaml";
+  write_text(work() / name, read_text(kQuadratic));
+  ASSERT_EQ(segrheo("run " + quote(name) + " --out run --no-plot").status, 0);
+  write_text(work() / "ref.csv", self_reference(work() / "run"));
+  const Result r = segrheo("compare " + quote(name) + " ref.csv --out cmp");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const Result run = segrheo("run " + quote(name) + " --out run2");
+  ASSERT_EQ(run.status, 0) << shown(run);
+  EXPECT_TRUE(fs::is_regular_file(work() / "cmp" / "f_L.png"));
+  EXPECT_FALSE(fs::exists(work() / "PWNED"));
+  EXPECT_FALSE(fs::exists(work() / "cmp" / "PWNED"));
+  EXPECT_FALSE(fs::exists(work() / "run2" / "PWNED"));
+  EXPECT_FALSE(fs::exists(work() / "cmp" / "PWNED2"));
+}
+
+}  // namespace

@@ -1,0 +1,331 @@
+// The study layer: reading reference CSVs (errors with file, column and line), the steady
+// average of DEM mixture windows (its standard errors' coverage, the plateau fit against a known
+// approach), the per-bin comparison against hand-computed metrics, and the fit, which recovers
+// known parameters from noisy synthetic profiles with intervals that cover them 95% of the time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "segrheo/errors.hpp"
+#include "segrheo/io/case_loader.hpp"
+#include "segrheo/io/reference_reader.hpp"
+#include "segrheo/study/case_parameters.hpp"
+#include "segrheo/study/case_runner.hpp"
+#include "segrheo/study/least_squares.hpp"
+#include "segrheo/study/profile_comparison.hpp"
+#include "segrheo/study/profile_fit.hpp"
+#include "segrheo/study/steady_average.hpp"
+#include "test_files.hpp"
+
+namespace segrheo {
+namespace {
+
+namespace fs = std::filesystem;
+using segrheo::testing::write_text;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("segrheo_test_study_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string issue_text(const ConfigError& e) {
+  std::string s;
+  for (const auto& i : e.issues()) s += i.to_string() + "\n";
+  return s;
+}
+
+TEST(ReferenceCsv, ReadsColumnsByNameAndSkipsComments) {
+  const fs::path f = scratch("read") / "ref.csv";
+  write_text(f,
+             "# DEM chunks\n# y: d_S\nz,y,f_L,u,f_L_se\n9,0.5,0.1,0.2,0.01\n9,1.5,0.3,0.6,0.02\n");
+  const ReferenceProfile r = read_reference_csv(f.string());
+  ASSERT_EQ(r.size(), 2U);
+  EXPECT_DOUBLE_EQ(r.y[1], 1.5);
+  EXPECT_DOUBLE_EQ(r.f_L[0], 0.1);
+  EXPECT_DOUBLE_EQ(r.u[1], 0.6);
+  EXPECT_DOUBLE_EQ(r.f_L_se[1], 0.02);
+  EXPECT_TRUE(r.u_se.empty());
+  EXPECT_EQ(r.lines[1], 5);
+}
+
+TEST(ReferenceCsv, BadFilesNameTheColumnAndTheLine) {
+  const fs::path dir = scratch("bad");
+  const std::pair<std::string, std::string> cases[] = {
+      {"y,u\n0.5,0.1\n", ":1: the header must name columns y and f_L"},
+      {"y,f_L\n0.5,0.1\n1.0,abc\n", ":3: 'f_L': 'abc' is not a number"},
+      {"y,f_L\n0.5,1.2\n", ":2: 'f_L': f_L = 1.2 must lie in [0, 1]"},
+      {"y,f_L\n0.5,0.1\n0.4,0.2\n", ":3: 'y': y must increase"},
+      {"y,f_L\n0.5,0.1,7\n", ":2: expected 2 fields, got 3"},
+      {"y,f_L,f_L_se\n0.5,0.1,-1\n", ":2: 'f_L_se': a standard error must be >= 0"},
+      {"# only comments\n", "no header line"},
+      {"y,f_L\n", "no rows of data"}};
+  int k = 0;
+  for (const auto& [text, expected] : cases) {
+    const fs::path f = dir / ("bad" + std::to_string(k++) + ".csv");
+    write_text(f, text);
+    try {
+      (void)read_reference_csv(f.string());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(issue_text(e).find(expected), std::string::npos)
+          << issue_text(e) << " lacks " << expected;
+      EXPECT_NE(issue_text(e).find(f.string()), std::string::npos);
+    }
+  }
+}
+
+TEST(ReferenceProfile, HalfBulkHeightInterpolatesTheSurface) {
+  std::vector<double> y, phi;
+  for (int b = 0; b < 30; ++b) {
+    y.push_back(0.5 * b + 0.25);
+    phi.push_back(y.back() < 12.0 ? 0.58 : 0.0);
+  }
+  phi[24] = 0.2;  // y = 12.25: half of 0.58 falls between y = 11.75 and 12.25
+  const auto h = half_bulk_height(y, phi);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_NEAR(*h, 11.75 + 0.5 * (0.58 - 0.29) / (0.58 - 0.2), 1e-12);
+}
+
+// Windows of a synthetic "DEM run": phi = 0.6, f_L(y) = y / 10 and u = y plus independent
+// Gaussian noise per window, and the species' centres from the profile.
+std::vector<dem::CycleRecord> synthetic_windows(int count, double window, double noise,
+                                                std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, noise);
+  std::vector<dem::CycleRecord> out;
+  for (int k = 0; k < count; ++k) {
+    dem::CycleRecord r;
+    r.cycle = k;
+    r.start_time = 10.0 + window * k;
+    for (int b = 0; b < 20; ++b) {
+      const double y = 0.5 * b + 0.25;
+      r.profile.y.push_back(y);
+      r.profile.phi.push_back(0.6);
+      r.profile.large_fraction.push_back(y / 10.0 + n(rng));
+      r.profile.u.push_back(y + n(rng));
+      r.profile.stress_xy.push_back(0.0);
+      r.profile.stress_yy.push_back(0.0);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+TEST(SteadyAverage, StandardErrorsCoverTheTrueProfile95PercentOfTheTime) {
+  std::mt19937_64 rng(7);
+  int covered = 0, total = 0;
+  const int trials = 300;
+  for (int t = 0; t < trials; ++t) {
+    // 100 windows of 20 = 20 blocks of 100.
+    const auto windows = synthetic_windows(100, 20.0, 0.05, rng);
+    SteadyAverageOptions o;
+    o.steady_from = 0.0;
+    const SteadyAverage a = steady_average(windows, 20.0, o);
+    ASSERT_EQ(a.blocks, 20);
+    const double q = t_quantile_975(a.blocks - 1);
+    for (std::size_t b = 0; b < a.profile.size(); ++b) {
+      const double truth = a.profile.y[b] / 10.0;
+      covered += std::abs(a.profile.f_L[b] - truth) <= q * a.profile.f_L_se[b] ? 1 : 0;
+      ++total;
+    }
+  }
+  const double share = static_cast<double>(covered) / total;
+  std::printf("steady average: 95%% intervals cover f_L in %.4f of %d bins\n", share, total);
+  // Binomial sd of the share over 6000 bins (correlated in blocks of 20 per trial): < 0.01.
+  EXPECT_NEAR(share, 0.95, 0.02);
+}
+
+TEST(SteadyAverage, AveragesOnlyWholeBlocksAfterTheSteadyTime) {
+  std::mt19937_64 rng(3);
+  const auto windows = synthetic_windows(23, 20.0, 0.0, rng);
+  SteadyAverageOptions o;
+  o.steady_from = 100.0;  // windows starting at 110 on: 18 of them, three whole blocks
+  const SteadyAverage a = steady_average(windows, 20.0, o);
+  EXPECT_EQ(a.blocks, 3);
+  EXPECT_EQ(a.windows, 15);
+  EXPECT_DOUBLE_EQ(a.steady_from, 110.0);
+  EXPECT_NEAR(a.profile.f_L[7], a.profile.y[7] / 10.0, 1e-14);
+  EXPECT_EQ(a.profile.t.size(), 23U);  // the centres from the start
+  o.steady_from = 430.0;
+  EXPECT_THROW((void)steady_average(windows, 20.0, o), std::invalid_argument);
+}
+
+TEST(PlateauFit, RecoversAKnownApproachAndItsIntervalsCoverIt) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 0.03);
+  const int trials = 100;
+  int s_in = 0, t_in = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<double> t, s;
+    for (int k = 0; k < 250; ++k) {
+      t.push_back(20.0 + 20.0 * k);
+      s.push_back(4.0 - 4.2 * std::exp(-(t.back() - 20.0) / 900.0) + n(rng));
+    }
+    const PlateauFit f = fit_plateau(t, s);
+    ASSERT_TRUE(f.converged);
+    const double q = t_quantile_975(247);
+    s_in += std::abs(f.s_inf - 4.0) <= q * f.s_inf_se ? 1 : 0;
+    t_in += std::abs(f.time_constant - 900.0) <= q * f.time_constant_se ? 1 : 0;
+    EXPECT_NEAR(f.approach, 1.0 - std::exp(-4980.0 / f.time_constant), 1e-12);
+    EXPECT_LT(f.s_inf_se, 0.01);
+    if (trial == 0) {
+      std::printf("plateau: s_inf %.4f +- %.4f, T %.1f +- %.1f, approach %.4f\n", f.s_inf,
+                  f.s_inf_se, f.time_constant, f.time_constant_se, f.approach);
+    }
+  }
+  std::printf("plateau: 95%% intervals cover s_inf in %d and T in %d of %d trials\n", s_in, t_in,
+              trials);
+  // At a true coverage of 0.95, 100 trials give 89 or fewer with probability 1.1%.
+  EXPECT_GE(s_in, 90);
+  EXPECT_GE(t_in, 90);
+}
+
+TEST(ProfileComparison, MetricsAreThoseComputedByHand) {
+  Prediction p;
+  p.y = {0.0, 10.0};
+  p.f_L = {0.0, 1.0};  // f = y / 10
+  p.u = {0.0, 5.0};    // u = y / 2
+  p.height = 10.0;
+  ReferenceProfile r;
+  r.source = "hand";
+  r.y = {1.0, 5.0, 9.0, 10.5};
+  r.f_L = {0.2, 0.5, 0.8, 1.0};  // differences -0.1, 0, +0.1 inside the layer
+  r.f_L_se = {0.05, 0.05, 0.1, 0.1};
+  r.u = {0.5, 2.0, 4.5, 5.0};  // differences 0, 0.5, 0
+  const ProfileComparison c = compare_profiles(p, r);
+  ASSERT_EQ(c.bins.size(), 3U);
+  EXPECT_EQ(c.skipped, 1);  // y = 10.5 lies above the layer
+  EXPECT_NEAR(c.f_L.rms, std::sqrt(0.02 / 3.0), 1e-14);
+  EXPECT_NEAR(c.f_L.max_abs, 0.1, 1e-14);
+  ASSERT_TRUE(c.f_L.chi2_per_point.has_value());
+  EXPECT_NEAR(*c.f_L.chi2_per_point, (4.0 + 0.0 + 1.0) / 3.0, 1e-12);
+  ASSERT_TRUE(c.u.has_value());
+  EXPECT_NEAR(c.u->rms, std::sqrt(0.25 / 3.0), 1e-14);
+  EXPECT_FALSE(c.u->chi2_per_point.has_value());  // no u_se
+  EXPECT_NEAR(c.f_L_above_base.rms, std::sqrt(0.02 / 3.0), 1e-14);
+  ComparisonOptions o;
+  o.y_min = 4.0;
+  const ProfileComparison upper = compare_profiles(p, r, o);
+  EXPECT_EQ(upper.bins.size(), 2U);
+  EXPECT_NEAR(upper.f_L.rms, std::sqrt(0.01 / 2.0), 1e-14);
+  o.y_min = 9.5;  // no bin left in [9.5, 10]
+  EXPECT_THROW((void)compare_profiles(p, r, o), ConfigError);
+  o.y_min.reset();
+  o.y_max = 12.0;  // above the layer
+  EXPECT_THROW((void)compare_profiles(p, r, o), ConfigError);
+}
+
+TEST(ProfileComparison, BandShareCountsReferenceBinsInsideTheBand) {
+  Prediction p;
+  p.y = {0.0, 10.0};
+  p.f_L = {0.5, 0.5};
+  p.f_L_low = {0.4, 0.4};
+  p.f_L_high = {0.6, 0.6};
+  p.height = 10.0;
+  ReferenceProfile r;
+  r.y = {1.0, 2.0, 3.0, 4.0};
+  r.f_L = {0.45, 0.59, 0.65, 0.3};
+  r.f_L_se = {0.01, 0.01, 0.01, 0.01};  // 0.65 is 0.05 above, more than 1.96 se: outside
+  const ProfileComparison c = compare_profiles(p, r);
+  ASSERT_TRUE(c.f_in_band_share.has_value());
+  EXPECT_DOUBLE_EQ(*c.f_in_band_share, 0.5);
+}
+
+std::string fig2a_text(double k, double b) {
+  return "mixture: {size_ratio: 1.5, large_fraction: 0.5}\n"
+         "flow: {inclination_deg: 25, height: 25}\n"
+         "segregation: {model: force_based, neutral_mass: 4.85, alpha: quadratic, k: " +
+         std::to_string(k) +
+         ", drag_coefficient: 3}\n"
+         "diffusion: {model: shear_scaled, b: " +
+         std::to_string(b) +
+         "}\n"
+         "rheology: {model: mu_I, mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, "
+         "phi_slope: 0.31}\n"
+         "solver: {method: closed_form, points: 201}\n";
+}
+
+TEST(CaseParameters, ReadAndSetByDottedKey) {
+  Case c = load_case_text(fig2a_text(1.5, 0.042), "<test>").value;
+  EXPECT_DOUBLE_EQ(case_parameter(c, "segregation.k"), 1.5);
+  set_case_parameter(c, "diffusion.b", 0.05);
+  EXPECT_DOUBLE_EQ(c.diffusion.parameters.real("b"), 0.05);
+  set_case_parameter(c, "flow.height", 20.0);
+  EXPECT_DOUBLE_EQ(c.flow.height, 20.0);
+  try {
+    (void)case_parameter(c, "segregation.kk");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("segregation.k,"), std::string::npos) << e.what();
+  }
+}
+
+// Synthetic DEM: the closed form at (k, b) = (0.8, 0.06) on 0.5 d_S bins, noise sd 0.02.
+ReferenceProfile noisy_reference(const Case& truth, std::mt19937_64& rng) {
+  const SolverResult r = solve_case(truth);
+  std::normal_distribution<double> n(0.0, 0.02);
+  ReferenceProfile ref;
+  ref.source = "synthetic";
+  for (double y = 0.25; y < 25.0; y += 0.5) {
+    ref.y.push_back(y);
+    ref.f_L.push_back(interpolate(r.profile.y, r.profile.f_L, y) + n(rng));
+    ref.f_L_se.push_back(0.02);
+  }
+  return ref;
+}
+
+TEST(ProfileFit, RecoversKnownParametersAndItsIntervalsCoverThem) {
+  const Case truth = load_case_text(fig2a_text(0.8, 0.06), "<truth>").value;
+  const Case start = load_case_text(fig2a_text(1.5, 0.042), "<start>").value;
+  std::mt19937_64 rng(5);
+  FitOptions o;
+  o.free = {"segregation.k", "diffusion.b"};
+  const int trials = 40;
+  int k_in = 0, b_in = 0;
+  for (int t = 0; t < trials; ++t) {
+    const ReferenceProfile ref = noisy_reference(truth, rng);
+    const ProfileFit f = fit_case(start, ref, o);
+    ASSERT_TRUE(f.converged) << f.status;
+    ASSERT_EQ(f.parameters.size(), 2U);
+    k_in += f.parameters[0].ci_low <= 0.8 && 0.8 <= f.parameters[0].ci_high ? 1 : 0;
+    b_in += f.parameters[1].ci_low <= 0.06 && 0.06 <= f.parameters[1].ci_high ? 1 : 0;
+    EXPECT_LT(f.after.f_L.rms, 0.03);
+    EXPECT_LT(f.after.f_L.rms, f.before.f_L.rms);
+    if (t == 0) {
+      std::printf("fit: k = %.4f [%.4f, %.4f], b = %.5f [%.5f, %.5f], rms %.4f -> %.4f\n",
+                  f.parameters[0].value, f.parameters[0].ci_low, f.parameters[0].ci_high,
+                  f.parameters[1].value, f.parameters[1].ci_low, f.parameters[1].ci_high,
+                  f.before.f_L.rms, f.after.f_L.rms);
+      ASSERT_TRUE(f.A && f.A_low && f.A_high);
+      EXPECT_LT(*f.A_low, *f.A);
+      EXPECT_GT(*f.A_high, *f.A);
+    }
+  }
+  std::printf("fit: 95%% intervals cover k in %d and b in %d of %d trials\n", k_in, b_in, trials);
+  // At a true coverage of 0.95, 40 trials give 34 or fewer with probability 1.4%.
+  EXPECT_GE(k_in, 35);
+  EXPECT_GE(b_in, 35);
+}
+
+TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
+  const Case truth = load_case_text(fig2a_text(0.8, 0.06), "<truth>").value;
+  const Case start = load_case_text(fig2a_text(1.5, 0.042), "<start>").value;
+  std::mt19937_64 rng(9);
+  FitOptions o;
+  // b and c enter the steady f_L only as their product (A of Eq. 7).
+  o.free = {"diffusion.b", "segregation.drag_coefficient"};
+  const ProfileFit f = fit_case(start, noisy_reference(truth, rng), o);
+  bool said = false;
+  for (const auto& n : f.notes) said = said || n.find("not separately determined") != n.npos;
+  EXPECT_TRUE(said);
+  for (const auto& p : f.parameters) EXPECT_FALSE(p.determined) << p.key;
+  ASSERT_TRUE(f.A.has_value());
+  EXPECT_LT(f.after.f_L.rms, 0.06);  // the misfit of k = 1.5 against 0.8, not of A
+}
+
+}  // namespace
+}  // namespace segrheo
