@@ -159,6 +159,8 @@ struct StudyArgs {
   std::optional<double> y_min, y_max, steady_from;
   double block_time = 100.0;
   bool no_plot = false;
+  std::vector<std::string> vary;
+  int band_samples = 200;
 };
 
 void add_study_options(CLI::App* cmd, StudyArgs& a) {
@@ -180,6 +182,11 @@ void add_study_options(CLI::App* cmd, StudyArgs& a) {
                   "DEM run: length of the blocks the standard errors are taken over (100)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plot", a.no_plot, "do not call gnuplot");
+  cmd->add_option("--vary", a.vary,
+                  "KEY=LOW:HIGH, a parameter's 95% interval (repeatable): draws the prediction's "
+                  "uncertainty band (e.g. segregation.neutral_mass=3.75:5.15)");
+  cmd->add_option("--band-samples", a.band_samples, "solves for the band (200)")
+      ->check(CLI::Range(20, 100000));
 }
 
 std::string default_out(const std::string& case_dir, const char* suffix) {
@@ -205,6 +212,14 @@ segrheo::CompareOptions compare_options(const StudyArgs& a) {
   o.range.y_min = a.y_min;
   o.range.y_max = a.y_max;
   o.height_from_reference = a.height_from == "reference";
+  for (const auto& v : a.vary) {
+    try {
+      o.band.vary.push_back(segrheo::parse_varied_parameter(v));
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--vary", e.what());
+    }
+  }
+  o.band.samples = a.band_samples;
   return o;
 }
 
@@ -217,10 +232,12 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
   std::cout << "\n  " << c.bins.size() << " reference bins in [" << c.y_min << ", " << c.y_max
             << "] d_S (" << c.skipped << " outside)\n"
             << "  f_L: rms " << c.f_L.rms << ", max |diff| " << c.f_L.max_abs;
+  if (c.f_in_band_share) std::cout << ", in band " << 100.0 * *c.f_in_band_share << "%";
   if (c.f_L.chi2_per_point) std::cout << ", chi2/point " << *c.f_L.chi2_per_point;
   std::cout << "; rms above y = 1: " << c.f_L_above_base.rms << "\n";
   if (c.u) {
     std::cout << "  u:   rms " << c.u->rms << ", max |diff| " << c.u->max_abs;
+    if (c.u_in_band_share) std::cout << ", in band " << 100.0 * *c.u_in_band_share << "%";
     if (c.u->chi2_per_point) std::cout << ", chi2/point " << *c.u->chi2_per_point;
     std::cout << "\n";
   }
@@ -278,7 +295,8 @@ int fit(const StudyArgs& a) {
   }
   segrheo::check_same_scene(start, ref.profile);
   const auto result = segrheo::fit_case(start, ref.profile, f);
-  auto fitted = segrheo::compare_case(result.fitted, ref, segrheo::CompareOptions{f.range, false});
+  auto fitted =
+      segrheo::compare_case(result.fitted, ref, segrheo::CompareOptions{f.range, false, {}});
   fitted.context.height_from = options.height_from_reference ? "reference's surface" : "case";
   const std::string out =
       a.out_dir.empty() ? default_out(loaded.value.output.directory, "_fit") : a.out_dir;

@@ -10,6 +10,7 @@ add_library(segrheo_study
   profile_fit.cpp
   comparison_files.cpp
   compare_case.cpp
+  uncertainty_band.cpp
 )
 target_include_directories(segrheo_study PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(segrheo_study PUBLIC segrheo_calibrate segrheo_lib PRIVATE segrheo_warnings)

@@ -106,8 +106,18 @@ CaseComparison compare_case(const Case& c, const LoadedReference& ref,
   }
   out.result = solve_case(out.solved);
   out.prediction = prediction_of(out.result, out.solved.flow.height);
+  std::string band_method;
+  if (!options.band.vary.empty()) {
+    const UncertaintyBand band = uncertainty_band(out.solved, out.prediction.y, options.band);
+    out.prediction.f_L_low = band.f_L_low;
+    out.prediction.f_L_high = band.f_L_high;
+    out.prediction.u_low = band.u_low;
+    out.prediction.u_high = band.u_high;
+    band_method = band.method;
+  }
   out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
   out.context = context_for(c.source, ref, options.height_from_reference);
+  if (!band_method.empty()) out.context.extra.push_back({"band", "\"" + band_method + "\""});
   if (ref.profile.surface_height && std::abs(*ref.profile.surface_height - out.solved.flow.height) >
                                         0.03 * out.solved.flow.height) {
     out.context.notes.push_back(
@@ -166,7 +176,8 @@ std::vector<std::string> write_overlays(StagedOutput& out, const CaseComparison&
 std::vector<std::string> write_comparison(const std::string& directory, const CaseComparison& c,
                                           const ReferenceProfile& ref, bool plot) {
   StagedOutput out(directory);
-  auto notices = write_overlays(out, c, c.context.case_source + " against " + ref.source, plot);
+  auto notices = write_overlays(
+      out, c, fs::path(c.context.case_source).filename().string() + " against " + ref.source, plot);
   out.write("comparison.yaml", comparison_yaml(c.comparison, ref, c.context));
   out.commit();
   return notices;

@@ -18,6 +18,7 @@
 #include "segrheo/study/profile_comparison.hpp"
 #include "segrheo/study/profile_fit.hpp"
 #include "segrheo/study/steady_average.hpp"
+#include "segrheo/study/uncertainty_band.hpp"
 #include "test_files.hpp"
 
 namespace segrheo {
@@ -325,6 +326,45 @@ TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
   for (const auto& p : f.parameters) EXPECT_FALSE(p.determined) << p.key;
   ASSERT_TRUE(f.A.has_value());
   EXPECT_LT(f.after.f_L.rms, 0.06);  // the misfit of k = 1.5 against 0.8, not of A
+}
+
+TEST(UncertaintyBand, OneMonotoneParameterGivesTheProfilesAtItsIntervalsEnds) {
+  // f_L at a fixed height moves monotonically with b, so the band's quantiles are the profiles
+  // at the quantiles of b, which the split normal puts at the interval's ends.
+  const Case c = load_case_text(fig2a_text(1.5, 0.042), "<band>").value;
+  const std::vector<double> y = {5.0, 12.5, 20.0};
+  BandOptions o;
+  o.vary = {parse_varied_parameter("diffusion.b=0.035:0.052")};
+  o.samples = 600;
+  const UncertaintyBand band = uncertainty_band(c, y, o);
+  EXPECT_EQ(band.used, 600);
+  Case lo = c, hi = c;
+  set_case_parameter(lo, "diffusion.b", 0.035);
+  set_case_parameter(hi, "diffusion.b", 0.052);
+  const SolverResult r_lo = solve_case(lo), r_hi = solve_case(hi), r = solve_case(c);
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const double a = interpolate(r_lo.profile.y, r_lo.profile.f_L, y[k]);
+    const double b = interpolate(r_hi.profile.y, r_hi.profile.f_L, y[k]);
+    const double mid = interpolate(r.profile.y, r.profile.f_L, y[k]);
+    const double width = std::abs(b - a);
+    std::printf("band at y = %.1f: [%.4f, %.4f], profiles at the ends %.4f, %.4f\n", y[k],
+                band.f_L_low[k], band.f_L_high[k], std::min(a, b), std::max(a, b));
+    EXPECT_NEAR(band.f_L_low[k], std::min(a, b), 0.1 * width);
+    EXPECT_NEAR(band.f_L_high[k], std::max(a, b), 0.1 * width);
+    EXPECT_LE(band.f_L_low[k], mid);
+    EXPECT_GE(band.f_L_high[k], mid);
+  }
+  // Draws outside the model's range are refused and counted; an interval that misses the value,
+  // and a malformed one, are errors.
+  o.vary = {parse_varied_parameter("diffusion.b=-0.02:0.05")};
+  o.samples = 200;
+  const UncertaintyBand wide = uncertainty_band(c, y, o);
+  EXPECT_GT(wide.refused, 0);
+  EXPECT_EQ(wide.used + wide.refused, 200);
+  o.vary = {parse_varied_parameter("diffusion.b=0.05:0.06")};
+  EXPECT_THROW((void)uncertainty_band(c, y, o), std::invalid_argument);
+  EXPECT_THROW((void)parse_varied_parameter("diffusion.b=0.05"), std::invalid_argument);
+  EXPECT_THROW((void)parse_varied_parameter("diffusion.b=x:0.06"), std::invalid_argument);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "segrheo/study/profile_comparison.hpp"
 #include "segrheo/study/profile_fit.hpp"
 #include "segrheo/study/steady_average.hpp"
+#include "segrheo/study/uncertainty_band.hpp"
 
 namespace segrheo {
 
@@ -35,6 +36,7 @@ void check_same_scene(const Case& c, const ReferenceProfile& ref);
 struct CompareOptions {
   ComparisonOptions range;
   bool height_from_reference = false;  // h = the reference's surface instead of flow.height
+  BandOptions band;                    // empty `vary`: no band
 };
 
 struct CaseComparison {
