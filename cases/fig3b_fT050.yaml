@@ -6,7 +6,10 @@
 # Run:   segrheo run cases/fig3b_fT050.yaml        (writes out/fig3b_fT050/)
 # Plot:  gnuplot plot.gp in the output directory (done for you when gnuplot is installed).
 # Units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g)).
-description: "Fig. 3(b), quadratic alpha, r = 2, f_T = 0.5, theta = 25 deg"
+# m_N, c and b come from the project's own DEM intruder runs, mu(I) and phi(I) from its DEM
+# rheology sweep (validation_data/); k is the paper's. cases/fig3b_fT050_literature.yaml has the
+# paper's and the literature's values instead.
+description: "Fig. 3(b), quadratic alpha, r = 2, f_T = 0.5, theta = 25 deg, DEM-calibrated inputs"
 
 mixture:
   size_ratio: 2          # r = d_L/d_S, dimensionless [paper, Fig. 3(b)]
@@ -20,30 +23,25 @@ flow:
 
 segregation:
   model: force_based     # v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L) [paper, Eq. 5]
-  neutral_mass: 11.57    # m_N in m_S [paper, Fig. 1(d) intercept for r = 2]
   alpha: quadratic       # alpha = alpha0 (1 - f)(1 + k f) [paper, Eq. 7]
   k: 2                   # dimensionless [paper, fitted for r = 2]
-  drag_coefficient: 3.0  # c, dimensionless: Stokes value as literature fallback
-                         # [to calibrate: DEM intruder fit, slope of Fig. 1(d)]
+  calibration: ../validation_data/dem_intruders_r2/run/calibration.yaml
+                         # m_N = 11.15 [9.75, 13.0] (95%), c: the DEM intruder protocol of the
+                         # paper, 44 trajectories [DEM: segrheo calibrate, validation_data/]
 
 diffusion:
   model: shear_scaled    # D = b d_mix^2 gammadot [paper; lit: Fan et al. 2015]
-  b: 0.042               # D = b d_mix^2 gammadot, b dimensionless
-                         # [lit: Fan et al., PRL 115, 088001 (2015); to calibrate]
+  calibration: ../validation_data/dem_intruders_r2/run/calibration.yaml
+                         # b of the small grains at the tether height [DEM]
 
 rheology:
   model: mu_I            # mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I), phi = phi_max - a I
                          # [lit: Jop et al. 2006; da Cruz et al. 2005]
-  mu_s: 0.382            # dimensionless [lit: Jop, Forterre & Pouliquen, Nature 441,
-                         # 727 (2006), glass beads; to calibrate]
-  mu_2: 0.643            # dimensionless [lit: Jop et al. 2006; to calibrate]
-  I_0: 0.279             # dimensionless [lit: Jop et al. 2006; to calibrate]
-  phi_max: 0.60          # dimensionless [lit: da Cruz et al., PRE 72, 021309 (2005);
-                         # to calibrate]
-  phi_slope: 0.31        # a in phi = phi_max - a I, dimensionless
-                         # [lit: da Cruz et al. 2005; to calibrate]
   mean_diameter: volume  # d_mix in I: volume-weighted
                          # [assumed; Tripathi & Khakhar 2011 not confirmed]
+  calibration: ../validation_data/dem_rheology_mono/run/calibration.yaml
+                         # mu(I), phi(I) of monodisperse small grains at five
+                         # inclines [DEM: segrheo calibrate, validation_data/]
 
 solver:
   method: closed_form    # Eq. 7 and its constant/linear-alpha analogues

@@ -35,9 +35,10 @@ namespace {
 
 using namespace segrheo_cli_test;  // NOLINT(google-build-using-namespace): the fixture
 
-const std::string kQuadratic = (kCases / "fig2a_quadratic.yaml").string();
+const std::string kQuadratic = (kCases / "fig2a_quadratic_literature.yaml").string();
 
-// fig2a_quadratic.yaml with `old_line` replaced by `new_line` (which must be a whole line there).
+// fig2a_quadratic_literature.yaml (self-contained: no calibration files) with `old_line` replaced
+// by `new_line` (which must be a whole line there).
 std::string edited_case(const std::string& old_line, const std::string& new_line) {
   std::string text = read_text(kQuadratic);
   const auto at = text.find("\n" + old_line + "\n");
@@ -215,7 +216,7 @@ TEST_F(CliTest, RerunReplacesItsFilesAndKeepsOthers) {
 TEST_F(CliTest, OutputDirectoryFromTheCaseFile) {
   // Without --out, output.directory of the case is used, relative to the working directory.
   write_text(work() / "case.yaml",
-             edited_case("  directory: out/fig2a_quadratic", "  directory: here/there"));
+             edited_case("  directory: out/fig2a_quadratic_literature", "  directory: here/there"));
   const Result r = segrheo("run case.yaml --no-plot");
   ASSERT_EQ(r.status, 0) << shown(r);
   EXPECT_TRUE(fs::is_regular_file(work() / "here" / "there" / "profile.csv"));

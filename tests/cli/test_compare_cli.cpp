@@ -17,7 +17,7 @@ namespace {
 
 using namespace segrheo_cli_test;  // NOLINT(google-build-using-namespace): the fixture
 
-const std::string kQuadratic = (kCases / "fig2a_quadratic.yaml").string();
+const std::string kQuadratic = (kCases / "fig2a_quadratic_literature.yaml").string();
 
 // The closed form's own profile, every 10th point, as a reference with se 0.01: rms 0 by
 // construction, and a fit that must stay where it started.

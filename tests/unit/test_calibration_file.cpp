@@ -55,8 +55,9 @@ class CalibrationFileTest : public ::testing::Test {
     }
     cal_.fit = dem::fit_neutral_mass(points, theta);
     write_text(dir_ / "cal.yaml", calibration_yaml(dem, cal_, 1.0, 100));
-    // fig2a_quadratic at r = 2, with m_N, c and b from the calibration file.
-    std::string text = read_text(fs::path(SEGRHEO_SOURCE_DIR) / "cases" / "fig2a_quadratic.yaml");
+    // fig2a_quadratic_literature at r = 2, with m_N, c and b from the calibration file.
+    std::string text =
+        read_text(fs::path(SEGRHEO_SOURCE_DIR) / "cases" / "fig2a_quadratic_literature.yaml");
     text = replaced(text, "  size_ratio: 1.5", "  size_ratio: 2.0");
     text = replaced(text, "  neutral_mass: 4.85", "  calibration: cal.yaml #");
     text = replaced(text, "  drag_coefficient: 3.0", "  # drag_coefficient: 3.0");

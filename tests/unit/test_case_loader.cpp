@@ -785,7 +785,8 @@ TEST(ShippedCases, EveryCaseLoadsCleanlyAndWritesToItsOwnDirectory) {
   }
 }
 
-// Each theory curve of Figs. 2-4 of the paper has a case with the figure's parameters.
+// Each theory curve of Figs. 2-4 of the paper has a case with the figure's parameters, in two
+// versions: the DEM-calibrated inputs (the default) and the literature values (_literature).
 TEST(ShippedCases, EachFigureCurveHasItsParameters) {
   struct Curve {
     std::string name;
@@ -812,33 +813,60 @@ TEST(ShippedCases, EachFigureCurveHasItsParameters) {
       {"fig4b_fT020", 1.5, 0.2, 25, "quadratic", 1.5, 4.85},
       {"fig4b_fT080", 1.5, 0.8, 25, "quadratic", 1.5, 4.85},
   };
-  const LoadedCase reference = load_case_file((cases_dir() / "fig2a_quadratic.yaml").string());
+  const LoadedCase reference =
+      load_case_file((cases_dir() / "fig2a_quadratic_literature.yaml").string());
+  // The DEM-calibrated versions take m_N, c, b and the rheology from validation_data/.
+  const auto provided = [](const std::string& calibration, const std::string& section) {
+    const YAML::Node n = YAML::LoadFile(
+        (cases_dir().parent_path() / "validation_data" / calibration / "run" / "calibration.yaml")
+            .string())["provides"][section];
+    std::map<std::string, double> out;
+    for (const auto& kv : n) out[kv.first.as<std::string>()] = kv.second.as<double>();
+    return out;
+  };
+  const auto rheology = provided("dem_rheology_mono", "rheology");
   for (const auto& curve : curves) {
-    SCOPED_TRACE(curve.name);
-    const fs::path file = cases_dir() / (curve.name + ".yaml");
-    ASSERT_TRUE(fs::exists(file)) << file;
-    const Case c = load_case_file(file.string()).value;
-    EXPECT_EQ(c.mixture.size_ratio, curve.r);
-    EXPECT_EQ(c.mixture.large_fraction, curve.f_t);
-    EXPECT_EQ(c.flow.inclination_deg, curve.theta);
-    EXPECT_EQ(c.flow.height, 25.0);  // mixture runs [paper]
-    const auto& seg = c.segregation.parameters;
-    EXPECT_EQ(c.segregation.model, "force_based");
-    EXPECT_EQ(seg.choice("alpha"), curve.alpha);
-    if (std::isnan(curve.k))
-      EXPECT_FALSE(seg.has("k"));
-    else
-      EXPECT_EQ(seg.real("k"), curve.k);
-    EXPECT_EQ(seg.real("neutral_mass"), curve.m_n);
-    // The fallback closures are those of fig2a_quadratic.yaml in every case.
-    EXPECT_EQ(seg.real("drag_coefficient"),
-              reference.value.segregation.parameters.real("drag_coefficient"));
-    EXPECT_EQ(c.diffusion.model, reference.value.diffusion.model);
-    EXPECT_EQ(c.diffusion.parameters.reals, reference.value.diffusion.parameters.reals);
-    EXPECT_EQ(c.rheology.model, reference.value.rheology.model);
-    EXPECT_EQ(c.rheology.parameters.reals, reference.value.rheology.parameters.reals);
-    EXPECT_EQ(c.rheology.parameters.choices, reference.value.rheology.parameters.choices);
-    EXPECT_EQ(c.solver.method, "closed_form");
+    for (const bool literature : {true, false}) {
+      const std::string name = curve.name + (literature ? "_literature" : "");
+      SCOPED_TRACE(name);
+      const fs::path file = cases_dir() / (name + ".yaml");
+      ASSERT_TRUE(fs::exists(file)) << file;
+      const Case c = load_case_file(file.string()).value;
+      EXPECT_EQ(c.mixture.size_ratio, curve.r);
+      EXPECT_EQ(c.mixture.large_fraction, curve.f_t);
+      EXPECT_EQ(c.flow.inclination_deg, curve.theta);
+      EXPECT_EQ(c.flow.height, 25.0);  // mixture runs [paper]
+      const auto& seg = c.segregation.parameters;
+      EXPECT_EQ(c.segregation.model, "force_based");
+      EXPECT_EQ(seg.choice("alpha"), curve.alpha);
+      if (std::isnan(curve.k))
+        EXPECT_FALSE(seg.has("k"));
+      else
+        EXPECT_EQ(seg.real("k"), curve.k);
+      EXPECT_EQ(c.diffusion.model, reference.value.diffusion.model);
+      EXPECT_EQ(c.rheology.model, reference.value.rheology.model);
+      EXPECT_EQ(c.rheology.parameters.choices, reference.value.rheology.parameters.choices);
+      EXPECT_EQ(c.solver.method, "closed_form");
+      if (literature) {
+        EXPECT_EQ(seg.real("neutral_mass"), curve.m_n);
+        // The literature closures are those of fig2a_quadratic_literature.yaml in every case.
+        EXPECT_EQ(seg.real("drag_coefficient"),
+                  reference.value.segregation.parameters.real("drag_coefficient"));
+        EXPECT_EQ(c.diffusion.parameters.reals, reference.value.diffusion.parameters.reals);
+        EXPECT_EQ(c.rheology.parameters.reals, reference.value.rheology.parameters.reals);
+      } else {
+        const auto intruders =
+            provided(curve.r == 1.5 ? "dem_intruders_r15" : "dem_intruders_r2", "segregation");
+        EXPECT_EQ(seg.real("neutral_mass"), intruders.at("neutral_mass"));
+        EXPECT_EQ(seg.real("drag_coefficient"), intruders.at("drag_coefficient"));
+        EXPECT_EQ(c.diffusion.parameters.real("b"),
+                  provided(curve.r == 1.5 ? "dem_intruders_r15" : "dem_intruders_r2", "diffusion")
+                      .at("b"));
+        for (const auto& [key, value] : rheology) {
+          EXPECT_EQ(c.rheology.parameters.real(key), value) << key;
+        }
+      }
+    }
   }
 }
 

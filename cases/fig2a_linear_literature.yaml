@@ -1,0 +1,57 @@
+# The literature-valued alternative of cases/fig2a_linear.yaml: m_N and k from the paper; c, b and the
+# rheology from the literature; nothing from the project's own DEM calibration.
+# Fig. 2(a) of Tripathi, Kumar, Nema & Khakhar, PRE 103, L031301 (2021), dotted line:
+# the 50/50 mixture of size ratio 1.5 on a 25 deg chute of fig2a_quadratic.yaml, with a linear
+# alpha(f) = alpha0 (1 - f) (the k -> 0 limit of the quadratic form).
+# Expect large grains rising to the surface as in the quadratic case but with a gentler profile:
+# a richer base (f_0L ~ 0.05 with these fallback parameters) and f_L -> 1 only at y = h. The paper
+# shows this form failing to capture the measured f_L(y), which motivates the quadratic alpha.
+# Run:   segrheo run cases/fig2a_linear_literature.yaml        (writes out/fig2a_linear_literature/)
+# Plot:  gnuplot plot.gp in the output directory (done for you when gnuplot is installed).
+# Units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g)).
+description: "Fig. 2(a), linear alpha, r = 1.5, f_T = 0.5, theta = 25 deg, literature values"
+
+mixture:
+  size_ratio: 1.5        # r = d_L/d_S, dimensionless [paper]
+  large_fraction: 0.5    # f_T = (1/h) int f_L dy, dimensionless [paper, Fig. 2]
+
+flow:
+  inclination_deg: 25    # theta in degrees [paper, Fig. 2(a)]
+  height: 25             # h in d_S: layer depth at rest in the mixture runs [paper]; the
+                         # flowing layer dilates by a few percent, which only rescales y
+  base_slip: 0           # u(0) in sqrt(g d_S): no slip on the bumpy base [assumed]
+
+segregation:
+  model: force_based     # v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L) [paper, Eq. 5]
+  neutral_mass: 4.85     # m_N in m_S [paper, Fig. 1(d) intercept for r = 1.5]
+  alpha: linear          # alpha = alpha0 (1 - f) [paper, Fig. 2(a) dotted];
+                         # no k: k is used only with alpha: quadratic
+  drag_coefficient: 3.0  # c, dimensionless: Stokes value as literature fallback
+                         # [to calibrate: DEM intruder fit, slope of Fig. 1(d)]
+
+diffusion:
+  model: shear_scaled    # D = b d_mix^2 gammadot [paper; lit: Fan et al. 2015]
+  b: 0.042               # D = b d_mix^2 gammadot, b dimensionless
+                         # [lit: Fan et al., PRL 115, 088001 (2015); to calibrate]
+
+rheology:
+  model: mu_I            # mu(I) = mu_s + (mu_2 - mu_s)/(1 + I_0/I), phi = phi_max - a I
+                         # [lit: Jop et al. 2006; da Cruz et al. 2005]
+  mu_s: 0.382            # dimensionless [lit: Jop, Forterre & Pouliquen, Nature 441,
+                         # 727 (2006), glass beads; to calibrate]
+  mu_2: 0.643            # dimensionless [lit: Jop et al. 2006; to calibrate]
+  I_0: 0.279             # dimensionless [lit: Jop et al. 2006; to calibrate]
+  phi_max: 0.60          # dimensionless [lit: da Cruz et al., PRE 72, 021309 (2005);
+                         # to calibrate]
+  phi_slope: 0.31        # a in phi = phi_max - a I, dimensionless
+                         # [lit: da Cruz et al. 2005; to calibrate]
+  mean_diameter: volume  # d_mix in I: volume-weighted
+                         # [assumed; Tripathi & Khakhar 2011 not confirmed]
+
+solver:
+  method: closed_form    # Eq. 7 and its constant/linear-alpha analogues
+  points: 201            # output points on [0, h]
+
+output:
+  directory: out/fig2a_linear_literature
+  plot: true
