@@ -112,6 +112,33 @@ TEST_F(CliTest, CompareWithATinyDemRunAndASceneThatDiffers) {
   EXPECT_DOUBLE_EQ(yh["layer_height"].as<double>(), yh["reference_surface"].as<double>());
 }
 
+TEST_F(CliTest, ATransientCaseIsComparedInTimeWithADemRunFromItsStart) {
+  const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
+  ASSERT_EQ(segrheo("calibrate " + quote(tiny) + " --out tiny").status, 0);
+  std::string text = read_text(kCases / "transient_fig2a_well_mixed.yaml");
+  text.replace(text.find("inclination_deg: 25"), 19, "inclination_deg: 27");
+  text.replace(text.find("height: 25 "), 11, "height: 8  ");
+  write_text(work() / "transient27.yaml", text);
+  const Result r = segrheo(
+      "compare transient27.yaml tiny --block-time 0.5 --steady-from 1.5 --out cmp --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "separation y_L - y_S: rms")) << r.out;
+  const auto rows = lines_of(read_text(work() / "cmp" / "separation.csv"));
+  ASSERT_EQ(rows.size(), 5U);  // comment, header, the three windows' midpoints 1.25, 1.75, 2.25
+  EXPECT_EQ(rows[2].substr(0, 5), "1.25,");
+  // From a well-mixed start the prediction's separation grows with time.
+  const auto cell = [](const std::string& row, int k) {
+    std::stringstream ss(row);
+    std::string c;
+    for (int i = 0; i <= k; ++i) std::getline(ss, c, ',');
+    return std::stod(c);
+  };
+  EXPECT_GT(cell(rows[4], 2), cell(rows[2], 2));
+  EXPECT_GT(cell(rows[2], 2), 0.0);
+  const YAML::Node y = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
+  EXPECT_TRUE(y["separation_rms"]);
+}
+
 TEST_F(CliTest, FitRecoversTheCaseItsReferenceCameFrom) {
   // Reference from k = 0.8; the fit starts from the case's k = 1.5.
   std::string text = read_text(kQuadratic);

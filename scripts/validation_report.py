@@ -1,0 +1,155 @@
+#!/usr/bin/python3
+"""Regenerates docs/validation.md and its figures from the committed DEM data (no DEM rerun).
+
+For every scene with a DEM mixture reference in validation_data/dem_mixture_*/ it runs, with the
+segrheo of the build directory given:
+  (a) the prediction from the project's own calibration, no fitting (cases/<scene>.yaml), with
+      the uncertainty band of the calibration's 95% intervals of m_N, c and b;
+  (b) the best fit of k to the DEM f_L profile, from (a)'s case;
+  (c) the paper's and the literature's parameter values (cases/<scene>_literature.yaml);
+and writes the rms of each, the overlays, and the sensitivity numbers the discussion cites.
+Standard library only (Debian's /usr/bin/python3).
+
+  scripts/validation_report.py [--segrheo build/apps/segrheo] [--out docs]
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# scene: (DEM reference directory, continuum case stem, intruder calibration folder)
+SCENES = [
+    ("fig2a", "validation_data/dem_mixture_fig2a/run", "fig2a_quadratic", "dem_intruders_r15"),
+]
+
+
+def run(cmd):
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit("failed (%d): %s\n%s%s" % (p.returncode, " ".join(cmd), p.stdout, p.stderr))
+    return p.stdout
+
+
+def flat_yaml(path):
+    """key: value pairs of the top level of our own flat YAML files (values as text)."""
+    out = {}
+    with open(os.path.join(ROOT, path)) as f:
+        for line in f:
+            m = re.match(r"^([A-Za-z_0-9.]+):\s*(.*?)\s*(#.*)?$", line)
+            if m:
+                out[m.group(1)] = m.group(2)
+    return out
+
+
+def number(text):
+    return float(text.strip().strip("{}[]").split(",")[0])
+
+
+def interval(text):
+    a, b = text.strip().strip("[]").split(",")
+    return float(a), float(b)
+
+
+def calibration_intervals(folder):
+    cal = flat_yaml(os.path.join("validation_data", folder, "run", "calibration.yaml"))
+    # results: are indented; read them by hand
+    vals = {}
+    with open(os.path.join(ROOT, "validation_data", folder, "run", "calibration.yaml")) as f:
+        for line in f:
+            m = re.match(r"^\s+([a-z_0-9]+):\s*([^#]*)", line)
+            if m:
+                vals.setdefault(m.group(1), m.group(2).strip())
+    m_n = interval(vals["neutral_mass_ci95"])
+    c = interval(vals["drag_coefficient_ci95"])
+    b, b_se = float(vals["b"]), float(vals["b_standard_error"])
+    del cal
+    return {
+        "segregation.neutral_mass": m_n,
+        "segregation.drag_coefficient": c,
+        "diffusion.b": (b - 1.96 * b_se, b + 1.96 * b_se),
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--segrheo", default=os.path.join(ROOT, "build", "apps", "segrheo"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs"))
+    ap.add_argument("--steady-from", help="passed to compare and fit (to look at a run that "
+                    "is not finished; the report then says so)")
+    args = ap.parse_args()
+    extra = ["--steady-from", args.steady_from] if args.steady_from else []
+    figures = os.path.join(args.out, "validation")
+    rows, sections = [], []
+    for scene, reference, case, intruders in SCENES:
+        if not os.path.isdir(os.path.join(ROOT, reference)) and not os.path.isdir(
+                os.path.join(ROOT, reference + ".incomplete")):
+            print("skipped %s: no %s" % (scene, reference))
+            continue
+        out = os.path.join(figures, scene)
+        vary = []
+        for key, (lo, hi) in calibration_intervals(intruders).items():
+            vary += ["--vary", "%s=%.10g:%.10g" % (key, lo, hi)]
+        cases = {"calibrated": "cases/%s.yaml" % case, "literature": "cases/%s_literature.yaml" % case}
+        run([args.segrheo, "compare", cases["calibrated"], reference, "--out",
+             os.path.join(out, "calibrated")] + vary + extra)
+        run([args.segrheo, "fit", cases["calibrated"], reference, "--free", "segregation.k",
+             "--out", os.path.join(out, "fit_k")] + extra)
+        run([args.segrheo, "compare", cases["literature"], reference, "--out",
+             os.path.join(out, "literature")] + extra)
+        cal = flat_yaml(os.path.join(out, "calibrated", "comparison.yaml"))
+        lit = flat_yaml(os.path.join(out, "literature", "comparison.yaml"))
+        fit = flat_yaml(os.path.join(out, "fit_k", "comparison.yaml"))
+        fit_y = open(os.path.join(out, "fit_k", "fit.yaml")).read()
+        k = re.search(r"segregation.k: \{value: ([^,]+), ci95: \[([^,]+), ([^\]]+)\]", fit_y)
+        rows.append((scene, cal, fit, lit, k.groups() if k else ("?", "?", "?")))
+        sections.append((scene, reference, case, cal, fit, lit, k))
+    write_markdown(args.out, rows, sections)
+
+
+def write_markdown(out, rows, sections):
+    md = ["# Validation: the theory against the project's own DEM of the mixture",
+          "",
+          "Generated by `scripts/validation_report.py` from the committed data of",
+          "validation_data/ (no DEM is rerun); edit the script, not this file.",
+          "Units: y in d_S, u in sqrt(g d_S). rms over the DEM bins inside the layer (0.5 d_S bins,",
+          "standard errors over 100-time-unit blocks of the steady part of the run).",
+          "",
+          "| scene | (a) own calibration, no fit: f_L rms | f_L rms without y < 1 | u rms | f_L bins in band | (b) best k: value [95%] | f_L rms | (c) paper's values: f_L rms | u rms |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    for scene, cal, fit, lit, k in rows:
+        md.append("| %s | %.3f | %.3f | %.3f | %.0f%% | %.3g [%.3g, %.3g] | %.3f | %.3f | %.3f |" % (
+            scene, number(cal["f_L_rms"]), number(cal["f_L_rms_above_base_layer"]),
+            number(cal["u_rms"]), 100 * number(cal.get("f_L_in_band_share", "nan")),
+            float(k[0]), float(k[1]), float(k[2]), number(fit["f_L_rms"]),
+            number(lit["f_L_rms"]), number(lit["u_rms"])))
+    md.append("")
+    for scene, reference, case, cal, fit, lit, k in sections:
+        md += ["## %s" % scene, "",
+               "DEM reference: `%s` (%s). Steady: %s; %s." % (
+                   reference, cal.get("reference_averaging", "").strip('"'),
+                   cal.get("steady_shown", "?"), cal.get("plateau_fit", "").split("#")[0]),
+               "",
+               "| | f_L | u |", "|---|---|---|",
+               "| (a) own calibration | ![](validation/%s/calibrated/f_L.png) | ![](validation/%s/calibrated/u.png) |" % (scene, scene),
+               "| (b) best k | ![](validation/%s/fit_k/f_L.png) | ![](validation/%s/fit_k/u.png) |" % (scene, scene),
+               "| (c) paper's values | ![](validation/%s/literature/f_L.png) | ![](validation/%s/literature/u.png) |" % (scene, scene),
+               "",
+               "Commands (from the checkout, after the README's build):",
+               "",
+               "    segrheo compare cases/%s.yaml %s --vary ... (the calibration's intervals)" % (case, reference),
+               "    segrheo fit cases/%s.yaml %s --free segregation.k" % (case, reference),
+               "    segrheo compare cases/%s_literature.yaml %s" % (case, reference),
+               ""]
+    discussion = os.path.join(ROOT, "docs", "validation_discussion.md")
+    if os.path.exists(discussion):
+        md += [open(discussion).read().rstrip(), ""]
+    with open(os.path.join(out, "validation.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("wrote", os.path.join(out, "validation.md"))
+
+
+if __name__ == "__main__":
+    main()
