@@ -428,6 +428,15 @@ int run_cli(int argc, char** argv) {
       const auto c = segrheo::load_dem_case_file(analyse_path);
       const std::string out = analyse_out.empty() ? analyse_run + "/calibration" : analyse_out;
       const auto r = segrheo::analyse_lammps_run(c, analyse_run, out);
+      if (c.kind == segrheo::DemScene::mixture) {
+        const auto centres = segrheo::dem::species_centres(r.windows.back().profile);
+        std::cout << "segrheo dem analyse-lammps " << analyse_path << " " << analyse_run << ": "
+                  << r.windows.size() << " mixture windows, " << r.grains
+                  << " grains\n  last window: centre of mass of the large grains " << centres.large
+                  << ", of the small " << centres.small
+                  << " (d_S above the base)\n  output: " << r.output_directory << "/\n";
+        return kOk;
+      }
       const auto& f = r.calibration.fit;
       std::cout << "segrheo dem analyse-lammps " << analyse_path << " " << analyse_run << ": "
                 << r.calibration.cycles << " cycles, " << r.calibration.trajectories

@@ -1,14 +1,33 @@
 #include "segrheo/calibrate/calibration_tables.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "segrheo/dem/mixture_run.hpp"
 #include "segrheo/format.hpp"
 
 namespace segrheo {
 namespace {
 
-std::string exact(double v) { return fmt_g(v, 10); }
+std::string exact(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
+  return fmt_g(v, 10);
+}
+
+const char* mixture_start_name(dem::MixtureStart start) {
+  switch (start) {
+    case dem::MixtureStart::small_near_base:
+      return "small_near_base";
+    case dem::MixtureStart::large_near_base:
+      return "large_near_base";
+    case dem::MixtureStart::lattice_layers:
+      return "lattice_layers";
+    default:
+      return "well_mixed";
+  }
+}
 
 }  // namespace
 
@@ -57,6 +76,59 @@ std::string profile_csv(const dem::FlowProfile& p) {
         << exact(p.inertial_number[b]) << '\n';
   }
   return out.str();
+}
+
+std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
+  std::ostringstream out;
+  out << "# mixture depth profiles, one block per window. t_start: sqrt(d_S/g); y: d_S above "
+         "the base; phi, f_L (large share of the solid volume): 1; u: sqrt(g d_S)\n"
+      << "window,t_start,y,phi,f_L,u\n";
+  for (const auto& w : windows) {
+    for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
+      out << w.cycle << ',' << exact(w.start_time) << ',' << exact(w.profile.y[b]) << ','
+          << exact(w.profile.phi[b]) << ',' << exact(w.profile.large_fraction[b]) << ','
+          << exact(w.profile.u[b]) << '\n';
+    }
+  }
+  return out.str();
+}
+
+std::string mixture_last_profile_csv(const dem::CycleRecord& w) {
+  std::ostringstream out;
+  out << "# the last window's profile, columns named as in segrheo run's profile.csv. y: d_S "
+         "above the base; f_L, phi: 1; u: sqrt(g d_S); P: m_S g / d_S^2\n"
+      << "y,f_L,phi,u,P\n";
+  for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
+    out << exact(w.profile.y[b]) << ',' << exact(w.profile.large_fraction[b]) << ','
+        << exact(w.profile.phi[b]) << ',' << exact(w.profile.u[b]) << ','
+        << exact(w.profile.stress_yy[b]) << '\n';
+  }
+  return out.str();
+}
+
+std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRecord> windows,
+                                 double wall_seconds, std::size_t grains,
+                                 const std::string& produced_by) {
+  const auto& s = c.scene;
+  std::ostringstream o;
+  o << "# " << produced_by
+    << ": a bidisperse mixture in the DEM chute. Units d_S, m_S, g.\n"
+       "# centre_large, centre_small: centres of mass of the two species' volume above the "
+       "base\n"
+    << "conditions: {size_ratio: " << exact(s.size_ratio)
+    << ", large_fraction: " << exact(s.large_fraction)
+    << ", inclination_deg: " << exact(s.incline_degrees) << ", depth: " << exact(s.depth)
+    << ", start: " << mixture_start_name(s.mixture_start) << ", box: [" << exact(s.lx) << ", "
+    << exact(s.lz) << "], seed: " << s.seed << ", grains: " << grains << "}\n"
+    << "windows:\n";
+  for (const auto& w : windows) {
+    const auto centres = dem::species_centres(w.profile);
+    o << "  - {window: " << w.cycle << ", t_start: " << exact(w.start_time)
+      << ", centre_large: " << exact(centres.large) << ", centre_small: " << exact(centres.small)
+      << ", kinetic_energy: " << exact(w.kinetic_energy) << "}\n";
+  }
+  o << "wall_time_s: " << exact(wall_seconds) << "\n";
+  return o.str();
 }
 
 }  // namespace segrheo

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -58,8 +59,12 @@ void check_grid(std::span<const dem::LammpsDumpFrame> frames, std::int64_t every
 }
 
 // The time-averaged profile of one track, (DP1), (DP2) and (L1) of the header.
+// `tracked_type` (LAMMPS's type, or 0 for none): the type whose share of each bin's solid volume
+// is the profile's large_fraction, as DepthProfiles tracks it. `margin_bins` above the highest
+// grain top: a mixture window keeps one for the layer's dilation, as MixtureRun does.
 dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
-                                const LammpsCycleContext& context, const std::string& source) {
+                                const LammpsCycleContext& context, const std::string& source,
+                                int tracked_type = 0, std::size_t margin_bins = 0) {
   const dem::LammpsDumpFrame& first = frames.front();
   if (first.boundary[0] != "pp" || first.boundary[2] != "pp") {
     fail(source, "x and z must be periodic (the chute's cell)");
@@ -72,22 +77,26 @@ dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
   const std::size_t c_vy = column(first, "vy", source);
   const std::size_t c_wxy = column(first, "c_grain_stress[4]", source);
   const std::size_t c_wyy = column(first, "c_grain_stress[2]", source);
+  const std::size_t c_type = column(first, "type", source);
   // The engine's bins: from the top of the base to the highest grain top at the release.
   double top = y_min;
   for (std::size_t i = 0; i < first.atoms(); ++i) {
     top = std::max(top, first.coordinate(i, 1) + first.value(i, c_radius));
   }
   const std::size_t bins =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((top - y_min) / dy)));
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((top - y_min) / dy))) +
+      margin_bins;
   const double y_max = y_min + static_cast<double>(bins) * dy;
 
-  std::vector<double> volume(bins), volume_vx(bins), mass(bins), mass_vx(bins), mass_vy(bins),
-      mass_vxvy(bins), mass_vyvy(bins), virial_xy(bins), virial_yy(bins);
+  std::vector<double> volume(bins), volume_tracked(bins), volume_vx(bins), mass(bins),
+      mass_vx(bins), mass_vy(bins), mass_vxvy(bins), mass_vyvy(bins), virial_xy(bins),
+      virial_yy(bins);
   for (const dem::LammpsDumpFrame& frame : frames) {
     if (frame.columns != first.columns) fail(source, "the frames' columns differ");
     for (std::size_t i = 0; i < frame.atoms(); ++i) {
       const double c = frame.coordinate(i, 1), r = frame.value(i, c_radius);
       const double vx = frame.value(i, c_vx), vy = frame.value(i, c_vy);
+      const bool tracked = std::lround(frame.value(i, c_type)) == tracked_type;
       if (c + r > y_min && c - r < y_max) {
         const auto b0 = static_cast<std::size_t>(std::max(0.0, (c - r - y_min) / dy));
         for (std::size_t b = b0; b < bins; ++b) {
@@ -95,6 +104,7 @@ dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
           if (a >= c + r) break;
           const double cut = dem::DepthProfiles::sphere_slab_volume(c, r, a, a + dy);
           volume[b] += cut;
+          if (tracked) volume_tracked[b] += cut;
           volume_vx[b] += cut * vx;
         }
       }
@@ -125,6 +135,9 @@ dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
     profile.u.push_back(volume[b] > 0.0 ? volume_vx[b] / volume[b] : 0.0);
     profile.stress_xy.push_back((kxy - virial_xy[b]) / total_volume);  // (L1)
     profile.stress_yy.push_back((kyy - virial_yy[b]) / total_volume);
+    if (tracked_type != 0) {
+      profile.large_fraction.push_back(volume[b] > 0.0 ? volume_tracked[b] / volume[b] : 0.0);
+    }
   }
   return profile;
 }
@@ -171,18 +184,46 @@ std::string dump_path(const std::string& run_directory, const std::string& stem,
   return (fs::path(run_directory) / (stem + '.' + std::to_string(cycle) + ".dump")).string();
 }
 
+// Grains of the first frame not of the base's type.
+std::size_t mobile_grains(std::span<const dem::LammpsDumpFrame> frames) {
+  if (frames.empty()) return 0;
+  const dem::LammpsDumpFrame& f = frames.front();
+  const int c_type = f.column("type");
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < f.atoms(); ++i) {
+    if (c_type < 0 ||
+        std::lround(f.value(i, static_cast<std::size_t>(c_type))) != dem::kBaseType + 1) {
+      ++n;
+    }
+  }
+  return n;
+}
+
 // read_lammps_cycles; `mobile`, when given, gets the number of mobile grains (not of the base's
 // type) of the first frame.
 std::vector<dem::CycleRecord> read_cycles(const DemCase& c, const std::string& run_directory,
                                           std::size_t* mobile) {
-  if (c.kind != DemScene::intruders) {
+  if (c.kind == DemScene::rheology) {
     throw ConfigError({{c.source, "", 0,
-                        "analyse-lammps reads runs of the intruder protocol (export-lammps "
-                        "exports only those); this case is not one"}});
+                        "analyse-lammps reads runs of the intruder protocol or of a mixture "
+                        "(export-lammps exports only those); this case is a rheology sweep"}});
   }
   const LammpsCycleContext context = lammps_cycle_context(c);
   const dem::LammpsExportSettings names;  // the file names the export gave the script
   std::vector<dem::CycleRecord> records;
+  if (c.kind == DemScene::mixture) {
+    for (int k = 0; k < c.cycles; ++k) {
+      const std::string grains = dump_path(run_directory, names.grain_dump, k);
+      if (!fs::exists(grains)) {
+        throw std::runtime_error(grains + ": missing (the case has " + std::to_string(c.cycles) +
+                                 " windows; has lmp finished in " + run_directory + "?)");
+      }
+      const auto frames = dem::read_lammps_dump(grains);
+      if (k == 0 && mobile != nullptr) *mobile = mobile_grains(frames);
+      records.push_back(lammps_window_record(k, frames, context, c.mixture, grains));
+    }
+    return records;
+  }
   for (int k = 0; k < c.cycles; ++k) {
     const std::string intruders = dump_path(run_directory, names.intruder_dump, k);
     const std::string grains = dump_path(run_directory, names.grain_dump, k);
@@ -194,17 +235,7 @@ std::vector<dem::CycleRecord> read_cycles(const DemCase& c, const std::string& r
     }
     const auto intruder_frames = dem::read_lammps_dump(intruders);
     const auto grain_frames = dem::read_lammps_dump(grains);
-    if (k == 0 && mobile != nullptr && !grain_frames.empty()) {
-      const dem::LammpsDumpFrame& f = grain_frames.front();
-      const int c_type = f.column("type");
-      *mobile = 0;
-      for (std::size_t i = 0; i < f.atoms(); ++i) {
-        if (c_type < 0 ||
-            std::lround(f.value(i, static_cast<std::size_t>(c_type))) != dem::kBaseType + 1) {
-          ++*mobile;
-        }
-      }
-    }
+    if (k == 0 && mobile != nullptr) *mobile = mobile_grains(grain_frames);
     records.push_back(
         lammps_cycle_record(k, intruder_frames, grain_frames, context, intruders + ", " + grains));
   }
@@ -262,6 +293,24 @@ dem::CycleRecord lammps_cycle_record(int cycle, std::span<const dem::LammpsDumpF
   return record;
 }
 
+dem::CycleRecord lammps_window_record(int window, std::span<const dem::LammpsDumpFrame> grains,
+                                      const LammpsCycleContext& context,
+                                      const dem::MixtureRunSettings& mixture,
+                                      const std::string& source) {
+  if (!(context.dt > 0.0)) fail(source, "dt must be > 0");
+  if (grains.empty()) fail(source, "no grain frames");
+  const std::int64_t total = steps(mixture.window_time, context.dt);
+  check_grid(grains, steps(mixture.profile_interval, context.dt), total, "grains", source);
+  LammpsCycleContext bins = context;
+  bins.protocol.profile_bin_width = mixture.profile_bin_width;
+  dem::CycleRecord record;
+  record.cycle = window;
+  record.start_time = static_cast<double>(grains.front().timestep) * context.dt;
+  record.hold_duration = mixture.window_time;
+  record.profile = grain_profile(grains, bins, source, dem::kLargeType + 1, 1);
+  return record;
+}
+
 std::vector<dem::CycleRecord> read_lammps_cycles(const DemCase& c,
                                                  const std::string& run_directory) {
   return read_cycles(c, run_directory, nullptr);
@@ -284,10 +333,35 @@ LammpsAnalysisReport analyse_lammps_run(const DemCase& c, const std::string& run
                                         const std::string& output_directory) {
   LammpsAnalysisReport report;
   const auto records = read_cycles(c, run_directory, &report.grains);
-  report.calibration = dem::analyse_calibration(
-      records, c.protocol.incline_degrees * std::numbers::pi / 180.0, c.protocol.tether_height);
   report.lammps_wall_seconds =
       lammps_wall_seconds((fs::path(run_directory) / "log.lammps").string());
+  if (c.kind == DemScene::mixture) {
+    // The files of `segrheo calibrate` on the same case, so that `segrheo compare` reads it as a
+    // run directory (calibrate/mixture_run_reader.hpp).
+    StagedOutput out(output_directory);
+    fs::create_directories(out.staged("cycles"));
+    for (const auto& r : records) {
+      char name[32];
+      std::snprintf(name, sizeof name, "cycles/cycle_%04d.txt", r.cycle);
+      out.write(name, cycle_record_text(r));
+    }
+    std::ifstream case_file(c.source, std::ios::binary);
+    std::ostringstream case_text;
+    case_text << case_file.rdbuf();
+    if (!case_file) throw std::runtime_error("cannot read " + c.source);
+    out.write("case.yaml", case_text.str());
+    out.write("mixture_profiles.csv", mixture_profiles_csv(records));
+    out.write("profile.csv", mixture_last_profile_csv(records.back()));
+    out.write("summary.yaml",
+              mixture_summary_yaml(c, records, report.lammps_wall_seconds, report.grains,
+                                   "segrheo dem analyse-lammps " + c.source + ' ' + run_directory));
+    out.commit();
+    report.output_directory = out.directory().string();
+    report.windows = records;
+    return report;
+  }
+  report.calibration = dem::analyse_calibration(
+      records, c.protocol.incline_degrees * std::numbers::pi / 180.0, c.protocol.tether_height);
   StagedOutput out(output_directory);
   fs::create_directories(out.staged("cycles"));
   for (const auto& r : records) {  // as `segrheo calibrate` keeps them (cycle_record_io.hpp)

@@ -10,12 +10,10 @@
 namespace segrheo {
 
 LammpsCaseExport export_lammps_case(const DemCase& c, const std::string& directory) {
-  if (c.kind != DemScene::intruders) {
-    throw ConfigError(
-        {{c.source, "", 0,
-          "export-lammps writes the intruder protocol; this case is a " +
-              std::string(c.kind == DemScene::rheology ? "rheology sweep" : "mixture") +
-              ", which the exporter does not reproduce"}});
+  if (c.kind == DemScene::rheology) {
+    throw ConfigError({{c.source, "", 0,
+                        "export-lammps writes the intruder protocol or a mixture run; this case "
+                        "is a rheology sweep, which the exporter does not reproduce"}});
   }
   const auto scene = dem::make_chute_scene(c.scene);
   dem::LammpsRun run;
@@ -25,6 +23,12 @@ LammpsCaseExport export_lammps_case(const DemCase& c, const std::string& directo
   run.protocol = c.protocol;
   dem::LammpsExportSettings settings;
   settings.cycles = c.cycles;
+  if (c.kind == DemScene::mixture) {
+    settings.mixture_windows = c.cycles;
+    settings.start_time = c.mixture.start_time;
+    settings.window_time = c.mixture.window_time;
+    settings.profile_interval = c.mixture.profile_interval;
+  }
   if (c.output.snapshot_interval > 0.0) {
     settings.snapshot_dump = "snapshots.lammpstrj";
     settings.snapshot_interval = c.output.snapshot_interval;

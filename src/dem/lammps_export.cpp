@@ -258,6 +258,47 @@ void write_lammps_repulsion_table(std::ostream& out, const IntruderProtocolSetti
   out.precision(precision);
 }
 
+namespace {
+
+// The grains' dump of the depth profiles: stress/atom's virial part for (L1) of
+// lammps_calibration.hpp; frames at start + n every, n = 0 .. total / every, by stride() as the
+// intruder tracks do.
+void write_grain_dump(std::ostream& out, const std::string& name, std::int64_t start,
+                      std::int64_t every, std::int64_t total, const std::string& file) {
+  out << "variable        " << name << " equal stride(" << start + every << ','
+      << start + total + every << ',' << every << ")\n"
+      << "dump            grains all custom " << every << ' ' << file
+      << " id type radius mass x y z vx vy vz c_grain_stress[1] c_grain_stress[2] "
+         "c_grain_stress[3] c_grain_stress[4] c_grain_stress[5] c_grain_stress[6]\n"
+      << "dump_modify     grains sort id every v_" << name << " first yes format float %.10g\n";
+}
+
+// A mixture (mixture_run.hpp): the fall, then the windows, each with its grain dump.
+void write_mixture_windows(std::ostream& out, const SimulationSettings& sim,
+                           const LammpsExportSettings& settings) {
+  const double dt = sim.dt;
+  const std::int64_t start = steps(settings.start_time, dt, "start_time");
+  const std::int64_t window = steps(settings.window_time, dt, "window_time");
+  const std::int64_t every = steps(settings.profile_interval, dt, "profile_interval");
+  if (window < 1 || every < 1) throw std::invalid_argument("LAMMPS export: window or interval 0");
+  out << "# A bidisperse mixture (mixture_run.hpp): the fall of " << settings.start_time
+      << ", then " << settings.mixture_windows << " windows of " << settings.window_time
+      << ", each averaged from its grain dump.\n"
+      << gravity_fix(sim.g, sim.incline)
+      << "compute         grain_stress all stress/atom NULL virial\n"
+      << "run             " << start << '\n';
+  std::int64_t step = start;
+  for (int k = 0; k < settings.mixture_windows; ++k) {
+    out << "\n# Window " << k << "\n";
+    write_grain_dump(out, "window_" + std::to_string(k), step, every, window,
+                     settings.grain_dump + '.' + std::to_string(k) + ".dump");
+    out << "run             " << window << "\nundump          grains\n";
+    step += window;
+  }
+}
+
+}  // namespace
+
 void write_lammps_input(std::ostream& out, const ParticleStore& p, const Box& box,
                         const LammpsRun& run, const LammpsExportSettings& settings) {
   const SimulationSettings& sim = run.simulation;
@@ -313,6 +354,11 @@ void write_lammps_input(std::ostream& out, const ParticleStore& p, const Box& bo
   }
   out << '\n';
 
+  if (!intruders && settings.mixture_windows > 0) {
+    write_mixture_windows(out, sim, settings);
+    out.precision(precision);
+    return;
+  }
   if (!intruders) {
     out << gravity_fix(sim.g, sim.incline) << "run             "
         << steps(settings.run_time, dt, "run_time") << '\n';
@@ -378,14 +424,8 @@ void write_lammps_input(std::ostream& out, const ParticleStore& p, const Box& bo
         << "dump_modify     track sort id every v_track_" << c << " first yes format float %.17g\n";
     if (grains) {
       // The frames of the engine's profile samples: release + n profile_interval, n = 0 .. track.
-      out << "variable        profile_" << c << " equal stride(" << step + profile << ','
-          << step + track + profile << ',' << profile << ")\n"
-          << "dump            grains all custom " << profile << ' ' << settings.grain_dump << '.'
-          << c
-          << ".dump id type radius mass x y z vx vy vz c_grain_stress[1] c_grain_stress[2] "
-             "c_grain_stress[3] c_grain_stress[4] c_grain_stress[5] c_grain_stress[6]\n"
-          << "dump_modify     grains sort id every v_profile_" << c
-          << " first yes format float %.10g\n";
+      write_grain_dump(out, "profile_" + std::to_string(c), step, profile, track,
+                       settings.grain_dump + '.' + std::to_string(c) + ".dump");
     }
     out << "run             " << track << "\nundump          track\n";
     if (grains) out << "undump          grains\n";

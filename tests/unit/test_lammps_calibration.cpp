@@ -21,9 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "segrheo/calibrate/calibration_run.hpp"
 #include "segrheo/calibrate/dem_case_loader.hpp"
 #include "segrheo/calibrate/lammps_calibration.hpp"
 #include "segrheo/calibrate/lammps_case_export.hpp"
+#include "segrheo/calibrate/mixture_run_reader.hpp"
 #include "segrheo/dem/chute_scene.hpp"
 #include "segrheo/dem/depth_profiles.hpp"
 #include "test_files.hpp"
@@ -191,6 +193,56 @@ TEST_F(LammpsCalibrationTest, AnalysisWritesTheCalibrationFiles) {
   EXPECT_EQ(cal["conditions"]["trajectories"].as<int>(), 4);
   EXPECT_NE(read_text(out / "calibration.yaml").find("segrheo dem analyse-lammps"),
             std::string::npos);
+}
+
+// A mixture (cases/dem/mixture_tiny.yaml, 214 grains, three windows of 0.5 after a fall of 1)
+// exported, run by lmp (about a second) and read back: the same scene from the same start, so
+// over these 2.5 time units LAMMPS and the engine give the same phi(y) and f_L(y) to round-off
+// grown by the contacts (seen: 3e-5 in the first window, 3.5e-3 in the third), and the analysis is
+// a run directory `segrheo compare` reads.
+TEST(LammpsMixture, ExportRunAndAnalysisGiveTheEnginesProfiles) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp is not on PATH";
+  const fs::path dir =
+      fs::temp_directory_path() / ("segrheo_test_lammps_mixture_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path path = fs::path(SEGRHEO_SOURCE_DIR) / "cases" / "dem" / "mixture_tiny.yaml";
+  const DemCase c = load_dem_case_file(path.string());
+  export_lammps_case(c, (dir / "run").string());
+  const std::string command = "cd '" + (dir / "run").string() +
+                              "' && OMP_NUM_THREADS=1 lmp -in in.segrheo -log log.lammps "
+                              "-screen none > lmp.out 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "run" / "lmp.out");
+  const LammpsAnalysisReport lammps =
+      analyse_lammps_run(c, (dir / "run").string(), (dir / "analysis").string());
+  CalibrationRunOptions options;
+  options.output_directory = (dir / "engine").string();
+  const CalibrationReport engine = run_calibration(c, read_text(path), options);
+  ASSERT_EQ(lammps.windows.size(), 3U);
+  ASSERT_EQ(engine.windows.size(), 3U);
+  EXPECT_EQ(lammps.grains, engine.grains);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& a = lammps.windows[k].profile;
+    const auto& b = engine.windows[k].profile;
+    EXPECT_DOUBLE_EQ(lammps.windows[k].start_time, engine.windows[k].start_time);
+    ASSERT_EQ(a.y.size(), b.y.size());
+    ASSERT_EQ(a.large_fraction.size(), a.y.size());
+    double worst_phi = 0.0, worst_f = 0.0;
+    for (std::size_t bin = 0; bin < a.y.size(); ++bin) {
+      worst_phi = std::max(worst_phi, std::abs(a.phi[bin] - b.phi[bin]));
+      worst_f = std::max(worst_f, std::abs(a.large_fraction[bin] - b.large_fraction[bin]));
+    }
+    std::printf("LAMMPS against the engine, mixture window %zu: max |d phi| %.2e, |d f_L| %.2e\n",
+                k, worst_phi, worst_f);
+    // The two codes' round-off differences grow through the contacts (chaotically): the first
+    // window agrees closely, the later ones still within a few 1e-3.
+    const double tolerance = k == 0 ? 1e-3 : 2e-2;
+    EXPECT_LT(worst_phi, tolerance);
+    EXPECT_LT(worst_f, tolerance);
+  }
+  const MixtureRunRecords read = read_mixture_run((dir / "analysis").string());
+  EXPECT_EQ(read.windows.size(), 3U);
+  EXPECT_TRUE(read.complete);
+  fs::remove_all(dir);
 }
 
 // Without lmp: a directory without the dumps, and dumps cut short, are refused by name.

@@ -6,11 +6,16 @@
 //   trajectories.csv  y(t) of every released intruder: cycle, intruder, mass, t, y
 //   profile.csv       the depth profile averaged over the tracks: y, phi, u, gammadot, P, tau, mu,
 //                     eta, I
+// and of a mixture run:
+//   mixture_profiles.csv  every window's profile: window, t_start, y, phi, f_L, u
+//   profile.csv           the last window's, with the column names of `segrheo run`
+//   summary.yaml          the conditions and each window's species' centres of mass
 #pragma once
 
 #include <span>
 #include <string>
 
+#include "segrheo/calibrate/dem_case.hpp"
 #include "segrheo/dem/calibration_analysis.hpp"
 
 namespace segrheo {
@@ -18,5 +23,12 @@ namespace segrheo {
 std::string points_csv(const dem::Calibration& cal);
 std::string trajectories_csv(std::span<const dem::CycleRecord> cycles);
 std::string profile_csv(const dem::FlowProfile& profile);
+
+std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows);
+std::string mixture_last_profile_csv(const dem::CycleRecord& window);
+// `produced_by`: the command, for the header comment.
+std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRecord> windows,
+                                 double wall_seconds, std::size_t grains,
+                                 const std::string& produced_by);
 
 }  // namespace segrheo

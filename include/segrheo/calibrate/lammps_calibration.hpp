@@ -64,8 +64,16 @@ dem::CycleRecord lammps_cycle_record(int cycle, std::span<const dem::LammpsDumpF
                                      std::span<const dem::LammpsDumpFrame> grains,
                                      const LammpsCycleContext& context, const std::string& source);
 
-// Cycles 0 .. c.cycles - 1 of the run in `run_directory`; std::runtime_error when a dump is missing
-// or short (an unfinished run) or malformed.
+// The record of mixture window `window` from its grain dump (lammps_export.hpp): the profile with
+// f_L, the share of the large grains' (LAMMPS type kLargeType + 1) volume in each bin (DP1);
+// start_time the first frame's; kinetic_energy 0 (not dumped). std::runtime_error as above.
+dem::CycleRecord lammps_window_record(int window, std::span<const dem::LammpsDumpFrame> grains,
+                                      const LammpsCycleContext& context,
+                                      const dem::MixtureRunSettings& mixture,
+                                      const std::string& source);
+
+// Cycles (or mixture windows) 0 .. c.cycles - 1 of the run in `run_directory`; std::runtime_error
+// when a dump is missing or short (an unfinished run) or malformed.
 std::vector<dem::CycleRecord> read_lammps_cycles(const DemCase& c,
                                                  const std::string& run_directory);
 
@@ -75,11 +83,15 @@ double lammps_wall_seconds(const std::string& log_path);
 struct LammpsAnalysisReport {
   dem::Calibration calibration;
   std::string output_directory;
-  double lammps_wall_seconds = 0.0;  // from RUN_DIR/log.lammps, 0 when absent
-  std::size_t grains = 0;            // mobile grains (not of the base's type)
+  double lammps_wall_seconds = 0.0;       // from RUN_DIR/log.lammps, 0 when absent
+  std::size_t grains = 0;                 // mobile grains (not of the base's type)
+  std::vector<dem::CycleRecord> windows;  // a mixture run's windows (calibration then unused)
 };
 
-// `segrheo dem analyse-lammps`: read_lammps_cycles, dem::analyse_calibration, and calibration.yaml,
+// `segrheo dem analyse-lammps`. A mixture run: its windows, written as `segrheo calibrate` writes
+// them (cycles/, case.yaml, mixture_profiles.csv, profile.csv, summary.yaml), so that `segrheo
+// compare` takes the directory as a reference. An intruder run:
+// read_lammps_cycles, dem::analyse_calibration, and calibration.yaml,
 // points.csv, trajectories.csv, profile.csv and the records cycles/cycle_NNNN.txt
 // (cycle_record_io.hpp) in `output_directory`, as `segrheo calibrate` writes them (staged:
 // complete or unchanged).

@@ -62,7 +62,12 @@
 //                (pair_style harmonic/cut, which would give (IH2) directly, came after 2021.)
 //                The table acts between every image of two intruders within R, the engine's
 //                (IH2) between nearest images: the same while the periodic lengths exceed 2 R.
-//                Without intruders: one run of run_time at the scene's incline.
+//                Without intruders: one run of run_time at the scene's incline; or, with
+//                mixture_windows > 0 (a bidisperse mixture, mixture_run.hpp), the fall of
+//                start_time, then per window k a run of window_time with a dump of every grain
+//                (as the intruder tracks' grain dump) every profile_interval from the window's
+//                start to its end, <grain_dump>.<k>.dump: the frames at which the engine
+//                samples the window's profile.
 //                LAMMPS recomputes the forces at the start of each run, so after each change
 //                (gravity, tether, masses) its first half kick sees the new forces and the
 //                engine's the old ones: the two runs differ by dt/2 F/m once per change.
@@ -104,6 +109,9 @@ struct LammpsExportSettings {
   int cycles = 1;                           // intruder cycles after the start-up
   double run_time = 10.0;                   // without intruders: the length of the run
   int table_points = 10000;                 // of the repulsion table (and pair_style table N)
+  // A mixture run (no intruders): windows > 0 replaces run_time.
+  int mixture_windows = 0;
+  double start_time = 10.0, window_time = 100.0, profile_interval = 0.5;
 };
 
 // The data file of the grains (std::invalid_argument for a negative type).
