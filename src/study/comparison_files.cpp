@@ -55,6 +55,11 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   o << "f_L_rms_above_base_layer: " << num(c.f_L_above_base.rms)
     << "   # bins with y >= 1 d_S only\n";
   if (c.u) stats_yaml(o, "u", *c.u);
+  if (c.phi) stats_yaml(o, "phi", *c.phi);
+  if (c.skipped > 0) {
+    o << "# " << c.skipped << " reference bin(s) outside y_range left out (above the layer: the "
+      << "reference's dilated surface, or --height-from reference)\n";
+  }
   if (c.f_in_band_share) {
     o << "f_L_in_band_share: " << num(*c.f_in_band_share)
       << "   # bins whose reference lies in the prediction's band (+- 1.96 se)\n";
@@ -76,12 +81,13 @@ std::string comparison_csv(const ProfileComparison& c) {
   std::ostringstream o;
   o << "# per reference bin: y (d_S above the base), f_L (1) and u (sqrt(g d_S)) of the reference "
        "with their standard errors (nan: not given), the prediction at y, prediction - "
-       "reference\n"
-    << "y,f_L_ref,f_L_se,f_L_pred,f_L_diff,u_ref,u_se,u_pred,u_diff\n";
+       "reference; phi (1) likewise\n"
+    << "y,f_L_ref,f_L_se,f_L_pred,f_L_diff,u_ref,u_se,u_pred,u_diff,phi_ref,phi_pred\n";
   for (const auto& b : c.bins) {
     o << csv(b.y) << ',' << csv(b.f_ref) << ',' << csv(b.f_se) << ',' << csv(b.f_pred) << ','
       << csv(b.f_pred - b.f_ref) << ',' << csv(b.u_ref) << ',' << csv(b.u_se) << ','
-      << csv(b.u_pred) << ',' << csv(b.u_pred - b.u_ref) << '\n';
+      << csv(b.u_pred) << ',' << csv(b.u_pred - b.u_ref) << ',' << csv(b.phi_ref) << ','
+      << csv(b.phi_pred) << '\n';
   }
   return o.str();
 }

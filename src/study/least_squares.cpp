@@ -2,6 +2,7 @@
 
 #include <unsupported/Eigen/LevenbergMarquardt>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -108,10 +109,31 @@ LeastSquaresResult least_squares(const ResidualFunction& residual, const Eigen::
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
     const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
     out.condition = lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
-    if (out.condition < 1e14 && out.dof > 0) {
+    // Directions the data do not fix (eigenvalues below 1e-10 of the largest: the columns of J
+    // agree to the finite differences' accuracy) are left out of a pseudo-inverse; the
+    // parameters they involve get no interval, the others theirs with those directions held.
+    Eigen::VectorXd inverse = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index e = 0; e < n; ++e) {
+      if (eig.eigenvalues()[e] > 1e-10 * hi) {
+        inverse[e] = 1.0 / eig.eigenvalues()[e];
+        continue;
+      }
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const bool listed = std::find(out.undetermined.begin(), out.undetermined.end(), k) !=
+                            out.undetermined.end();
+        if (std::abs(eig.eigenvectors()(k, e)) > 0.05 && !listed) out.undetermined.push_back(k);
+      }
+    }
+    if (out.dof > 0) {
       const double s2 = out.rss / out.dof;
-      out.covariance =
-          s2 * d.cwiseInverse().asDiagonal() * scaled.inverse() * d.cwiseInverse().asDiagonal();
+      const Eigen::MatrixXd& v = eig.eigenvectors();
+      out.pseudo_covariance = s2 * d.cwiseInverse().asDiagonal() * v * inverse.asDiagonal() *
+                              v.transpose() * d.cwiseInverse().asDiagonal();
+      out.covariance = out.pseudo_covariance;
+      for (const Eigen::Index k : out.undetermined) {
+        out.covariance.row(k).setConstant(std::numeric_limits<double>::infinity());
+        out.covariance.col(k).setConstant(std::numeric_limits<double>::infinity());
+      }
     }
   } else {
     out.condition = std::numeric_limits<double>::infinity();

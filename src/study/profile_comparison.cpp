@@ -62,6 +62,7 @@ Prediction prediction_of(const SolverResult& result, double height) {
   p.y = result.profile.y;
   p.f_L = result.profile.f_L;
   p.u = result.profile.u;
+  p.phi = result.profile.phi;
   p.height = height;
   const auto& map = result.map;
   for (std::size_t k = 0; k < map.times.size(); ++k) {
@@ -96,8 +97,10 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
   const bool has_f_se = ref.f_L_se.size() == ref.size();
   const bool has_u = ref.u.size() == ref.size() && !pred.u.empty();
   const bool has_u_se = has_u && ref.u_se.size() == ref.size();
+  const bool has_phi =
+      ref.phi.size() == ref.size() && pred.phi.size() == pred.y.size() && !pred.phi.empty();
   const bool band = pred.f_L_low.size() == pred.y.size() && !pred.y.empty();
-  std::vector<double> df, dfse, df_base, dfse_base, du, duse;
+  std::vector<double> df, dfse, df_base, dfse_base, du, duse, dphi;
   int f_in = 0, u_in = 0;
   for (std::size_t k = 0; k < ref.size(); ++k) {
     const double y = ref.y[k];
@@ -114,6 +117,9 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
     b.u_ref = has_u ? ref.u[k] : kNaN;
     b.u_se = has_u_se ? ref.u_se[k] : kNaN;
     b.u_pred = has_u ? interpolate(pred.y, pred.u, y) : kNaN;
+    b.phi_ref = has_phi ? ref.phi[k] : kNaN;
+    b.phi_pred = has_phi ? interpolate(pred.y, pred.phi, y) : kNaN;
+    if (has_phi) dphi.push_back(b.phi_pred - b.phi_ref);
     if (band) {
       const double se = has_f_se ? ref.f_L_se[k] : 0.0;
       b.f_in_band = b.f_ref >= interpolate(pred.y, pred.f_L_low, y) - 1.96 * se &&
@@ -146,6 +152,7 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
   out.f_L = stats(df, has_f_se ? dfse : std::vector<double>{});
   out.f_L_above_base = stats(df_base, has_f_se ? dfse_base : std::vector<double>{});
   if (has_u) out.u = stats(du, has_u_se ? duse : std::vector<double>{});
+  if (has_phi) out.phi = stats(dphi, {});
   if (band) {
     const auto n = static_cast<double>(out.bins.size());
     out.f_in_band_share = f_in / n;

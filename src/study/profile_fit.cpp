@@ -86,7 +86,10 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
     p.start = start[k];
     p.value = lsq.x[k];
     p.se = std::sqrt(lsq.covariance(k, k));
-    p.determined = std::isfinite(p.se);
+    p.determined =
+        std::isfinite(p.se) &&
+        std::find(lsq.undetermined.begin(), lsq.undetermined.end(), k) == lsq.undetermined.end();
+    if (!p.determined) p.se = INFINITY;
     p.ci_low = p.determined ? p.value - t * p.se : -INFINITY;
     p.ci_high = p.determined ? p.value + t * p.se : INFINITY;
     if (!p.determined) undetermined.push_back(p.key);
@@ -112,7 +115,7 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
         "not separately determined by these data (J^T J singular, condition " +
         fmt_g(lsq.condition, 3) + "): " + keys +
         "; the steady f_L depends on m_N, c and b only through A (Eq. 7): free one of them, "
-        "or A's combination, with the others fixed");
+        "with the others fixed (the other keys' intervals hold these fixed)");
   }
   const SolverResult best = solve_case(out.fitted);
   out.after = compare_profiles(prediction_of(best, out.fitted.flow.height), ref, options.range);
@@ -120,7 +123,9 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
   if (out.A) {
     // Delta method: var A = g^T C g with g = dA/dx by central differences.
     Eigen::VectorXd g(n);
-    bool ok = lsq.covariance.allFinite();
+    // The pseudo-inverse's covariance: the null directions (keys that enter only through A)
+    // leave A unchanged, so A keeps an interval when they do not.
+    bool ok = lsq.pseudo_covariance.size() == n * n && lsq.pseudo_covariance.allFinite();
     for (Eigen::Index k = 0; k < n && ok; ++k) {
       Eigen::VectorXd up = lsq.x, down = lsq.x;
       up[k] += step[k];
@@ -135,7 +140,7 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
       }
     }
     if (ok) {
-      const double se = std::sqrt(g.dot(lsq.covariance * g));
+      const double se = std::sqrt(g.dot(lsq.pseudo_covariance * g));
       out.A_low = *out.A - t * se;
       out.A_high = *out.A + t * se;
     }

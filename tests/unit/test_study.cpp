@@ -325,6 +325,18 @@ TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
   EXPECT_TRUE(said);
   for (const auto& p : f.parameters) EXPECT_FALSE(p.determined) << p.key;
   ASSERT_TRUE(f.A.has_value());
+  // A, their combination, keeps an interval.
+  ASSERT_TRUE(f.A_low && f.A_high);
+  EXPECT_LT(*f.A_low, *f.A);
+  EXPECT_GT(*f.A_high, *f.A);
+  // With k free as well, k is determined and b, c still are not.
+  o.free = {"segregation.k", "diffusion.b", "segregation.drag_coefficient"};
+  const ProfileFit three = fit_case(start, noisy_reference(truth, rng), o);
+  EXPECT_TRUE(three.parameters[0].determined);
+  EXPECT_TRUE(std::isfinite(three.parameters[0].ci_low));
+  EXPECT_NEAR(three.parameters[0].value, 0.8, 4.0 * three.parameters[0].se);
+  EXPECT_FALSE(three.parameters[1].determined);
+  EXPECT_FALSE(three.parameters[2].determined);
   EXPECT_LT(f.after.f_L.rms, 0.06);  // the misfit of k = 1.5 against 0.8, not of A
 }
 

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace segrheo {
 
@@ -19,12 +20,17 @@ struct LeastSquaresResult {
   Eigen::VectorXd x;           // the minimum
   Eigen::VectorXd residual;    // r(x)
   Eigen::MatrixXd jacobian;    // dr/dx at x (central differences)
-  Eigen::MatrixXd covariance;  // s^2 (J^T J)^-1; infinite entries when J^T J is singular
-  double rss = 0.0;            // sum of squared residuals
-  int dof = 0;                 // m - n
+  Eigen::MatrixXd covariance;  // s^2 (J^T J)^-1 (pseudo-inverse); infinite for undetermined
+  // The pseudo-inverse's finite covariance: right for functions of the parameters that the null
+  // directions leave unchanged (A of Eq. 7 when m_N, c, b are free).
+  Eigen::MatrixXd pseudo_covariance;
+  double rss = 0.0;  // sum of squared residuals
+  int dof = 0;       // m - n
   bool converged = false;
   double condition = 0.0;  // of J^T J scaled to unit diagonal (large: parameters not separate)
   std::string status;      // what Eigen's solver said
+  // Parameters in a (near) null direction of J^T J: the data cannot tell them apart.
+  std::vector<Eigen::Index> undetermined;
 };
 
 // `step`: the finite-difference step of each parameter (absolute).

@@ -20,8 +20,8 @@ namespace segrheo {
 // What a prediction offers for comparison: the profile on [0, h] and, for a transient, the
 // centres of mass of the species against time.
 struct Prediction {
-  std::vector<double> y, f_L, u;  // u may be empty
-  double height = 0.0;            // h
+  std::vector<double> y, f_L, u, phi;  // u, phi may be empty
+  double height = 0.0;                 // h
   std::vector<double> t, separation;
   // Optional band (study/uncertainty_band): lower and upper f_L and u on y.
   std::vector<double> f_L_low, f_L_high, u_low, u_high;
@@ -39,6 +39,7 @@ struct ComparedBin {
   int line = 0;                                  // in the reference file (0: derived)
   double f_ref = 0.0, f_se = 0.0, f_pred = 0.0;  // f_se NaN when not given
   double u_ref = 0.0, u_se = 0.0, u_pred = 0.0;  // NaN when not given
+  double phi_ref = 0.0, phi_pred = 0.0;          // NaN when not given
   // Within the prediction's band widened by the reference's own 95% interval (1.96 se).
   bool f_in_band = false, u_in_band = false;
 };
@@ -53,7 +54,7 @@ struct ProfileComparison {
   double height = 0.0, y_min = 0.0, y_max = 0.0;
   int skipped = 0;  // reference bins outside [y_min, y_max]
   SeriesStats f_L, f_L_above_base;
-  std::optional<SeriesStats> u;
+  std::optional<SeriesStats> u, phi;
   std::optional<double> f_in_band_share, u_in_band_share;
   // Transient: the separation at the reference's times.
   std::vector<double> t, s_ref, s_pred;
