@@ -159,7 +159,7 @@ struct StudyArgs {
   std::optional<double> y_min, y_max, steady_from;
   double block_time = 100.0;
   bool no_plot = false;
-  std::vector<std::string> vary;
+  std::vector<std::string> vary, set;
   int band_samples = 200;
 };
 
@@ -185,6 +185,9 @@ void add_study_options(CLI::App* cmd, StudyArgs& a) {
   cmd->add_option("--vary", a.vary,
                   "KEY=LOW:HIGH, a parameter's 95% interval (repeatable): draws the prediction's "
                   "uncertainty band (e.g. segregation.neutral_mass=3.75:5.15)");
+  cmd->add_option("--set", a.set,
+                  "KEY=VALUE, a case parameter set before solving (repeatable; e.g. "
+                  "segregation.neutral_mass=3.75)");
   cmd->add_option("--band-samples", a.band_samples, "solves for the band (200)")
       ->check(CLI::Range(20, 100000));
 }
@@ -205,6 +208,25 @@ segrheo::LoadedReference study_reference(const StudyArgs& a) {
               << ": the DEM run is not shown steady (comparison.yaml: steady_shown)\n";
   }
   return ref;
+}
+
+// The case with the --set values; a value outside a model's range is a usage error.
+segrheo::Case with_settings(segrheo::Case c, const StudyArgs& a) {
+  for (const auto& text : a.set) {
+    const auto eq = text.find('=');
+    try {
+      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expected KEY=VALUE");
+      std::size_t used = 0;
+      const std::string value = text.substr(eq + 1);
+      const double v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument("VALUE is not a number");
+      segrheo::set_case_parameter(c, text.substr(0, eq), v);
+      segrheo::check_case_parameters(c);
+    } catch (const std::logic_error& e) {
+      throw CLI::ValidationError("--set", "'" + text + "': " + e.what());
+    }
+  }
+  return c;
 }
 
 segrheo::CompareOptions compare_options(const StudyArgs& a) {
@@ -258,7 +280,7 @@ int compare(const StudyArgs& a) {
     if (out.empty()) out = default_out(a.case_path, "_compare");
   } else {
     const auto loaded = load(a.case_path);
-    c = segrheo::compare_case(loaded.value, ref, options);
+    c = segrheo::compare_case(with_settings(loaded.value, a), ref, options);
     if (out.empty()) out = default_out(loaded.value.output.directory, "_compare");
   }
   const auto notices = segrheo::write_comparison(out, c, ref.profile, !a.no_plot);
@@ -288,10 +310,10 @@ int fit(const StudyArgs& a) {
   f.on_u = a.on == "f_L,u";
   const auto options = compare_options(a);
   f.range = options.range;
-  segrheo::Case start = loaded.value;
+  segrheo::Case start = with_settings(loaded.value, a);
   if (options.height_from_reference) {
     // The height is taken once, as compare takes it; the fit then moves the free keys only.
-    start = segrheo::compare_case(loaded.value, ref, options).solved;
+    start = segrheo::compare_case(start, ref, options).solved;
   }
   segrheo::check_same_scene(start, ref.profile);
   const auto result = segrheo::fit_case(start, ref.profile, f);

@@ -73,6 +73,15 @@ def calibration_intervals(folder):
     }
 
 
+# The rheology of cases/*_literature.yaml, for the variant with the calibrated segregation.
+LITERATURE_RHEOLOGY = {"mu_s": "0.382", "mu_2": "0.643", "I_0": "0.279", "phi_max": "0.60",
+                       "phi_slope": "0.31"}
+
+
+def cell(y, key):
+    return "%.3g" % number(y[key]) if key in y else "-"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--segrheo", default=os.path.join(ROOT, "build", "apps", "segrheo"))
@@ -99,13 +108,39 @@ def main():
              "--out", os.path.join(out, "fit_k")] + extra)
         run([args.segrheo, "compare", cases["literature"], reference, "--out",
              os.path.join(out, "literature")] + extra)
+        # What moves the no-fit prediction: each calibrated input at the ends of its 95%
+        # interval, the literature's rheology with the calibrated segregation, the layer height
+        # of the DEM's surface, and the fits of A alone (through b) and of k with it.
+        variants = []
+        for key, (lo, hi) in calibration_intervals(intruders).items():
+            for v in (lo, hi):
+                variants.append(("%s = %.4g" % (key, v), ["--set", "%s=%.10g" % (key, v)]))
+        literature_rheology = []
+        for key in ("mu_s", "mu_2", "I_0", "phi_max", "phi_slope"):
+            literature_rheology += ["--set", "rheology.%s=%s" % (key, LITERATURE_RHEOLOGY[key])]
+        variants.append(("literature mu(I), phi(I) (Jop et al. 2006; da Cruz et al. 2005)",
+                         literature_rheology))
+        variants.append(("layer height from the DEM surface", ["--height-from", "reference"]))
+        sensitivity = []
+        for label, opts in variants:
+            d = os.path.join(out, "variants", re.sub(r"[^A-Za-z0-9_.=-]+", "_", label)[:60])
+            run([args.segrheo, "compare", cases["calibrated"], reference, "--out", d,
+                 "--no-plot"] + opts + extra)
+            sensitivity.append((label, flat_yaml(os.path.join(d, "comparison.yaml"))))
+        for label, free in (("fit of A alone (diffusion.b free)", "diffusion.b"),
+                            ("fit of k and A (segregation.k, diffusion.b free)",
+                             "segregation.k,diffusion.b")):
+            d = os.path.join(out, "variants", free.replace(",", "_"))
+            run([args.segrheo, "fit", cases["calibrated"], reference, "--free", free, "--out", d,
+                 "--no-plot"] + extra)
+            sensitivity.append((label, flat_yaml(os.path.join(d, "comparison.yaml"))))
         cal = flat_yaml(os.path.join(out, "calibrated", "comparison.yaml"))
         lit = flat_yaml(os.path.join(out, "literature", "comparison.yaml"))
         fit = flat_yaml(os.path.join(out, "fit_k", "comparison.yaml"))
         fit_y = open(os.path.join(out, "fit_k", "fit.yaml")).read()
         k = re.search(r"segregation.k: \{value: ([^,]+), ci95: \[([^,]+), ([^\]]+)\]", fit_y)
         rows.append((scene, cal, fit, lit, k.groups() if k else ("?", "?", "?")))
-        sections.append((scene, reference, case, cal, fit, lit, k))
+        sections.append((scene, reference, case, cal, fit, lit, k, sensitivity))
     write_markdown(args.out, rows, sections)
 
 
@@ -126,7 +161,7 @@ def write_markdown(out, rows, sections):
             float(k[0]), float(k[1]), float(k[2]), number(fit["f_L_rms"]),
             number(lit["f_L_rms"]), number(lit["u_rms"])))
     md.append("")
-    for scene, reference, case, cal, fit, lit, k in sections:
+    for scene, reference, case, cal, fit, lit, k, sensitivity in sections:
         md += ["## %s" % scene, "",
                "DEM reference: `%s` (%s). Steady: %s; %s." % (
                    reference, cal.get("reference_averaging", "").strip('"'),
@@ -137,6 +172,19 @@ def write_markdown(out, rows, sections):
                "| (b) best k | ![](validation/%s/fit_k/f_L.png) | ![](validation/%s/fit_k/u.png) |" % (scene, scene),
                "| (c) paper's values | ![](validation/%s/literature/f_L.png) | ![](validation/%s/literature/u.png) |" % (scene, scene),
                "",
+               "What moves the no-fit prediction (one change at a time from (a)):",
+               "",
+               "| change | A | f_0L | f_L rms | f_L rms without y < 1 | u rms | phi rms |",
+               "|---|---|---|---|---|---|---|",
+               "| none: (a) | %s | %s | %.3f | %.3f | %.3f | %s |" % (
+                   cell(cal, "prediction_A"), cell(cal, "prediction_f_0L"),
+                   number(cal["f_L_rms"]), number(cal["f_L_rms_above_base_layer"]),
+                   number(cal["u_rms"]), cell(cal, "phi_rms"))]
+        for label, y in sensitivity:
+            md.append("| %s | %s | %s | %.3f | %.3f | %.3f | %s |" % (
+                label, cell(y, "prediction_A"), cell(y, "prediction_f_0L"), number(y["f_L_rms"]),
+                number(y["f_L_rms_above_base_layer"]), number(y["u_rms"]), cell(y, "phi_rms")))
+        md += ["",
                "Commands (from the checkout, after the README's build):",
                "",
                "    segrheo compare cases/%s.yaml %s --vary ... (the calibration's intervals)" % (case, reference),

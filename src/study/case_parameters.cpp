@@ -58,7 +58,8 @@ void check_closure(const ClosureRegistry<Interface>& registry, const char* secti
   }
   if (entry->spec.check) {
     for (const auto& problem : entry->spec.check(choice.parameters, context)) {
-      fail(problem.key, problem.message);
+      throw std::invalid_argument(std::string(section) + "." + problem.key + ": " +
+                                  problem.message);
     }
   }
 }

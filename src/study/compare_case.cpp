@@ -118,6 +118,14 @@ CaseComparison compare_case(const Case& c, const LoadedReference& ref,
   out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
   out.context = context_for(c.source, ref, options.height_from_reference);
   if (!band_method.empty()) out.context.extra.push_back({"band", "\"" + band_method + "\""});
+  for (const auto& item : out.result.summary) {
+    if (item.key == "A" || item.key == "f_0L" || item.key == "surface_velocity" ||
+        item.key == "phi") {
+      out.context.extra.push_back(
+          {"prediction_" + item.key,
+           fmt_g(item.value, 8) + "   # " + item.meaning + " (" + item.unit + ")"});
+    }
+  }
   if (ref.profile.surface_height && std::abs(*ref.profile.surface_height - out.solved.flow.height) >
                                         0.03 * out.solved.flow.height) {
     out.context.notes.push_back(
