@@ -30,6 +30,7 @@
 #include "segrheo/study/case_parameters.hpp"
 #include "segrheo/study/case_runner.hpp"
 #include "segrheo/study/compare_case.hpp"
+#include "segrheo/version.hpp"
 
 namespace {
 
@@ -349,6 +350,7 @@ int run_cli(int argc, char** argv) {
   CLI::App app{
       "segrheo: size segregation and rheology of granular chute flows "
       "(force-based theory of Tripathi et al., PRE 103, L031301, 2021)"};
+  app.set_version_flag("--version", segrheo::provenance());
   app.require_subcommand(1);
 
   std::string check_path;

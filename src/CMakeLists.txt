@@ -1,4 +1,13 @@
+# The version and source commit, rewritten at every build when they change.
+set(SEGRHEO_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(segrheo_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${SEGRHEO_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${SEGRHEO_VERSION_CPP}
+  COMMENT "segrheo version and source commit")
+
 add_library(segrheo_lib
+  ${SEGRHEO_VERSION_CPP}
   errors.cpp
   format.cpp
   closures/parameters.cpp
@@ -29,6 +38,7 @@ add_library(segrheo_lib
   dae/transient_solver.cpp
   dae/explicit_stepper.cpp
 )
+add_dependencies(segrheo_lib segrheo_version)
 add_library(segrheo::segrheo ALIAS segrheo_lib)
 set_target_properties(segrheo_lib PROPERTIES OUTPUT_NAME segrheo)
 target_include_directories(segrheo_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)

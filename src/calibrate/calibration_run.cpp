@@ -20,6 +20,7 @@
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/staged_output.hpp"
+#include "segrheo/version.hpp"
 
 namespace segrheo {
 namespace {
@@ -86,7 +87,8 @@ std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, doub
     << "`.\n"
        "# Units: d_S, m_S, m_S g (time sqrt(d_S/g)). Intervals are 95%.\n"
        "# A continuum case uses it with `calibration: <this file>` in its segregation and\n"
-       "# diffusion sections, which then take the values under `provides`.\n";
+       "# diffusion sections, which then take the values under `provides`.\n"
+    << "written_by: \"" << provenance() << "\"\n";
   // Only what was measured: an m_N or c whose interval is unbounded is not handed on (a case
   // that asks for it then fails loudly instead of using a number the data do not support).
   o << "provides:";
@@ -157,7 +159,8 @@ namespace {
 
 std::string rheology_points_csv(std::span<const dem::RheologyPoint> points) {
   std::ostringstream out;
-  out << "# bulk bins of every incline of the rheology sweep; I, mu, phi dimensionless\n"
+  out << "# written by " << provenance() << "\n"
+      << "# bulk bins of every incline of the rheology sweep; I, mu, phi dimensionless\n"
       << "I,mu,phi\n";
   for (const auto& p : points) {
     out << exact(p.inertial_number) << ',' << exact(p.friction) << ',' << exact(p.packing_fraction)
@@ -176,7 +179,8 @@ std::string rheology_calibration_yaml(const DemCase& c, const dem::RheologyFit& 
        "# `segrheo calibrate "
     << c.source
     << "`. Errors are standard errors of the fit.\n"
-       "# A continuum case uses it with `calibration: <this file>` in its rheology section.\n";
+       "# A continuum case uses it with `calibration: <this file>` in its rheology section.\n"
+    << "written_by: \"" << provenance() << "\"\n";
   // Only what the data determine: mu_s, mu_2, I_0 when (RF1) is determined (rheology_fit.hpp),
   // phi_max and phi_slope when phi falls with I.
   o << "provides:\n  rheology:";

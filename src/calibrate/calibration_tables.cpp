@@ -6,6 +6,7 @@
 
 #include "segrheo/dem/mixture_run.hpp"
 #include "segrheo/format.hpp"
+#include "segrheo/version.hpp"
 
 namespace segrheo {
 namespace {
@@ -33,6 +34,7 @@ const char* mixture_start_name(dem::MixtureStart start) {
 
 std::string points_csv(const dem::Calibration& cal) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# intruder protocol, one row per release mass. Units: m_S, d_S, sqrt(g d_S), "
          "m_S g^(1/2) d_S^(-3/2) for eta; x = eta d_L v_L in m_S g\n"
       << "mass,trajectories,v_L,v_L_standard_error,mean_height,eta,x,x_standard_error\n";
@@ -49,6 +51,7 @@ std::string points_csv(const dem::Calibration& cal) {
 
 std::string trajectories_csv(std::span<const dem::CycleRecord> cycles) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# y of every released intruder, d_S above the top of the base; t since its release, "
          "sqrt(d_S/g); mass m_S\n"
       << "cycle,intruder,mass,t,y\n";
@@ -65,6 +68,7 @@ std::string trajectories_csv(std::span<const dem::CycleRecord> cycles) {
 
 std::string profile_csv(const dem::FlowProfile& p) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# depth profile averaged over the tracks. y: d_S above the base; u: sqrt(g d_S); "
          "gammadot: sqrt(g/d_S); P, tau: m_S g / d_S^2; eta: m_S g^(1/2) d_S^(-3/2); phi, mu, I: "
          "1\n"
@@ -80,6 +84,7 @@ std::string profile_csv(const dem::FlowProfile& p) {
 
 std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# mixture depth profiles, one block per window. t_start: sqrt(d_S/g); y: d_S above "
          "the base; phi, f_L (large share of the solid volume): 1; u: sqrt(g d_S)\n"
       << "window,t_start,y,phi,f_L,u\n";
@@ -95,6 +100,7 @@ std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
 
 std::string mixture_last_profile_csv(const dem::CycleRecord& w) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# the last window's profile, columns named as in segrheo run's profile.csv. y: d_S "
          "above the base; f_L, phi: 1; u: sqrt(g d_S); P: m_S g / d_S^2\n"
       << "y,f_L,phi,u,P\n";
@@ -111,6 +117,7 @@ std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRec
                                  const std::string& produced_by) {
   const auto& s = c.scene;
   std::ostringstream o;
+  o << "written_by: \"" << provenance() << "\"\n";
   o << "# " << produced_by
     << ": a bidisperse mixture in the DEM chute. Units d_S, m_S, g.\n"
        "# centre_large, centre_small: centres of mass of the two species' volume above the "

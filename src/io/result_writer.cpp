@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "segrheo/format.hpp"
+#include "segrheo/version.hpp"
 
 namespace segrheo {
 
@@ -18,6 +19,7 @@ std::string number(double v) {
 std::string profile_csv(const Profile& profile, const Case& c) {
   std::ostringstream out;
   const auto& cols = profile_columns();
+  out << "# written by " << provenance() << "\n";
   out << "# segrheo profile: case " << c.source << ", solver " << c.solver.method << "\n";
   out << "# units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g))\n";
   for (const auto& col : cols)
@@ -40,6 +42,7 @@ std::string profile_csv(const Profile& profile, const Case& c) {
 
 std::string time_series_csv(const TimeSeries& series, const Case& c) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# segrheo time series: case " << c.source << "\n";
   for (const auto& col : series.columns)
     out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
@@ -55,6 +58,7 @@ std::string time_series_csv(const TimeSeries& series, const Case& c) {
 
 std::string space_time_csv(const SpaceTimeMap& map, const Case& c) {
   std::ostringstream out;
+  out << "# written by " << provenance() << "\n";
   out << "# segrheo space-time map of f_L: case " << c.source << "\n"
       << "# t [sqrt(d_S/g)], y [d_S] (cell centres), f_L [1]; one block per time, blank-line\n"
       << "# separated (gnuplot: splot with pm3d)\n"
@@ -79,6 +83,7 @@ std::string summary_yaml(const SolverResult& result, const Case& c, double run_s
   for (const auto& s : result.summary)
     out << s.key << ": " << number(s.value) << "  # [" << s.unit << "] " << s.meaning << "\n";
   out << "run_time: " << fmt_g(run_seconds, 4) << "  # [s] wall time of the solve\n";
+  out << "written_by: \"" << provenance() << "\"\n";
   for (const auto& note : result.notes) out << "# note: " << note << "\n";
   return out.str();
 }

@@ -5,6 +5,7 @@
 
 #include "segrheo/format.hpp"
 #include "segrheo/io/gnuplot_plot.hpp"
+#include "segrheo/version.hpp"
 
 namespace segrheo {
 namespace {
@@ -39,6 +40,7 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   o << "# segrheo compare: prediction - reference per reference bin (comparison.csv).\n"
        "# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.\n"
        "# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.\n"
+    << "written_by: " << quoted(provenance()) << "\n"
     << "case: " << quoted(x.case_source) << "\n"
     << "reference: " << quoted(x.reference_source) << "\n";
   if (!ref.averaging.empty()) o << "reference_averaging: " << quoted(ref.averaging) << "\n";
@@ -79,6 +81,7 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
 
 std::string comparison_csv(const ProfileComparison& c) {
   std::ostringstream o;
+  o << "# written by " << provenance() << "\n";
   o << "# per reference bin: y (d_S above the base), f_L (1) and u (sqrt(g d_S)) of the reference "
        "with their standard errors (nan: not given), the prediction at y, prediction - "
        "reference; phi (1) likewise\n"
@@ -96,6 +99,7 @@ std::string prediction_csv(const Prediction& p) {
   const bool band = p.f_L_low.size() == p.y.size();
   const bool u_band = p.u_low.size() == p.y.size();
   std::ostringstream o;
+  o << "# written by " << provenance() << "\n";
   o << "# the prediction: y (d_S), f_L (1), u (sqrt(g d_S)); _low, _high: its band (nan: none)\n"
     << "y,f_L,u,f_L_low,f_L_high,u_low,u_high\n";
   for (std::size_t k = 0; k < p.y.size(); ++k) {
@@ -108,6 +112,7 @@ std::string prediction_csv(const Prediction& p) {
 
 std::string separation_csv(const ProfileComparison& c) {
   std::ostringstream o;
+  o << "# written by " << provenance() << "\n";
   o << "# centre-of-mass separation y_L - y_S of the species (d_S) at time t (sqrt(d_S/g))\n"
     << "t,s_ref,s_pred\n";
   for (std::size_t k = 0; k < c.t.size(); ++k) {
@@ -171,6 +176,7 @@ std::string fit_yaml(const ProfileFit& f, const ComparisonContext& x) {
   o << "# segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).\n"
        "# ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.\n"
        "# Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).\n"
+    << "written_by: " << quoted(provenance()) << "\n"
     << "case: " << quoted(x.case_source) << "\n"
     << "reference: " << quoted(x.reference_source) << "\n"
     << "points: " << f.points << "\n"

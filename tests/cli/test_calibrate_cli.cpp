@@ -33,8 +33,9 @@ TEST_F(CliTest, CalibrateWritesTheCalibrationAndItsData) {
   const double phi = cal["results"]["packing_fraction"].as<double>();
   EXPECT_GT(phi, 0.45);
   EXPECT_LT(phi, 0.65);
-  // 2 cycles x 2 intruders x 11 frames, after two comment/header lines.
-  EXPECT_EQ(lines_of(read_text(work() / "cal" / "trajectories.csv")).size(), 2u + 44u);
+  // 2 cycles x 2 intruders x 11 frames, after two comment lines (provenance, units) and the
+  // header.
+  EXPECT_EQ(lines_of(read_text(work() / "cal" / "trajectories.csv")).size(), 3u + 44u);
   // Snapshots every time unit, in LAMMPS dump format.
   const auto snaps = listing(work() / "cal" / "snapshots");
   ASSERT_FALSE(snaps.empty());
@@ -111,8 +112,8 @@ TEST_F(CliTest, CalibrateMixtureRecordsTheSpeciesProfile) {
   // rounding of the grain counts): the profile accounts for every grain.
   std::istringstream csv(read_text(work() / "mix" / "profile.csv"));
   std::string line;
-  std::getline(csv, line);
-  std::getline(csv, line);
+  while (std::getline(csv, line) && line.starts_with('#')) {
+  }
   ASSERT_EQ(line, "y,f_L,phi,u,P");
   double large = 0.0, all = 0.0;
   while (std::getline(csv, line)) {

@@ -50,6 +50,16 @@ TEST_F(CliTest, CompareAgainstACsvWritesTheComparisonWhole) {
   EXPECT_EQ(y["points"].as<int>(), 21);
   EXPECT_TRUE(y["f_L_chi2_per_point"]);
   EXPECT_FALSE(y["u_chi2_per_point"]);  // no u_se given
+  // Provenance: the program and the commit it was built from, in the YAML and every CSV.
+  EXPECT_EQ(y["written_by"].as<std::string>().rfind("segrheo 0.", 0), 0U);
+  EXPECT_EQ(lines_of(read_text(work() / "cmp" / "comparison.csv"))
+                .front()
+                .rfind("# written by segrheo ", 0),
+            0U);
+  const Result version = segrheo("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("segrheo 0.", 0), 0U) << version.out;
+  EXPECT_TRUE(contains(version.out, "(commit ")) << version.out;
   EXPECT_EQ(joined(listing(work() / "cmp")), "[comparison.csv, comparison.yaml, prediction.csv]");
   // The run directory as the prediction gives the same numbers.
   const Result again = segrheo("compare run ref.csv --out cmp2 --no-plot");
@@ -123,9 +133,13 @@ TEST_F(CliTest, ATransientCaseIsComparedInTimeWithADemRunFromItsStart) {
       "compare transient27.yaml tiny --block-time 0.5 --steady-from 1.5 --out cmp --no-plot");
   ASSERT_EQ(r.status, 0) << shown(r);
   EXPECT_TRUE(contains(r.out, "separation y_L - y_S: rms")) << r.out;
-  const auto rows = lines_of(read_text(work() / "cmp" / "separation.csv"));
-  ASSERT_EQ(rows.size(), 5U);  // comment, header, the three windows' midpoints 1.25, 1.75, 2.25
-  EXPECT_EQ(rows[2].substr(0, 5), "1.25,");
+  std::vector<std::string> rows;  // the header and the three windows' midpoints
+  for (const auto& line : lines_of(read_text(work() / "cmp" / "separation.csv"))) {
+    if (!line.empty() && line[0] != '#') rows.push_back(line);
+  }
+  ASSERT_EQ(rows.size(), 4U);
+  EXPECT_EQ(rows[0], "t,s_ref,s_pred");
+  EXPECT_EQ(rows[1].substr(0, 5), "1.25,");
   // From a well-mixed start the prediction's separation grows with time.
   const auto cell = [](const std::string& row, int k) {
     std::stringstream ss(row);
@@ -133,8 +147,8 @@ TEST_F(CliTest, ATransientCaseIsComparedInTimeWithADemRunFromItsStart) {
     for (int i = 0; i <= k; ++i) std::getline(ss, c, ',');
     return std::stod(c);
   };
-  EXPECT_GT(cell(rows[4], 2), cell(rows[2], 2));
-  EXPECT_GT(cell(rows[2], 2), 0.0);
+  EXPECT_GT(cell(rows[3], 2), cell(rows[1], 2));
+  EXPECT_GT(cell(rows[1], 2), 0.0);
   const YAML::Node y = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
   EXPECT_TRUE(y["separation_rms"]);
 }
