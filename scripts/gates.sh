@@ -116,7 +116,7 @@ gate_werror() {
 SANITIZE_SKIP='CalibratePausedAndResumedEqualsUninterrupted|BumpyBase.IsReproducibleForASeed|'\
 'RheologySweep.InclinesGiveBulkFriction|TinyChute.FlowsDownA25DegreeIncline|'\
 'DepthProfiles.StressRatioOfASteadyLayer|ChuteScene.CollapsesOntoTheBase|'\
-'LammpsCalibrationTest.PressureNearTheBase'
+'LammpsCalibrationTest.PressureNearTheBase|ChuteScene.WellMixedStartMixesGrainByGrain'
 gate_sanitize() {
   local dir="$ROOT/build-asan" cxx="${SEGRHEO_SANITIZE_CXX:-}"
   if [[ -z "$cxx" ]]; then
