@@ -20,6 +20,8 @@ mixture:
 
 measure:
   profile_interval: 0.1
+  msd_time: 0.4          # each species' displacement at the start of each window
+  msd_fit_from: 0.1
 
 output:
   directory: out/dem_mixture_tiny

@@ -51,10 +51,12 @@ class Tokens {
 
 std::string cycle_record_text(const dem::CycleRecord& r) {
   std::ostringstream out;
-  out << "segrheo-cycle 2\n";
+  out << "segrheo-cycle 3\n";
   out << "cycle " << r.cycle << " start_time " << exact(r.start_time) << " hold_duration "
       << exact(r.hold_duration) << " kinetic_energy " << exact(r.kinetic_energy)
-      << " msd_diffusion " << exact(r.msd_diffusion) << " msd_tracked " << r.msd_tracked << "\n";
+      << " msd_diffusion " << exact(r.msd_diffusion) << " msd_tracked " << r.msd_tracked << "\n"
+      << "msd_large " << exact(r.msd_diffusion_large) << ' ' << r.msd_tracked_large
+      << " msd_height " << exact(r.msd_height) << "\n";
   const std::size_t frames = r.trajectories.empty() ? 0 : r.trajectories.front().t.size();
   out << "trajectories " << r.trajectories.size() << " frames " << frames << "\n";
   out << "t";
@@ -87,7 +89,7 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
   dem::CycleRecord r;
   in.expect("segrheo-cycle");
   const std::size_t version = in.count();
-  if (version != 1 && version != 2) in.fail("unknown version");
+  if (version < 1 || version > 3) in.fail("unknown version");
   in.expect("cycle");
   r.cycle = static_cast<int>(in.count());
   in.expect("start_time");
@@ -100,6 +102,13 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
   r.msd_diffusion = in.real();
   in.expect("msd_tracked");
   r.msd_tracked = in.count();
+  if (version >= 3) {
+    in.expect("msd_large");
+    r.msd_diffusion_large = in.real();
+    r.msd_tracked_large = in.count();
+    in.expect("msd_height");
+    r.msd_height = in.real();
+  }
   in.expect("trajectories");
   const std::size_t m = in.count();
   in.expect("frames");

@@ -62,6 +62,11 @@ class DemCaseParser {
     if (c.kind == DemScene::mixture) {
       c.mixture.profile_bin_width = c.protocol.profile_bin_width;
       c.mixture.profile_interval = c.protocol.profile_interval;
+      c.mixture.msd_band = c.protocol.msd_band;
+      c.mixture.msd_grains = c.protocol.msd_grains;
+      c.mixture.msd_time = c.protocol.msd_time;
+      c.mixture.msd_interval = c.protocol.msd_interval;
+      c.mixture.msd_fit_from = c.protocol.msd_fit_from;
     }
     check_whole_steps(c);
     check_consistency(c);
@@ -245,10 +250,10 @@ class DemCaseParser {
     long windows = 1;
     whole(s, "mixture", "windows", windows, 1, true);
     c.cycles = static_cast<int>(windows);
-    if (const auto start = rd_.choice(
-            s, "mixture", "start",
-            {"well_mixed", "small_near_base", "large_near_base", "lattice_layers"}, false,
-            line_of(s))) {
+    if (const auto start =
+            rd_.choice(s, "mixture", "start",
+                       {"well_mixed", "small_near_base", "large_near_base", "lattice_layers"},
+                       false, line_of(s))) {
       using dem::MixtureStart;
       sc.mixture_start = *start == "small_near_base"   ? MixtureStart::small_near_base
                          : *start == "large_near_base" ? MixtureStart::large_near_base
@@ -306,6 +311,19 @@ class DemCaseParser {
   void check_consistency(const DemCase& c) {
     const auto& p = c.protocol;
     const double dt = c.scene.simulation.dt;
+    if (c.kind == DemScene::mixture) {
+      // Each window starts with the species' mean-square displacement (mixture_run.hpp).
+      if (p.msd_time > c.mixture.window_time) {
+        rd_.issue("measure.msd_time", line("measure.msd_time"),
+                  "must not exceed mixture.window_time (the displacement is followed at the "
+                  "start of each window)");
+      } else if (std::round(p.msd_time / p.msd_interval) -
+                     std::max(1.0, std::round(p.msd_fit_from / p.msd_interval)) <
+                 1.0) {
+        rd_.issue("measure.msd_fit_from", line("measure.msd_fit_from"),
+                  "the diffusivity fit needs two lags: msd_fit_from <= msd_time - 2 msd_interval");
+      }
+    }
     if (c.kind == DemScene::intruders) {
       // Intruder k gets masses[(k + cycle) % n]: min(n, count + cycles - 1) distinct masses.
       std::vector<double> used;
@@ -378,6 +396,8 @@ class DemCaseParser {
           {"mixture.start_time", c.mixture.start_time},
           {"mixture.window_time", c.mixture.window_time},
           {"measure.profile_interval", p.profile_interval},
+          {"measure.msd_time", p.msd_time},
+          {"measure.msd_interval", p.msd_interval},
           {"output.snapshot_interval", c.output.snapshot_interval}};
       for (const auto& [key, t] : mix) whole_step_check(key, t, dt);
       return;

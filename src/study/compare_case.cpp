@@ -28,7 +28,10 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
     return out;
   }
   const MixtureRunRecords run = read_mixture_run(path);
-  const SteadyAverage avg = steady_average(run.windows, run.dem_case.mixture.window_time, steady);
+  SteadyAverageOptions options = steady;
+  options.size_ratio = run.dem_case.scene.size_ratio;
+  options.msd_band = run.dem_case.mixture.msd_band;
+  const SteadyAverage avg = steady_average(run.windows, run.dem_case.mixture.window_time, options);
   out.profile = avg.profile;
   out.profile.source = path;
   out.profile.size_ratio = run.dem_case.scene.size_ratio;
@@ -51,6 +54,19 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
       {"averaged_from", fmt_g(avg.steady_from) + "   # sqrt(d_S/g)"},
       {"averaged_blocks", std::to_string(avg.blocks)},
       {"dem_windows", std::to_string(run.windows.size())}};
+  if (avg.diffusivity) {
+    const auto& d = *avg.diffusivity;
+    const auto me = [](const MeanAndError& m) {
+      return "[" + fmt_g(m.mean, 4) + ", " + fmt_g(m.se, 2) + "]";
+    };
+    out.steadiness.push_back(
+        {"dem_diffusivity",
+         "{b_small: " + me(d.b_small) + ", b_large: " + me(d.b_large) + ", b_mix: " + me(d.b_mix) +
+             ", shear_rate: " + me(d.shear_rate) + ", height: " + me(d.height) +
+             ", windows: " + std::to_string(d.b_small.n) +
+             "}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about "
+             "mid-height (docs/theory.md, SA3)"});
+  }
   return out;
 }
 

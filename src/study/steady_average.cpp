@@ -46,6 +46,60 @@ PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s) {
   return fit;
 }
 
+namespace {
+
+MeanAndError mean_and_error(const std::vector<double>& x) {
+  MeanAndError m;
+  m.n = static_cast<int>(x.size());
+  if (x.empty()) return m;
+  for (const double v : x) m.mean += v;
+  m.mean /= static_cast<double>(x.size());
+  double s2 = 0.0;
+  for (const double v : x) s2 += (v - m.mean) * (v - m.mean);
+  m.se = x.size() > 1
+             ? std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()))
+             : std::nan("");
+  return m;
+}
+
+// SA3 of the header, per window with both species' displacements.
+std::optional<MixtureDiffusivity> mixture_diffusivity(
+    const std::vector<const dem::CycleRecord*>& windows, const SteadyAverageOptions& o) {
+  std::vector<double> bs, bl, bm, rate, height;
+  const double r = o.size_ratio;
+  for (const auto* w : windows) {
+    if (w->msd_tracked == 0 || w->msd_tracked_large == 0) continue;
+    const auto& p = w->profile;
+    // u(y) = a + gammadot y over the bins in the band (least squares), f_L their mean.
+    double n = 0.0, sy = 0.0, su = 0.0, syy = 0.0, syu = 0.0, sf = 0.0;
+    for (std::size_t b = 0; b < p.y.size(); ++b) {
+      if (std::abs(p.y[b] - w->msd_height) > o.msd_band) continue;
+      n += 1.0;
+      sy += p.y[b];
+      su += p.u[b];
+      syy += p.y[b] * p.y[b];
+      syu += p.y[b] * p.u[b];
+      sf += p.large_fraction.empty() ? 0.0 : p.large_fraction[b];
+    }
+    const double det = n * syy - sy * sy;
+    if (n < 2.0 || !(det > 0.0)) continue;
+    const double gammadot = (n * syu - sy * su) / det;
+    if (!(gammadot > 0.0)) continue;
+    const double f = sf / n, d_mix = 1.0 + (r - 1.0) * f;
+    bs.push_back(w->msd_diffusion / gammadot);
+    bl.push_back(w->msd_diffusion_large / (r * r * gammadot));
+    bm.push_back((f * w->msd_diffusion_large + (1.0 - f) * w->msd_diffusion) /
+                 (d_mix * d_mix * gammadot));
+    rate.push_back(gammadot);
+    height.push_back(w->msd_height);
+  }
+  if (bs.empty()) return std::nullopt;
+  return MixtureDiffusivity{mean_and_error(bs), mean_and_error(bl), mean_and_error(bm),
+                            mean_and_error(rate), mean_and_error(height)};
+}
+
+}  // namespace
+
 SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double window_time,
                              const SteadyAverageOptions& options) {
   if (!(window_time > 0.0) || !(options.block_time >= window_time)) {
@@ -160,6 +214,7 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
     ref.lines.push_back(0);
   }
   ref.surface_height = half_bulk_height(ref.y, ref.phi);
+  if (options.size_ratio >= 1.0) out.diffusivity = mixture_diffusivity(used, options);
   ref.averaging = std::to_string(out.windows) + " windows from t = " + fmt_g(out.steady_from) +
                   " to " + fmt_g(out.steady_from + out.windows * window_time) + " in " +
                   std::to_string(blocks) + " blocks of " + fmt_g(options.block_time) +

@@ -175,6 +175,9 @@ TEST(CycleRecordIo, RoundTripIsExact) {
   r.kinetic_energy = 1.0 / 3.0;
   r.msd_diffusion = 0.0123456789;
   r.msd_tracked = 200;
+  r.msd_diffusion_large = 0.0234567891;
+  r.msd_tracked_large = 31;
+  r.msd_height = 11.25;
   for (std::size_t k = 0; k < 3; ++k) {
     dem::IntruderTrajectory tr;
     tr.cycle = 7;
@@ -193,6 +196,9 @@ TEST(CycleRecordIo, RoundTripIsExact) {
   EXPECT_EQ(back.start_time, r.start_time);
   EXPECT_EQ(back.kinetic_energy, r.kinetic_energy);
   EXPECT_EQ(back.msd_tracked, r.msd_tracked);
+  EXPECT_EQ(back.msd_diffusion_large, r.msd_diffusion_large);
+  EXPECT_EQ(back.msd_tracked_large, r.msd_tracked_large);
+  EXPECT_EQ(back.msd_height, r.msd_height);
   ASSERT_EQ(back.trajectories.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(back.trajectories[k].y, r.trajectories[k].y);

@@ -155,6 +155,33 @@ TEST(SteadyAverage, AveragesOnlyWholeBlocksAfterTheSteadyTime) {
   EXPECT_THROW((void)steady_average(windows, 20.0, o), std::invalid_argument);
 }
 
+TEST(SteadyAverage, DiffusivityOfTheMixtureFromEachSpeciesDisplacement) {
+  // u = y (gammadot 1), f_L = y / 10 (0.5 at the band's centre y = 5), D_S = 0.05 and
+  // D_L = 0.1125 = 0.05 r^2 for r = 1.5: b_S = b_L = 0.05, b_mix = (0.5 D_L + 0.5 D_S) / 1.25^2.
+  std::mt19937_64 rng(1);
+  auto windows = synthetic_windows(20, 20.0, 0.0, rng);
+  for (auto& w : windows) {
+    w.msd_diffusion = 0.05;
+    w.msd_tracked = 100;
+    w.msd_diffusion_large = 0.1125;
+    w.msd_tracked_large = 30;
+    w.msd_height = 5.0;
+  }
+  SteadyAverageOptions o;
+  o.steady_from = 0.0;
+  o.size_ratio = 1.5;
+  o.msd_band = 1.5;
+  const SteadyAverage a = steady_average(windows, 20.0, o);
+  ASSERT_TRUE(a.diffusivity.has_value());
+  EXPECT_NEAR(a.diffusivity->shear_rate.mean, 1.0, 1e-12);
+  EXPECT_NEAR(a.diffusivity->b_small.mean, 0.05, 1e-12);
+  EXPECT_NEAR(a.diffusivity->b_large.mean, 0.05, 1e-12);
+  EXPECT_NEAR(a.diffusivity->b_mix.mean, (0.5 * 0.1125 + 0.5 * 0.05) / (1.25 * 1.25), 1e-12);
+  EXPECT_EQ(a.diffusivity->b_small.n, 20);
+  o.size_ratio = 0.0;  // no r: no b
+  EXPECT_FALSE(steady_average(windows, 20.0, o).diffusivity.has_value());
+}
+
 TEST(PlateauFit, RecoversAKnownApproachAndItsIntervalsCoverIt) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> n(0.0, 0.03);

@@ -4,8 +4,9 @@
 // 17 significant digits, so a record read back equals the one written.
 //
 // Format (whitespace separated, one item per line):
-//   segrheo-cycle 2                                      (1: without the f_L column)
+//   segrheo-cycle 3                     (1: without the f_L column; 2: without the msd_large line)
 //   cycle C start_time T hold_duration H kinetic_energy K msd_diffusion D msd_tracked N
+//   msd_large D N msd_height Y
 //   trajectories M frames F
 //   t t_0 ... t_{F-1}
 //   intruder k mass m diameter d y y_0 ... y_{F-1}       (M lines)

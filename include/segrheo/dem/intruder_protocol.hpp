@@ -82,6 +82,11 @@ struct CycleRecord {
   CycleProfile profile;
   double msd_diffusion = 0.0;   // D of the small grains in the band, d_S^2 / sqrt(d_S/g)
   std::size_t msd_tracked = 0;  // grains followed
+  // A mixture window: D of the large grains in the same band, and the band's centre (d_S above
+  // the base; the intruder protocol's band is at the tether height).
+  double msd_diffusion_large = 0.0;
+  std::size_t msd_tracked_large = 0;
+  double msd_height = 0.0;
 };
 
 class IntruderProtocol {

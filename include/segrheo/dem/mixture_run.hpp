@@ -14,10 +14,18 @@
 namespace segrheo::dem {
 
 struct MixtureRunSettings {
-  double start_time = 10.0;    // the fall from the lattice
+  double start_time = 10.0;    // the fall from the loose column
   double window_time = 100.0;  // one averaged profile per window
   double profile_interval = 0.5;
   double profile_bin_width = 1.0;
+  // The mean-square displacement in y of each species (diffusivity.hpp), at the start of every
+  // window: the grains within msd_band of the layer's mid-height (at most msd_grains of each),
+  // followed for msd_time, sampled every msd_interval, D fitted from lag msd_fit_from.
+  double msd_band = 1.5;
+  std::size_t msd_grains = 200;
+  double msd_time = 4.0;
+  double msd_interval = 0.05;
+  double msd_fit_from = 0.5;
 };
 
 class MixtureRun {
@@ -25,7 +33,8 @@ class MixtureRun {
   // Throws std::invalid_argument for times that are not whole numbers of steps.
   MixtureRun(Simulation& simulation, double base_top, const MixtureRunSettings& settings);
   // Window k (the fall first when k == 0): CycleRecord::cycle = k, start_time = the window's
-  // start, kinetic_energy = its mean per grain, profile with large_fraction.
+  // start, kinetic_energy = its mean per grain, profile with large_fraction, msd_diffusion and
+  // msd_diffusion_large of the small and the large grains in the band at msd_height.
   CycleRecord run_window(int k, const ProtocolMonitor& monitor = {});
 
  private:

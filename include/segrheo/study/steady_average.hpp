@@ -9,6 +9,12 @@
 //   x_bin = mean over blocks of X_block,   se = sd over blocks / sqrt(blocks)            (SA2)
 // with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
 // the slab are. A bin enters only if at least half the blocks have grains in it.
+// Where the windows carry each species' mean-square displacement in a band about mid-height
+// (mixture_run.hpp), the diffusivity constant of the mixture's own flow follows per window,
+//   b_S = D_S / (d_S^2 gammadot),  b_L = D_L / (d_L^2 gammadot),
+//   b_mix = (f D_L + (1 - f) D_S) / (d_mix^2 gammadot),  d_mix = 1 + (r - 1) f           (SA3)
+// with gammadot the least-squares slope of u(y) and f the mean f_L over the window's bins in the
+// band; means and standard errors over the steady windows.
 #pragma once
 
 #include <optional>
@@ -37,6 +43,18 @@ struct SteadyAverageOptions {
   double block_time = 100.0;          // SA2's blocks, sqrt(d_S/g)
   double approach_share = 0.98;       // the share of the fitted approach that counts as steady
   std::optional<double> steady_from;  // override: average windows starting at or after this
+  double size_ratio = 0.0;            // r, for SA3 (0: no b)
+  double msd_band = 1.5;              // the band's half-width, d_S
+};
+
+struct MeanAndError {
+  double mean = 0.0, se = 0.0;
+  int n = 0;
+};
+
+// SA3 over the steady windows.
+struct MixtureDiffusivity {
+  MeanAndError b_small, b_large, b_mix, shear_rate, height;
 };
 
 struct SteadyAverage {
@@ -45,6 +63,7 @@ struct SteadyAverage {
   double steady_from = 0.0;  // first averaged window's start
   int blocks = 0, windows = 0;
   bool shown_steady = false;  // the plateau fit reached approach_share within the run
+  std::optional<MixtureDiffusivity> diffusivity;  // when the windows carry SA3's displacements
   std::vector<std::string> notes;
 };
 
