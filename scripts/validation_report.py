@@ -167,6 +167,12 @@ def write_markdown(out, rows, sections):
                    reference, cal.get("reference_averaging", "").strip('"'),
                    cal.get("steady_shown", "?"), cal.get("plateau_fit", "").split("#")[0]),
                "",
+               ("The mixture's own diffusivity (SA3): %s; the intruder run's b: see its "
+                "calibration." % cal["dem_diffusivity"].split("#")[0].strip()
+                if "dem_diffusivity" in cal else
+                "The mixture's own diffusivity (SA3): not recorded by this run (its windows carry "
+                "no displacements)."),
+               "",
                "| | f_L | u |", "|---|---|---|",
                "| (a) own calibration | ![](validation/%s/calibrated/f_L.png) | ![](validation/%s/calibrated/u.png) |" % (scene, scene),
                "| (b) best k | ![](validation/%s/fit_k/f_L.png) | ![](validation/%s/fit_k/u.png) |" % (scene, scene),
