@@ -103,7 +103,7 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
       if (std::isfinite(corr) && std::abs(corr) > 0.99) {
         out.notes.push_back(options.free[static_cast<std::size_t>(i)] + " and " +
                             options.free[static_cast<std::size_t>(j)] +
-                            " are nearly not separately determined (correlation " + fmt_g(corr, 4) +
+                            " are hardly separable by these data (correlation " + fmt_g(corr, 4) +
                             ")");
       }
     }
@@ -114,8 +114,8 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
     out.notes.push_back(
         "not separately determined by these data (J^T J singular, condition " +
         fmt_g(lsq.condition, 3) + "): " + keys +
-        "; the steady f_L depends on m_N, c and b only through A (Eq. 7): free one of them, "
-        "with the others fixed (the other keys' intervals hold these fixed)");
+        " (the steady f_L depends on m_N, c and b only through A, Eq. 7): fit one of them with "
+        "the others fixed; the other keys' intervals hold these at their fitted values");
   }
   const SolverResult best = solve_case(out.fitted);
   out.after = compare_profiles(prediction_of(best, out.fitted.flow.height), ref, options.range);
