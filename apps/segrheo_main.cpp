@@ -36,6 +36,36 @@ namespace {
 
 enum Exit { kOk = 0, kBadCase = 1, kSolver = 2, kIo = 3, kUsage = 64 };
 
+// "--threads: must be a whole number >= 1" rather than CLI11's range text with a 300-digit
+// upper bound.
+CLI::Validator at_least_one() {
+  return CLI::Validator(
+      [](std::string& value) {
+        try {
+          std::size_t used = 0;
+          const long v = std::stol(value, &used);
+          if (used == value.size() && v >= 1) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a whole number >= 1 (got '" + value + "')";
+      },
+      "INT >= 1");
+}
+
+CLI::Validator positive() {
+  return CLI::Validator(
+      [](std::string& value) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(value, &used);
+          if (used == value.size() && v > 0.0 && std::isfinite(v)) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a number > 0 (got '" + value + "')";
+      },
+      "NUMBER > 0");
+}
+
 segrheo::LoadedCase load(const std::string& path) {
   segrheo::LoadedCase loaded = segrheo::load_case_file(path);
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
@@ -181,7 +211,7 @@ void add_study_options(CLI::App* cmd, StudyArgs& a) {
                   "fit of the species' separation has made 98% of its approach)");
   cmd->add_option("--block-time", a.block_time,
                   "DEM run: length of the blocks the standard errors are taken over (100)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_flag("--no-plot", a.no_plot, "do not call gnuplot");
   cmd->add_option("--vary", a.vary,
                   "KEY=LOW:HIGH, a parameter's 95% interval (repeatable): draws the prediction's "
@@ -378,16 +408,16 @@ int run_cli(int argc, char** argv) {
   calibrate_cmd->add_flag("--restart", cal.restart, "discard an interrupted run and start again")
       ->excludes(resume);
   calibrate_cmd->add_option("--threads", cal.threads, "OpenMP threads (overrides dem.threads)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one());
   calibrate_cmd
       ->add_option("--cycles", cal.cycles,
                    "cycles in all (overrides protocol.cycles; also when resuming, to end a run "
                    "sooner or later than its case file says)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one());
   calibrate_cmd
       ->add_option("--stop-after", cal.stop_after,
                    "pause after this many cycles (continue later with --resume)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one());
 
   StudyArgs cmp;
   auto* compare_cmd = app.add_subcommand(
@@ -437,6 +467,18 @@ int run_cli(int argc, char** argv) {
   }
 
   try {
+    // An empty --out would silently mean "the case's directory".
+    const std::pair<CLI::App*, const std::string*> outs[] = {{run, &out_dir},
+                                                             {calibrate_cmd, &cal.out_dir},
+                                                             {compare_cmd, &cmp.out_dir},
+                                                             {fit_cmd, &fit_args.out_dir},
+                                                             {export_cmd, &export_dir},
+                                                             {analyse_cmd, &analyse_out}};
+    for (const auto& [cmd, given] : outs) {
+      if (*cmd && cmd->count("--out") > 0 && given->empty()) {
+        throw CLI::ValidationError("--out", "must name a directory (it is empty)");
+      }
+    }
     if (*calibrate_cmd) return calibrate(cal);
     if (*compare_cmd) return compare(cmp);
     if (*fit_cmd) return fit(fit_args);
@@ -486,6 +528,7 @@ int run_cli(int argc, char** argv) {
     }
     if (*check) {
       const auto loaded = load(check_path);
+      segrheo::check_inputs(loaded.value);
       std::cout << check_path << ": ok (" << loaded.value.solver.method << ", "
                 << loaded.value.segregation.model << " segregation)\n";
       return kOk;

@@ -258,8 +258,23 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     if (th && !(*th > 0.0 && *th < 90.0))
       rd.issue("flow.inclination_deg", line_of(sec["inclination_deg"]),
                "theta = " + fmt_g(*th) + " deg must lie strictly between 0 and 90");
-    if (h && !(*h > 0.0))
+    if (h && !(*h > 0.0)) {
       rd.issue("flow.height", line_of(sec["height"]), "h = " + fmt_g(*h) + " must be > 0 (in d_S)");
+    } else if (h && !(*h <= 1e4)) {
+      // Far beyond any chute; at 1e300 the pressure and the velocity overflow to inf.
+      rd.issue("flow.height", line_of(sec["height"]),
+               "h = " + fmt_g(*h) +
+                   " d_S is beyond the model's range (at most 1e4 d_S: a "
+                   "granular layer thousands of grains deep is no longer a chute flow of grains "
+                   "this size)");
+    } else if (h && c.mixture.size_ratio >= 1.0 && *h < 4.0 * c.mixture.size_ratio) {
+      // A continuum of grains needs a layer many grains deep; below a few large diameters the
+      // profiles are made of one or two grains.
+      rd.issue("flow.height", line_of(sec["height"]),
+               "h = " + fmt_g(*h) + " d_S is below four large diameters (4 r = " +
+                   fmt_g(4.0 * c.mixture.size_ratio) +
+                   " d_S): too thin a layer for a continuum description");
+    }
     if (slip && !(*slip >= 0.0))
       rd.issue("flow.base_slip", line_of(sec["base_slip"]),
                "u(0) = " + fmt_g(*slip) + " must be >= 0 (in sqrt(g d_S))");

@@ -1,11 +1,13 @@
 #include "segrheo/study/case_runner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "segrheo/analytic/closed_form_solver.hpp"
 #include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/gnuplot_plot.hpp"
 #include "segrheo/io/profile_reader.hpp"
@@ -14,14 +16,45 @@
 
 namespace segrheo {
 
-SolverResult solve_case(const Case& c, const ProgressFn& progress) {
+namespace {
+
+// A result with an inf or nan anywhere but where the columns define one (v_L at the free
+// surface) is a failure, not an answer: e.g. a layer so deep that P overflows.
+SolverResult checked(SolverResult r) {
+  const auto& columns = profile_columns();
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const auto& v = r.profile.column(k);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const bool surface_v_l = columns[k].name == "v_L" && i + 1 == v.size();
+      if (!std::isfinite(v[i]) && !surface_v_l) {
+        throw SolverError("the solution has " + columns[k].name + " = " + fmt_g(v[i]) +
+                          " at y = " + fmt_g(r.profile.y[i]) +
+                          ": outside what the numbers can represent (check flow.height and the "
+                          "closures' parameters)");
+      }
+    }
+  }
+  for (const auto& item : r.summary) {
+    if (!std::isfinite(item.value)) {
+      throw SolverError("the solution's " + item.key + " = " + fmt_g(item.value) +
+                        " is not finite (check flow.height and the closures' parameters)");
+    }
+  }
+  return r;
+}
+
+bool needs_initial_file(const Case& c) {
+  return c.solver.method == "transient" &&
+         (c.initial.composition == "from_file" ||
+          (c.solver.momentum == "inertial" && c.initial.velocity == "from_file"));
+}
+
+SolverResult solve_unchecked(const Case& c, const ProgressFn& progress) {
   const Closures closures = build_closures(c);
   if (c.solver.method == "closed_form") return solve_closed_form(c, closures);
   if (c.solver.method == "transient") {
-    const bool needs_file = c.initial.composition == "from_file" ||
-                            (c.solver.momentum == "inertial" && c.initial.velocity == "from_file");
     const InitialProfile from_file =
-        needs_file ? read_profile_csv(c.initial.file) : InitialProfile{};
+        needs_initial_file(c) ? read_profile_csv(c.initial.file) : InitialProfile{};
     try {
       return solve_transient(c, closures, from_file, progress);
     } catch (const std::invalid_argument& e) {
@@ -29,6 +62,16 @@ SolverResult solve_case(const Case& c, const ProgressFn& progress) {
     }
   }
   throw SolverError("solver.method '" + c.solver.method + "' is not available");
+}
+
+}  // namespace
+
+void check_inputs(const Case& c) {
+  if (needs_initial_file(c)) (void)read_profile_csv(c.initial.file);
+}
+
+SolverResult solve_case(const Case& c, const ProgressFn& progress) {
+  return checked(solve_unchecked(c, progress));
 }
 
 RunReport run_case(const Case& c, const RunOptions& options) {

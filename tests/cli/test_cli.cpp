@@ -369,3 +369,56 @@ TEST_F(CliTest, EveryShippedCaseRuns) {
       EXPECT_TRUE(fs::exists(work() / name / f)) << name << "/" << f;
   }
 }
+
+// ------------------------------------------------------------ nonsense that used to exit 0
+namespace {
+
+TEST_F(CliTest, LayerHeightsOutsideTheModelAreRefusedWithTheirReason) {
+  // 1e300 wrote inf into profile.csv and 1e-300 a v_L of 2e148, both with exit status 0.
+  const std::pair<std::string, std::string> heights[] = {
+      {"1e300", "is beyond the model's range (at most 1e4 d_S"},
+      {"1e-300", "is below four large diameters (4 r = 6 d_S)"}};
+  for (const auto& [h, reason] : heights) {
+    const std::string text = edited_case(
+        "  height: 25             # h in d_S: layer depth at rest in the mixture runs [paper]; the "
+        "flowing",
+        "  height: " + h);
+    write_text(work() / "h.yaml", text);
+    const Result r = segrheo("run h.yaml --out out --no-plot");
+    EXPECT_EQ(r.status, 1) << shown(r);
+    EXPECT_TRUE(contains(
+        r.err, "h.yaml:" + std::to_string(line_number(text, "  height: " + h)) + ": 'flow.height'"))
+        << shown(r);
+    EXPECT_TRUE(contains(r.err, reason)) << shown(r);
+    EXPECT_FALSE(fs::exists(work() / "out"));
+  }
+}
+
+TEST_F(CliTest, CheckReadsTheInitialProfileThatRunWouldRead) {
+  std::string text = read_text(kCases / "transient_fig2a_well_mixed.yaml");
+  const auto comp = text.find("  composition: well_mixed");
+  ASSERT_NE(comp, std::string::npos);
+  text.replace(comp, 25, "  composition: from_file\n  file: garbage.csv");
+  write_text(work() / "resume.yaml", text);
+  write_text(work() / "garbage.csv", "y,f_L\n0,0.5\n1,banana\n");
+  for (const std::string verb : {"check", "run"}) {
+    const Result r = segrheo(verb + " resume.yaml" + (verb == "run" ? " --out o --no-plot" : ""));
+    EXPECT_EQ(r.status, 1) << verb << "\n" << shown(r);
+    EXPECT_TRUE(contains(r.err, "garbage.csv:3")) << verb << "\n" << shown(r);
+  }
+}
+
+TEST_F(CliTest, EmptyOutAndOutOfRangeCountsSayWhatIsAllowed) {
+  const Result empty = segrheo("run " + quote(kQuadratic) + " --out ''");
+  EXPECT_EQ(empty.status, 64) << shown(empty);
+  EXPECT_TRUE(contains(empty.err, "--out: must name a directory")) << shown(empty);
+  const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
+  const Result zero = segrheo("calibrate " + quote(tiny) + " --threads 0");
+  EXPECT_EQ(zero.status, 64) << shown(zero);
+  EXPECT_TRUE(contains(zero.err, "--threads: must be a whole number >= 1 (got '0')"))
+      << shown(zero);
+  EXPECT_FALSE(contains(zero.err, "1797693")) << shown(zero);  // no 300-digit bound
+  EXPECT_TRUE(listing(work()).empty()) << joined(listing(work()));
+}
+
+}  // namespace

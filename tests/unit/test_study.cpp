@@ -277,6 +277,21 @@ std::string fig2a_text(double k, double b) {
          "solver: {method: closed_form, points: 201}\n";
 }
 
+TEST(SolveCase, ANonFiniteSolutionIsASolverErrorEvenForACaseBuiltInCode) {
+  // The loader refuses h = 1e300; a Case made in code never meets the loader, and its solution
+  // overflows (P ~ h): solve_case reports it instead of returning inf.
+  Case c = load_case_text(fig2a_text(1.5, 0.042), "<test>").value;
+  c.flow.height = 1e300;
+  try {
+    (void)solve_case(c);
+    ADD_FAILURE() << "no exception";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside what the numbers can represent"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(CaseParameters, ReadAndSetByDottedKey) {
   Case c = load_case_text(fig2a_text(1.5, 0.042), "<test>").value;
   EXPECT_DOUBLE_EQ(case_parameter(c, "segregation.k"), 1.5);

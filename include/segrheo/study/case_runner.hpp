@@ -25,7 +25,14 @@ struct RunReport {
   std::vector<std::string> notices;  // e.g. "gnuplot not found: no plots"
 };
 
-// Solves without writing anything (the library entry point for scripts and tests).
+// What `run` checks before solving beyond the case file itself: the initial profile a transient
+// reads from a file (ConfigError naming the file and the line). `segrheo check` calls it too, so
+// that check accepts exactly what run accepts.
+void check_inputs(const Case& c);
+
+// Solves without writing anything (the library entry point for scripts and tests). A result with
+// a non-finite value where the columns define none is a SolverError, also for a Case built in
+// code that the loader never saw.
 SolverResult solve_case(const Case& c, const ProgressFn& progress = nullptr);
 
 // Solves and writes. Throws SolverError or std::runtime_error; on a throw the output directory is
