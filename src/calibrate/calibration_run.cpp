@@ -250,6 +250,10 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   fs::path staging_path = fs::path(directory);
   if (staging_path.filename().empty()) staging_path = staging_path.parent_path();
   staging_path += ".incomplete";
+  // The lock first: a second process given the same directory (a --restart or --resume of a
+  // live run) must not touch the staging directory the first is writing.
+  const bool staged_before = fs::exists(staging_path);
+  StagedOutput out(directory, Staging::keep);
   // Interrupted: a run started here and left a checkpoint. A staging directory without one (a
   // run that failed before its first checkpoint) holds nothing to continue and is discarded.
   const bool interrupted =
@@ -264,13 +268,17 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
                              ": continue it with --resume or discard it with --restart");
   }
   if (options.resume && !interrupted) {
-    throw std::runtime_error("--resume: there is no interrupted run in " + staging_path.string());
+    throw std::runtime_error(
+        staged_before
+            ? "--resume: " + staging_path.string() +
+                  " holds no checkpoint (the run stopped before its first cycle ended): start "
+                  "it again without --resume"
+            : "--resume: there is no interrupted run in " + staging_path.string());
   }
   if (options.restart) {
     std::error_code ec;
     fs::remove_all(staging_path, ec);
   }
-  StagedOutput out(directory, Staging::keep);
   fs::create_directories(out.staged("cycles"));
 
   CalibrationReport report;

@@ -10,7 +10,9 @@ namespace segrheo {
 namespace fs = std::filesystem;
 
 StagedOutput::StagedOutput(fs::path directory, Staging mode)
-    : directory_(std::move(directory)), mode_(mode) {
+    : lock_(std::make_unique<OutputLock>(directory)),
+      directory_(std::move(directory)),
+      mode_(mode) {
   if (directory_.filename().empty()) directory_ = directory_.parent_path();
   staging_ = directory_;
   staging_ += ".incomplete";

@@ -171,3 +171,28 @@ TEST_F(CliTest, RunOfADemCaseSaysToCalibrate) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, ALiveRunsDirectoryIsNotTouchedByASecondProcess) {
+  const Result paused = segrheo("calibrate " + quote(kTiny) + " --out cal --stop-after 1");
+  ASSERT_EQ(paused.status, 0) << shown(paused);
+  const auto staged = listing(work() / "cal.incomplete");
+  // Another process holds the directory's lock (flock(1) stands for a live run): --restart
+  // used to delete the live run's staging directory; now it is refused by name, exit 3.
+  const Result restart =
+      segrheo("calibrate " + quote(kTiny) + " --out cal --restart", "SEGRHEO=1 flock cal.lock");
+  EXPECT_EQ(restart.status, 3) << shown(restart);
+  EXPECT_TRUE(contains(restart.err, "output directory cal is in use by another process"))
+      << shown(restart);
+  EXPECT_EQ(listing(work() / "cal.incomplete"), staged);
+  // Killed before its first checkpoint: --resume says what to do instead of "no interrupted
+  // run" beside a directory that exists.
+  fs::create_directories(work() / "fresh.incomplete");
+  const Result early = segrheo("calibrate " + quote(kTiny) + " --out fresh --resume");
+  EXPECT_EQ(early.status, 3) << shown(early);
+  EXPECT_TRUE(contains(early.err, "holds no checkpoint")) << shown(early);
+  EXPECT_TRUE(contains(early.err, "start it again without --resume")) << shown(early);
+}
+
+}  // namespace

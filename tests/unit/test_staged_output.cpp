@@ -39,6 +39,33 @@ class StagedOutputTest : public ::testing::Test {
   fs::path root_;
 };
 
+TEST_F(StagedOutputTest, ASecondWriterOfTheSameDirectoryIsRefusedByName) {
+  // Two runs given the same --out used to share the staging directory (one summary beside the
+  // other's profile). flock(2) locks conflict between open files even within one process, so
+  // a second StagedOutput here stands for a second process.
+  const fs::path dir = root_ / "out";
+  {
+    StagedOutput first(dir);
+    first.write("profile.csv", "first");
+    EXPECT_TRUE(fs::exists(root_ / "out.lock"));
+    EXPECT_EQ(read_text(root_ / "out.lock"), std::to_string(::getpid()) + "\n");
+    try {
+      StagedOutput second(dir);
+      ADD_FAILURE() << "a second writer got the directory";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("is in use by process " + std::to_string(::getpid())), std::string::npos)
+          << what;
+    }
+    // The refused writer left the first one's files alone.
+    EXPECT_EQ(read_text(first.staged("profile.csv")), "first");
+    first.commit();
+  }
+  EXPECT_FALSE(fs::exists(root_ / "out.lock"));  // a finished run leaves no lock file
+  StagedOutput third(dir, Staging::keep);        // and the directory is free again
+  EXPECT_EQ(read_text(dir / "profile.csv"), "first");
+}
+
 TEST_F(StagedOutputTest, CommitReplacesTheRunsFilesAndLeavesOthersAlone) {
   const fs::path dir = root_ / "out";
   write_text(dir / "profile.csv", "old profile");

@@ -13,8 +13,11 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "segrheo/io/output_lock.hpp"
 
 namespace segrheo {
 
@@ -25,7 +28,8 @@ enum class Staging { discard, keep };
 
 class StagedOutput {
  public:
-  // Throws std::runtime_error when the staging directory cannot be created.
+  // Takes the directory's OutputLock first (held until destruction). Throws std::runtime_error
+  // when another process is writing the directory, or the staging directory cannot be created.
   explicit StagedOutput(std::filesystem::path directory, Staging mode = Staging::discard);
   StagedOutput(const StagedOutput&) = delete;
   StagedOutput& operator=(const StagedOutput&) = delete;
@@ -41,6 +45,7 @@ class StagedOutput {
   void commit();
 
  private:
+  std::unique_ptr<OutputLock> lock_;
   std::filesystem::path directory_;
   std::filesystem::path staging_;
   Staging mode_;
