@@ -56,6 +56,9 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   stats_yaml(o, "f_L", c.f_L);
   o << "f_L_rms_above_base_layer: " << num(c.f_L_above_base.rms)
     << "   # bins with y >= 1 d_S only\n";
+  if (c.f_L_above_base.chi2_per_point) {
+    o << "f_L_chi2_per_point_above_base_layer: " << num(*c.f_L_above_base.chi2_per_point) << "\n";
+  }
   if (c.u) stats_yaml(o, "u", *c.u);
   if (c.phi) stats_yaml(o, "phi", *c.phi);
   if (c.skipped > 0) {
