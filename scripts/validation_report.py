@@ -20,9 +20,11 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# scene: (DEM reference directory, continuum case stem, intruder calibration folder)
+# scene: (DEM reference directory, continuum case stem, intruder calibration folder, transient
+# case of the same scene from a well-mixed start or None)
 SCENES = [
-    ("fig2a", "validation_data/dem_mixture_fig2a/run", "fig2a_quadratic", "dem_intruders_r15"),
+    ("fig2a", "validation_data/dem_mixture_fig2a/run", "fig2a_quadratic", "dem_intruders_r15",
+     "transient_fig2a_well_mixed"),
 ]
 
 
@@ -51,6 +53,27 @@ def number(text):
 def interval(text):
     a, b = text.strip().strip("[]").split(",")
     return float(a), float(b)
+
+
+def provided(folder):
+    """--set options for the values a calibration file provides (its `provides:` block)."""
+    out, section = [], None
+    with open(os.path.join(ROOT, "validation_data", folder, "run", "calibration.yaml")) as f:
+        inside = False
+        for line in f:
+            if line.startswith("provides:"):
+                inside = True
+                continue
+            if inside and not line.startswith(" "):
+                break
+            m = re.match(r"^  ([a-z_]+):\s*$", line)
+            if inside and m:
+                section = m.group(1)
+                continue
+            m = re.match(r"^    ([A-Za-z_0-9]+):\s*([^#\s]+)", line)
+            if inside and m and section:
+                out += ["--set", "%s.%s=%s" % (section, m.group(1), m.group(2))]
+    return out
 
 
 def calibration_intervals(folder):
@@ -92,7 +115,7 @@ def main():
     extra = ["--steady-from", args.steady_from] if args.steady_from else []
     figures = os.path.join(args.out, "validation")
     rows, sections = [], []
-    for scene, reference, case, intruders in SCENES:
+    for scene, reference, case, intruders, transient in SCENES:
         if not os.path.isdir(os.path.join(ROOT, reference)) and not os.path.isdir(
                 os.path.join(ROOT, reference + ".incomplete")):
             print("skipped %s: no %s" % (scene, reference))
@@ -134,13 +157,20 @@ def main():
             run([args.segrheo, "fit", cases["calibrated"], reference, "--free", free, "--out", d,
                  "--no-plot"] + extra)
             sensitivity.append((label, flat_yaml(os.path.join(d, "comparison.yaml"))))
+        transient_result = None
+        if transient:
+            # The same inputs as (a) on the transient case, against the DEM's separation in time.
+            d = os.path.join(out, "transient")
+            run([args.segrheo, "compare", "cases/%s.yaml" % transient, reference, "--out", d] +
+                provided(intruders) + provided("dem_rheology_mono") + extra)
+            transient_result = (transient, flat_yaml(os.path.join(d, "comparison.yaml")))
         cal = flat_yaml(os.path.join(out, "calibrated", "comparison.yaml"))
         lit = flat_yaml(os.path.join(out, "literature", "comparison.yaml"))
         fit = flat_yaml(os.path.join(out, "fit_k", "comparison.yaml"))
         fit_y = open(os.path.join(out, "fit_k", "fit.yaml")).read()
         k = re.search(r"segregation.k: \{value: ([^,]+), ci95: \[([^,]+), ([^\]]+)\]", fit_y)
         rows.append((scene, cal, fit, lit, k.groups() if k else ("?", "?", "?")))
-        sections.append((scene, reference, case, cal, fit, lit, k, sensitivity))
+        sections.append((scene, reference, case, cal, fit, lit, k, sensitivity, transient_result))
     write_markdown(args.out, rows, sections)
 
 
@@ -161,7 +191,7 @@ def write_markdown(out, rows, sections):
             float(k[0]), float(k[1]), float(k[2]), number(fit["f_L_rms"]),
             number(lit["f_L_rms"]), number(lit["u_rms"])))
     md.append("")
-    for scene, reference, case, cal, fit, lit, k, sensitivity in sections:
+    for scene, reference, case, cal, fit, lit, k, sensitivity, transient in sections:
         md += ["## %s" % scene, "",
                "DEM reference: `%s` (%s). Steady: %s; %s." % (
                    reference, cal.get("reference_averaging", "").strip('"'),
@@ -190,6 +220,13 @@ def write_markdown(out, rows, sections):
             md.append("| %s | %s | %s | %.3f | %.3f | %.3f | %s |" % (
                 label, cell(y, "prediction_A"), cell(y, "prediction_f_0L"), number(y["f_L_rms"]),
                 number(y["f_L_rms_above_base_layer"]), number(y["u_rms"]), cell(y, "phi_rms")))
+        if transient:
+            md += ["",
+                   "In time, from a well-mixed start: `cases/%s.yaml` with (a)'s inputs against "
+                   "the DEM's centre-of-mass separation y_L - y_S of every window: rms %.2f d_S."
+                   % (transient[0], number(transient[1]["separation_rms"])),
+                   "",
+                   "![](validation/%s/transient/separation.png)" % scene]
         md += ["",
                "Commands (from the checkout, after the README's build):",
                "",

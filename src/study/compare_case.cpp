@@ -188,7 +188,7 @@ std::vector<std::string> write_overlays(StagedOutput& out, const CaseComparison&
   const bool transient = !c.comparison.t.empty();
   if (transient) out.write("separation.csv", separation_csv(c.comparison));
   if (plot) {
-    out.write("plot.gp", comparison_plot_script(title, c.comparison, transient));
+    out.write("plot.gp", comparison_plot_script(title, c.comparison, c.prediction, transient));
     const std::string notice = render_plots(out.staged(""), "plot.gp");
     if (!notice.empty()) notices.push_back(notice);
   }

@@ -1,5 +1,6 @@
 #include "segrheo/study/comparison_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -125,8 +126,21 @@ std::string separation_csv(const ProfileComparison& c) {
 }
 
 std::string comparison_plot_script(const std::string& title, const ProfileComparison& c,
-                                   bool transient) {
+                                   const Prediction& p, bool transient) {
   const bool band = c.f_in_band_share.has_value();
+  // The band as one box per prediction point, [low, high] wide and a point spacing high, so
+  // that the boxes join into the band between the two curves at every y.
+  double half = 0.0;
+  for (std::size_t k = 1; k < p.y.size(); ++k) half = std::max(half, 0.5 * (p.y[k] - p.y[k - 1]));
+  double y_top = c.height;
+  for (const auto& b : c.bins) y_top = std::max(y_top, b.y);
+  const auto band_plot = [](int low, int high, double h) {
+    std::ostringstream b;
+    b << "'prediction.csv' using (0.5*($" << low << "+$" << high << ")):1:" << low << ':' << high
+      << ":($1-" << h << "):($1+" << h
+      << ") with boxxyerror fs solid 1.0 noborder lc rgb '#c0d8f0' title 'band', ";
+    return b.str();
+  };
   std::ostringstream s;
   s << "# gnuplot script written by segrheo compare: run `gnuplot plot.gp` in this directory.\n"
     << "set terminal pngcairo size 640,720 enhanced font 'Sans,11'\n"
@@ -136,13 +150,12 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
     << "set key bottom right\n"
     << "set grid\n"
     << "set ylabel 'y / d_S'\n"
+    << "set yrange [0:" << fmt_g(y_top, 6) << "]\n"
     << "set title " << gnuplot_quoted(title) << " noenhanced\n"
     << "set output 'f_L.png'\n"
     << "set xlabel 'f_L (large-grain volume fraction)'\n"
     << "set xrange [0:1]\n"
-    << "plot "
-    << (band ? "'prediction.csv' using 4:1:5 with filledcurves lc rgb '#c0d8f0' title 'band', "
-             : "")
+    << "plot " << (band ? band_plot(4, 5, half) : "")
     << "'prediction.csv' using 2:1 with lines lw 2 lc rgb '#1f5fa8' title "
     << gnuplot_quoted("prediction (rms " + fmt_g(c.f_L.rms, 3) + ")") << ", "
     << "'comparison.csv' using 2:1:(column(3) == column(3) ? 1.96*column(3) : 0) with xerrorbars "
@@ -151,9 +164,7 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
     s << "set output 'u.png'\n"
       << "set xlabel 'u / sqrt(g d_S)'\n"
       << "set xrange [0:*]\n"
-      << "plot "
-      << (band ? "'prediction.csv' using 6:1:7 with filledcurves lc rgb '#c0d8f0' title 'band', "
-               : "")
+      << "plot " << (band ? band_plot(6, 7, half) : "")
       << "'prediction.csv' using 3:1 with lines lw 2 lc rgb '#1f5fa8' title "
       << gnuplot_quoted("prediction (rms " + fmt_g(c.u->rms, 3) + ")") << ", "
       << "'comparison.csv' using 6:1:(column(7) == column(7) ? 1.96*column(7) : 0) with "
@@ -165,6 +176,7 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
       << "set xlabel 't / sqrt(d_S/g)'\n"
       << "set ylabel 'y_L - y_S / d_S'\n"
       << "set xrange [*:*]\n"
+      << "set yrange [*:*]\n"
       << "plot 'separation.csv' using 1:3 with lines lw 2 lc rgb '#1f5fa8' title "
       << gnuplot_quoted("prediction (rms " + fmt_g(c.separation_rms.value_or(NAN), 3) + ")")
       << ", 'separation.csv' using 1:2 with points pt 7 ps 0.5 lc rgb '#c03020' title "

@@ -139,6 +139,10 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
         ok = false;  // at a bound: no interval for A
       }
     }
+    if (ok && g.norm() == 0.0) {
+      ok = false;
+      out.notes.push_back("A is not fitted: none of the free keys enters it (Eq. 7)");
+    }
     if (ok) {
       const double se = std::sqrt(g.dot(lsq.pseudo_covariance * g));
       out.A_low = *out.A - t * se;

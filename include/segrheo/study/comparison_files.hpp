@@ -29,7 +29,7 @@ std::string prediction_csv(const Prediction& p);
 std::string separation_csv(const ProfileComparison& c);
 // The overlays, reading comparison.csv, prediction.csv (and separation.csv when `transient`).
 std::string comparison_plot_script(const std::string& title, const ProfileComparison& c,
-                                   bool transient);
+                                   const Prediction& p, bool transient);
 
 std::string fit_yaml(const ProfileFit& fit, const ComparisonContext& context);
 
