@@ -32,6 +32,7 @@ add_library(segrheo_lib
   io/gnuplot_plot.cpp
   io/profile_reader.cpp
   io/reference_reader.cpp
+  io/text_file.cpp
   fv/grid.cpp
   fv/face_flux.cpp
   dae/segregation_dae.cpp

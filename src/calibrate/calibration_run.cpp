@@ -20,6 +20,7 @@
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/staged_output.hpp"
+#include "segrheo/io/text_file.hpp"
 #include "segrheo/version.hpp"
 
 namespace segrheo {
@@ -32,14 +33,6 @@ std::string exact(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
   return fmt_g(v, 10);
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::string numbered(const std::string& stem, int n, const std::string& ext) {
@@ -291,7 +284,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   std::vector<dem::CycleRecord> records;
   int done = 0;
   if (options.resume) {
-    if (read_text(out.staged("case.yaml")) != case_text) {
+    if (read_text_file(out.staged("case.yaml")) != case_text) {
       throw std::runtime_error("--resume: the case file differs from the one the run in " +
                                staging_path.string() + " started from");
     }
@@ -320,7 +313,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     // With fewer cycles asked for than are done (--cycles), the analysis takes the first ones.
     for (int k = 0; k < std::min(done, c.cycles); ++k) {
       const fs::path file = out.staged("cycles") / numbered("cycle", k, ".txt");
-      records.push_back(parse_cycle_record(read_text(file), file.string()));
+      records.push_back(parse_cycle_record(read_text_file(file), file.string()));
     }
     report.resumed_cycles = done;
   } else {

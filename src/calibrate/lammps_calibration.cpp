@@ -20,6 +20,7 @@
 #include "segrheo/dem/lammps_export.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/staged_output.hpp"
+#include "segrheo/io/text_file.hpp"
 
 namespace segrheo {
 namespace {
@@ -345,11 +346,7 @@ LammpsAnalysisReport analyse_lammps_run(const DemCase& c, const std::string& run
       std::snprintf(name, sizeof name, "cycles/cycle_%04d.txt", r.cycle);
       out.write(name, cycle_record_text(r));
     }
-    std::ifstream case_file(c.source, std::ios::binary);
-    std::ostringstream case_text;
-    case_text << case_file.rdbuf();
-    if (!case_file) throw std::runtime_error("cannot read " + c.source);
-    out.write("case.yaml", case_text.str());
+    out.write("case.yaml", read_text_file(c.source));
     out.write("mixture_profiles.csv", mixture_profiles_csv(records));
     out.write("profile.csv", mixture_last_profile_csv(records.back()));
     out.write("summary.yaml",

@@ -2,12 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "segrheo/calibrate/cycle_record_io.hpp"
 #include "segrheo/calibrate/dem_case_loader.hpp"
 #include "segrheo/errors.hpp"
+#include "segrheo/io/text_file.hpp"
 
 namespace segrheo {
 namespace fs = std::filesystem;
@@ -25,14 +24,6 @@ fs::path run_directory(const std::string& path) {
   staging += ".incomplete";
   if (holds_run(staging)) return staging;
   return {};
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -59,7 +50,7 @@ MixtureRunRecords read_mixture_run(const std::string& path) {
     std::snprintf(name, sizeof name, "cycle_%04d.txt", k);
     const fs::path file = dir / "cycles" / name;
     if (!fs::exists(file)) break;
-    out.windows.push_back(parse_cycle_record(read_text(file), file.string()));
+    out.windows.push_back(parse_cycle_record(read_text_file(file), file.string()));
   }
   if (out.windows.empty()) {
     throw ConfigError({{out.directory, "", 0, "the run has no finished window yet"}});

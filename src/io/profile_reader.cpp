@@ -7,22 +7,9 @@
 #include <vector>
 
 #include "segrheo/errors.hpp"
+#include "segrheo/io/text_file.hpp"
 
 namespace segrheo {
-
-namespace {
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r");
-    const auto e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
-  }
-  return out;
-}
-}  // namespace
 
 InitialProfile read_profile_csv(const std::string& path) {
   std::ifstream in(path);
@@ -36,7 +23,7 @@ InitialProfile read_profile_csv(const std::string& path) {
     ++line_no;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
       continue;
-    const auto cells = split(line);
+    const auto cells = split_csv_line(line);
     if (header.empty()) {
       header = cells;
       for (int k = 0; k < static_cast<int>(header.size()); ++k) {

@@ -1,0 +1,17 @@
+// Whole files as text, and the cells of a CSV line: the small readers every part of the I/O
+// needs once.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace segrheo {
+
+// The bytes of `path` as they are; std::runtime_error "cannot read PATH" when it cannot be read.
+std::string read_text_file(const std::filesystem::path& path);
+
+// The comma-separated cells of `line`, each trimmed of blanks (and a trailing CR).
+std::vector<std::string> split_csv_line(const std::string& line);
+
+}  // namespace segrheo
