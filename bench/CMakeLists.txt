@@ -20,7 +20,7 @@ else()
   message(STATUS "Google Benchmark not found: bench_transient is not built")
 endif()
 
-# DEM throughput against LAMMPS (issue 4 item 6); bench/dem_lammps/run.sh runs both codes.
+# DEM throughput against LAMMPS; bench/dem_lammps/run.sh runs both codes.
 if(TARGET segrheo_dem)
   add_executable(bench_dem_throughput dem_throughput.cpp)
   target_link_libraries(bench_dem_throughput PRIVATE segrheo_dem segrheo_bench_common

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# DEM throughput, segrheo against LAMMPS (issue 4 item 6); writes bench/results/dem_throughput.csv.
+# DEM throughput, segrheo against LAMMPS; writes bench/results/dem_throughput.csv.
 #   1. builds bench_dem_throughput in build-bench/ (Release),
 #   2. waits (up to 5 min) for the 1-minute load average to fall below 1.5 (SEGRHEO_BENCH_WAIT=0
 #      skips the wait),
@@ -132,7 +132,7 @@ jitter() {  # one comment line per row of bench_machine_jitter's output
 }
 
 {
-  echo "# DEM throughput (issue 4 item 6): segrheo (OpenMP threads) vs LAMMPS $(lmp -h 2>/dev/null | awk '/^Large-scale/ { sub(/.*Simulator - /, ""); print; exit }') (MPI ranks)"
+  echo "# DEM throughput: segrheo (OpenMP threads) vs LAMMPS $(lmp -h 2>/dev/null | awk '/^Large-scale/ { sub(/.*Simulator - /, ""); print; exit }') (MPI ranks)"
   echo "# scene: monodisperse chute, bumpy base + depth 20 d_S at rest, theta 25 deg, k_n 2e5, dt 1e-4,"
   echo "#   mu 0.5, gamma_n 51.43 (e_n 0.88), gamma_t gamma_n/2, skin 0.2; warm-up $WARMUP time units by segrheo,"
   echo "#   then both codes run $STEPS steps from the same state; particles include the frozen base"
