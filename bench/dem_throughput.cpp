@@ -1,4 +1,4 @@
-// bench_dem_throughput (issue 4 item 6): particle-steps per second of the embedded DEM engine on
+// bench_dem_throughput: particle-steps per second of the embedded DEM engine on
 // a monodisperse chute (bumpy base + a layer `depth` d_S deep at rest, theta = 25 degrees,
 // k_n = 2e5, dt = 1e-4, mu = 0.5, e_n = 0.88 through gran/hooke/history's convention
 // gamma_n = 51.43, gamma_t = gamma_n / 2, skin as the engine's default), after a warm-up flow
