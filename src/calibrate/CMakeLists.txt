@@ -1,4 +1,4 @@
-# DEM calibration (issue 4 item 4): case files for DEM scenes, the cycle loop with checkpoints,
+# DEM calibration: case files for DEM scenes, the cycle loop with checkpoints,
 # and the calibration file that continuum cases read. Links the DEM engine and the I/O helpers of
 # the main library; neither of those depends on it.
 add_library(segrheo_calibrate

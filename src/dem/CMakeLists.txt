@@ -1,4 +1,4 @@
-# The embedded DEM engine (issue 4): particles, contact law, neighbour search, integrator,
+# The embedded DEM engine: particles, contact law, neighbour search, integrator,
 # checkpoints. Its own library so that the continuum code does not depend on it.
 find_package(OpenMP)
 

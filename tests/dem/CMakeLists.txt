@@ -1,4 +1,4 @@
-# DEM engine tests (issue 4), label "dem". Each is CI-sized: together well under a minute.
+# DEM engine tests, label "dem". Each is CI-sized: together well under a minute.
 # OMP_WAIT_POLICY=PASSIVE: idle OpenMP threads sleep instead of spinning. The machines have two
 # cores shared with other work; a spinning thread that waits for a descheduled one made the
 # two-thread tests ten times slower under load.

@@ -1,4 +1,4 @@
-// The intruder protocol (issue 4 item 2) on a tiny chute: the hold keeps the intruders at the
+// The intruder protocol on a tiny chute: the hold keeps the intruders at the
 // tether height and apart, the release gives them the masses in turn, the track records the
 // frames asked for, the profile and the diffusivity are measured; and a run split at a cycle
 // boundary by a checkpoint gives the same trajectories as the uninterrupted run.

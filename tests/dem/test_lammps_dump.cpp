@@ -1,4 +1,4 @@
-// LAMMPS dump files (issue 4 item 7): a snapshot reads back exactly (%.17g), the reader finds
+// LAMMPS dump files: a snapshot reads back exactly (%.17g), the reader finds
 // columns by name in any order with scaled or unwrapped coordinates over several frames, names the
 // file and line of malformed input, and frames become a TrajectoryRecorder.
 #include <gtest/gtest.h>

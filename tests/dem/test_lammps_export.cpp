@@ -1,4 +1,4 @@
-// LAMMPS export (issue 4 item 6): the data file parses back to the same grains (masses through
+// LAMMPS export: the data file parses back to the same grains (masses through
 // the per-atom density), the tsuji argument reproduces C(e) of (SD5), the script rejects what it
 // cannot express; and, when `lmp` (LAMMPS 29 Sep 2021) is on PATH, the exported per-pair damping
 // gives e_n = 0.88 for S-S and S-L collisions exactly as the engine does, and the exported

@@ -1,4 +1,4 @@
-// The calibration fit (issue 4 item 8, "the calibration fit on synthetic trajectories with known
+// The calibration fit ("the calibration fit on synthetic trajectories with known
 // m_N and c"): trajectories drawn from the force balance of Eq. 2 plus a random walk, then
 // rise_velocity.hpp and neutral_mass_fit.hpp must give back m_N and c, and their 95% intervals
 // must cover the true values in about 95% of independent experiments.

@@ -1,4 +1,4 @@
-// The mu(I), phi(I) fit of several inclines (issue 4 item 4): exact points give back the law,
+// The mu(I), phi(I) fit of several inclines: exact points give back the law,
 // noisy points give it back within a few standard errors, and too few points are refused.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The rheology sweep (issue 4 item 4) on a tiny chute: each incline settles and gives a depth
+// The rheology sweep on a tiny chute: each incline settles and gives a depth
 // profile whose bulk friction is about tan(theta) (the momentum balance of a steady chute flow),
 // steeper inclines flow faster, and the bulk bins become (I, mu, phi) points.
 #include <gtest/gtest.h>

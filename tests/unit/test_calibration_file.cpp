@@ -1,4 +1,4 @@
-// The calibration file between `segrheo calibrate` and continuum cases (issue 4 item 4: "a
+// The calibration file between `segrheo calibrate` and continuum cases ("a
 // continuum case can name that file instead of typing the numbers"): what calibration_yaml writes
 // a case's `calibration:` key reads back, with the errors a user can make refused by file, key
 // and line; and the cycle records a resumed calibration reads back equal what was written.

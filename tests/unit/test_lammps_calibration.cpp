@@ -1,4 +1,4 @@
-// LAMMPS runs into the calibration (lammps_calibration.hpp, issue 4 item 6): the tiny intruder case
+// LAMMPS runs into the calibration (lammps_calibration.hpp): the tiny intruder case
 // (cases/dem/intruders_tiny.yaml, profiles sampled more often) exported, run by `lmp` when it is on
 // PATH (skipped otherwise; about 7 s serial) and read back as cycle records that have the engine's
 // shapes, a plausible packing, a pressure near the base equal to the weight of the grains above it

@@ -1,4 +1,4 @@
-// LAMMPS runs into the calibration (issue 4 item 6): the directory that `segrheo dem
+// LAMMPS runs into the calibration: the directory that `segrheo dem
 // export-lammps` wrote and lmp ran in, read back as the dem::CycleRecords the engine's intruder
 // protocol produces (intruder_protocol.hpp), so that dem::analyse_calibration gives m_N, c, phi and
 // I from a LAMMPS run, and `segrheo dem analyse-lammps` writes the same files as `segrheo

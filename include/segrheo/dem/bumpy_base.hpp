@@ -1,4 +1,4 @@
-// BumpyBase: the rough floor of the chute (physics.md section 4, issue 4 item 1): a slice 1.2 d_S
+// BumpyBase: the rough floor of the chute (physics.md section 4): a slice 1.2 d_S
 // thick of a random packing of small grains that fills the periodic x-z cell, frozen.
 //
 // The packing is made with the engine itself, so that it is a packing of the same spheres:

@@ -1,4 +1,4 @@
-// DepthProfiles: coarse-grained depth profiles of a chute flow (issue 4 item 3), in bins of width
+// DepthProfiles: coarse-grained depth profiles of a chute flow, in bins of width
 // dy along y from y_min, time-averaged over the calls to sample() (each call adds one snapshot;
 // averages are ratios of sums over all snapshots).
 //

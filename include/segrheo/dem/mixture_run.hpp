@@ -1,4 +1,4 @@
-// MixtureRun: a bidisperse mixture flowing down the chute (issue 4 item 2; the paper's mixture
+// MixtureRun: a bidisperse mixture flowing down the chute (the paper's mixture
 // runs behind Figs. 2-4: a layer 25 d_S deep at rest, f_T = 0.2-0.8, r = 1.5 or 2, 23-29 deg),
 // the DEM reference that the continuum model's f_L(y) and u(y) are compared with. The layer is
 // built well mixed (chute_scene.hpp), falls for start_time at the incline, and is then averaged

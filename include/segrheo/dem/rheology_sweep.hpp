@@ -1,5 +1,5 @@
-// RheologySweep: the flows that give the mu(I) and phi(I) laws (physics.md section 3; issue 4
-// item 4, "runs at several angles give the mu(I) and phi(I) fits"): one monodisperse layer run in
+// RheologySweep: the flows that give the mu(I) and phi(I) laws (physics.md section 3):
+// one monodisperse layer run in
 // turn at each incline of the list (steepest first, so every flow starts from a faster one and
 // decelerates into its steady state rather than having to start from rest), each until the flow
 // is steady (steady_flow.hpp, at least settle_time), then averaged over average_time into a depth
