@@ -3,6 +3,7 @@
 #
 #   scripts/gates.sh format          clang-format-14 would change no tracked *.cpp / *.hpp
 #   scripts/gates.sh werror          build with warnings as errors (build-werror/), run ctest
+#                                    (`all` builds only: the README's ctest ran the same code)
 #   scripts/gates.sh sanitize        build with ASan + UBSan (build-asan/), run ctest (less the long
 #                                    DEM runs of SANITIZE_SKIP); any sanitizer report, even from a
 #                                    child process, fails
@@ -106,6 +107,9 @@ gate_werror() {
     args+=("-DCMAKE_CXX_FLAGS=")
   fi
   configure_and_build "$dir" "${args[@]}" || return 1
+  # -Werror and -Wconversion change diagnostics, not code: after the README's test run of the
+  # same sources (CI, `all`) the tests would run the same program a second time.
+  [[ "${WERROR_BUILD_ONLY:-0}" == 1 ]] && return 0
   ctest --test-dir "$dir" --output-on-failure -j "$JOBS"
 }
 
@@ -248,7 +252,9 @@ gate_threads() {
 # --- all ------------------------------------------------------------------------------------
 gate_all() {
   local failed=() g
-  for g in format werror sanitize; do timed "$g" "gate_$g" || failed+=("$g"); done
+  timed format gate_format || failed+=(format)
+  WERROR_BUILD_ONLY=1 timed werror gate_werror || failed+=(werror)
+  timed sanitize gate_sanitize || failed+=(sanitize)
   timed fuzz gate_fuzz "${1:-60}" || failed+=(fuzz)
   if [[ ${#failed[@]} -gt 0 ]]; then
     log "failed gates: ${failed[*]}"
