@@ -110,12 +110,19 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
   }
   if (!undetermined.empty()) {
     std::string keys;
-    for (const auto& k : undetermined) keys += (keys.empty() ? "" : ", ") + k;
+    bool through_A = true;  // all of them among the inputs of A (Eq. 7)
+    for (const auto& k : undetermined) {
+      keys += (keys.empty() ? "" : ", ") + k;
+      through_A = through_A && (k == "segregation.neutral_mass" ||
+                                k == "segregation.drag_coefficient" || k == "diffusion.b");
+    }
     out.notes.push_back(
         "not separately determined by these data (J^T J singular, condition " +
         fmt_g(lsq.condition, 3) + "): " + keys +
-        " (the steady f_L depends on m_N, c and b only through A, Eq. 7): fit one of them with "
-        "the others fixed; the other keys' intervals hold these at their fitted values");
+        (through_A ? " (the steady f_L depends on m_N, c and b only through A, Eq. 7)"
+                   : " (only a combination of them moves the fitted profiles)") +
+        ": fit one of them with the others fixed; the other keys' intervals hold these at their "
+        "fitted values");
   }
   const SolverResult best = solve_case(out.fitted);
   out.after = compare_profiles(prediction_of(best, out.fitted.flow.height), ref, options.range);

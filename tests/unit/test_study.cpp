@@ -363,8 +363,13 @@ TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
   o.free = {"diffusion.b", "segregation.drag_coefficient"};
   const ProfileFit f = fit_case(start, noisy_reference(truth, rng), o);
   bool said = false;
-  for (const auto& n : f.notes) said = said || n.find("not separately determined") != n.npos;
+  bool why = false;
+  for (const auto& n : f.notes) {
+    said = said || n.find("not separately determined") != n.npos;
+    why = why || n.find("only through A") != n.npos;
+  }
   EXPECT_TRUE(said);
+  EXPECT_TRUE(why);
   for (const auto& p : f.parameters) EXPECT_FALSE(p.determined) << p.key;
   ASSERT_TRUE(f.A.has_value());
   // A, their combination, keeps an interval.
