@@ -5,8 +5,9 @@
 // abort, a hang, a leak, a sanitizer report or any other exception. Only ConfigError is caught
 // here: anything else propagates out of LLVMFuzzerTestOneInput and libFuzzer reports it.
 //
-// A case that loads must also survive a round trip: resolved_case_yaml() of it loads again, and
-// resolving that reproduces the same text (the resolved form is a fixed point).
+// A case that loads must meet every rule of validate_case, and survive a round trip:
+// resolved_case_yaml() of it loads again, and resolving that reproduces the same text (the
+// resolved form is a fixed point).
 //
 // Built two ways (see fuzz/CMakeLists.txt): linked with -fsanitize=fuzzer as the fuzzer, or with
 // replay_main.cpp as a plain program that runs saved inputs (the regression test).
@@ -18,6 +19,7 @@
 
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
+#include "segrheo/model/case_validation.hpp"
 
 namespace {
 
@@ -47,6 +49,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const segrheo::ConfigError& e) {
     check_error(e);
     return 0;  // a clear error: the expected outcome for almost every input
+  }
+
+  // A case the loader accepts meets every rule of validate_case (the loader reports them all).
+  const segrheo::CaseValidation rules = segrheo::validate_case(loaded.value);
+  if (!rules.ok()) {
+    fail("a loaded case breaks a rule of validate_case",
+         rules.errors.front().key + ": " + rules.errors.front().message);
   }
 
   // A valid case: its resolved form must load again and resolve to the same text.

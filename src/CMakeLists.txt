@@ -18,6 +18,7 @@ add_library(segrheo_lib
   closures/registry.cpp
   closures/regularised_friction.cpp
   model/case.cpp
+  model/case_validation.cpp
   model/reference_profile.cpp
   model/profile.cpp
   analytic/quadrature.cpp

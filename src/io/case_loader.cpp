@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -15,31 +16,15 @@
 #include "segrheo/closures/registry.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
+#include "segrheo/fv/face_flux.hpp"
 #include "segrheo/io/yaml_reader.hpp"
+#include "segrheo/model/case_validation.hpp"
 
 namespace segrheo {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 using Reader = YamlSectionReader;
-
-std::string bound_text(const ParameterSpec& spec) {
-  std::string lo, hi;
-  if (spec.lower) lo = (spec.lower->strict ? "> " : ">= ") + fmt_g(spec.lower->limit);
-  if (spec.upper) hi = (spec.upper->strict ? "< " : "<= ") + fmt_g(spec.upper->limit);
-  if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
-  return lo + hi;
-}
-
-bool within(double v, const ParameterSpec& spec) {
-  if (spec.lower && (spec.lower->strict ? !(v > spec.lower->limit) : !(v >= spec.lower->limit)))
-    return false;
-  if (spec.upper && (spec.upper->strict ? !(v < spec.upper->limit) : !(v <= spec.upper->limit)))
-    return false;
-  return true;
-}
 
 // Does a parameter's "only_with" condition ("alpha=quadratic") hold for these choices?
 bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
@@ -119,6 +104,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
                                           const ClosureRegistry<Interface>& registry,
                                           const std::string& default_model,
                                           std::vector<std::string>& warnings,
+                                          std::map<std::string, std::string>& calibrated_from,
                                           std::optional<double>* calibrated_size_ratio = nullptr) {
   const YAML::Node sec = rd.section(root, name, true);
   if (!sec) return std::nullopt;
@@ -174,19 +160,8 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
       }
       v = p.default_real;
     }
-    if (!within(*v, p)) {
-      // A calibrated value is not in the case: the message points at the `calibration:` line
-      // and names the file it came from.
-      rd.issue(name + "." + p.key, calibrated ? line_of(sec["calibration"]) : line_of(sec[p.key]),
-               p.key + " = " + fmt_g(*v) + " is not allowed; need " + bound_text(p) +
-                   (p.description.empty() ? "" : " (" + p.description + ")") +
-                   (calibrated
-                        ? "; the value comes from the calibration file '" + calibration->path + "'"
-                        : ""));
-      ok = false;
-      continue;
-    }
-    choice.parameters.reals[p.key] = *v;
+    if (calibrated) calibrated_from[name + "." + p.key] = calibration->path;
+    choice.parameters.reals[p.key] = *v;  // its range: validate_case
   }
   known.push_back("calibration");
   rd.unknown_keys(sec, name, known);
@@ -194,19 +169,57 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
   return choice;
 }
 
-template <class Interface>
-bool check_closure(Reader& rd, const YAML::Node& root, const std::string& name,
-                   const ClosureRegistry<Interface>& registry, const ClosureChoice& choice,
-                   const CaseContext& context) {
-  const auto& spec = registry.find(choice.model)->spec;
-  if (!spec.check) return true;
-  const auto problems = spec.check(choice.parameters, context);
-  for (const auto& pr : problems) {
-    const YAML::Node sec = root[name];
-    const YAML::Node node = sec[pr.key];
-    rd.issue(name + "." + pr.key, node.IsDefined() ? line_of(node) : line_of(sec), pr.message);
+// The line a problem of validate_case is reported at: its key's, else its section's; a value
+// that came from a calibration file points at the section's `calibration:` line.
+int problem_line(const YAML::Node& root, const std::string& dotted,
+                 const std::map<std::string, std::string>& calibrated_from, int item = -1) {
+  const auto dot = dotted.find('.');
+  const YAML::Node sec = root[dotted.substr(0, dot)];
+  if (!sec.IsDefined() || !sec.IsMap()) return line_of(root);
+  if (dot == std::string::npos) return line_of(sec);
+  const YAML::Node node = sec[dotted.substr(dot + 1)];
+  if (node.IsDefined() && node.IsSequence() && item >= 0 &&
+      static_cast<std::size_t>(item) < node.size())
+    return line_of(node[static_cast<std::size_t>(item)]);
+  if (node.IsDefined() && !node.IsNull()) return line_of(node);
+  if (calibrated_from.count(dotted) != 0 && sec["calibration"].IsDefined())
+    return line_of(sec["calibration"]);
+  return line_of(sec);
+}
+
+// Reports validate_case's problems at their lines, leaving out those that rest on a value the
+// reader already refused (the case holds a default there, not what the user wrote).
+void report_validation(Reader& rd, const YAML::Node& root, const Case& c,
+                       const std::map<std::string, std::string>& calibrated_from,
+                       std::vector<std::string>& warnings) {
+  std::set<std::string> failed_keys, failed_sections;
+  for (const auto& issue : rd.issues()) {
+    failed_keys.insert(issue.key);
+    failed_sections.insert(issue.key.substr(0, issue.key.find('.')));
   }
-  return problems.empty();
+  const auto rests_on_refused = [&](const CaseProblem& p) {
+    if (failed_keys.count(p.key) != 0 || (!p.line_at.empty() && failed_keys.count(p.line_at)))
+      return true;
+    for (const auto& s : p.involves)
+      if (failed_sections.count(s) != 0) return true;
+    return false;
+  };
+  const CaseValidation v = validate_case(c);
+  for (const auto& p : v.errors) {
+    if (rests_on_refused(p)) continue;
+    const auto from = calibrated_from.find(p.key);
+    rd.issue(
+        p.key, problem_line(root, p.line_at.empty() ? p.key : p.line_at, calibrated_from, p.item),
+        p.message + (from == calibrated_from.end()
+                         ? ""
+                         : "; the value comes from the calibration file '" + from->second + "'"));
+  }
+  for (const auto& p : v.warnings) {
+    if (rests_on_refused(p)) continue;
+    warnings.push_back(rd.file() + ":" +
+                       std::to_string(problem_line(root, p.key, calibrated_from)) + ": " +
+                       p.message);
+  }
 }
 
 LoadedCase parse(const std::string& text, const std::string& source) {
@@ -220,6 +233,8 @@ LoadedCase parse(const std::string& text, const std::string& source) {
                         "segregation, diffusion, rheology, solver, output"}});
   }
 
+  // Reading only: types, names, unknown keys and calibration files. The rules the values must
+  // meet are validate_case's (model/case_validation), reported at the end.
   LoadedCase out;
   Case& c = out.value;
   c.source = source;
@@ -231,71 +246,43 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     rd.issue("description", line_of(root["description"]), "must be a string");
 
   // mixture
-  bool mixture_ok = false;
+  bool ratio_read = false;
   if (const YAML::Node sec = rd.section(root, "mixture", true)) {
     const int l = line_of(sec);
     auto r = rd.real(sec, "mixture", "size_ratio", true, l);
     auto ft = rd.real(sec, "mixture", "large_fraction", true, l);
-    if (r && !(*r >= 1.0))
-      rd.issue("mixture.size_ratio", line_of(sec["size_ratio"]),
-               "r = d_L/d_S = " + fmt_g(*r) + " must be >= 1 (the large grains are species L)");
-    if (ft && !(*ft > 0.0 && *ft < 1.0))
-      rd.issue("mixture.large_fraction", line_of(sec["large_fraction"]),
-               "f_T = " + fmt_g(*ft) + " must lie strictly between 0 and 1");
     if (r) c.mixture.size_ratio = *r;
     if (ft) c.mixture.large_fraction = *ft;
-    mixture_ok = r && ft && *r >= 1.0;
+    ratio_read = r.has_value();
     rd.unknown_keys(sec, "mixture", {"size_ratio", "large_fraction"});
   }
 
   // flow
-  bool angle_ok = false;
   if (const YAML::Node sec = rd.section(root, "flow", true)) {
     const int l = line_of(sec);
     auto th = rd.real(sec, "flow", "inclination_deg", true, l);
     auto h = rd.real(sec, "flow", "height", true, l);
     auto slip = rd.real(sec, "flow", "base_slip", false, l);
-    if (th && !(*th > 0.0 && *th < 90.0))
-      rd.issue("flow.inclination_deg", line_of(sec["inclination_deg"]),
-               "theta = " + fmt_g(*th) + " deg must lie strictly between 0 and 90");
-    if (h && !(*h > 0.0)) {
-      rd.issue("flow.height", line_of(sec["height"]), "h = " + fmt_g(*h) + " must be > 0 (in d_S)");
-    } else if (h && !(*h <= 1e4)) {
-      // Far beyond any chute; at 1e300 the pressure and the velocity overflow to inf.
-      rd.issue("flow.height", line_of(sec["height"]),
-               "h = " + fmt_g(*h) +
-                   " d_S is beyond the model's range (at most 1e4 d_S: a "
-                   "granular layer thousands of grains deep is no longer a chute flow of grains "
-                   "this size)");
-    } else if (h && c.mixture.size_ratio >= 1.0 && *h < 4.0 * c.mixture.size_ratio) {
-      // A continuum of grains needs a layer many grains deep; below a few large diameters the
-      // profiles are made of one or two grains.
-      rd.issue("flow.height", line_of(sec["height"]),
-               "h = " + fmt_g(*h) + " d_S is below four large diameters (4 r = " +
-                   fmt_g(4.0 * c.mixture.size_ratio) +
-                   " d_S): too thin a layer for a continuum description");
-    }
-    if (slip && !(*slip >= 0.0))
-      rd.issue("flow.base_slip", line_of(sec["base_slip"]),
-               "u(0) = " + fmt_g(*slip) + " must be >= 0 (in sqrt(g d_S))");
     if (th) c.flow.inclination_deg = *th;
     if (h) c.flow.height = *h;
     if (slip) c.flow.base_slip = *slip;
-    angle_ok = th && *th > 0.0 && *th < 90.0;
     rd.unknown_keys(sec, "flow", {"inclination_deg", "height", "base_slip"});
   }
 
   std::optional<double> calibrated_ratio;
+  std::map<std::string, std::string> calibrated_from;  // dotted key -> calibration file
   auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
-                          out.warnings, &calibrated_ratio);
-  if (seg && calibrated_ratio && mixture_ok &&
+                          out.warnings, calibrated_from, &calibrated_ratio);
+  if (seg && calibrated_ratio && ratio_read &&
       std::abs(*calibrated_ratio - c.mixture.size_ratio) > 1e-9 * c.mixture.size_ratio) {
     rd.issue("segregation.calibration", line_of(root["segregation"]["calibration"]),
              "the calibration file was measured at size ratio " + fmt_g(*calibrated_ratio) +
                  ", the mixture has size_ratio " + fmt_g(c.mixture.size_ratio));
   }
-  auto dif = read_closure(rd, root, "diffusion", diffusivities(), "shear_scaled", out.warnings);
-  auto rhe = read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings);
+  auto dif = read_closure(rd, root, "diffusion", diffusivities(), "shear_scaled", out.warnings,
+                          calibrated_from);
+  auto rhe =
+      read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings, calibrated_from);
   if (seg) c.segregation = *seg;
   if (dif) c.diffusion = *dif;
   if (rhe) c.rheology = *rhe;
@@ -318,26 +305,22 @@ LoadedCase parse(const std::string& text, const std::string& source) {
       }
       return true;
     };
-    auto integer_in = [&](const std::string& key, long lo, long hi, bool for_transient) {
+    // An int setting: values beyond its range are refused here, before they are narrowed.
+    auto integer_in = [&](const std::string& key, IntegerRange range, bool for_transient) {
       std::optional<long> v;
       if (!used(key, for_transient)) return v;
       v = rd.integer(sec, "solver", key);
-      if (v && (*v < lo || *v > hi)) {
+      if (v && (*v < range.low || *v > range.high)) {
         rd.issue("solver." + key, line_of(sec[key]),
-                 key + " = " + std::to_string(*v) + " must lie in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+                 key + " = " + std::to_string(*v) + " must lie in [" + std::to_string(range.low) +
+                     ", " + std::to_string(range.high) + "]");
         v.reset();
       }
       return v;
     };
-    auto positive = [&](const std::string& key) {
+    auto real = [&](const std::string& key) {
       std::optional<double> v;
-      if (!used(key, true)) return v;
-      v = rd.real(sec, "solver", key, false, l);
-      if (v && !(*v > 0.0)) {
-        rd.issue("solver." + key, line_of(sec[key]), key + " = " + fmt_g(*v) + " must be > 0");
-        v.reset();
-      }
+      if (used(key, true)) v = rd.real(sec, "solver", key, false, l);
       return v;
     };
     auto choice = [&](const std::string& key, const std::vector<std::string>& allowed) {
@@ -345,19 +328,18 @@ LoadedCase parse(const std::string& text, const std::string& source) {
       if (used(key, true)) v = rd.choice(sec, "solver", key, allowed, false, l);
       return v;
     };
-    if (auto n = integer_in("points", 2, 1000000, false)) c.solver.points = static_cast<int>(*n);
-    if (auto n = integer_in("cells", 4, 1000000, true)) c.solver.cells = static_cast<int>(*n);
-    if (auto n = integer_in("max_steps", 1, 1000000000, true)) c.solver.max_steps = *n;
+    if (auto n = integer_in("points", kPointsRange, false)) c.solver.points = static_cast<int>(*n);
+    if (auto n = integer_in("cells", kCellsRange, true)) c.solver.cells = static_cast<int>(*n);
+    if (auto n = integer_in("max_steps", kMaxStepsRange, true)) c.solver.max_steps = *n;
     if (auto g = choice("grid", {"uniform", "clustered"})) c.solver.grid = *g;
-    if (auto v = choice("scheme", {"sg_logmean", "sg_harmonic", "upwind", "central"}))
-      c.solver.scheme = *v;
+    if (auto v = choice("scheme", face_flux_scheme_names())) c.solver.scheme = *v;
     if (auto v = choice("momentum", {"quasi_steady", "inertial"})) c.solver.momentum = *v;
-    if (auto v = positive("stretching")) c.solver.stretching = *v;
-    if (auto v = positive("rtol")) c.solver.rtol = *v;
-    if (auto v = positive("atol")) c.solver.atol = *v;
-    if (auto v = positive("t_end")) c.solver.t_end = *v;
-    if (auto v = positive("steady_tolerance")) c.solver.steady_tolerance = *v;
-    if (auto v = positive("regularization")) c.solver.regularization = *v;
+    if (auto v = real("stretching")) c.solver.stretching = *v;
+    if (auto v = real("rtol")) c.solver.rtol = *v;
+    if (auto v = real("atol")) c.solver.atol = *v;
+    if (auto v = real("t_end")) c.solver.t_end = *v;
+    if (auto v = real("steady_tolerance")) c.solver.steady_tolerance = *v;
+    if (auto v = real("regularization")) c.solver.regularization = *v;
     if (used("dilatancy", true))
       if (auto v = rd.boolean(sec, "solver", "dilatancy")) c.solver.dilatancy = *v;
     rd.unknown_keys(
@@ -402,13 +384,6 @@ LoadedCase parse(const std::string& text, const std::string& source) {
             "initial.file", line_of(sec["file"]),
             "no such file: " + c.initial.file + " (relative paths are relative to the case file)");
     }
-    const bool needs_file =
-        c.initial.composition == "from_file" || c.initial.velocity == "from_file";
-    if (needs_file && c.initial.file.empty())
-      rd.issue("initial.file",
-               line_of(sec[c.initial.composition == "from_file" ? "composition" : "velocity"]),
-               "missing: initial.composition or velocity 'from_file' needs a "
-               "CSV file with columns y, f_L (and u)");
     if (transient && c.initial.velocity != "rest" && c.solver.momentum != "inertial" &&
         sec["velocity"].IsDefined())
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["velocity"])) +
@@ -420,12 +395,7 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   // output
   if (const YAML::Node sec = rd.section(root, "output", false)) {
     const int l = line_of(sec);
-    if (auto d = rd.text(sec, "output", "directory", false, l)) {
-      if (d->empty())
-        rd.issue("output.directory", line_of(sec["directory"]), "must not be empty");
-      else
-        c.output.directory = *d;
-    }
+    if (auto d = rd.text(sec, "output", "directory", false, l)) c.output.directory = *d;
     if (auto p = rd.boolean(sec, "output", "plot")) c.output.plot = *p;
     const YAML::Node times = sec["times"];
     if (times.IsDefined() && !times.IsNull()) {
@@ -437,75 +407,21 @@ LoadedCase parse(const std::string& text, const std::string& source) {
         rd.issue("output.times", line_of(times),
                  "must be a list of times, e.g. [0, 100, 1000] (in sqrt(d_S/g))");
       } else {
+        // An item that is not a number is kept as NaN, so that validate_case reports it by its
+        // place in the list.
         for (std::size_t k = 0; k < times.size(); ++k) {
           double t = 0.0;
           const YAML::Node item = times[k];
-          if (!item.IsScalar() || !YAML::convert<double>::decode(item, t) || !std::isfinite(t) ||
-              t < 0.0) {
-            rd.issue("output.times", line_of(item),
-                     "item " + std::to_string(k + 1) + " must be a time >= 0 (in sqrt(d_S/g))");
-            continue;
-          }
+          if (!item.IsScalar() || !YAML::convert<double>::decode(item, t))
+            t = std::numeric_limits<double>::quiet_NaN();
           c.output.times.push_back(t);
         }
-        if (transient)
-          for (double t : c.output.times)
-            if (t > c.solver.t_end)
-              out.warnings.push_back(
-                  rd.file() + ":" + std::to_string(line_of(times)) + ": output time " + fmt_g(t) +
-                  " is after solver.t_end = " + fmt_g(c.solver.t_end) + " and will not be written");
       }
     }
     rd.unknown_keys(sec, "output", {"directory", "plot", "times"});
   }
 
-  // Checks across sections, only on values that parsed.
-  const CaseContext context = c.context();
-  bool seg_ok = seg && mixture_ok &&
-                check_closure(rd, root, "segregation", segregation_fluxes(), *seg, context);
-  bool rhe_ok = rhe && check_closure(rd, root, "rheology", rheologies(), *rhe, context);
-  if (dif) check_closure(rd, root, "diffusion", diffusivities(), *dif, context);
-  (void)seg_ok;
-
-  if (rhe_ok && angle_ok) {
-    const auto rheology = rheologies().find(rhe->model)->make(rhe->parameters, context);
-    const double tan_theta = std::tan(c.flow.inclination_rad());
-    const double mu_s = rheology->static_friction();
-    const double mu_2 = rheology->limiting_friction();
-    const std::string range = "steady flow needs tan(theta) in (mu_s, mu_2) = (" + fmt_g(mu_s) +
-                              ", " + fmt_g(mu_2) + "), i.e. theta in (" +
-                              fmt_g(std::atan(mu_s) * 180.0 / kPi, 5) + ", " +
-                              fmt_g(std::atan(mu_2) * 180.0 / kPi, 5) + ") deg";
-    const int l = line_of(root["flow"]["inclination_deg"]);
-    if (!(tan_theta > mu_s)) {
-      rd.issue("flow.inclination_deg", l,
-               "no flow: tan(theta) = " + fmt_g(tan_theta) + " <= mu_s; " + range);
-    } else if (!(tan_theta < mu_2)) {
-      rd.issue("flow.inclination_deg", l,
-               "accelerating flow: tan(theta) = " + fmt_g(tan_theta) + " >= mu_2; " + range);
-    } else {
-      const double i_steady = rheology->inertial_number_at(tan_theta);
-      const double phi = rheology->packing_fraction(i_steady).value;
-      if (!(phi > 0.0 && phi <= 1.0))
-        rd.issue("rheology.phi_slope", line_of(root["rheology"]["phi_slope"]),
-                 "phi = phi_max - a I = " + fmt_g(phi) + " at the steady I = " + fmt_g(i_steady) +
-                     " must lie in (0, 1]");
-    }
-  }
-  if (transient && seg && seg->model == "force_based" &&
-      seg->parameters.choices.contains("alpha") && seg->parameters.choice("alpha") == "constant") {
-    rd.issue("segregation.alpha", line_of(root["segregation"]["alpha"]),
-             "constant alpha gives a flux f alpha0 that does not vanish at f = 1, so no "
-             "transient scheme can keep f <= 1; solver.method: transient needs alpha: linear or "
-             "quadratic (closed_form handles constant alpha, capped at f = 1)");
-  }
-  if (c.solver.method == "closed_form" && seg && dif &&
-      (seg->model != "force_based" || dif->model != "shear_scaled")) {
-    rd.issue("solver.method", line_of(root["solver"]),
-             "closed_form (Eq. 7) needs segregation.model: force_based and diffusion.model: "
-             "shear_scaled");
-  }
-
+  report_validation(rd, root, c, calibrated_from, out.warnings);
   if (!rd.issues().empty()) throw ConfigError(rd.issues());
   return out;
 }

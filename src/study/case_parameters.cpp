@@ -2,8 +2,7 @@
 
 #include <stdexcept>
 
-#include "segrheo/closures/registry.hpp"
-#include "segrheo/format.hpp"
+#include "segrheo/model/case_validation.hpp"
 
 namespace segrheo {
 namespace {
@@ -35,48 +34,14 @@ auto field(C& c, const std::string& key) -> decltype(&c.flow.height) {
                               "' is not a real parameter of this case; it has: " + known);
 }
 
-template <class Interface>
-void check_closure(const ClosureRegistry<Interface>& registry, const char* section,
-                   const ClosureChoice& choice, const CaseContext& context) {
-  const auto* entry = registry.find(choice.model);
-  if (entry == nullptr) return;  // the solver reports unknown models
-  const auto fail = [&](const std::string& key, const std::string& what) {
-    throw std::invalid_argument(std::string(section) + "." + key + " " + what);
-  };
-  for (const auto& spec : entry->spec.parameters) {
-    const auto it = choice.parameters.reals.find(spec.key);
-    if (spec.kind != ParameterSpec::Kind::real || it == choice.parameters.reals.end()) continue;
-    const double v = it->second;
-    if (spec.lower && (spec.lower->strict ? !(v > spec.lower->limit) : !(v >= spec.lower->limit))) {
-      fail(spec.key, "= " + fmt_g(v) + " must be " + (spec.lower->strict ? "> " : ">= ") +
-                         fmt_g(spec.lower->limit));
-    }
-    if (spec.upper && (spec.upper->strict ? !(v < spec.upper->limit) : !(v <= spec.upper->limit))) {
-      fail(spec.key, "= " + fmt_g(v) + " must be " + (spec.upper->strict ? "< " : "<= ") +
-                         fmt_g(spec.upper->limit));
-    }
-  }
-  if (entry->spec.check) {
-    for (const auto& problem : entry->spec.check(choice.parameters, context)) {
-      throw std::invalid_argument(std::string(section) + "." + problem.key + ": " +
-                                  problem.message);
-    }
-  }
-}
-
 }  // namespace
 
 void check_case_parameters(const Case& c) {
-  if (!(c.flow.height > 0.0)) throw std::invalid_argument("flow.height must be > 0");
-  if (!(c.mixture.large_fraction > 0.0 && c.mixture.large_fraction < 1.0)) {
-    throw std::invalid_argument("mixture.large_fraction must lie in (0, 1)");
-  }
-  if (!(c.mixture.size_ratio >= 1.0))
-    throw std::invalid_argument("mixture.size_ratio must be >= 1");
-  const CaseContext context = c.context();
-  check_closure(segregation_fluxes(), "segregation", c.segregation, context);
-  check_closure(diffusivities(), "diffusion", c.diffusion, context);
-  check_closure(rheologies(), "rheology", c.rheology, context);
+  const CaseValidation v = validate_case(c);
+  if (v.ok()) return;
+  std::string what;
+  for (const auto& p : v.errors) what += (what.empty() ? "" : "; ") + p.key + ": " + p.message;
+  throw std::invalid_argument(what);
 }
 
 std::vector<std::string> case_parameter_keys(const Case& c) {

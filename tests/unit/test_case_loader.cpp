@@ -501,6 +501,21 @@ TEST(CaseLoader, SizeRatioMustBeAtLeastOne) {
   load_ok(edit(kBase, "  size_ratio: 1.5", "  size_ratio: 1"));  // m_L = 1 < m_N: still rises
 }
 
+// Equal grains cannot segregate by size, yet m_N > 1 gives alpha0 > 0: the case runs, with a
+// warning at the size ratio's line (m_N = 1, no force, is refused: alpha0 must be > 0).
+TEST(CaseLoader, EqualSizesThatStillSegregateAreWarnedAbout) {
+  const std::string text = edit(kBase, "  size_ratio: 1.5", "  size_ratio: 1");
+  const LoadedCase loaded = load_ok(text);
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0].rfind(
+                kSource + ":" + std::to_string(line_number(text, "  size_ratio: 1")) + ": ", 0),
+            0u)
+      << loaded.warnings[0];
+  EXPECT_TRUE(contains(loaded.warnings[0], "equal grains")) << loaded.warnings[0];
+  EXPECT_TRUE(contains(loaded.warnings[0], "alpha0 = m_N/r^3 - 1 = 3.85")) << loaded.warnings[0];
+  EXPECT_TRUE(load_ok(kBase).warnings.empty());
+}
+
 TEST(CaseLoader, HeightMustBePositive) {
   for (const std::string& value : {std::string("0"), std::string("-25"), std::string("-1e-9")}) {
     SCOPED_TRACE(value);

@@ -15,9 +15,8 @@ namespace segrheo {
 double case_parameter(const Case& c, const std::string& key);
 void set_case_parameter(Case& c, const std::string& key, double value);
 
-// Throws std::invalid_argument when a closure parameter lies outside its spec's bounds or fails
-// the closure's cross-parameter check, or the flow's height or the mixture's fractions are out of
-// range: the checks a fit or sweep makes before each solve of a changed case.
+// Throws std::invalid_argument with every error of validate_case (model/case_validation): the
+// check a fit or sweep makes before each solve of a changed case.
 void check_case_parameters(const Case& c);
 
 // Every real key of the case (flow, mixture and its closures' parameters), for messages.
