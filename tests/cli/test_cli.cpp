@@ -161,8 +161,8 @@ TEST_F(CliTest, RunWritesProfileResolvedCaseAndSummary) {
   EXPECT_EQ(r.err, "") << shown(r);
   EXPECT_EQ(listing(work()), std::vector<std::string>{"results"}) << joined(listing(work()));
   const fs::path dir = work() / "results";
-  EXPECT_EQ(listing(dir),
-            (std::vector<std::string>{"case.resolved.yaml", "profile.csv", "summary.yaml"}))
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{".segrheo-output", "case.resolved.yaml",
+                                                    "profile.csv", "summary.yaml"}))
       << joined(listing(dir));
 
   const segrheo::Case original = segrheo::load_case_file(kQuadratic).value;
@@ -193,22 +193,33 @@ TEST_F(CliTest, RunWritesProfileResolvedCaseAndSummary) {
   }
 }
 
-TEST_F(CliTest, RerunReplacesItsFilesAndKeepsOthers) {
+TEST_F(CliTest, RerunReplacesTheDirectoryWholeAndNeverTakesSomebodyElses) {
   const fs::path dir = work() / "results";
+  // A directory of the user's: refused before the run, nothing in it touched.
   fs::create_directory(dir);
   write_text(dir / "notes.txt", "my notes\n");
-  write_text(dir / "profile.csv", "stale\n");
+  write_text(dir / "profile.csv", "mine\n");
+  {
+    const Result r = segrheo("run " + quote(kQuadratic) + " --out results --no-plot");
+    EXPECT_EQ(r.status, 3) << shown(r);
+    EXPECT_TRUE(contains(r.err, "holds files segrheo did not write (notes.txt, profile.csv)"))
+        << shown(r);
+    EXPECT_EQ(read_text(dir / "notes.txt"), "my notes\n");
+    EXPECT_EQ(read_text(dir / "profile.csv"), "mine\n");
+    EXPECT_EQ(listing(work()), std::vector<std::string>{"results"}) << joined(listing(work()));
+  }
+  fs::remove_all(dir);
+  // segrheo's own output: each run replaces the previous one whole.
   for (int pass = 0; pass < 2; ++pass) {
     SCOPED_TRACE("pass " + std::to_string(pass));
     const Result r = segrheo("run " + quote(kQuadratic) + " --out results --no-plot");
     ASSERT_EQ(r.status, 0) << shown(r);
-    EXPECT_EQ(read_text(dir / "notes.txt"), "my notes\n");
-    EXPECT_NE(read_text(dir / "profile.csv"), "stale\n");
     expect_profile_csv(dir / "profile.csv", 201);
     EXPECT_TRUE(fs::exists(dir / "summary.yaml"));
     EXPECT_FALSE(fs::exists(work() / "results.incomplete"));
+    EXPECT_FALSE(fs::exists(work() / "results.old"));
   }
-  EXPECT_EQ(listing(dir), (std::vector<std::string>{"case.resolved.yaml", "notes.txt",
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{".segrheo-output", "case.resolved.yaml",
                                                     "profile.csv", "summary.yaml"}))
       << joined(listing(dir));
 }

@@ -60,7 +60,8 @@ TEST_F(CliTest, CompareAgainstACsvWritesTheComparisonWhole) {
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out.rfind("segrheo 0.", 0), 0U) << version.out;
   EXPECT_TRUE(contains(version.out, "(commit ")) << version.out;
-  EXPECT_EQ(joined(listing(work() / "cmp")), "[comparison.csv, comparison.yaml, prediction.csv]");
+  EXPECT_EQ(joined(listing(work() / "cmp")),
+            "[.segrheo-output, comparison.csv, comparison.yaml, prediction.csv]");
   // The run directory as the prediction gives the same numbers.
   const Result again = segrheo("compare run ref.csv --out cmp2 --no-plot");
   ASSERT_EQ(again.status, 0) << shown(again);

@@ -1,7 +1,7 @@
-// StagedOutput: a run's output directory is complete or absent. A commit moves the staged files in
-// with the summary last, replaces the previous run's files and folders of the same names, leaves
-// the user's other files alone, and a commit that fails half way leaves no summary beside stale
-// files; an uncommitted run leaves the directory as it was.
+// StagedOutput: a run's output directory is complete or absent and holds one run's files. A
+// commit replaces the previous output whole; a directory holding files segrheo did not write is
+// refused before the run; a commit stopped between its renames is repaired by the next run; an
+// uncommitted run leaves the directory as it was.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "segrheo/io/staged_output.hpp"
 #include "test_files.hpp"
@@ -66,32 +68,88 @@ TEST_F(StagedOutputTest, ASecondWriterOfTheSameDirectoryIsRefusedByName) {
   EXPECT_EQ(read_text(dir / "profile.csv"), "first");
 }
 
-TEST_F(StagedOutputTest, CommitReplacesTheRunsFilesAndLeavesOthersAlone) {
+// Writes a complete output of one run into `dir` through StagedOutput (so that it carries the
+// marker of segrheo's own files).
+void committed_run(const fs::path& dir,
+                   const std::vector<std::pair<std::string, std::string>>& files) {
+  StagedOutput out(dir);
+  for (const auto& [name, text] : files) {
+    fs::create_directories(out.staged(name).parent_path());
+    write_text(out.staged(name), text);
+  }
+  out.commit();
+}
+
+TEST_F(StagedOutputTest, CommitReplacesTheDirectoryWhole) {
+  // A transient run's output, then a closed-form run's into the same directory: none of the
+  // transient's files may stay beside the new summary.
   const fs::path dir = root_ / "out";
-  write_text(dir / "profile.csv", "old profile");
-  write_text(dir / "summary.yaml", "old summary");
-  write_text(dir / "snapshots" / "old.lammpstrj", "old snapshot");
-  write_text(dir / "notes.txt", "the user's");
+  committed_run(dir, {{"profile.csv", "old profile"},
+                      {"summary.yaml", "old summary"},
+                      {"timeseries.csv", "old series"},
+                      {"snapshots/t_100.csv", "old snapshot"}});
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
   {
     StagedOutput out(dir);
     EXPECT_TRUE(fs::is_directory(root_ / "out.incomplete"));
     out.write("profile.csv", "new profile");
     out.write("summary.yaml", "new summary");
-    write_text(out.staged("snapshots") / "new.lammpstrj", "new snapshot");
     EXPECT_EQ(read_text(dir / "summary.yaml"), "old summary");  // nothing moved before commit
     out.commit();
   }
   EXPECT_EQ(read_text(dir / "profile.csv"), "new profile");
   EXPECT_EQ(read_text(dir / "summary.yaml"), "new summary");
-  EXPECT_TRUE(fs::exists(dir / "snapshots" / "new.lammpstrj"));
-  EXPECT_FALSE(fs::exists(dir / "snapshots" / "old.lammpstrj"));  // the folder replaced whole
-  EXPECT_EQ(read_text(dir / "notes.txt"), "the user's");
+  EXPECT_FALSE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(dir / "snapshots"));
   EXPECT_FALSE(fs::exists(root_ / "out.incomplete"));
+  EXPECT_FALSE(fs::exists(root_ / "out.old"));
+}
+
+TEST_F(StagedOutputTest, ADirectoryHoldingSomebodyElsesFilesIsRefusedBeforeTheRun) {
+  // Never ours: a user's folder, or a folder of an older segrheo without the marker.
+  const fs::path theirs = root_ / "theirs";
+  write_text(theirs / "notes.txt", "the user's");
+  write_text(theirs / "summary.yaml", "some summary");
+  try {
+    StagedOutput out(theirs);
+    ADD_FAILURE() << "a directory of somebody else's files was taken";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("holds files segrheo did not write (notes.txt, summary.yaml)"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_EQ(read_text(theirs / "notes.txt"), "the user's");
+  EXPECT_FALSE(fs::exists(root_ / "theirs.incomplete"));
+  // Ours, with a file added since (a LAMMPS run's log in an exported directory): refused too.
+  const fs::path ours = root_ / "ours";
+  committed_run(ours, {{"in.segrheo", "input"}});
+  write_text(ours / "log.lammps", "LAMMPS");
+  EXPECT_THROW(StagedOutput{ours}, std::runtime_error);
+  EXPECT_EQ(read_text(ours / "log.lammps"), "LAMMPS");
+  // Not a name of its own: "." would be replaced with the working directory's files.
+  EXPECT_THROW(StagedOutput{root_ / "."}, std::runtime_error);
+}
+
+TEST_F(StagedOutputTest, ACommitStoppedBetweenItsRenamesIsRepairedByTheNextRun) {
+  const fs::path dir = root_ / "out";
+  committed_run(dir, {{"summary.yaml", "previous"}});
+  // Killed after moving the previous output aside and before moving the new one in.
+  fs::rename(dir, root_ / "out.old");
+  { StagedOutput next(dir); }  // not committed
+  EXPECT_EQ(read_text(dir / "summary.yaml"), "previous");
+  EXPECT_FALSE(fs::exists(root_ / "out.old"));
+  // Killed after the new output was in place, before the old one was removed.
+  fs::create_directories(root_ / "out.old");
+  write_text(root_ / "out.old" / "summary.yaml", "older");
+  { StagedOutput next(dir); }
+  EXPECT_EQ(read_text(dir / "summary.yaml"), "previous");
+  EXPECT_FALSE(fs::exists(root_ / "out.old"));
 }
 
 TEST_F(StagedOutputTest, AnUncommittedRunLeavesTheDirectoryAsItWas) {
   const fs::path dir = root_ / "out";
-  write_text(dir / "summary.yaml", "old summary");
+  committed_run(dir, {{"summary.yaml", "old summary"}});
   {
     StagedOutput out(dir);
     out.write("summary.yaml", "new summary");
@@ -104,21 +162,6 @@ TEST_F(StagedOutputTest, AnUncommittedRunLeavesTheDirectoryAsItWas) {
   }
   EXPECT_TRUE(fs::exists(root_ / "long.incomplete" / "checkpoint.bin"));  // for --resume
   EXPECT_FALSE(fs::exists(root_ / "long"));
-}
-
-// A move that fails (here: a staged file whose name is a non-empty folder in the target) stops
-// the commit. The previous calibration.yaml is gone by then, so no summary vouches for the mixed
-// files; the staged files stay for another try.
-TEST_F(StagedOutputTest, AFailedCommitLeavesNoStaleSummary) {
-  const fs::path dir = root_ / "cal";
-  write_text(dir / "calibration.yaml", "old calibration");
-  write_text(dir / "points.csv" / "in the way", "a folder where a file goes");
-  StagedOutput out(dir, Staging::keep);
-  out.write("points.csv", "new points");
-  out.write("calibration.yaml", "new calibration");
-  EXPECT_THROW(out.commit(), std::runtime_error);
-  EXPECT_FALSE(fs::exists(dir / "calibration.yaml"));
-  EXPECT_EQ(read_text(root_ / "cal.incomplete" / "calibration.yaml"), "new calibration");
 }
 
 }  // namespace

@@ -1,15 +1,14 @@
-// StagedOutput: an output directory that is complete or absent. Files are written into a sibling
-// staging directory "<dir>.incomplete"; commit() moves each into <dir> (replacing earlier versions
-// of the same files, leaving any other files there alone) and removes the staging directory.
-// Destroyed without commit(), it removes the staging directory: a failed run leaves <dir> as it
-// was.
+// StagedOutput: an output directory that is complete or absent, and holds one run's files. Files
+// are written into a sibling staging directory "<dir>.incomplete"; commit() replaces <dir> whole:
+// the previous output is moved aside to "<dir>.old", the staging directory is renamed to <dir>,
+// and the old one removed. A commit stopped between the renames is repaired by the next run's
+// constructor (the previous output comes back from <dir>.old). Destroyed without commit(), it
+// removes the staging directory: a failed run leaves <dir> as it was.
 //
-// A reused <dir> cannot be replaced in one rename without deleting the user's other files, so the
-// set is marked instead: the summary file (summary.yaml of `run`, calibration.yaml of
-// `calibrate`, comparison.yaml and fit.yaml of `compare` and `fit`) says the files beside it belong
-// to it. commit() first removes the previous run's summary, then moves the other files, and the new
-// summary last: a commit that stops half way (killed, a failed move) leaves files without a
-// summary, never a summary with stale files.
+// Nothing of anybody else is lost: commit() writes a marker (.segrheo-output) naming the entries
+// it moved in, and a directory holding anything the marker does not list (a user's notes, a
+// LAMMPS run's dumps, an output of a segrheo older than the marker) is refused at construction,
+// before any work, with the names of those files.
 #pragma once
 
 #include <filesystem>
