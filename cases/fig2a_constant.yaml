@@ -49,5 +49,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2a_constant
+  directory: ../out/fig2a_constant
   plot: true

@@ -49,5 +49,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2a_linear
+  directory: ../out/fig2a_linear
   plot: true

@@ -53,5 +53,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2a_linear_literature
+  directory: ../out/fig2a_linear_literature
   plot: true

@@ -46,5 +46,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2a_quadratic
+  directory: ../out/fig2a_quadratic
   plot: true

@@ -47,5 +47,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2a_quadratic_literature
+  directory: ../out/fig2a_quadratic_literature
   plot: true

@@ -50,5 +50,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2b_theta23
+  directory: ../out/fig2b_theta23
   plot: true

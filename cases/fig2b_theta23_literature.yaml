@@ -54,5 +54,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2b_theta23_literature
+  directory: ../out/fig2b_theta23_literature
   plot: true

@@ -51,5 +51,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2b_theta29
+  directory: ../out/fig2b_theta29
   plot: true

@@ -55,5 +55,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig2b_theta29_literature
+  directory: ../out/fig2b_theta29_literature
   plot: true

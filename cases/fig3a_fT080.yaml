@@ -50,5 +50,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig3a_fT080
+  directory: ../out/fig3a_fT080
   plot: true

@@ -54,5 +54,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig3a_fT080_literature
+  directory: ../out/fig3a_fT080_literature
   plot: true

@@ -48,5 +48,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig3b_fT050
+  directory: ../out/fig3b_fT050
   plot: true

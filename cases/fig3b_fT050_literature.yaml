@@ -52,5 +52,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig3b_fT050_literature
+  directory: ../out/fig3b_fT050_literature
   plot: true

@@ -55,5 +55,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig4a_theta25_literature
+  directory: ../out/fig4a_theta25_literature
   plot: true

@@ -51,5 +51,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig4b_fT080
+  directory: ../out/fig4b_fT080
   plot: true

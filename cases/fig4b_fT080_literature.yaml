@@ -55,5 +55,5 @@ solver:
   points: 201            # output points on [0, h]
 
 output:
-  directory: out/fig4b_fT080_literature
+  directory: ../out/fig4b_fT080_literature
   plot: true

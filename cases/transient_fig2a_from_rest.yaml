@@ -56,6 +56,6 @@ initial:
   velocity: rest
 
 output:
-  directory: out/transient_fig2a_from_rest
+  directory: ../out/transient_fig2a_from_rest
   plot: true
   times: [0, 10, 50, 100, 300, 1000]   # snapshots in sqrt(d_S/g), written to snapshots/

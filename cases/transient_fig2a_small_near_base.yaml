@@ -49,6 +49,6 @@ initial:
   composition: small_near_base
 
 output:
-  directory: out/transient_fig2a_small_near_base
+  directory: ../out/transient_fig2a_small_near_base
   plot: true
   times: [0, 10, 100, 1000, 10000]   # snapshots in sqrt(d_S/g), written to snapshots/

@@ -56,6 +56,6 @@ initial:
   composition: well_mixed
 
 output:
-  directory: out/transient_fig2a_well_mixed
+  directory: ../out/transient_fig2a_well_mixed
   plot: true
   times: [0, 10, 100, 1000, 10000]   # snapshots in sqrt(d_S/g), written to snapshots/

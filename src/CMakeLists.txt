@@ -27,6 +27,7 @@ add_library(segrheo_lib
   analytic/closed_form_solver.cpp
   io/yaml_reader.cpp
   io/case_loader.cpp
+  io/case_paths.cpp
   io/output_lock.cpp
   io/staged_output.cpp
   io/result_writer.cpp

@@ -56,5 +56,5 @@ measure:
   msd_interval: 0.05
 
 output:
-  directory: out/dem_intruders_r15
+  directory: ../../out/dem_intruders_r15
   snapshot_interval: 0       # e.g. 10 for a LAMMPS dump snapshot every 10 time units

@@ -43,5 +43,5 @@ measure:
   msd_fit_from: 0.1
 
 output:
-  directory: out/dem_intruders_tiny
+  directory: ../../out/dem_intruders_tiny
   snapshot_interval: 1

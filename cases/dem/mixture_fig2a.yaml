@@ -33,4 +33,4 @@ measure:
   profile_interval: 0.5
 
 output:
-  directory: out/dem_mixture_fig2a
+  directory: ../../out/dem_mixture_fig2a

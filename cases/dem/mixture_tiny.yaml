@@ -24,4 +24,4 @@ measure:
   msd_fit_from: 0.1
 
 output:
-  directory: out/dem_mixture_tiny
+  directory: ../../out/dem_mixture_tiny

@@ -33,4 +33,4 @@ measure:
   profile_interval: 0.5
 
 output:
-  directory: out/dem_rheology_mono
+  directory: ../../out/dem_rheology_mono

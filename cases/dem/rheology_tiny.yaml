@@ -25,4 +25,4 @@ measure:
   profile_interval: 0.1
 
 output:
-  directory: out/dem_rheology_tiny
+  directory: ../../out/dem_rheology_tiny

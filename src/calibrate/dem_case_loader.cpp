@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "segrheo/dem/spring_dashpot.hpp"
+#include "segrheo/io/case_paths.hpp"
 #include "segrheo/io/yaml_reader.hpp"
 
 namespace segrheo {
@@ -294,7 +295,7 @@ class DemCaseParser {
       if (d->empty()) {
         rd_.issue("output.directory", line_of(s["directory"]), "must not be empty");
       } else {
-        c.output.directory = *d;
+        c.output.directory = case_relative_path(rd_.file(), *d);
       }
     }
     number(s, "output", "snapshot_interval", c.output.snapshot_interval, {0.0, false});

@@ -17,6 +17,7 @@
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/fv/face_flux.hpp"
+#include "segrheo/io/case_paths.hpp"
 #include "segrheo/io/yaml_reader.hpp"
 #include "segrheo/model/case_validation.hpp"
 
@@ -53,8 +54,7 @@ std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& 
   if (!file) return std::nullopt;
   const std::string key = name + ".calibration";
   const int line = line_of(sec["calibration"]);
-  std::filesystem::path path(*file);
-  if (path.is_relative()) path = std::filesystem::path(rd.file()).parent_path() / path;
+  const std::filesystem::path path = case_relative_path(rd.file(), *file);
   CalibrationValues out;
   out.path = path.string();
   std::error_code ec;
@@ -62,7 +62,8 @@ std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& 
   std::ifstream in;
   if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
   if (!in.is_open() || !in) {
-    rd.issue(key, line, "cannot open the calibration file '" + out.path + "'");
+    rd.issue(key, line,
+             "cannot open the calibration file '" + out.path + "' (" + kCasePathRule + ")");
     return std::nullopt;
   }
   std::ostringstream text;
@@ -373,16 +374,13 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     if (auto v = rd.choice(sec, "initial", "velocity", {"rest", "steady", "from_file"}, false, l))
       c.initial.velocity = *v;
     if (auto v = rd.text(sec, "initial", "file", false, l)) {
-      // Relative to the case file's folder, so that a case and its data travel together.
-      std::filesystem::path file(*v);
-      if (file.is_relative()) file = std::filesystem::path(source).parent_path() / file;
+      const std::filesystem::path file = case_relative_path(source, *v);
       std::error_code ec;
       const auto absolute = std::filesystem::absolute(file, ec);
       c.initial.file = (ec ? file : absolute).lexically_normal().string();
       if (transient && !std::filesystem::is_regular_file(c.initial.file, ec))
-        rd.issue(
-            "initial.file", line_of(sec["file"]),
-            "no such file: " + c.initial.file + " (relative paths are relative to the case file)");
+        rd.issue("initial.file", line_of(sec["file"]),
+                 "no such file: " + c.initial.file + " (" + kCasePathRule + ")");
     }
     if (transient && c.initial.velocity != "rest" && c.solver.momentum != "inertial" &&
         sec["velocity"].IsDefined())
@@ -395,7 +393,8 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   // output
   if (const YAML::Node sec = rd.section(root, "output", false)) {
     const int l = line_of(sec);
-    if (auto d = rd.text(sec, "output", "directory", false, l)) c.output.directory = *d;
+    if (auto d = rd.text(sec, "output", "directory", false, l))
+      c.output.directory = d->empty() ? *d : case_relative_path(source, *d);
     if (auto p = rd.boolean(sec, "output", "plot")) c.output.plot = *p;
     const YAML::Node times = sec["times"];
     if (times.IsDefined() && !times.IsNull()) {
@@ -510,7 +509,11 @@ std::string resolved_case_yaml(const Case& c) {
     e << YAML::EndMap;
   }
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "directory" << YAML::Value << YAML::DoubleQuoted << c.output.directory;
+  // Absolute, so that the resolved case names the same directory wherever it is read from.
+  std::error_code ec;
+  const auto directory = std::filesystem::absolute(c.output.directory, ec);
+  e << YAML::Key << "directory" << YAML::Value << YAML::DoubleQuoted
+    << (ec ? c.output.directory : directory.lexically_normal().string());
   e << YAML::Key << "plot" << YAML::Value << c.output.plot;
   if (c.solver.method == "transient" && !c.output.times.empty()) {
     e << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -180,7 +180,7 @@ TEST_F(CliTest, RunWritesProfileResolvedCaseAndSummary) {
   EXPECT_EQ(resolved.diffusion.parameters.reals, original.diffusion.parameters.reals);
   EXPECT_EQ(resolved.rheology.parameters.reals, original.rheology.parameters.reals);
   EXPECT_EQ(resolved.solver.points, original.solver.points);
-  EXPECT_EQ(resolved.output.directory, "results");
+  EXPECT_EQ(resolved.output.directory, (work() / "results").string());  // absolute
   EXPECT_FALSE(resolved.output.plot);
 
   // summary.yaml is a YAML mapping of finite numbers with the documented keys.
@@ -225,13 +225,20 @@ TEST_F(CliTest, RerunReplacesTheDirectoryWholeAndNeverTakesSomebodyElses) {
 }
 
 TEST_F(CliTest, OutputDirectoryFromTheCaseFile) {
-  // Without --out, output.directory of the case is used, relative to the working directory.
-  write_text(work() / "case.yaml",
-             edited_case("  directory: out/fig2a_quadratic_literature", "  directory: here/there"));
-  const Result r = segrheo("run case.yaml --no-plot");
+  // Without --out, output.directory of the case is used, relative to the case file's folder
+  // (like initial.file and calibration:); --out is relative to the working directory.
+  fs::create_directories(work() / "cases");
+  write_text(
+      work() / "cases" / "case.yaml",
+      edited_case("  directory: ../out/fig2a_quadratic_literature", "  directory: here/there"));
+  const Result r = segrheo("run cases/case.yaml --no-plot");
   ASSERT_EQ(r.status, 0) << shown(r);
-  EXPECT_TRUE(fs::is_regular_file(work() / "here" / "there" / "profile.csv"));
-  EXPECT_TRUE(fs::is_regular_file(work() / "here" / "there" / "summary.yaml"));
+  EXPECT_TRUE(contains(r.out, "output: cases/here/there/")) << shown(r);
+  EXPECT_TRUE(fs::is_regular_file(work() / "cases" / "here" / "there" / "profile.csv"));
+  EXPECT_TRUE(fs::is_regular_file(work() / "cases" / "here" / "there" / "summary.yaml"));
+  const Result o = segrheo("run cases/case.yaml --no-plot --out here");
+  ASSERT_EQ(o.status, 0) << shown(o);
+  EXPECT_TRUE(fs::is_regular_file(work() / "here" / "profile.csv"));
 }
 
 TEST_F(CliTest, WithoutGnuplotAPlottingRunSucceedsWithOneNotice) {

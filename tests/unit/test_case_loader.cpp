@@ -189,7 +189,7 @@ TEST(CaseLoader, BaseCaseLoadsWithItsValues) {
   EXPECT_EQ(c.diffusion.parameters.real("b"), 0.042);
   EXPECT_EQ(c.rheology.parameters.real("mu_2"), 0.643);
   EXPECT_EQ(c.solver.points, 51);
-  EXPECT_EQ(c.output.directory, "out/unit");
+  EXPECT_EQ(c.output.directory, "inline/out/unit");  // relative to the case file's folder
   EXPECT_FALSE(c.output.plot);
 }
 
@@ -793,7 +793,9 @@ TEST(ShippedCases, EveryCaseLoadsCleanlyAndWritesToItsOwnDirectory) {
     try {
       const LoadedCase loaded = load_case_file(file.string());
       EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
-      EXPECT_EQ(loaded.value.output.directory, "out/" + file.stem().string());
+      // ../out/<stem> of cases/: the repository's out/ (paths are relative to the case file).
+      EXPECT_EQ(loaded.value.output.directory,
+                (cases_dir().parent_path() / "out" / file.stem()).lexically_normal().string());
     } catch (const ConfigError& e) {
       ADD_FAILURE() << describe(e.issues());
     }
@@ -919,7 +921,8 @@ void expect_same_case(const Case& a, const Case& b) {
       EXPECT_EQ(a.initial.velocity, b.initial.velocity);
     }
   }
-  EXPECT_EQ(a.output.directory, b.output.directory);
+  // The resolved case names its directory absolutely (it is read from elsewhere).
+  EXPECT_EQ(fs::absolute(a.output.directory).lexically_normal().string(), b.output.directory);
   EXPECT_EQ(a.output.plot, b.output.plot);
 }
 
@@ -975,7 +978,7 @@ TEST(RoundTrip, AwkwardValuesSurviveExactly) {
   text = edit(text, "  plot: false", "  plot: true");
   const Case c = load_ok(text).value;
   EXPECT_EQ(c.mixture.large_fraction, 0.1 + 0.2);
-  EXPECT_EQ(c.output.directory, "out dir: #1 'q' \"x\"");
+  EXPECT_EQ(c.output.directory, "inline/out dir: #1 'q' \"x\"");  // beside the case file
   expect_round_trip(c);
 }
 
