@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "segrheo/dem/spring_dashpot.hpp"
+#include "segrheo/format.hpp"
 #include "segrheo/io/case_paths.hpp"
 #include "segrheo/io/yaml_reader.hpp"
 
@@ -70,6 +71,7 @@ class DemCaseParser {
       c.mixture.msd_fit_from = c.protocol.msd_fit_from;
     }
     check_whole_steps(c);
+    check_time_step(c);
     check_consistency(c);
     if (!rd_.issues().empty()) throw ConfigError(rd_.issues());
     return c;
@@ -82,8 +84,8 @@ class DemCaseParser {
     if (!v) return;
     const bool low_ok = b.strict ? *v > b.lower : *v >= b.lower;
     if (!low_ok || *v > b.upper) {
-      std::string need = (b.strict ? "> " : ">= ") + std::to_string(b.lower);
-      if (b.upper != HUGE_VAL) need += " and <= " + std::to_string(b.upper);
+      std::string need = (b.strict ? "> " : ">= ") + fmt_g(b.lower);
+      if (b.upper != HUGE_VAL) need += " and <= " + fmt_g(b.upper);
       rd_.issue(prefix + "." + key, line_of(sec[key]),
                 "value " + sec[key].Scalar() + " is out of range; need " + need);
       return;
@@ -177,7 +179,7 @@ class DemCaseParser {
     if (p.tether_height + 0.5 * c.scene.intruder_ratio > c.scene.depth) {
       rd_.issue("intruders.tether_height", line_of(s["tether_height"]),
                 "the tether must hold the intruders inside the layer (depth " +
-                    std::to_string(c.scene.depth) + ")");
+                    fmt_g(c.scene.depth) + ")");
     }
   }
 
@@ -384,8 +386,37 @@ class DemCaseParser {
     const double snaps = c.output.snapshot_interval / every;
     if (c.output.snapshot_interval > 0.0 && std::abs(snaps - std::round(snaps)) > 1e-6 * snaps) {
       rd_.issue("output.snapshot_interval", line("output.snapshot_interval"),
-                "must be a multiple of " + std::to_string(every) + " (1000 time steps)");
+                "must be a multiple of " + fmt_g(every) + " (1000 time steps)");
     }
+  }
+
+  // The integrator needs many steps per collision: the contact time t_c of the lightest pair
+  // (two small grains, or an intruder lighter than them; spring_dashpot.hpp, SD3 and SD5)
+  // against the time step. The paper's k_n = 2e5, e = 0.88, dt = 1e-4 give 50 steps.
+  void check_time_step(const DemCase& c) {
+    for (const auto& issue : rd_.issues())
+      if (issue.key.rfind("contact.", 0) == 0) return;  // a value there is not the user's
+    const auto& sim = c.scene.simulation;
+    double lightest = 1.0;
+    if (c.kind == DemScene::intruders)
+      for (double m : c.protocol.masses) lightest = std::min(lightest, m);
+    const double m_eff = dem::reduced_mass(lightest, lightest);
+    const double gamma =
+        dem::damping_rate_for_restitution(sim.contact.restitution, sim.contact.k_n, m_eff);
+    const double t_c = dem::contact_time(gamma, sim.contact.k_n, m_eff);
+    constexpr double kMinSteps = 10.0;
+    if (t_c / sim.dt >= kMinSteps) return;
+    const bool step_given = lines_.count("contact.time_step") != 0;
+    rd_.issue(step_given ? "contact.time_step" : "contact.stiffness",
+              line(step_given ? "contact.time_step" : "contact.stiffness"),
+              "time_step = " + fmt_g(sim.dt) + " resolves a collision in " +
+                  fmt_g(t_c / sim.dt, 3) + " steps (contact time " + fmt_g(t_c, 3) +
+                  " for stiffness " + fmt_g(sim.contact.k_n) + ", restitution " +
+                  fmt_g(sim.contact.restitution) + ", the lightest pair's reduced mass " +
+                  fmt_g(m_eff) +
+                  "); the integration "
+                  "needs at least " +
+                  fmt_g(kMinSteps) + " (lower time_step or stiffness)");
   }
 
   // Samples fall on steps: every duration must be a whole number of time steps.
@@ -430,9 +461,8 @@ class DemCaseParser {
     const double steps = t / dt;
     if (std::abs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
       const auto it = lines_.find(key);
-      rd_.issue(
-          key, it == lines_.end() ? 0 : it->second,
-          "must be a whole number of time steps (contact.time_step = " + std::to_string(dt) + ")");
+      rd_.issue(key, it == lines_.end() ? 0 : it->second,
+                "must be a whole number of time steps (contact.time_step = " + fmt_g(dt) + ")");
     }
   }
 

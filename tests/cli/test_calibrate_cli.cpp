@@ -84,6 +84,22 @@ TEST_F(CliTest, CalibrateRefusesABadCaseBeforeWriting) {
   EXPECT_EQ(segrheo("check bad.yaml").status, 1);
 }
 
+// A stiffness the time step cannot resolve is refused by `check`, not found by a blow-up a second
+// into the run: k_n = 2e7 makes the collision 10 times shorter (t_c ~ k_n^-1/2), 5 steps.
+TEST_F(CliTest, CheckRefusesATimeStepTooLongForTheStiffness) {
+  std::string text = read_text(kTiny);
+  const auto at = text.find("  stiffness: 2.0e5");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "  stiffness: 2.0e7");
+  write_text(work() / "stiff.yaml", text);
+  const Result r = segrheo("check stiff.yaml");
+  EXPECT_EQ(r.status, 1) << shown(r);
+  EXPECT_TRUE(contains(r.err, "'contact.time_step'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "time_step = 0.0001 resolves a collision in 4.97 steps")) << r.err;
+  EXPECT_TRUE(contains(r.err, "needs at least 10")) << r.err;
+  EXPECT_EQ(segrheo("check " + quote(kTiny)).status, 0);  // 2e5: 50 steps
+}
+
 TEST_F(CliTest, CalibrateRheologySweep) {
   const std::string tiny = (kCases / "dem" / "rheology_tiny.yaml").string();
   const Result r = segrheo("calibrate " + quote(tiny) + " --out rheo");
