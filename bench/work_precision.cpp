@@ -184,8 +184,8 @@ int main(int argc, char** argv) {
   bench::write_file(out_path, csv);
 
   std::printf("\nwrote %s\n", out_path.c_str());
-  // The default method is the library's (segrheo::SolverSettings); the reference point was
-  // written when its rtol was 1e-5.
+  // The default method is the library's (segrheo::SolverSettings); the reference point at rtol 1e-5
+  // is kept from when that was the default.
   const bench::TransientSettings def;
   auto find = [&](double rtol) -> const Row* {
     for (const Row& r : rows) {

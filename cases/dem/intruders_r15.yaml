@@ -1,8 +1,8 @@
 # DEM calibration of m_N and c for intruders of size ratio r = 1.5 (Tripathi, Kumar, Nema & Khakhar,
-# PRE 103, L031301 (2021), Fig. 1; physics.md section 4): nine intruders in a 20 x 20 d_S periodic
-# chute, 20 d_S deep at rest, on a bumpy base; fall at 30 deg, flow at 25 deg; per cycle the
-# intruders are tethered to y = 10.5 and kept apart until the kinetic energy is steady, then
-# released with masses 1.5 to 7.5 (rotated every cycle) and tracked for 50 time units.
+# PRE 103, L031301 (2021), Fig. 1; docs/theory.md, "DEM scene and protocol"): nine intruders in a
+# 20 x 20 d_S periodic chute, 20 d_S deep at rest, on a bumpy base; fall at 30 deg, flow at 25 deg;
+# per cycle the intruders are tethered to y = 10.5 and kept apart until the kinetic energy is
+# steady, then released with masses 1.5 to 7.5 (rotated every cycle) and tracked for 50 time units.
 # Run:   segrheo calibrate cases/dem/intruders_r15.yaml       (writes out/dem_intruders_r15/)
 #        it shows progress and an ETA; if stopped, `--resume` continues from the last cycle.
 # The paper averages 360 trajectories per mass (90 cycles of 9 here is 162 per mass; see

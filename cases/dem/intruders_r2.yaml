@@ -1,8 +1,9 @@
 # DEM calibration of m_N and c for intruders of size ratio r = 2 (Tripathi, Kumar, Nema & Khakhar,
-# PRE 103, L031301 (2021), Fig. 1; physics.md section 4): four intruders in a 20 x 20 d_S periodic
-# chute, 20 d_S deep at rest, on a bumpy base; fall at 30 deg, flow at 25 deg; per cycle the
-# intruders are tethered to y = 10.5 and kept apart until the kinetic energy is steady, then
-# released with masses 4, 8, 12, 16 (one each, rotated every cycle) and tracked for 50 time units.
+# PRE 103, L031301 (2021), Fig. 1; docs/theory.md, "DEM scene and protocol"): four intruders in a
+# 20 x 20 d_S periodic chute, 20 d_S deep at rest, on a bumpy base; fall at 30 deg, flow at 25 deg;
+# per cycle the intruders are tethered to y = 10.5 and kept apart until the kinetic energy is
+# steady, then released with masses 4, 8, 12, 16 (one each, rotated every cycle) and tracked for
+# 50 time units.
 # Run:   segrheo calibrate cases/dem/intruders_r2.yaml        (writes out/dem_intruders_r2/)
 #        it shows progress and an ETA; if stopped, `--resume` continues from the last cycle.
 # The paper averages 360 trajectories per mass (90 cycles of 4 here is 90 per mass; see

@@ -2,7 +2,8 @@
 # periodic chute, 25 d_S deep at rest, at 25 deg (Tripathi et al., PRE 103, L031301 (2021)).
 # It starts well mixed (lattice layers of small and of large grains in random order) and records
 # f_L(y), phi(y), u(y) every window; the composition takes thousands of time units to reach its
-# steady state (physics.md section 2), so this is a long run: stop it and --resume it.
+# steady state (docs/theory.md, "DEM scene and protocol"), so this is a long run: stop it and
+# --resume it.
 # Run:   segrheo calibrate cases/dem/mixture_fig2a.yaml         (writes out/dem_mixture_fig2a/)
 # Compare with: segrheo run cases/fig2a_quadratic.yaml (profile.csv has the same column names).
 # Units: length d_S, mass m_S, force m_S g (time sqrt(d_S/g)).

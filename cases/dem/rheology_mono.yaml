@@ -1,8 +1,9 @@
 # DEM calibration of the mixture rheology's monodisperse limit: mu(I) = mu_s + (mu_2 - mu_s) /
 # (1 + I_0/I) and phi = phi_max - a I (Jop et al., Nature 441, 727 (2006); da Cruz et al., PRE 72,
-# 021309 (2005)) from steady chute flows of the small grains at several inclines (physics.md
-# section 3). In steady chute flow mu = tan(theta) through the bulk, so each incline gives one
-# mu and a band of I; together they give the law. The layer is run steepest first.
+# 021309 (2005)) from steady chute flows of the small grains at several inclines (docs/theory.md,
+# "Parameters and what the calibration delivers"). In steady chute flow mu = tan(theta) through the
+# bulk, so each incline gives one mu and a band of I; together they give the law. The layer is run
+# steepest first.
 # Run:   segrheo calibrate cases/dem/rheology_mono.yaml        (writes out/dem_rheology_mono/)
 # Use:   rheology: {calibration: ../out/dem_rheology_mono/calibration.yaml} in a continuum case.
 # Units: length d_S, mass m_S, force m_S g (time sqrt(d_S/g)).

@@ -68,7 +68,7 @@ TEST(TransientSteadyState, ConvergesToEq7AtSecondOrder) {
     EXPECT_GT(order, 1.8) << "refinement " << k;
     EXPECT_LT(order, 2.3) << "refinement " << k;
   }
-  EXPECT_LE(errors.back(), 1e-4);  // the target at N = 400
+  EXPECT_LE(errors.back(), 1e-4);  // the target: 1e-4 at N = 400
 }
 
 TEST(TransientSteadyState, UpwindIsFirstOrder) {

@@ -1,5 +1,5 @@
 // The closed-form steady concentration (Eq. 7 and its constant/linear variants) against
-// - the check values of physics.md,
+// - the check values of docs/theory.md, "Steady concentration",
 // - an independent numerical integration of Eq. 6 (adaptive Runge-Kutta in y, from the raw
 //   parameters alpha0, c, b, phi, theta rather than the lumped A),
 // - the mass balance (by an independent quadrature over y of the inverted profile),
@@ -35,7 +35,7 @@ TEST_P(CheckValues, BaseFractionMatchesPublishedDecimals) {
   EXPECT_NEAR(sc.mean_fraction(), cv.f_t, 1e-13);
 }
 
-// physics.md section 2 [derived, two independent implementations].
+// docs/theory.md, "Steady concentration" (derived, two independent implementations).
 INSTANTIATE_TEST_SUITE_P(Physics, CheckValues,
                          ::testing::Values(CheckValue{1.5, 1.5, 1.0, 0.5, 0.11751},
                                            CheckValue{1.5, 1.5, 2.0, 0.5, 0.02679},
@@ -216,7 +216,7 @@ TEST(SteadyConcentration, InversionIsConsistentWithExplicitHeight) {
   }
 }
 
-// Near the surface 1 - f ~ (1 - y/h)^{A(k+1)} (physics.md section 2).
+// Near the surface 1 - f ~ (1 - y/h)^{A(k+1)} (docs/theory.md, "Steady concentration").
 TEST(SteadyConcentration, SurfaceExponent) {
   const double a = 0.7, k = 1.5;
   const SteadyConcentration sc(AlphaProfile::Kind::quadratic, k, 1.5, a, 0.5);

@@ -1,5 +1,5 @@
 // SteadyVelocity: the steady velocity profile of a fully developed chute flow from the momentum
-// balance and a mu(I) rheology (physics.md section 2):
+// balance and a mu(I) rheology (docs/theory.md, "Steady momentum balance"):
 //   tau = rho g sin(theta)(h - y),  P = rho g cos(theta)(h - y)  =>  mu(I) = tan(theta),
 // so I and phi = phi(I) are uniform, and with I = gammadot d / sqrt(P / rho_p)
 //   gammadot(y) = I sqrt(phi g cos(theta) (h - y)) / d(y),   u(y) = u(0) + int_0^y gammadot.

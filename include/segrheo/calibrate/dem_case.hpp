@@ -1,6 +1,6 @@
 // DemCase: a DEM calibration scene as a case file describes it (docs/case-format.md, "DEM
-// calibration cases"): the chute, the contact law, the intruders and the protocol of physics.md
-// section 4, what to measure and where to write it.
+// calibration cases"): the chute, the contact law, the intruders and the protocol (docs/theory.md,
+// "DEM scene and protocol"), what to measure and where to write it.
 #pragma once
 
 #include <string>

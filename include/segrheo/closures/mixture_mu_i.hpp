@@ -1,7 +1,7 @@
 // MixtureMuI: the mu(I) law of Jop, Forterre & Pouliquen (Nature 441, 727, 2006) with a linear
 // dilatancy law, applied to a binary mixture through a local mean diameter (Tripathi & Khakhar,
 // Phys. Fluids 23, 113302, 2011):
-//   mu(I)  = mu_s + (mu_2 - mu_s) / (1 + I_0 / I)           (physics.md section 2)
+//   mu(I)  = mu_s + (mu_2 - mu_s) / (1 + I_0 / I)           (docs/theory.md, "Closures")
 //   phi(I) = phi_max - a I                                   (a = rheology.phi_slope)
 //   d_mix  = f d_L + (1 - f) d_S          (mean_diameter: volume, the default)
 //   d_mix  = 1 / (f / d_L + (1 - f) / d_S) (mean_diameter: sauter, surface-weighted)

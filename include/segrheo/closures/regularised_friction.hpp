@@ -1,7 +1,7 @@
 // RegularisedFriction: the shear stress of a mu(I) rheology with its yield (static-friction) part
 // regularised at zero shear rate, for flows that start from rest, where eta = mu P / gammadot
-// would be infinite (physics.md section 6). The Bercovier & Engelman (1980) form of the
-// viscoplastic regularisation, applied to the static part only:
+// would be infinite (docs/theory.md, "Transient problem"). The Bercovier & Engelman (1980) form
+// of the viscoplastic regularisation, applied to the static part only:
 //   tau = P [ mu_s gammadot / sqrt(gammadot^2 + gammadot_r^2) + (mu(|I|) - mu_s) sign(gammadot) ],
 //   I = |gammadot| d / sqrt(P / rho_p).
 // The rate-dependent part mu(I) - mu_s vanishes linearly at I = 0 and needs no regularisation.

@@ -1,5 +1,5 @@
 // Interface of a segregation closure: the segregation velocity v_L of the large species, so that
-// the segregation flux is f v_L (physics.md section 2).
+// the segregation flux is f v_L (docs/theory.md, "Transport").
 #pragma once
 
 #include "segrheo/closures/parameters.hpp"
@@ -16,7 +16,7 @@ struct FlowConditions {
 // The factors of v_L = speed(flow) * donor(f) * acceptor(f). Finite-volume schemes take the donor
 // factor from the cell the grains leave and the acceptor factor from the cell they enter; an
 // acceptor that vanishes at f = 1 makes the flux vanish into a cell of pure large grains, which
-// is what keeps a scheme's f <= 1 (physics.md section 6).
+// is what keeps a scheme's f <= 1 (docs/theory.md, "Transient problem", face flux).
 struct MobilityFactors {
   ValueDerivative donor;
   ValueDerivative acceptor;

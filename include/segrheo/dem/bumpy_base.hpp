@@ -1,5 +1,5 @@
-// BumpyBase: the rough floor of the chute (physics.md section 4): a slice 1.2 d_S
-// thick of a random packing of small grains that fills the periodic x-z cell, frozen.
+// BumpyBase: the rough floor of the chute (docs/theory.md, "DEM scene and protocol"): a slice
+// 1.2 d_S thick of a random packing of small grains that fills the periodic x-z cell, frozen.
 //
 // The packing is made with the engine itself, so that it is a packing of the same spheres:
 //   1. grains of diameter d are placed at random, without overlap (random sequential addition), in

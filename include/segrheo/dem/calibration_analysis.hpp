@@ -1,5 +1,5 @@
 // CalibrationAnalysis: from the CycleRecords of an intruder protocol run (intruder_protocol.hpp)
-// to the continuum model's inputs (physics.md section 3, "the calibration the DEM should deliver"):
+// to the continuum model's inputs (docs/theory.md, "Parameters and what the calibration delivers"):
 //   - the depth profile averaged over the cycles' tracks: phi, u, and the stresses, each a plain
 //     mean over cycles of the cycle means (every cycle samples the same number of snapshots);
 //     gammadot by central differences of the mean u (DP3), P = sigma_yy, tau = -sigma_xy,

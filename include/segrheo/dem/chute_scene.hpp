@@ -1,5 +1,5 @@
-// ChuteScene: the chute of physics.md section 4 ready to run: a BumpyBase at the bottom of the
-// periodic x-z cell and above it, on loose staggered lattices, the flowing grains:
+// ChuteScene: the chute (docs/theory.md, "DEM scene and protocol") ready to run: a BumpyBase at the
+// bottom of the periodic x-z cell and above it, on loose staggered lattices, the flowing grains:
 //   - small grains (d = 1, type kSmallType) filling a layer `depth` d_S deep at rest;
 //   - optionally a bidisperse mixture: a volume fraction `large_fraction` (f_L) of the grains'
 //     volume in grains of diameter `size_ratio` (type kLargeType), started as `mixture_start` says:
@@ -13,8 +13,9 @@
 //   - optionally intruders of diameter `intruder_ratio` (type kIntruderType) centred at the given
 //     heights above the base, spread in x and z, with the small lattice sites they would overlap
 //     removed (the paper's intruders start between two lattices of small grains).
-// Grain counts follow from the depth at rest with the packing fraction `rest_fraction` (0.6, the
-// dense chute value of physics.md section 3): N_S d_S^3 pi/6 = phi (1 - f_L) lx lz depth, and
+// Grain counts follow from the depth at rest with the packing fraction `rest_fraction` (0.6, at
+// the top of the dense chute range 0.55-0.60 of docs/theory.md, "Parameters and what the
+// calibration delivers"): N_S d_S^3 pi/6 = phi (1 - f_L) lx lz depth, and
 // N_L r^3 pi/6 = phi f_L lx lz depth. Lattices have spacing `lattice_spacing` times the grains'
 // diameter, alternate layers are staggered by half a spacing (aligned columns bounce in step), and
 // positions are jittered by +-`jitter`; velocities are uniform in +-`velocity_amplitude` per

@@ -1,6 +1,6 @@
 // Diffusivity: the mean-square displacement in y of recorded grains and the constant b of the
-// diffusion law D = b d^2 gammadot (physics.md section 3; Fan et al., PRL 115, 088001 (2015),
-// b = 0.042 as the fallback).
+// diffusion law D = b d^2 gammadot (docs/theory.md, "Parameters and what the calibration
+// delivers"; Fan et al., PRL 115, 088001 (2015), b = 0.042 as the fallback).
 //
 //   MSD(tau_l) = < (y_k(t_f + tau_l) - y_k(t_f))^2 >  over grains k and every start frame f  (MSD1)
 //   with tau_l = l dt_frame for lags l = 1..max_lag; frames must be equally spaced.

@@ -1,7 +1,7 @@
 // Gravity: the body force m g on every mobile grain, tilted with the chute. With x downslope and
 // y normal to the base of an incline at angle theta, g = g (sin theta, -cos theta, 0)
-// (physics.md section 1; g = 1 in the DEM's units). Like a LAMMPS "fix gravity", it only adds
-// forces.
+// (docs/theory.md, "Units and coordinates"; g = 1 in the DEM's units). Like a LAMMPS "fix
+// gravity", it only adds forces.
 #pragma once
 
 #include <cstddef>

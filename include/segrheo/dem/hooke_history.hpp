@@ -38,7 +38,7 @@ namespace segrheo::dem {
 enum class DampingMode { fixed_restitution, lammps_convention };
 
 struct HookeHistoryParameters {
-  double k_n = 2.0e5;               // m_S g / d_S (Silbert et al. 2001; physics.md section 4)
+  double k_n = 2.0e5;               // m_S g / d_S (Silbert et al. 2001)
   double k_t_over_k_n = 2.0 / 7.0;  // Silbert et al. 2001
   double friction = 0.5;            // mu, the Coulomb limit [paper]
   DampingMode damping = DampingMode::fixed_restitution;

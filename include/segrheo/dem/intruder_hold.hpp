@@ -1,5 +1,5 @@
-// IntruderHold: the forces that keep the intruders of the paper's protocol (physics.md section 4)
-// at one height and apart while the flow around them reaches steady state:
+// IntruderHold: the forces that keep the intruders of the paper's protocol (docs/theory.md, "DEM
+// scene and protocol") at one height and apart while the flow around them reaches steady state:
 //   tether     F_y = -k_t (y_i - y_t)                       on every intruder i          (IH1)
 //   repulsion  F = k_r (R - |r_ij|) r_ij / |r_ij|  for |r_ij| < R, r_ij = x_i - x_j    (IH2)
 //              (nearest periodic image), between every pair of intruders

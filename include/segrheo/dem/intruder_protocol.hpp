@@ -1,5 +1,5 @@
-// IntruderProtocol: the paper's intruder protocol (physics.md section 4; Tripathi et al. 2021, the
-// paragraph on Fig. 1), run in cycles in one flow:
+// IntruderProtocol: the paper's intruder protocol (Tripathi et al. 2021, the paragraph on Fig. 1;
+// docs/theory.md, "DEM scene and protocol"), run in cycles in one flow:
 //   start-up   the layer falls at start_incline (30 deg) for start_time, then the incline is set
 //              to theta (25 deg);
 //   each cycle

@@ -4,8 +4,8 @@
 // built well mixed (chute_scene.hpp), falls for start_time at the incline, and is then averaged
 // in windows of window_time, each one unit of work and of restart (a CycleRecord with the depth
 // profile including f_L per bin), so the segregation's progress is recorded window by window and
-// a run of thousands of time units (the composition's time scale, physics.md section 2) can be
-// stopped and resumed.
+// a run of thousands of time units (the composition's time scale, docs/theory.md, "DEM scene and
+// protocol") can be stopped and resumed.
 #pragma once
 
 #include "segrheo/dem/intruder_protocol.hpp"

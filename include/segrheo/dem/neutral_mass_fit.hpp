@@ -1,6 +1,7 @@
-// NeutralMassFit: m_N and the drag coefficient c from intruders of several masses (physics.md
-// section 4; Tripathi et al. 2021, Eq. 2 and Fig. 1(d)). The force balance on a rising intruder,
-// m_N g cos(theta) - m_L g cos(theta) - c pi eta d_L v_L = 0, makes x = eta d_L v_L linear in m_L:
+// NeutralMassFit: m_N and the drag coefficient c from intruders of several masses (Tripathi et al.
+// 2021, Eq. 2 and Fig. 1(d); docs/theory.md, "DEM scene and protocol"). The force balance on a
+// rising intruder, m_N g cos(theta) - m_L g cos(theta) - c pi eta d_L v_L = 0, makes
+// x = eta d_L v_L linear in m_L:
 //   x = a + beta m_L,  a = m_N g cos(theta) / (c pi),  beta = -g cos(theta) / (c pi)      (NM1)
 //   m_N = -a / beta,   c = -g cos(theta) / (pi beta)                                      (NM2)
 // The paper plots m_L against x; the fit here puts the measured quantity x (error sigma_x from

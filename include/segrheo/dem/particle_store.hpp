@@ -5,9 +5,10 @@
 // grain from one step to another (the intruders, the tracked grains) keeps ids and asks
 // index_of(id) for the index each time.
 //
-// Units (physics.md section 1): length d_S, mass m_S, force m_S g, time sqrt(d_S/g). Grains are
-// spheres of density rho_p = 6/pi, so a grain of diameter d has mass m = rho_p pi d^3 / 6 = d^3
-// (a small grain has mass 1) and moment of inertia I = (2/5) m r^2 = m d^2 / 10.
+// Units (docs/theory.md, "Units and coordinates"): length d_S, mass m_S, force m_S g, time
+// sqrt(d_S/g). Grains are spheres of density rho_p = 6/pi, so a grain of diameter d has mass
+// m = rho_p pi d^3 / 6 = d^3 (a small grain has mass 1) and moment of inertia
+// I = (2/5) m r^2 = m d^2 / 10.
 //
 // A frozen grain (the bumpy base) takes part in contacts but is never moved by the integrator;
 // contacts between two frozen grains are not even listed.

@@ -1,7 +1,7 @@
 // RheologyFit: the mu(I) and phi(I) laws of the continuum model (MixtureMuI; Jop, Forterre &
 // Pouliquen, Nature 441, 727 (2006); da Cruz et al., PRE 72, 021309 (2005)) fitted to the
-// (I, mu, phi) of DEM chute flows at several inclines (physics.md section 3: "runs at several
-// angles give the mu(I) and phi(I) fits"):
+// (I, mu, phi) of DEM chute flows at several inclines (docs/theory.md, "Parameters and what the
+// calibration delivers"):
 //   mu(I)  = mu_s + (mu_2 - mu_s) / (1 + I_0 / I)                                         (RF1)
 //   phi(I) = phi_max - a I                                                                (RF2)
 // (RF1) by Levenberg-Marquardt on the three parameters (unweighted least squares in mu), started

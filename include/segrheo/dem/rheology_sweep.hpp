@@ -1,10 +1,10 @@
-// RheologySweep: the flows that give the mu(I) and phi(I) laws (physics.md section 3):
-// one monodisperse layer run in
-// turn at each incline of the list (steepest first, so every flow starts from a faster one and
-// decelerates into its steady state rather than having to start from rest), each until the flow
-// is steady (steady_flow.hpp, at least settle_time), then averaged over average_time into a depth
-// profile. Each incline is one unit of work and of restart, like a cycle of the intruder
-// protocol, and gives a CycleRecord (its profile; no trajectories).
+// RheologySweep: the flows that give the mu(I) and phi(I) laws (docs/theory.md, "Parameters and
+// what the calibration delivers"): one monodisperse layer run in turn at each incline of the list
+// (steepest first, so every flow starts from a faster one and decelerates into its steady state
+// rather than having to start from rest), each until the flow is steady (steady_flow.hpp, at least
+// settle_time), then averaged over average_time into a depth profile. Each incline is one unit of
+// work and of restart, like a cycle of the intruder protocol, and gives a CycleRecord (its profile;
+// no trajectories).
 // rheology_points() then takes the bulk bins of every incline, clear of the base (exclude_base)
 // and of the surface (exclude_surface below the height where phi falls to half its bulk value),
 // as (I, mu, phi) for fit_rheology (rheology_fit.hpp).

@@ -66,7 +66,8 @@
 namespace segrheo::dem {
 
 struct SimulationSettings {
-  double dt = 1.0e-4;                  // sqrt(d_S/g): about 50 steps a contact (physics.md 4)
+  // About 50 steps a contact (docs/theory.md, "DEM scene and protocol").
+  double dt = 1.0e-4;                  // sqrt(d_S/g)
   double incline = 0.0;                // theta, radians
   double g = 1.0;                      // units of g
   double skin = 0.2;                   // d_S; list rebuilt when a grain has moved skin/2

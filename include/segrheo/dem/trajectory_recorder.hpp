@@ -1,6 +1,6 @@
 // TrajectoryRecorder: y(t) of chosen grains (intruders, or a sample of small grains for the
-// diffusivity), one row per call to record(), for the intruder protocol of physics.md section 4
-// (y(t) tracked for 50 time units after release) and the mean-square displacement of
+// diffusivity), one row per call to record(), for the intruder protocol (docs/theory.md, "DEM scene
+// and protocol": y(t) tracked for 50 time units after release) and the mean-square displacement of
 // diffusivity.hpp. y is the open axis of the chute, so it needs no unwrapping.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The DEM's units and the grain constants that follow from them (physics.md section 1): length d_S,
-// mass m_S, acceleration g, time sqrt(d_S/g); particle density rho_p = 6/pi, so that a grain of
-// diameter d has mass d^3 and a small grain (d = 1) has mass 1.
+// The DEM's units and the grain constants that follow from them (docs/theory.md, "Units and
+// coordinates"): length d_S, mass m_S, acceleration g, time sqrt(d_S/g); particle density
+// rho_p = 6/pi, so that a grain of diameter d has mass d^3 and a small grain (d = 1) has mass 1.
 #pragma once
 
 #include <numbers>

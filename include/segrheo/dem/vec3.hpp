@@ -1,5 +1,6 @@
 // Vec3: a 3-vector of doubles with the arithmetic the DEM kernels need, all inline. Components are
-// x (downslope), y (normal to the base) and z (across the chute), as in physics.md section 1.
+// x (downslope), y (normal to the base) and z (across the chute), as in docs/theory.md, "Units and
+// coordinates".
 #pragma once
 
 #include <cmath>

@@ -1,7 +1,8 @@
 // Grid: cell-centred finite volumes on the depth coordinate [0, h].
 //   uniform:    faces y_j = h j / N
 //   clustered:  faces y_j = h tanh(beta j / N) / tanh(beta), cells shrink towards the free surface
-//               (where the cell Peclet number grows like 1/(h - y), physics.md section 6);
+//               (where the cell Peclet number grows like 1/(h - y): docs/theory.md,
+//               "Transient problem");
 //               the ratio of the base cell to the surface cell is cosh^2(beta).
 // Cell i spans [y_i, y_{i+1}]; its centre is the midpoint. No closure is evaluated at y = h.
 #pragma once
