@@ -27,6 +27,7 @@
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/result_writer.hpp"
+#include "segrheo/io/text_file.hpp"
 #include "segrheo/study/case_parameters.hpp"
 #include "segrheo/study/case_runner.hpp"
 #include "segrheo/study/compare_case.hpp"
@@ -72,14 +73,6 @@ segrheo::LoadedCase load(const std::string& path) {
   return loaded;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw segrheo::ConfigError({{path, "", 0, "cannot open the case file"}});
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string duration_text(double seconds) {
   const long s = std::lround(seconds);
   std::ostringstream out;
@@ -96,7 +89,7 @@ struct CalibrateArgs {
 };
 
 int calibrate(const CalibrateArgs& args) {
-  const std::string text = read_file(args.path);
+  const std::string text = segrheo::read_case_file(args.path);
   segrheo::DemCase c = segrheo::load_dem_case_text(text, args.path);
   if (args.threads > 0) c.scene.simulation.threads = args.threads;
   if (args.cycles > 0 && c.kind == segrheo::DemScene::rheology) {
@@ -511,7 +504,7 @@ int run_cli(int argc, char** argv) {
                 << " at the tether height\n  output: " << r.output_directory << "/\n";
       return kOk;
     }
-    if (*check && segrheo::is_dem_case_text(read_file(check_path))) {
+    if (*check && segrheo::is_dem_case_text(segrheo::read_case_file(check_path))) {
       const auto c = segrheo::load_dem_case_file(check_path);
       if (c.kind == segrheo::DemScene::mixture) {
         std::cout << check_path << ": ok (DEM mixture case: r = " << c.scene.size_ratio
@@ -533,7 +526,7 @@ int run_cli(int argc, char** argv) {
                 << loaded.value.segregation.model << " segregation)\n";
       return kOk;
     }
-    if (segrheo::is_dem_case_text(read_file(run_path))) {
+    if (segrheo::is_dem_case_text(segrheo::read_case_file(run_path))) {
       throw segrheo::ConfigError({{run_path, "dem", 0,
                                    "this is a DEM calibration case: run it with `segrheo "
                                    "calibrate " +

@@ -1,5 +1,7 @@
 #include "segrheo/format.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 
 namespace segrheo {
@@ -8,6 +10,18 @@ std::string fmt_g(double value, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, value);
   return buf;
+}
+
+std::string yaml_number(double value, int digits) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0.0 ? ".inf" : "-.inf";
+  return fmt_g(value, digits);
+}
+
+std::string round_trip_text(double value) {
+  char buf[40];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, res.ptr);
 }
 
 }  // namespace segrheo

@@ -10,6 +10,7 @@
 #include "segrheo/closures/shear_scaled_diffusivity.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
+#include "segrheo/units.hpp"
 
 namespace segrheo {
 
@@ -72,7 +73,7 @@ SolverResult solve_closed_form(const Case& c, const Closures& closures) {
   };
   p.u = vel.velocity(p.y, diameter);
 
-  const double rho = phi * 6.0 / std::numbers::pi;  // rho_p = 6/pi in units of m_S / d_S^3
+  const double rho = phi * kParticleDensity;
   for (std::size_t i = 0; i < n; ++i) {
     const double depth = h - p.y[i];
     const double f = p.f_L[i];

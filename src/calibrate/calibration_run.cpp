@@ -28,13 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Ten digits; YAML's spellings for the non-finite (an error of an unconverged fit is infinite).
-std::string exact(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
-  return fmt_g(v, 10);
-}
-
 std::string numbered(const std::string& stem, int n, const std::string& ext) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%s_%04d%s", stem.c_str(), n, ext.c_str());
@@ -62,7 +55,7 @@ int resumable_cycles(const fs::path& staging) {
 std::string interval(double lo, double hi, bool bounded) {
   if (!bounded) return "[-.inf, .inf]  # unbounded: the data do not locate it";
   std::ostringstream out;  // (not "[" + std::string: g++ 12 warns falsely, -Wrestrict)
-  out << '[' << exact(lo) << ", " << exact(hi) << ']';
+  out << '[' << yaml_number(lo) << ", " << yaml_number(hi) << ']';
   return out.str();
 }
 
@@ -87,63 +80,65 @@ std::string calibration_yaml(const DemCase& c, const dem::Calibration& cal, doub
   o << "provides:";
   bool any = false;
   if (f.neutral_mass_bounded && f.drag_bounded) {
-    o << "\n  segregation:\n    neutral_mass: " << exact(f.neutral_mass)
-      << "\n    drag_coefficient: " << exact(f.drag);
+    o << "\n  segregation:\n    neutral_mass: " << yaml_number(f.neutral_mass)
+      << "\n    drag_coefficient: " << yaml_number(f.drag);
     any = true;
   }
   if (cal.b > 0.0) {
-    o << "\n  diffusion:\n    b: " << exact(cal.b);
+    o << "\n  diffusion:\n    b: " << yaml_number(cal.b);
     any = true;
   }
   o << (any ? "\n" : " {}  # nothing: the fit did not bound m_N and c (more cycles?)\n");
   o << "results:\n"
-    << "  neutral_mass: " << exact(f.neutral_mass) << "          # m_N, m_S\n"
+    << "  neutral_mass: " << yaml_number(f.neutral_mass) << "          # m_N, m_S\n"
     << "  neutral_mass_ci95: "
     << interval(f.neutral_mass_low, f.neutral_mass_high, f.neutral_mass_bounded) << "\n"
-    << "  drag_coefficient: " << exact(f.drag) << "      # c of F_drag = c pi eta d_L v_L\n"
+    << "  drag_coefficient: " << yaml_number(f.drag) << "      # c of F_drag = c pi eta d_L v_L\n"
     << "  drag_coefficient_ci95: " << interval(f.drag_low, f.drag_high, f.drag_bounded) << "\n"
-    << "  force_ratio: " << exact(f.neutral_mass / std::pow(s.intruder_ratio, 3))
+    << "  force_ratio: " << yaml_number(f.neutral_mass / std::pow(s.intruder_ratio, 3))
     << "           # F_L / F_g = m_N / r^3 for an intruder of the small grains' density\n"
-    << "  packing_fraction: " << exact(cal.phi) << "      # at the tether height\n"
-    << "  inertial_number: " << exact(cal.inertial_number) << "\n"
-    << "  shear_rate: " << exact(cal.shear_rate) << "            # sqrt(g/d_S)\n"
-    << "  viscosity: " << exact(cal.viscosity) << "             # eta = tau / gammadot\n"
-    << "  friction: " << exact(cal.friction) << "              # mu = tau / P\n"
-    << "  b: " << exact(cal.b) << "                     # D = b d_S^2 gammadot (small grains)\n"
-    << "  b_standard_error: " << exact(cal.b_standard_error) << "\n"
+    << "  packing_fraction: " << yaml_number(cal.phi) << "      # at the tether height\n"
+    << "  inertial_number: " << yaml_number(cal.inertial_number) << "\n"
+    << "  shear_rate: " << yaml_number(cal.shear_rate) << "            # sqrt(g/d_S)\n"
+    << "  viscosity: " << yaml_number(cal.viscosity) << "             # eta = tau / gammadot\n"
+    << "  friction: " << yaml_number(cal.friction) << "              # mu = tau / P\n"
+    << "  b: " << yaml_number(cal.b)
+    << "                     # D = b d_S^2 gammadot (small grains)\n"
+    << "  b_standard_error: " << yaml_number(cal.b_standard_error) << "\n"
     << "  fit:                  # x = eta d_L v_L = intercept + slope m_L\n"
-    << "    intercept: " << exact(f.intercept) << "\n    slope: " << exact(f.slope)
-    << "\n    chi2: " << exact(f.chi2) << "\n    dof: " << f.dof
+    << "    intercept: " << yaml_number(f.intercept) << "\n    slope: " << yaml_number(f.slope)
+    << "\n    chi2: " << yaml_number(f.chi2) << "\n    dof: " << f.dof
     << "\n    weighted: " << (f.weighted ? "true" : "false") << "\n";
   o << "  kinetic_energy_per_cycle: [";
   for (std::size_t k = 0; k < cal.kinetic_energy.size(); ++k) {
-    o << (k ? ", " : "") << exact(cal.kinetic_energy[k]);
+    o << (k ? ", " : "") << yaml_number(cal.kinetic_energy[k]);
   }
   o << "]  # per grain at each release, m_S g d_S\n"
-    << "  kinetic_energy_drift: " << exact(cal.kinetic_energy_drift)
+    << "  kinetic_energy_drift: " << yaml_number(cal.kinetic_energy_drift)
     << "  # (last - first) / first: a steady flow keeps it near 0\n";
   o << "conditions:\n"
-    << "  size_ratio: " << exact(s.intruder_ratio) << "\n"
-    << "  inclination_deg: " << exact(p.incline_degrees) << "\n"
-    << "  depth: " << exact(s.depth) << "                # at rest, d_S\n"
-    << "  box: [" << exact(s.lx) << ", " << exact(s.lz) << "]\n"
-    << "  tether_height: " << exact(p.tether_height) << "\n"
+    << "  size_ratio: " << yaml_number(s.intruder_ratio) << "\n"
+    << "  inclination_deg: " << yaml_number(p.incline_degrees) << "\n"
+    << "  depth: " << yaml_number(s.depth) << "                # at rest, d_S\n"
+    << "  box: [" << yaml_number(s.lx) << ", " << yaml_number(s.lz) << "]\n"
+    << "  tether_height: " << yaml_number(p.tether_height) << "\n"
     << "  masses: [";
-  for (std::size_t k = 0; k < p.masses.size(); ++k) o << (k ? ", " : "") << exact(p.masses[k]);
+  for (std::size_t k = 0; k < p.masses.size(); ++k)
+    o << (k ? ", " : "") << yaml_number(p.masses[k]);
   o << "]\n"
     << "  intruders_per_cycle: " << s.intruder_heights.size() << "\n"
     << "  cycles: " << cal.cycles << "\n"
     << "  trajectories: " << cal.trajectories << "\n"
-    << "  track_time: " << exact(p.track_time) << "\n"
-    << "  contact: {stiffness: " << exact(s.simulation.contact.k_n)
-    << ", friction: " << exact(s.simulation.contact.friction)
-    << ", restitution: " << exact(s.simulation.contact.restitution) << ", damping: "
+    << "  track_time: " << yaml_number(p.track_time) << "\n"
+    << "  contact: {stiffness: " << yaml_number(s.simulation.contact.k_n)
+    << ", friction: " << yaml_number(s.simulation.contact.friction)
+    << ", restitution: " << yaml_number(s.simulation.contact.restitution) << ", damping: "
     << (s.simulation.contact.damping == dem::DampingMode::lammps_convention ? "lammps" : "per_pair")
-    << ", time_step: " << exact(s.simulation.dt) << "}\n"
+    << ", time_step: " << yaml_number(s.simulation.dt) << "}\n"
     << "  seed: " << s.seed << "\n"
     << "  grains: " << grains << "\n"
     << "  threads: " << s.simulation.threads << "\n"
-    << "  wall_time_s: " << exact(wall_seconds)
+    << "  wall_time_s: " << yaml_number(wall_seconds)
     << "   # of the last process (a resumed run: its part)\n";
   return o.str();
 }
@@ -156,8 +151,8 @@ std::string rheology_points_csv(std::span<const dem::RheologyPoint> points) {
       << "# bulk bins of every incline of the rheology sweep; I, mu, phi dimensionless\n"
       << "I,mu,phi\n";
   for (const auto& p : points) {
-    out << exact(p.inertial_number) << ',' << exact(p.friction) << ',' << exact(p.packing_fraction)
-        << '\n';
+    out << yaml_number(p.inertial_number) << ',' << yaml_number(p.friction) << ','
+        << yaml_number(p.packing_fraction) << '\n';
   }
   return out.str();
 }
@@ -179,12 +174,13 @@ std::string rheology_calibration_yaml(const DemCase& c, const dem::RheologyFit& 
   o << "provides:\n  rheology:";
   bool any = false;
   if (f.friction_determined) {
-    o << "\n    mu_s: " << exact(f.mu_s) << "\n    mu_2: " << exact(f.mu_2)
-      << "\n    I_0: " << exact(f.inertial_scale);
+    o << "\n    mu_s: " << yaml_number(f.mu_s) << "\n    mu_2: " << yaml_number(f.mu_2)
+      << "\n    I_0: " << yaml_number(f.inertial_scale);
     any = true;
   }
   if (f.phi_slope >= 0.0 && f.phi_max > 0.0 && f.phi_max <= 1.0) {
-    o << "\n    phi_max: " << exact(f.phi_max) << "\n    phi_slope: " << exact(f.phi_slope);
+    o << "\n    phi_max: " << yaml_number(f.phi_max)
+      << "\n    phi_slope: " << yaml_number(f.phi_slope);
     any = true;
   }
   o << (any ? "\n" : " {}\n");
@@ -193,31 +189,33 @@ std::string rheology_calibration_yaml(const DemCase& c, const dem::RheologyFit& 
          "# range of I, or longer averages\n";
   }
   o << "results:\n"
-    << "  mu_s: " << exact(f.mu_s) << "\n  mu_s_error: " << exact(f.mu_s_error)
-    << "\n  mu_2: " << exact(f.mu_2) << "\n  mu_2_error: " << exact(f.mu_2_error)
-    << "\n  I_0: " << exact(f.inertial_scale) << "\n  I_0_error: " << exact(f.inertial_scale_error)
-    << "\n  mu_rms_residual: " << exact(f.mu_rms) << "\n  phi_max: " << exact(f.phi_max)
-    << "\n  phi_max_error: " << exact(f.phi_max_error) << "\n  phi_slope: " << exact(f.phi_slope)
-    << "\n  phi_slope_error: " << exact(f.phi_slope_error)
-    << "\n  phi_rms_residual: " << exact(f.phi_rms)
+    << "  mu_s: " << yaml_number(f.mu_s) << "\n  mu_s_error: " << yaml_number(f.mu_s_error)
+    << "\n  mu_2: " << yaml_number(f.mu_2) << "\n  mu_2_error: " << yaml_number(f.mu_2_error)
+    << "\n  I_0: " << yaml_number(f.inertial_scale)
+    << "\n  I_0_error: " << yaml_number(f.inertial_scale_error)
+    << "\n  mu_rms_residual: " << yaml_number(f.mu_rms) << "\n  phi_max: " << yaml_number(f.phi_max)
+    << "\n  phi_max_error: " << yaml_number(f.phi_max_error)
+    << "\n  phi_slope: " << yaml_number(f.phi_slope)
+    << "\n  phi_slope_error: " << yaml_number(f.phi_slope_error)
+    << "\n  phi_rms_residual: " << yaml_number(f.phi_rms)
     << "\n  friction_converged: " << (f.friction_converged ? "true" : "false")
     << "\n  friction_determined: " << (f.friction_determined ? "true" : "false") << "\n";
   o << "inclines:               # per incline: steady kinetic energy per grain (m_S g d_S)\n";
   for (std::size_t k = 0; k < records.size(); ++k) {
-    o << "  - {inclination_deg: " << exact(c.rheology.inclines_degrees[k])
-      << ", kinetic_energy: " << exact(records[k].kinetic_energy)
-      << ", settle_time: " << exact(records[k].hold_duration) << "}\n";
+    o << "  - {inclination_deg: " << yaml_number(c.rheology.inclines_degrees[k])
+      << ", kinetic_energy: " << yaml_number(records[k].kinetic_energy)
+      << ", settle_time: " << yaml_number(records[k].hold_duration) << "}\n";
   }
   o << "conditions:\n"
-    << "  depth: " << exact(s.depth) << "\n  box: [" << exact(s.lx) << ", " << exact(s.lz)
-    << "]\n  average_time: " << exact(c.rheology.average_time)
-    << "\n  exclude_base: " << exact(c.rheology.exclude_base)
-    << "\n  exclude_surface: " << exact(c.rheology.exclude_surface)
-    << "\n  contact: {stiffness: " << exact(s.simulation.contact.k_n)
-    << ", friction: " << exact(s.simulation.contact.friction)
-    << ", restitution: " << exact(s.simulation.contact.restitution)
-    << ", time_step: " << exact(s.simulation.dt) << "}\n  seed: " << s.seed
-    << "\n  grains: " << grains << "\n  wall_time_s: " << exact(wall_seconds) << "\n";
+    << "  depth: " << yaml_number(s.depth) << "\n  box: [" << yaml_number(s.lx) << ", "
+    << yaml_number(s.lz) << "]\n  average_time: " << yaml_number(c.rheology.average_time)
+    << "\n  exclude_base: " << yaml_number(c.rheology.exclude_base)
+    << "\n  exclude_surface: " << yaml_number(c.rheology.exclude_surface)
+    << "\n  contact: {stiffness: " << yaml_number(s.simulation.contact.k_n)
+    << ", friction: " << yaml_number(s.simulation.contact.friction)
+    << ", restitution: " << yaml_number(s.simulation.contact.restitution)
+    << ", time_step: " << yaml_number(s.simulation.dt) << "}\n  seed: " << s.seed
+    << "\n  grains: " << grains << "\n  wall_time_s: " << yaml_number(wall_seconds) << "\n";
   return o.str();
 }
 

@@ -11,12 +11,6 @@
 namespace segrheo {
 namespace {
 
-std::string exact(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
-  return fmt_g(v, 10);
-}
-
 const char* mixture_start_name(dem::MixtureStart start) {
   switch (start) {
     case dem::MixtureStart::small_near_base:
@@ -41,10 +35,10 @@ std::string points_csv(const dem::Calibration& cal) {
   for (std::size_t k = 0; k < cal.velocities.size(); ++k) {
     const auto& v = cal.velocities[k];
     const auto& p = cal.points[k];
-    out << exact(v.mass) << ',' << v.trajectories << ',' << exact(v.velocity) << ','
-        << exact(v.standard_error) << ',' << exact(v.mean_height) << ','
-        << exact(p.x / (v.diameter * (v.velocity != 0.0 ? v.velocity : 1.0))) << ',' << exact(p.x)
-        << ',' << exact(p.sigma_x) << '\n';
+    out << yaml_number(v.mass) << ',' << v.trajectories << ',' << yaml_number(v.velocity) << ','
+        << yaml_number(v.standard_error) << ',' << yaml_number(v.mean_height) << ','
+        << yaml_number(p.x / (v.diameter * (v.velocity != 0.0 ? v.velocity : 1.0))) << ','
+        << yaml_number(p.x) << ',' << yaml_number(p.sigma_x) << '\n';
   }
   return out.str();
 }
@@ -58,8 +52,8 @@ std::string trajectories_csv(std::span<const dem::CycleRecord> cycles) {
   for (const auto& c : cycles) {
     for (const auto& tr : c.trajectories) {
       for (std::size_t f = 0; f < tr.t.size(); ++f) {
-        out << tr.cycle << ',' << tr.intruder << ',' << exact(tr.mass) << ',' << exact(tr.t[f])
-            << ',' << exact(tr.y[f]) << '\n';
+        out << tr.cycle << ',' << tr.intruder << ',' << yaml_number(tr.mass) << ','
+            << yaml_number(tr.t[f]) << ',' << yaml_number(tr.y[f]) << '\n';
       }
     }
   }
@@ -74,10 +68,10 @@ std::string profile_csv(const dem::FlowProfile& p) {
          "1\n"
       << "y,phi,u,gammadot,P,tau,mu,eta,I\n";
   for (std::size_t b = 0; b < p.y.size(); ++b) {
-    out << exact(p.y[b]) << ',' << exact(p.phi[b]) << ',' << exact(p.u[b]) << ','
-        << exact(p.shear_rate[b]) << ',' << exact(p.pressure[b]) << ',' << exact(p.shear_stress[b])
-        << ',' << exact(p.friction[b]) << ',' << exact(p.viscosity[b]) << ','
-        << exact(p.inertial_number[b]) << '\n';
+    out << yaml_number(p.y[b]) << ',' << yaml_number(p.phi[b]) << ',' << yaml_number(p.u[b]) << ','
+        << yaml_number(p.shear_rate[b]) << ',' << yaml_number(p.pressure[b]) << ','
+        << yaml_number(p.shear_stress[b]) << ',' << yaml_number(p.friction[b]) << ','
+        << yaml_number(p.viscosity[b]) << ',' << yaml_number(p.inertial_number[b]) << '\n';
   }
   return out.str();
 }
@@ -90,9 +84,9 @@ std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
       << "window,t_start,y,phi,f_L,u\n";
   for (const auto& w : windows) {
     for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
-      out << w.cycle << ',' << exact(w.start_time) << ',' << exact(w.profile.y[b]) << ','
-          << exact(w.profile.phi[b]) << ',' << exact(w.profile.large_fraction[b]) << ','
-          << exact(w.profile.u[b]) << '\n';
+      out << w.cycle << ',' << yaml_number(w.start_time) << ',' << yaml_number(w.profile.y[b])
+          << ',' << yaml_number(w.profile.phi[b]) << ',' << yaml_number(w.profile.large_fraction[b])
+          << ',' << yaml_number(w.profile.u[b]) << '\n';
     }
   }
   return out.str();
@@ -105,9 +99,9 @@ std::string mixture_last_profile_csv(const dem::CycleRecord& w) {
          "above the base; f_L, phi: 1; u: sqrt(g d_S); P: m_S g / d_S^2\n"
       << "y,f_L,phi,u,P\n";
   for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
-    out << exact(w.profile.y[b]) << ',' << exact(w.profile.large_fraction[b]) << ','
-        << exact(w.profile.phi[b]) << ',' << exact(w.profile.u[b]) << ','
-        << exact(w.profile.stress_yy[b]) << '\n';
+    out << yaml_number(w.profile.y[b]) << ',' << yaml_number(w.profile.large_fraction[b]) << ','
+        << yaml_number(w.profile.phi[b]) << ',' << yaml_number(w.profile.u[b]) << ','
+        << yaml_number(w.profile.stress_yy[b]) << '\n';
   }
   return out.str();
 }
@@ -122,19 +116,21 @@ std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRec
     << ": a bidisperse mixture in the DEM chute. Units d_S, m_S, g.\n"
        "# centre_large, centre_small: centres of mass of the two species' volume above the "
        "base\n"
-    << "conditions: {size_ratio: " << exact(s.size_ratio)
-    << ", large_fraction: " << exact(s.large_fraction)
-    << ", inclination_deg: " << exact(s.incline_degrees) << ", depth: " << exact(s.depth)
-    << ", start: " << mixture_start_name(s.mixture_start) << ", box: [" << exact(s.lx) << ", "
-    << exact(s.lz) << "], seed: " << s.seed << ", grains: " << grains << "}\n"
+    << "conditions: {size_ratio: " << yaml_number(s.size_ratio)
+    << ", large_fraction: " << yaml_number(s.large_fraction)
+    << ", inclination_deg: " << yaml_number(s.incline_degrees)
+    << ", depth: " << yaml_number(s.depth) << ", start: " << mixture_start_name(s.mixture_start)
+    << ", box: [" << yaml_number(s.lx) << ", " << yaml_number(s.lz) << "], seed: " << s.seed
+    << ", grains: " << grains << "}\n"
     << "windows:\n";
   for (const auto& w : windows) {
     const auto centres = dem::species_centres(w.profile);
-    o << "  - {window: " << w.cycle << ", t_start: " << exact(w.start_time)
-      << ", centre_large: " << exact(centres.large) << ", centre_small: " << exact(centres.small)
-      << ", kinetic_energy: " << exact(w.kinetic_energy) << "}\n";
+    o << "  - {window: " << w.cycle << ", t_start: " << yaml_number(w.start_time)
+      << ", centre_large: " << yaml_number(centres.large)
+      << ", centre_small: " << yaml_number(centres.small)
+      << ", kinetic_energy: " << yaml_number(w.kinetic_energy) << "}\n";
   }
-  o << "wall_time_s: " << exact(wall_seconds) << "\n";
+  o << "wall_time_s: " << yaml_number(wall_seconds) << "\n";
   return o.str();
 }
 

@@ -10,6 +10,7 @@
 #include "segrheo/dem/spring_dashpot.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/case_paths.hpp"
+#include "segrheo/io/text_file.hpp"
 #include "segrheo/io/yaml_reader.hpp"
 
 namespace segrheo {
@@ -500,12 +501,7 @@ DemCase load_dem_case_text(const std::string& text, const std::string& source) {
 }
 
 DemCase load_dem_case_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError({{path, "", 0, "cannot open the case file"}});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ConfigError({{path, "", 0, "cannot read the case file"}});
-  return load_dem_case_text(buffer.str(), path);
+  return load_dem_case_text(read_case_file(path), path);
 }
 
 }  // namespace segrheo

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "segrheo/closures/mixture_diameter.hpp"
+
 namespace segrheo {
 
 MixtureMuI::MixtureMuI(const ParameterSet& p, const CaseContext& /*context*/)
@@ -60,7 +62,7 @@ ValueDerivative MixtureMuI::packing_fraction(double inertial_number) const {
 }
 
 ValueDerivative MixtureMuI::inertial_diameter(double f, double r) const {
-  if (mean_diameter_ == MeanDiameter::volume) return {1.0 + (r - 1.0) * f, r - 1.0};
+  if (mean_diameter_ == MeanDiameter::volume) return {volume_mean_diameter(f, r), r - 1.0};
   const double inv = f / r + (1.0 - f);  // 1/d_mix
   const double dinv = 1.0 / r - 1.0;
   return {1.0 / inv, -dinv / (inv * inv)};

@@ -4,11 +4,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "segrheo/units.hpp"
+
 namespace segrheo {
 
-namespace {
-constexpr double kRhoParticle = 6.0 / std::numbers::pi;  // m_S / d_S^3 for unit-mass small grains
-}
+namespace {}
 
 RegularisedFriction::RegularisedFriction(const Rheology& rheology, double regularisation_shear_rate)
     : rheology_(rheology), shear_rate_r_(regularisation_shear_rate) {
@@ -18,7 +18,7 @@ RegularisedFriction::RegularisedFriction(const Rheology& rheology, double regula
 
 StressViscosity RegularisedFriction::operator()(double g, double p, double d) const {
   const double mu_s = rheology_.static_friction();
-  const double scale = d / std::sqrt(p / kRhoParticle);  // I = |gammadot| scale
+  const double scale = d / std::sqrt(p / kParticleDensity);  // I = |gammadot| scale
   const double inertial = std::abs(g) * scale;
   // (mu(I) - mu_s) / I, with its limit mu'(0) as I -> 0.
   const double rate_part = inertial > 1e-10 ? (rheology_.friction(inertial).value - mu_s) / inertial

@@ -1,5 +1,7 @@
 #include "segrheo/closures/shear_scaled_diffusivity.hpp"
 
+#include "segrheo/closures/mixture_diameter.hpp"
+
 namespace segrheo {
 
 ShearScaledDiffusivity::ShearScaledDiffusivity(const ParameterSet& p, const CaseContext& context)
@@ -15,7 +17,7 @@ ClosureSpec ShearScaledDiffusivity::spec() {
 }
 
 ValueDerivative ShearScaledDiffusivity::diffusivity(double f, double shear_rate) const {
-  const double d_mix = 1.0 + (size_ratio_ - 1.0) * f;
+  const double d_mix = volume_mean_diameter(f, size_ratio_);
   return {b_ * d_mix * d_mix * shear_rate, 2.0 * b_ * d_mix * (size_ratio_ - 1.0) * shear_rate};
 }
 

@@ -5,11 +5,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "segrheo/units.hpp"
+
 namespace segrheo {
 
-namespace {
-constexpr double kRhoParticle = 6.0 / std::numbers::pi;  // m_S / d_S^3 for unit-mass small grains
-}
+namespace {}
 
 SegregationDae::Momentum SegregationDae::parse_momentum(const std::string& name) {
   if (name == "quasi_steady") return Momentum::quasi_steady;
@@ -33,7 +33,7 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       friction_(*closures.rheology, c.solver.regularization) {
   i_steady_ = closures_.rheology->inertial_number_at(tan_theta_);
   phi_ = closures_.rheology->packing_fraction(i_steady_).value;
-  rho_ = phi_ * kRhoParticle;
+  rho_ = phi_ * kParticleDensity;
   const double h = grid_.height();
   const int n = grid_.cells();
   p_centre_.resize(n);
@@ -58,7 +58,7 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
 
 double SegregationDae::shear_rate_quasi_steady(int cell, double f) const {
   const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
-  return i_steady_ * std::sqrt(p_centre_[cell] / kRhoParticle) / d;
+  return i_steady_ * std::sqrt(p_centre_[cell] / kParticleDensity) / d;
 }
 
 SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
@@ -79,7 +79,7 @@ double SegregationDae::face_pressure(const double* y, int face) const {
   if (face == n) return 0.0;
   if (face == 0)  // from the base cell's centre down to y = 0 with its packing fraction
     return y[p_index(0)] +
-           kRhoParticle * cos_theta_ * cell_packing_fraction(y, 0) * grid_.centres()[0];
+           kParticleDensity * cos_theta_ * cell_packing_fraction(y, 0) * grid_.centres()[0];
   const double w = (grid_.faces()[face] - grid_.centres()[face - 1]) / grid_.centre_spacing(face);
   return (1.0 - w) * y[p_index(face - 1)] + w * y[p_index(face)];
 }
@@ -98,7 +98,7 @@ double SegregationDae::cell_packing_fraction(const double* y, int cell) const {
   const int n = grid_.cells();
   auto face_inertial = [&](int face, double p) {
     return std::abs(face_shear_rate(y, face)) * face_diameter(y, face) /
-           std::sqrt(std::max(p, 1e-300) / kRhoParticle);
+           std::sqrt(std::max(p, 1e-300) / kParticleDensity);
   };
   double sum = 0.0;
   int count = 0;
@@ -151,20 +151,20 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
     for (int i = 0; i < n; ++i) {
       const double f = y[f_index(i)];
       const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
-      const double inertial = y[s_index(i)] * d / std::sqrt(p_centre_[i] / kRhoParticle);
+      const double inertial = y[s_index(i)] * d / std::sqrt(p_centre_[i] / kParticleDensity);
       r[s_index(i)] = closures_.rheology->friction(inertial).value - tau_centre_[i] / p_centre_[i];
     }
   } else {
     double stress_below = face_fields(y, 0).stress;
     for (int i = 0; i < n; ++i) {
       const double stress_above = face_fields(y, i + 1).stress;
-      const double rho = dilatant_ ? kRhoParticle * cell_packing_fraction(y, i) : rho_;
+      const double rho = dilatant_ ? kParticleDensity * cell_packing_fraction(y, i) : rho_;
       r[s_index(i)] = yp[s_index(i)] - (stress_above - stress_below) / (rho * dy[i]) - sin_theta_;
       stress_below = stress_above;
     }
     if (dilatant_) {
       // Hydrostatic pressure, midpoint rule between centres; scaled by the local weight.
-      const double g_cos = kRhoParticle * cos_theta_;
+      const double g_cos = kParticleDensity * cos_theta_;
       const auto& yc = grid_.centres();
       const auto& yf = grid_.faces();
       for (int i = 0; i < n; ++i) {
@@ -299,7 +299,7 @@ Profile SegregationDae::profile(const double* y) const {
     p.P[i] = dilatant_ ? y[p_index(i)] : p_centre_[i];
     p.phi[i] = dilatant_ ? cell_packing_fraction(y, i) : phi_;
     const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
-    const double scale = d / std::sqrt(p.P[i] / kRhoParticle);
+    const double scale = d / std::sqrt(p.P[i] / kParticleDensity);
     if (momentum_ == Momentum::quasi_steady) {
       p.u[i] = u_qs[i];
       p.gammadot[i] = y[s_index(i)];

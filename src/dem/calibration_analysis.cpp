@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "segrheo/dem/units.hpp"
+
 namespace segrheo::dem {
 
 FlowProfile average_profiles(std::span<const CycleRecord> cycles) {
@@ -26,7 +28,7 @@ FlowProfile average_profiles(std::span<const CycleRecord> cycles) {
       syy[b] += c.profile.stress_yy[b] / n;
     }
   }
-  const double rho_p = 6.0 / std::numbers::pi;
+  const double rho_p = kParticleDensity;
   for (std::size_t b = 0; b < bins; ++b) {
     double gd = 0.0;  // (DP3)
     if (bins > 1) {

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +17,7 @@
 #include "segrheo/format.hpp"
 #include "segrheo/fv/face_flux.hpp"
 #include "segrheo/io/case_paths.hpp"
+#include "segrheo/io/text_file.hpp"
 #include "segrheo/io/yaml_reader.hpp"
 #include "segrheo/model/case_validation.hpp"
 
@@ -57,19 +57,16 @@ std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& 
   const std::filesystem::path path = case_relative_path(rd.file(), *file);
   CalibrationValues out;
   out.path = path.string();
-  std::error_code ec;
-  // A regular file only: a device or a pipe (/dev/zero, /dev/stdin) would never end.
-  std::ifstream in;
-  if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
-  if (!in.is_open() || !in) {
+  std::string text;
+  try {
+    text = read_case_file(out.path);  // a regular file only: /dev/zero would never end
+  } catch (const ConfigError&) {
     rd.issue(key, line,
              "cannot open the calibration file '" + out.path + "' (" + kCasePathRule + ")");
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
   try {
-    const YAML::Node doc = load_single_document(text.str(), out.path);
+    const YAML::Node doc = load_single_document(text, out.path);
     const YAML::Node& root = doc;
     const YAML::Node provides = root.IsMap() ? root["provides"] : YAML::Node();
     if (!provides.IsDefined() || !provides.IsMap() || !provides[name].IsDefined() ||
@@ -425,18 +422,12 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   return out;
 }
 
-// Shortest text that reads back as the same double.
-std::string exact(double v) {
-  char buf[40];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
 void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice& choice) {
   e << YAML::Key << name << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "model" << YAML::Value << choice.model;
   for (const auto& [k, v] : choice.parameters.choices) e << YAML::Key << k << YAML::Value << v;
-  for (const auto& [k, v] : choice.parameters.reals) e << YAML::Key << k << YAML::Value << exact(v);
+  for (const auto& [k, v] : choice.parameters.reals)
+    e << YAML::Key << k << YAML::Value << round_trip_text(v);
   e << YAML::EndMap;
 }
 
@@ -454,25 +445,20 @@ LoadedCase load_case_text(const std::string& text, const std::string& source) {
 }
 
 LoadedCase load_case_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError({{path, "", 0, "cannot open the case file"}});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ConfigError({{path, "", 0, "cannot read the case file"}});
-  return load_case_text(buffer.str(), path);
+  return load_case_text(read_case_file(path), path);
 }
 
 std::string resolved_case_yaml(const Case& c) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "mixture" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "size_ratio" << YAML::Value << exact(c.mixture.size_ratio);
-  e << YAML::Key << "large_fraction" << YAML::Value << exact(c.mixture.large_fraction);
+  e << YAML::Key << "size_ratio" << YAML::Value << round_trip_text(c.mixture.size_ratio);
+  e << YAML::Key << "large_fraction" << YAML::Value << round_trip_text(c.mixture.large_fraction);
   e << YAML::EndMap;
   e << YAML::Key << "flow" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "inclination_deg" << YAML::Value << exact(c.flow.inclination_deg);
-  e << YAML::Key << "height" << YAML::Value << exact(c.flow.height);
-  e << YAML::Key << "base_slip" << YAML::Value << exact(c.flow.base_slip);
+  e << YAML::Key << "inclination_deg" << YAML::Value << round_trip_text(c.flow.inclination_deg);
+  e << YAML::Key << "height" << YAML::Value << round_trip_text(c.flow.height);
+  e << YAML::Key << "base_slip" << YAML::Value << round_trip_text(c.flow.base_slip);
   e << YAML::EndMap;
   emit_closure(e, "segregation", c.segregation);
   emit_closure(e, "diffusion", c.diffusion);
@@ -485,15 +471,16 @@ std::string resolved_case_yaml(const Case& c) {
     e << YAML::Key << "cells" << YAML::Value << c.solver.cells;
     e << YAML::Key << "grid" << YAML::Value << c.solver.grid;
     if (c.solver.grid == "clustered")
-      e << YAML::Key << "stretching" << YAML::Value << exact(c.solver.stretching);
+      e << YAML::Key << "stretching" << YAML::Value << round_trip_text(c.solver.stretching);
     e << YAML::Key << "scheme" << YAML::Value << c.solver.scheme;
     e << YAML::Key << "momentum" << YAML::Value << c.solver.momentum;
-    e << YAML::Key << "rtol" << YAML::Value << exact(c.solver.rtol);
-    e << YAML::Key << "atol" << YAML::Value << exact(c.solver.atol);
-    e << YAML::Key << "t_end" << YAML::Value << exact(c.solver.t_end);
-    e << YAML::Key << "steady_tolerance" << YAML::Value << exact(c.solver.steady_tolerance);
+    e << YAML::Key << "rtol" << YAML::Value << round_trip_text(c.solver.rtol);
+    e << YAML::Key << "atol" << YAML::Value << round_trip_text(c.solver.atol);
+    e << YAML::Key << "t_end" << YAML::Value << round_trip_text(c.solver.t_end);
+    e << YAML::Key << "steady_tolerance" << YAML::Value
+      << round_trip_text(c.solver.steady_tolerance);
     if (c.solver.momentum == "inertial") {
-      e << YAML::Key << "regularization" << YAML::Value << exact(c.solver.regularization);
+      e << YAML::Key << "regularization" << YAML::Value << round_trip_text(c.solver.regularization);
       e << YAML::Key << "dilatancy" << YAML::Value << c.solver.dilatancy;
     }
     e << YAML::Key << "max_steps" << YAML::Value << c.solver.max_steps;
@@ -517,7 +504,7 @@ std::string resolved_case_yaml(const Case& c) {
   e << YAML::Key << "plot" << YAML::Value << c.output.plot;
   if (c.solver.method == "transient" && !c.output.times.empty()) {
     e << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (double t : c.output.times) e << exact(t);
+    for (double t : c.output.times) e << round_trip_text(t);
     e << YAML::EndSeq;
   }
   e << YAML::EndMap;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "segrheo/errors.hpp"
+
 namespace segrheo {
 
 std::string read_text_file(const std::filesystem::path& path) {
@@ -11,6 +13,17 @@ std::string read_text_file(const std::filesystem::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   if (!in) throw std::runtime_error("cannot read " + path.string());
+  return s.str();
+}
+
+std::string read_case_file(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in;
+  if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
+  if (!in.is_open() || !in) throw ConfigError({{path, "", 0, "cannot open the case file"}});
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw ConfigError({{path, "", 0, "cannot read the case file"}});
   return s.str();
 }
 

@@ -11,11 +11,6 @@
 namespace segrheo {
 namespace {
 
-std::string num(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
-  return fmt_g(v, 8);
-}
 std::string csv(double v) { return std::isfinite(v) ? fmt_g(v, 10) : "nan"; }
 
 // A YAML double-quoted scalar.
@@ -29,8 +24,10 @@ std::string quoted(const std::string& s) {
 }
 
 void stats_yaml(std::ostringstream& o, const std::string& name, const SeriesStats& s) {
-  o << name << "_rms: " << num(s.rms) << "\n" << name << "_max_abs: " << num(s.max_abs) << "\n";
-  if (s.chi2_per_point) o << name << "_chi2_per_point: " << num(*s.chi2_per_point) << "\n";
+  o << name << "_rms: " << yaml_number(s.rms, 8) << "\n"
+    << name << "_max_abs: " << yaml_number(s.max_abs, 8) << "\n";
+  if (s.chi2_per_point)
+    o << name << "_chi2_per_point: " << yaml_number(*s.chi2_per_point, 8) << "\n";
 }
 
 }  // namespace
@@ -45,20 +42,21 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
     << "case: " << quoted(x.case_source) << "\n"
     << "reference: " << quoted(x.reference_source) << "\n";
   if (!ref.averaging.empty()) o << "reference_averaging: " << quoted(ref.averaging) << "\n";
-  o << "layer_height: " << num(c.height) << "   # h of the prediction, from the " << x.height_from
-    << "\n";
+  o << "layer_height: " << yaml_number(c.height, 8) << "   # h of the prediction, from the "
+    << x.height_from << "\n";
   if (ref.surface_height) {
-    o << "reference_surface: " << num(*ref.surface_height)
+    o << "reference_surface: " << yaml_number(*ref.surface_height, 8)
       << "   # where the reference's phi falls to half its bulk value\n";
   }
-  o << "y_range: [" << num(c.y_min) << ", " << num(c.y_max) << "]\n"
+  o << "y_range: [" << yaml_number(c.y_min, 8) << ", " << yaml_number(c.y_max, 8) << "]\n"
     << "points: " << c.bins.size() << "\n"
     << "points_outside_range: " << c.skipped << "\n";
   stats_yaml(o, "f_L", c.f_L);
-  o << "f_L_rms_above_base_layer: " << num(c.f_L_above_base.rms)
+  o << "f_L_rms_above_base_layer: " << yaml_number(c.f_L_above_base.rms, 8)
     << "   # bins with y >= 1 d_S only\n";
   if (c.f_L_above_base.chi2_per_point) {
-    o << "f_L_chi2_per_point_above_base_layer: " << num(*c.f_L_above_base.chi2_per_point) << "\n";
+    o << "f_L_chi2_per_point_above_base_layer: " << yaml_number(*c.f_L_above_base.chi2_per_point, 8)
+      << "\n";
   }
   if (c.u) stats_yaml(o, "u", *c.u);
   if (c.phi) stats_yaml(o, "phi", *c.phi);
@@ -67,12 +65,12 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
       << "reference's dilated surface, or --height-from reference)\n";
   }
   if (c.f_in_band_share) {
-    o << "f_L_in_band_share: " << num(*c.f_in_band_share)
+    o << "f_L_in_band_share: " << yaml_number(*c.f_in_band_share, 8)
       << "   # bins whose reference lies in the prediction's band (+- 1.96 se)\n";
   }
-  if (c.u_in_band_share) o << "u_in_band_share: " << num(*c.u_in_band_share) << "\n";
+  if (c.u_in_band_share) o << "u_in_band_share: " << yaml_number(*c.u_in_band_share, 8) << "\n";
   if (c.separation_rms) {
-    o << "separation_rms: " << num(*c.separation_rms)
+    o << "separation_rms: " << yaml_number(*c.separation_rms, 8)
       << "   # y_L - y_S against time, over the reference's " << c.t.size() << " times (d_S)\n";
   }
   for (const auto& [k, v] : x.extra) o << k << ": " << v << "\n";
@@ -196,22 +194,24 @@ std::string fit_yaml(const ProfileFit& f, const ComparisonContext& x) {
     << "reference: " << quoted(x.reference_source) << "\n"
     << "points: " << f.points << "\n"
     << "converged: " << (f.converged ? "true" : "false") << "   # " << f.status << "\n"
-    << "condition: " << num(f.condition) << "   # of the scaled J^T J\n"
+    << "condition: " << yaml_number(f.condition, 8) << "   # of the scaled J^T J\n"
     << "parameters:\n";
   for (const auto& p : f.parameters) {
-    o << "  " << p.key << ": {value: " << num(p.value) << ", ci95: [" << num(p.ci_low) << ", "
-      << num(p.ci_high) << "], se: " << num(p.se) << ", start: " << num(p.start)
+    o << "  " << p.key << ": {value: " << yaml_number(p.value, 8) << ", ci95: ["
+      << yaml_number(p.ci_low, 8) << ", " << yaml_number(p.ci_high, 8)
+      << "], se: " << yaml_number(p.se, 8) << ", start: " << yaml_number(p.start, 8)
       << ", determined: " << (p.determined ? "true" : "false") << "}\n";
   }
   if (f.A) {
-    o << "A: {value: " << num(*f.A);
-    if (f.A_low) o << ", ci95: [" << num(*f.A_low) << ", " << num(*f.A_high) << "]";
+    o << "A: {value: " << yaml_number(*f.A, 8);
+    if (f.A_low)
+      o << ", ci95: [" << yaml_number(*f.A_low, 8) << ", " << yaml_number(*f.A_high, 8) << "]";
     o << "}   # Eq. 7's segregation number at the fit\n";
   }
-  o << "rms_before: {f_L: " << num(f.before.f_L.rms);
-  if (f.before.u) o << ", u: " << num(f.before.u->rms);
-  o << "}\nrms_after: {f_L: " << num(f.after.f_L.rms);
-  if (f.after.u) o << ", u: " << num(f.after.u->rms);
+  o << "rms_before: {f_L: " << yaml_number(f.before.f_L.rms, 8);
+  if (f.before.u) o << ", u: " << yaml_number(f.before.u->rms, 8);
+  o << "}\nrms_after: {f_L: " << yaml_number(f.after.f_L.rms, 8);
+  if (f.after.u) o << ", u: " << yaml_number(f.after.u->rms, 8);
   o << "}\n";
   std::vector<std::string> notes = x.notes;
   notes.insert(notes.end(), f.notes.begin(), f.notes.end());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "segrheo/closures/mixture_diameter.hpp"
 #include "segrheo/dem/mixture_run.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/study/least_squares.hpp"
@@ -85,7 +86,7 @@ std::optional<MixtureDiffusivity> mixture_diffusivity(
     if (n < 2.0 || !(det > 0.0)) continue;
     const double gammadot = (n * syu - sy * su) / det;
     if (!(gammadot > 0.0)) continue;
-    const double f = sf / n, d_mix = 1.0 + (r - 1.0) * f;
+    const double f = sf / n, d_mix = volume_mean_diameter(f, r);
     bs.push_back(w->msd_diffusion / gammadot);
     bl.push_back(w->msd_diffusion_large / (r * r * gammadot));
     bm.push_back((f * w->msd_diffusion_large + (1.0 - f) * w->msd_diffusion) /

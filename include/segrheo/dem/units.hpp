@@ -5,9 +5,11 @@
 
 #include <numbers>
 
+#include "segrheo/units.hpp"
+
 namespace segrheo::dem {
 
-inline constexpr double kParticleDensity = 6.0 / std::numbers::pi;  // rho_p, m_S / d_S^3
+using segrheo::kParticleDensity;  // rho_p = 6/pi, m_S / d_S^3
 
 // m = rho_p (pi/6) d^3 = d^3 for rho_p = 6/pi.
 constexpr double sphere_mass(double diameter) {
