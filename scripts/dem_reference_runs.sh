@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Runs the DEM mixture reference runs of validation_data/ that are not finished, one after the
+# other, in the order below: a run with a committed run.incomplete/ (its checkpoint) is resumed,
+# one with run/ is skipped. Each is long (1-3 h on two threads, README.md of each folder); stop
+# with Ctrl-C or kill at any time: the last checkpoint (every window) is kept, and
+#   git add -f validation_data/<scene>/run.incomplete
+# commits it so that another machine resumes the run.
+#
+#   scripts/dem_reference_runs.sh [--threads N] [--segrheo PATH] [SCENE ...]
+#
+# SCENE: folder names under validation_data/ (default: all of the queue, in its order).
+# Progress goes to stderr of each run and to validation_data/<scene>/run.log (not committed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+threads=2
+segrheo=build/apps/segrheo
+queue=(dem_mixture_fig2b_29deg dem_mixture_fig3a_fT020 dem_mixture_fig3a_fT080
+       dem_mixture_fig2a_box20 dem_mixture_fig3b_r2_f02 dem_mixture_fig3b_r2_f08
+       dem_mixture_fig2b_23deg)
+scenes=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --threads) threads="$2"; shift 2 ;;
+    --segrheo) segrheo="$2"; shift 2 ;;
+    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
+    *) scenes+=("$1"); shift ;;
+  esac
+done
+[[ ${#scenes[@]} -gt 0 ]] || scenes=("${queue[@]}")
+[[ -x "$segrheo" ]] || { echo "dem_reference_runs: no $segrheo (build first)" >&2; exit 1; }
+
+for s in "${scenes[@]}"; do
+  d=validation_data/$s
+  [[ -f $d/case.yaml ]] || { echo "dem_reference_runs: no $d/case.yaml" >&2; exit 1; }
+  if [[ -d $d/run ]]; then
+    echo "$s: finished (skipped)"
+    continue
+  fi
+  resume=()
+  [[ -d $d/run.incomplete ]] && resume=(--resume)
+  echo "$s: ${resume[*]:-start} on $threads thread(s), $(date -u +%FT%TZ)"
+  "$segrheo" calibrate "$d/case.yaml" --out "$d/run" --threads "$threads" "${resume[@]}" \
+    2> >(tee "$d/run.log" >&2)
+  echo "$s: done $(date -u +%FT%TZ)"
+done
