@@ -10,11 +10,12 @@ segrheo of the build directory given:
 and writes the rms of each, the overlays, and the sensitivity numbers the discussion cites.
 Standard library only (Debian's /usr/bin/python3).
 
-  scripts/validation_report.py [--segrheo build/apps/segrheo] [--out docs]
+  scripts/validation_report.py [--segrheo build/apps/segrheo] [--out docs] [--include-unfinished]
 """
 import argparse
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -25,6 +26,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENES = [
     ("fig2a", "validation_data/dem_mixture_fig2a/run", "fig2a_quadratic", "dem_intruders_r15",
      "transient_fig2a_well_mixed"),
+    ("fig2b_29deg", "validation_data/dem_mixture_fig2b_29deg/run", "fig2b_theta29",
+     "dem_intruders_r15", None),
+    ("fig3b_r2_fT050", "validation_data/dem_mixture_fig3b_r2_f05/run", "fig3b_fT050",
+     "dem_intruders_r2", None),
 ]
 
 
@@ -96,6 +101,23 @@ def calibration_intervals(folder):
     }
 
 
+def rheology_intervals():
+    """95% intervals (1.96 standard errors of the fit) of the monodisperse sweep's mu_2, I_0."""
+    vals = {}
+    path = os.path.join(ROOT, "validation_data", "dem_rheology_mono", "run", "calibration.yaml")
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"^  ([A-Za-z_0-9]+):\s*([^#\s]+)", line)
+            if m:
+                vals.setdefault(m.group(1), float(m.group(2)) if re.match(
+                    r"^[-+0-9.eE]+$", m.group(2)) else m.group(2))
+    out = {}
+    for key in ("mu_2", "I_0"):
+        v, e = vals[key], vals[key + "_error"]
+        out["rheology." + key] = (max(v - 1.96 * e, 1e-3), v + 1.96 * e)
+    return out
+
+
 # The rheology of cases/*_literature.yaml, for the variant with the calibrated segregation.
 LITERATURE_RHEOLOGY = {"mu_s": "0.382", "mu_2": "0.643", "I_0": "0.279", "phi_max": "0.60",
                        "phi_slope": "0.31"}
@@ -109,6 +131,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--segrheo", default=os.path.join(ROOT, "build", "apps", "segrheo"))
     ap.add_argument("--out", default=os.path.join(ROOT, "docs"))
+    ap.add_argument("--include-unfinished", action="store_true",
+                    help="also scenes whose DEM run is not finished (REFERENCE.incomplete)")
     ap.add_argument("--steady-from", help="passed to compare and fit (to look at a run that "
                     "is not finished; the report then says so)")
     args = ap.parse_args()
@@ -116,11 +140,14 @@ def main():
     figures = os.path.join(args.out, "validation")
     rows, sections = [], []
     for scene, reference, case, intruders, transient in SCENES:
-        if not os.path.isdir(os.path.join(ROOT, reference)) and not os.path.isdir(
-                os.path.join(ROOT, reference + ".incomplete")):
-            print("skipped %s: no %s" % (scene, reference))
-            continue
+        if not os.path.isdir(os.path.join(ROOT, reference)):
+            if not (args.include_unfinished and
+                    os.path.isdir(os.path.join(ROOT, reference + ".incomplete"))):
+                print("skipped %s: no finished run %s" % (scene, reference))
+                continue
         out = os.path.join(figures, scene)
+        # Generated whole each time: segrheo replaces only output directories of its own.
+        shutil.rmtree(out, ignore_errors=True)
         vary = []
         for key, (lo, hi) in calibration_intervals(intruders).items():
             vary += ["--vary", "%s=%.10g:%.10g" % (key, lo, hi)]
@@ -143,19 +170,38 @@ def main():
             literature_rheology += ["--set", "rheology.%s=%s" % (key, LITERATURE_RHEOLOGY[key])]
         variants.append(("literature mu(I), phi(I) (Jop et al. 2006; da Cruz et al. 2005)",
                          literature_rheology))
+        for key, (lo, hi) in rheology_intervals().items():
+            for v in (lo, hi):
+                variants.append(("%s = %.4g (95%% end, the other rheology fixed)" % (key, v),
+                                 ["--set", "%s=%.10g" % (key, v)]))
         variants.append(("layer height from the DEM surface", ["--height-from", "reference"]))
+        # The mixture's own diffusivity (SA3), where the run recorded the species' displacements.
+        own = flat_yaml(os.path.join(out, "calibrated", "comparison.yaml")).get("dem_diffusivity")
+        m = re.search(r"b_mix: \[([^,]+),", own or "")
+        if m:
+            variants.append(("diffusion.b = %.4g, the mixture's own b_mix (SA3)" % float(m.group(1)),
+                             ["--set", "diffusion.b=%s" % m.group(1)]))
         sensitivity = []
         for label, opts in variants:
             d = os.path.join(out, "variants", re.sub(r"[^A-Za-z0-9_.=-]+", "_", label)[:60])
             run([args.segrheo, "compare", cases["calibrated"], reference, "--out", d,
                  "--no-plot"] + opts + extra)
             sensitivity.append((label, flat_yaml(os.path.join(d, "comparison.yaml"))))
-        for label, free in (("fit of A alone (diffusion.b free)", "diffusion.b"),
-                            ("fit of k and A (segregation.k, diffusion.b free)",
-                             "segregation.k,diffusion.b")):
+        for label, free, on in (("fit of A alone (diffusion.b free)", "diffusion.b", "f_L"),
+                                ("fit of k and A (segregation.k, diffusion.b free)",
+                                 "segregation.k,diffusion.b", "f_L"),
+                                ("fit of rheology.I_0 to f_L and u", "rheology.I_0", "f_L,u"),
+                                ("fit of rheology.mu_2 to f_L and u", "rheology.mu_2", "f_L,u")):
             d = os.path.join(out, "variants", free.replace(",", "_"))
-            run([args.segrheo, "fit", cases["calibrated"], reference, "--free", free, "--out", d,
-                 "--no-plot"] + extra)
+            run([args.segrheo, "fit", cases["calibrated"], reference, "--free", free, "--on", on,
+                 "--out", d, "--no-plot"] + extra)
+            fitted = open(os.path.join(d, "fit.yaml")).read()
+            for key in free.split(","):
+                m = re.search(re.escape(key) + r": \{value: ([^,]+), ci95: \[([^,]+), ([^\]]+)\]",
+                              fitted)
+                if m:
+                    label += "; %s = %.3g [%.3g, %.3g]" % (key, float(m.group(1)),
+                                                            float(m.group(2)), float(m.group(3)))
             sensitivity.append((label, flat_yaml(os.path.join(d, "comparison.yaml"))))
         transient_result = None
         if transient:

@@ -1,0 +1,31 @@
+# Resolved from cases/fig3b_fT050.yaml: every default filled in.
+mixture:
+  size_ratio: 2
+  large_fraction: 0.5
+flow:
+  inclination_deg: 25
+  height: 25
+  base_slip: 0
+segregation:
+  model: force_based
+  alpha: quadratic
+  drag_coefficient: 2.341450539
+  k: 2
+  neutral_mass: 11.14942947
+diffusion:
+  model: shear_scaled
+  b: 0.04819021463
+rheology:
+  model: mu_I
+  mean_diameter: volume
+  I_0: 0.737389307323686
+  mu_2: 0.9214125821
+  mu_s: 0.3714751977
+  phi_max: 0.5888872132
+  phi_slope: 0.1555928739
+solver:
+  method: closed_form
+  points: 201
+output:
+  directory: "/work/main/out/fig3b_fT050"
+  plot: true
