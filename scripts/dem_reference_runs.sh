@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs the DEM mixture reference runs of validation_data/ that are not finished, one after the
-# other, in the order below: a run with a committed run.incomplete/ (its checkpoint) is resumed,
+# Runs the DEM reference runs of validation_data/ that are not finished (mixtures, intruders), one
+# after the other, in the order below: a run with a committed run.incomplete/ (its checkpoint) is resumed,
 # one with run/ is skipped. Each is long (1-3 h on two threads, README.md of each folder); stop
 # with Ctrl-C or kill at any time: the last checkpoint (every window) is kept, and
 #   git add -f validation_data/<scene>/run.incomplete
@@ -15,7 +15,7 @@ cd "$(dirname "$0")/.."
 
 threads=2
 segrheo=build/apps/segrheo
-queue=(dem_mixture_fig2b_29deg dem_mixture_fig3a_fT020 dem_mixture_fig3a_fT080
+queue=(dem_mixture_fig2b_29deg dem_intruders_r2_steady dem_mixture_fig3a_fT020 dem_mixture_fig3a_fT080
        dem_mixture_fig2a_box20 dem_mixture_fig3b_r2_f02 dem_mixture_fig3b_r2_f08
        dem_mixture_fig2b_23deg)
 scenes=()
