@@ -4,12 +4,11 @@
 # per cycle the intruders are tethered to y = 10.5 and kept apart until the kinetic energy is
 # steady, then released with masses 4, 8, 12, 16 (one each, rotated every cycle) and tracked for
 # 50 time units.
-# Run:   segrheo calibrate cases/dem/intruders_r2.yaml        (writes out/dem_intruders_r2/)
-#        it shows progress and an ETA; if stopped, `--resume` continues from the last cycle.
-# The paper averages 360 trajectories per mass (90 cycles of 4 here is 90 per mass; see
-# validation_data/ for a documented run and how the interval shrinks with cycles).
+# cases/dem/intruders_r2.yaml with 24 cycles instead of 90 (96 trajectories; README.md says why).
+# Run:   segrheo calibrate validation_data/dem_intruders_r2_steady/case.yaml \
+#            --out validation_data/dem_intruders_r2_steady/run --threads 2
 # Units: length d_S, mass m_S, force m_S g (time sqrt(d_S/g)).
-description: "intruder protocol, r = 2, theta = 25 deg"
+description: "intruder protocol, r = 2, theta = 25 deg, 24 steady cycles"
 
 dem:
   box_length: 20         # x, periodic, d_S [paper]
