@@ -522,8 +522,10 @@ int run_cli(int argc, char** argv) {
     if (*check) {
       const auto loaded = load(check_path);
       segrheo::check_inputs(loaded.value);
+      const auto estimate = segrheo::estimate_run(loaded.value);
       std::cout << check_path << ": ok (" << loaded.value.solver.method << ", "
-                << loaded.value.segregation.model << " segregation)\n";
+                << loaded.value.segregation.model << " segregation"
+                << (estimate.worth_saying() ? "; the run takes " + estimate.text() : "") << ")\n";
       return kOk;
     }
     if (segrheo::is_dem_case_text(segrheo::read_case_file(run_path))) {
@@ -547,6 +549,9 @@ int run_cli(int argc, char** argv) {
       std::cerr << "progress: t = " << t << " of t_end = " << t_end << ", " << steps << " steps, "
                 << wall << " s\n";
     };
+    if (const auto estimate = segrheo::estimate_run(loaded.value); estimate.worth_saying())
+      std::cerr << "notice: this run takes " << estimate.text()
+                << " (estimated; progress every 2 s)\n";
     const auto report = segrheo::run_case(loaded.value, options);
     std::cout << "segrheo run " << run_path << " (" << loaded.value.solver.method << ")\n"
               << segrheo::summary_text(report.result, report.run_seconds)

@@ -151,12 +151,32 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     out.snapshots.push_back({outputs[next_output], dae.profile(ida.y().data())});
     ++next_output;
   }
-  // Space-time map: log-spaced sample times from 1e-2 to t_end (and t = 0).
-  out.map.y = grid.centres();
+  // Space-time map: log-spaced sample times from 1e-2 to t_end (and t = 0), at most
+  // kMapHeights heights: a picture, so groups of neighbouring cells are averaged (by volume, so
+  // the map keeps the layer's mass) when there are more cells; its size stays bounded however
+  // fine the grid (151 x 1e6 cells written as text would be gigabytes).
+  constexpr int kMapHeights = 200;
+  const int group = (n + kMapHeights - 1) / kMapHeights;
+  std::vector<int> group_start;
+  for (int i = 0; i < n; i += group) group_start.push_back(i);
+  group_start.push_back(n);
+  for (std::size_t g = 0; g + 1 < group_start.size(); ++g) {
+    const double lo = grid.faces()[static_cast<std::size_t>(group_start[g])];
+    const double hi = grid.faces()[static_cast<std::size_t>(group_start[g + 1])];
+    out.map.y.push_back(0.5 * (lo + hi));
+  }
   auto map_row = [&](double t, const std::vector<double>& y) {
     out.map.times.push_back(t);
-    std::vector<double> f(n);
-    for (int i = 0; i < n; ++i) f[i] = y[dae.f_index(i)];
+    std::vector<double> f;
+    f.reserve(group_start.size() - 1);
+    for (std::size_t g = 0; g + 1 < group_start.size(); ++g) {
+      double volume = 0.0, large = 0.0;
+      for (int i = group_start[g]; i < group_start[g + 1]; ++i) {
+        volume += grid.widths()[static_cast<std::size_t>(i)];
+        large += grid.widths()[static_cast<std::size_t>(i)] * y[dae.f_index(i)];
+      }
+      f.push_back(large / volume);
+    }
     out.map.f.push_back(std::move(f));
   };
   map_row(0.0, ida.y());
@@ -192,7 +212,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       if (!std::isfinite(v))
         throw SolverError("non-finite state at t = " + fmt_g(t) + "; try the default scheme");
     }
-    if (progress && steps % 200 == 0) progress(t, s.t_end, steps);
+    if (progress) progress(t, s.t_end, steps);  // the caller limits how often it prints
     previous_t = t;
     previous_y = ida.y();
     if (outcome == IdaStepper::Outcome::root) {

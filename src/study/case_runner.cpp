@@ -70,6 +70,31 @@ void check_inputs(const Case& c) {
   if (needs_initial_file(c)) (void)read_profile_csv(c.initial.file);
 }
 
+RunEstimate estimate_run(const Case& c) {
+  RunEstimate e;
+  if (c.solver.method != "transient") {
+    e.memory_bytes = 1e6 + 1e3 * c.solver.points;
+    e.seconds = 1e-5 * c.solver.points;
+    return e;
+  }
+  // Measured on the 2-core development machine (transient_fig2a_well_mixed.yaml at 100 to
+  // 40,000 cells): resident memory 6 MB + 0.91 kB per cell; 4-6e-7 s per cell and step; 290-420
+  // steps to steady.
+  const double cells = c.solver.cells;
+  e.memory_bytes = 6e6 + 950.0 * cells;
+  e.seconds = 5e-7 * cells * 500.0;
+  return e;
+}
+
+std::string RunEstimate::text() const {
+  const std::string memory = memory_bytes >= 1e9
+                                 ? fmt_g(memory_bytes / 1e9, 2) + " GB"
+                                 : std::to_string(std::lround(memory_bytes / 1e6)) + " MB";
+  const std::string time =
+      seconds >= 90.0 ? fmt_g(seconds / 60.0, 2) + " min" : fmt_g(seconds, 2) + " s";
+  return "about " + memory + " of memory and " + time;
+}
+
 SolverResult solve_case(const Case& c, const ProgressFn& progress) {
   return checked(solve_unchecked(c, progress));
 }

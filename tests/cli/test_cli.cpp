@@ -224,6 +224,19 @@ TEST_F(CliTest, RerunReplacesTheDirectoryWholeAndNeverTakesSomebodyElses) {
       << joined(listing(dir));
 }
 
+// A run that will take long or need much memory says so before it starts; check says it too.
+TEST_F(CliTest, CheckStatesWhatALargeTransientWillTake) {
+  std::string text =
+      edited_case("  points: 201            # output points on [0, h]", "  cells: 1000000");
+  text.replace(text.find("  method: closed_form"), 21, "  method: transient");
+  write_text(work() / "fine.yaml", text);
+  const Result r = segrheo("check fine.yaml");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "the run takes about 956 MB of memory and 4.2 min")) << shown(r);
+  const Result small = segrheo("check " + quote(kQuadratic));
+  EXPECT_FALSE(contains(small.out, "the run takes")) << shown(small);
+}
+
 TEST_F(CliTest, OutputDirectoryFromTheCaseFile) {
   // Without --out, output.directory of the case is used, relative to the case file's folder
   // (like initial.file and calibration:); --out is relative to the working directory.

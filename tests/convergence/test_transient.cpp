@@ -126,6 +126,23 @@ TEST(TransientRun, MassIsConservedAndBoundsHoldAtEveryOutput) {
   }
 }
 
+// The space-time map is a picture of at most 200 heights whatever the grid: on 1,000 cells each
+// of its heights is the volume average of 5 cells, so every row keeps the layer's mass (f_T).
+TEST(TransientRun, TheMapOfAFineGridIsBoundedAndKeepsTheMass) {
+  auto c = fig2a(1000, "sg_logmean", 1e-6, 1e-8);
+  c.solver.t_end = 10.0;
+  const auto r = segrheo::solve_case(c);
+  ASSERT_EQ(r.map.y.size(), 200u);
+  EXPECT_NEAR(r.map.y.front(), 2.5 * c.flow.height / 1000.0, 1e-12);
+  ASSERT_GE(r.map.f.size(), 2u);
+  for (const auto& row : r.map.f) {
+    ASSERT_EQ(row.size(), 200u);
+    double mean = 0.0;
+    for (double f : row) mean += f / 200.0;  // equal groups of a uniform grid
+    EXPECT_NEAR(mean, c.mixture.large_fraction, 1e-9);
+  }
+}
+
 TEST(TransientRun, DefaultSettingsKeepBoundsAndMeetTheAccuracyTarget) {
   // The error weights of f are 1/(rtol min(f, 1 - f) + atol): without them, IDA's local error
   // let a near-full cell drift a few rtol above 1 at the default rtol = 1e-5.

@@ -22,7 +22,7 @@ struct InitialProfile {
   std::vector<double> u;  // optional velocities, sqrt(g d_S)
 };
 
-// Progress callback: (t, t_end, steps); called every few hundred steps.
+// Progress callback: (t, t_end, steps); called after every step (the caller limits its output).
 using ProgressFn = std::function<void(double, double, long)>;
 
 // Throws SolverError on an IDA failure (the message names the flag, the time and what to try) and

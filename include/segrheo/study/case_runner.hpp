@@ -30,6 +30,18 @@ struct RunReport {
 // that check accepts exactly what run accepts.
 void check_inputs(const Case& c);
 
+// What a run will take, before it starts: memory and wall time of the solve, from measured
+// costs (docs/theory.md, "Transient problem"): a transient needs about 0.95 kB per cell and
+// 5e-7 s per cell and IDA step, and reaches steady state in about 500 steps at the default
+// tolerances. A closed form takes milliseconds.
+struct RunEstimate {
+  double memory_bytes = 0.0;
+  double seconds = 0.0;
+  [[nodiscard]] bool worth_saying() const { return seconds > 10.0 || memory_bytes > 1e8; }
+  [[nodiscard]] std::string text() const;  // "about 0.95 GB of memory and 4 min"
+};
+RunEstimate estimate_run(const Case& c);
+
 // Solves without writing anything (the library entry point for scripts and tests). A result with
 // a non-finite value where the columns define none is a SolverError, also for a Case built in
 // code that the loader never saw.
