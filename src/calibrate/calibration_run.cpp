@@ -28,6 +28,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The wall time of a run's earlier processes, kept in its staging directory after every cycle,
+// so that a resumed run reports the whole run's wall time, not only its last process's.
+constexpr const char* kWallFile = "wall_time_s.txt";
+
+double earlier_wall_seconds(const StagedOutput& out) {
+  std::ifstream in(out.staged(kWallFile));
+  double seconds = 0.0;
+  if (!(in >> seconds) || !std::isfinite(seconds) || seconds < 0.0) return 0.0;
+  return seconds;  // absent (a run of an older segrheo): its earlier processes are not counted
+}
+
 std::string numbered(const std::string& stem, int n, const std::string& ext) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%s_%04d%s", stem.c_str(), n, ext.c_str());
@@ -237,6 +248,9 @@ auto analysed(const fs::path& staging, Analysis&& analysis) {
 CalibrationReport run_calibration(const DemCase& c, const std::string& case_text,
                                   const CalibrationRunOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [&started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   const std::string directory = options.output_directory.value_or(c.output.directory);
   fs::path staging_path = fs::path(directory);
   if (staging_path.filename().empty()) staging_path = staging_path.parent_path();
@@ -281,6 +295,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   std::vector<std::size_t> intruders;
   std::vector<dem::CycleRecord> records;
   int done = 0;
+  double earlier_wall = 0.0;  // of the processes before this one (a resumed run)
   if (options.resume) {
     if (read_text_file(out.staged("case.yaml")) != case_text) {
       throw std::runtime_error("--resume: the case file differs from the one the run in " +
@@ -291,6 +306,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
       throw std::runtime_error("--resume: no complete checkpoint in " + staging_path.string() +
                                " (use --restart)");
     }
+    earlier_wall = earlier_wall_seconds(out);
     dem::SimulationSettings settings = c.scene.simulation;
     // The incline the checkpoint was written at: theta after the start-up, or for the sweep
     // the incline of the last finished one (the first before any).
@@ -369,8 +385,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     pr.cycle = cycle;
     pr.cycles = c.cycles;
     pr.time = time;
-    pr.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    pr.wall_seconds = elapsed();
     const ProgressSample now{pr.wall_seconds, time, sim->step_count()};
     if (!next_window && now.wall - window.wall >= 30.0) next_window = now;
     if (next_window && now.wall - window.wall >= 60.0) {
@@ -394,14 +409,14 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   for (int k = done; k < c.cycles; ++k) {
     if (options.stop_after_cycles > 0 && this_process == options.stop_after_cycles) {
       report.finished_cycles = k;
-      report.wall_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      report.wall_seconds = earlier_wall + elapsed();
       return report;  // paused: the work directory stays for --resume
     }
     records.push_back(sweep     ? sweep->run_incline(k, monitor)
                       : mixture ? mixture->run_window(k, monitor)
                                 : protocol->run_cycle(k, monitor));
     out.write("cycles/" + numbered("cycle", k, ".txt"), cycle_record_text(records.back()));
+    out.write(kWallFile, yaml_number(earlier_wall + elapsed()) + "\n");
     dem::write_checkpoint(out.staged(numbered("checkpoint", k + 1, ".bin")).string(), *sim);
     std::error_code ec;
     fs::remove(out.staged(numbered("checkpoint", k, ".bin")), ec);
@@ -412,8 +427,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   report.complete = true;
   if (mixture_mode) {
     report.windows = records;
-    report.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    report.wall_seconds = earlier_wall + elapsed();
     out.write("mixture_profiles.csv", mixture_profiles_csv(records));
     out.write("profile.csv", mixture_last_profile_csv(records.back()));
     out.write("summary.yaml", mixture_summary_yaml(c, records, report.wall_seconds, report.grains,
@@ -426,8 +440,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     out.write("rheology_points.csv", rheology_points_csv(report.rheology_points));
     report.rheology =
         analysed(staging_path, [&] { return dem::fit_rheology(report.rheology_points); });
-    report.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    report.wall_seconds = earlier_wall + elapsed();
     out.write("calibration.yaml", rheology_calibration_yaml(c, *report.rheology, records,
                                                             report.wall_seconds, report.grains));
     out.commit();
@@ -438,8 +451,7 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
     return dem::analyse_calibration(records, proto.incline_degrees * std::numbers::pi / 180.0,
                                     proto.tether_height);
   });
-  report.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  report.wall_seconds = earlier_wall + elapsed();
   out.write("points.csv", points_csv(report.calibration));
   out.write("profile.csv", profile_csv(report.calibration.profile));
   out.write("calibration.yaml",

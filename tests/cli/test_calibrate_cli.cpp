@@ -55,9 +55,15 @@ TEST_F(CliTest, CalibratePausedAndResumedEqualsUninterrupted) {
   EXPECT_NE(again.status, 0);
   EXPECT_TRUE(contains(again.err, "--resume")) << again.err;
   EXPECT_TRUE(fs::exists(work() / "split.incomplete" / "checkpoint_0001.bin"));
+  // The wall time of the first process is kept beside the checkpoint.
+  const double first_wall = std::stod(read_text(work() / "split.incomplete" / "wall_time_s.txt"));
+  EXPECT_GT(first_wall, 0.0);
   const Result resumed = segrheo("calibrate " + quote(kTiny) + " --out split --resume");
   ASSERT_EQ(resumed.status, 0) << shown(resumed);
   EXPECT_TRUE(contains(resumed.out, "(1 resumed)")) << resumed.out;
+  // The calibration says the whole run's wall time, not only the resumed process's.
+  const YAML::Node cal = YAML::LoadFile((work() / "split" / "calibration.yaml").string());
+  EXPECT_GT(cal["conditions"]["wall_time_s"].as<double>(), first_wall);
   // The same trajectories and profile to the printed digit, and the same record files to the bit.
   for (const char* f : {"trajectories.csv", "profile.csv", "points.csv", "cycles/cycle_0001.txt"}) {
     EXPECT_EQ(read_text(work() / "split" / f), read_text(work() / "whole" / f)) << f;

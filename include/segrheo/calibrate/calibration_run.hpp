@@ -62,6 +62,8 @@ struct CalibrationReport {
   std::string output_directory;
   int resumed_cycles = 0;  // cycles found done in the work directory
   std::size_t grains = 0;  // mobile grains
+  // Of the whole run, its earlier processes included (a resumed run; a run paused by an older
+  // segrheo counts from its resume): what summary.yaml and calibration.yaml say.
   double wall_seconds = 0.0;
 };
 
