@@ -39,6 +39,16 @@ std::vector<std::string> foreign_entries(const fs::path& directory) {
   return foreign;
 }
 
+// The previous output while a commit replaces it; a name of segrheo's own, and only removed or
+// put back when it is a segrheo output (marked, or empty).
+fs::path aside(const fs::path& directory) { return sibling(directory, ".segrheo-old"); }
+
+bool marked_or_empty(const fs::path& directory) {
+  std::error_code ec;
+  return fs::is_directory(directory, ec) &&
+         (fs::exists(directory / kMarker, ec) || fs::is_empty(directory, ec));
+}
+
 }  // namespace
 
 StagedOutput::StagedOutput(fs::path directory, Staging mode)
@@ -52,9 +62,9 @@ StagedOutput::StagedOutput(fs::path directory, Staging mode)
                              "': name a directory of its own (a finished run replaces it whole)");
   staging_ = sibling(directory_, ".incomplete");
   std::error_code ec;
-  // A commit stopped between its renames: the previous output waits in <dir>.old.
-  const fs::path old = sibling(directory_, ".old");
-  if (fs::exists(old, ec)) {
+  // A commit stopped between its renames: the previous output waits beside the directory.
+  const fs::path old = aside(directory_);
+  if (marked_or_empty(old)) {
     if (fs::exists(directory_, ec))
       fs::remove_all(old, ec);  // stopped after the new output was in place
     else
@@ -119,8 +129,15 @@ void StagedOutput::commit() {
   // moment (between the renames it is absent, and the constructor of the next run puts the
   // previous output back from <dir>.old).
   std::error_code ec;
-  const fs::path old = sibling(directory_, ".old");
-  fs::remove_all(old, ec);
+  const fs::path old = aside(directory_);
+  if (fs::exists(old, ec)) {
+    if (!marked_or_empty(old))
+      throw std::runtime_error(old.string() +
+                               " is in the way and is not a segrheo output; this "
+                               "run's output stays in " +
+                               staging_.string());
+    fs::remove_all(old, ec);
+  }
   const bool replacing = fs::exists(directory_, ec);
   if (replacing && !foreign_entries(directory_).empty())  // added while this run ran
     throw std::runtime_error("output directory " + directory_.string() +

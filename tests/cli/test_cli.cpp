@@ -217,7 +217,7 @@ TEST_F(CliTest, RerunReplacesTheDirectoryWholeAndNeverTakesSomebodyElses) {
     expect_profile_csv(dir / "profile.csv", 201);
     EXPECT_TRUE(fs::exists(dir / "summary.yaml"));
     EXPECT_FALSE(fs::exists(work() / "results.incomplete"));
-    EXPECT_FALSE(fs::exists(work() / "results.old"));
+    EXPECT_FALSE(fs::exists(work() / "results.segrheo-old"));
   }
   EXPECT_EQ(listing(dir), (std::vector<std::string>{".segrheo-output", "case.resolved.yaml",
                                                     "profile.csv", "summary.yaml"}))

@@ -102,7 +102,7 @@ TEST_F(StagedOutputTest, CommitReplacesTheDirectoryWhole) {
   EXPECT_FALSE(fs::exists(dir / "timeseries.csv"));
   EXPECT_FALSE(fs::exists(dir / "snapshots"));
   EXPECT_FALSE(fs::exists(root_ / "out.incomplete"));
-  EXPECT_FALSE(fs::exists(root_ / "out.old"));
+  EXPECT_FALSE(fs::exists(root_ / "out.segrheo-old"));
 }
 
 TEST_F(StagedOutputTest, ADirectoryHoldingSomebodyElsesFilesIsRefusedBeforeTheRun) {
@@ -135,16 +135,26 @@ TEST_F(StagedOutputTest, ACommitStoppedBetweenItsRenamesIsRepairedByTheNextRun) 
   const fs::path dir = root_ / "out";
   committed_run(dir, {{"summary.yaml", "previous"}});
   // Killed after moving the previous output aside and before moving the new one in.
-  fs::rename(dir, root_ / "out.old");
+  fs::rename(dir, root_ / "out.segrheo-old");
   { StagedOutput next(dir); }  // not committed
   EXPECT_EQ(read_text(dir / "summary.yaml"), "previous");
-  EXPECT_FALSE(fs::exists(root_ / "out.old"));
+  EXPECT_FALSE(fs::exists(root_ / "out.segrheo-old"));
   // Killed after the new output was in place, before the old one was removed.
-  fs::create_directories(root_ / "out.old");
-  write_text(root_ / "out.old" / "summary.yaml", "older");
+  committed_run(root_ / "older", {{"summary.yaml", "older"}});
+  fs::rename(root_ / "older", root_ / "out.segrheo-old");
   { StagedOutput next(dir); }
   EXPECT_EQ(read_text(dir / "summary.yaml"), "previous");
-  EXPECT_FALSE(fs::exists(root_ / "out.old"));
+  EXPECT_FALSE(fs::exists(root_ / "out.segrheo-old"));
+  // A folder of that name that is not a segrheo output is nobody's to remove: left alone, and
+  // a commit that would need the name refuses.
+  write_text(root_ / "out.segrheo-old" / "mine.txt", "the user's");
+  {
+    StagedOutput next(dir);
+    next.write("summary.yaml", "next");
+    EXPECT_THROW(next.commit(), std::runtime_error);
+  }
+  EXPECT_EQ(read_text(root_ / "out.segrheo-old" / "mine.txt"), "the user's");
+  EXPECT_EQ(read_text(dir / "summary.yaml"), "previous");
 }
 
 TEST_F(StagedOutputTest, AnUncommittedRunLeavesTheDirectoryAsItWas) {

@@ -1,8 +1,8 @@
 // StagedOutput: an output directory that is complete or absent, and holds one run's files. Files
 // are written into a sibling staging directory "<dir>.incomplete"; commit() replaces <dir> whole:
-// the previous output is moved aside to "<dir>.old", the staging directory is renamed to <dir>,
-// and the old one removed. A commit stopped between the renames is repaired by the next run's
-// constructor (the previous output comes back from <dir>.old). Destroyed without commit(), it
+// the previous output is moved aside to "<dir>.segrheo-old", the staging directory is renamed to
+// <dir>, and the old one removed. A commit stopped between the renames is repaired by the next
+// run's constructor (the previous output comes back). Destroyed without commit(), it
 // removes the staging directory: a failed run leaves <dir> as it was.
 //
 // Nothing of anybody else is lost: commit() writes a marker (.segrheo-output) naming the entries
