@@ -218,6 +218,24 @@ def main():
         rows.append((scene, cal, fit, lit, k.groups() if k else ("?", "?", "?")))
         sections.append((scene, reference, case, cal, fit, lit, k, sensitivity, transient_result))
     write_markdown(args.out, rows, sections)
+    relative_fitted_cases(figures)
+
+
+def relative_fitted_cases(figures):
+    """The fitted cases name their output directory absolutely (as segrheo writes resolved
+    cases); in the committed report it is made relative to each file's folder, which is how a
+    case file's paths are read, so that they hold no path of this machine."""
+    for folder, _, files in os.walk(figures):
+        if "fitted_case.yaml" not in files:
+            continue
+        path = os.path.join(folder, "fitted_case.yaml")
+        with open(path) as f:
+            text = f.read()
+        def relative(m):
+            return '%sdirectory: "%s"' % (m.group(1), os.path.relpath(m.group(2), folder))
+        text = re.sub(r'^(\s*)directory: "(/[^"]*)"', relative, text, flags=re.M)
+        with open(path, "w") as f:
+            f.write(text)
 
 
 def write_markdown(out, rows, sections):

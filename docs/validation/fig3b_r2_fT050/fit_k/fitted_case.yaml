@@ -27,5 +27,5 @@ solver:
   method: closed_form
   points: 201
 output:
-  directory: "/work/main/out/fig3b_fT050"
+  directory: "../../../../out/fig3b_fT050"
   plot: true

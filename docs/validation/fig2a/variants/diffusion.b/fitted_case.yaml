@@ -27,5 +27,5 @@ solver:
   method: closed_form
   points: 201
 output:
-  directory: "/work/main/out/fig2a_quadratic"
+  directory: "../../../../../out/fig2a_quadratic"
   plot: true

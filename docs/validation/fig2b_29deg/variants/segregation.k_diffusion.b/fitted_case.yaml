@@ -27,5 +27,5 @@ solver:
   method: closed_form
   points: 201
 output:
-  directory: "/work/main/out/fig2b_theta29"
+  directory: "../../../../../out/fig2b_theta29"
   plot: true
