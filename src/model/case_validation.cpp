@@ -1,6 +1,7 @@
 #include "segrheo/model/case_validation.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "segrheo/closures/registry.hpp"
 #include "segrheo/format.hpp"
@@ -9,8 +10,6 @@
 namespace segrheo {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // CaseProblem has optional trailing members; this keeps the checks below short.
 void add(std::vector<CaseProblem>& to, std::string key, std::string message,
@@ -74,10 +73,7 @@ void check_scene(const Case& c, CaseValidation& out) {
   const double r = c.mixture.size_ratio, ft = c.mixture.large_fraction;
   if (!(r >= 1.0))
     add(out.errors, "mixture.size_ratio",
-        "r = d_L/d_S = " + fmt_g(r) +
-            " must be >= 1 (the large grains are "
-            "species L)",
-        {});
+        "r = d_L/d_S = " + fmt_g(r) + " must be >= 1 (the large grains are species L)", {});
   if (!(ft > 0.0 && ft < 1.0))
     add(out.errors, "mixture.large_fraction",
         "f_T = " + fmt_g(ft) + " must lie strictly between 0 and 1", {});
@@ -139,8 +135,8 @@ void check_incline(const Case& c, CaseValidation& out) {
   const double mu_2 = rheology->limiting_friction();
   const std::string range = "steady flow needs tan(theta) in (mu_s, mu_2) = (" + fmt_g(mu_s) +
                             ", " + fmt_g(mu_2) + "), i.e. theta in (" +
-                            fmt_g(std::atan(mu_s) * 180.0 / kPi, 5) + ", " +
-                            fmt_g(std::atan(mu_2) * 180.0 / kPi, 5) + ") deg";
+                            fmt_g(std::atan(mu_s) * 180.0 / std::numbers::pi, 5) + ", " +
+                            fmt_g(std::atan(mu_2) * 180.0 / std::numbers::pi, 5) + ") deg";
   if (!(tan_theta > mu_s)) {
     add(out.errors, "flow.inclination_deg",
         "no flow: tan(theta) = " + fmt_g(tan_theta) + " <= mu_s; " + range, {"rheology"});
