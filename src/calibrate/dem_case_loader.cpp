@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 
 #include "segrheo/dem/spring_dashpot.hpp"
 #include "segrheo/format.hpp"
