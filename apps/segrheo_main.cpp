@@ -1,15 +1,18 @@
 // segrheo command-line program: subcommands over the library; no physics here.
-//   segrheo check CASE.yaml                 validate a case file
-//   segrheo run CASE.yaml [--out DIR] [--no-plot]
+//   segrheo check CASE.yaml [--set KEY=VALUE ...]   validate a case file
+//   segrheo run CASE.yaml [--out DIR] [--no-plot] [--set KEY=VALUE ...]
 //   segrheo calibrate DEM_CASE.yaml [--out DIR] [--resume | --restart] [--threads N]
-//                     [--cycles N] [--stop-after N]
+//                     [--cycles N] [--stop-after N] [--set KEY=VALUE ...]
 //   segrheo compare CASE|RUN_DIR REFERENCE [--out DIR] [range and steadiness options]
 //   segrheo fit CASE REFERENCE --free KEY[,KEY...] [--on f_L|f_L,u] [--out DIR] [...]
+//   segrheo sweep CASE --over KEY=V1,V2,... [--over ...] [--zip] [--jobs N] [--out DIR] [...]
+//   segrheo sweep CASE --over ... --emit DIR;  segrheo sweep --collect DIR
 //   segrheo dem export-lammps DEM_CASE.yaml --out DIR
 //   segrheo dem analyse-lammps DEM_CASE.yaml RUN_DIR [--out DIR]
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -25,12 +28,14 @@
 #include "segrheo/calibrate/lammps_calibration.hpp"
 #include "segrheo/calibrate/lammps_case_export.hpp"
 #include "segrheo/errors.hpp"
+#include "segrheo/format.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/result_writer.hpp"
 #include "segrheo/io/text_file.hpp"
 #include "segrheo/study/case_parameters.hpp"
 #include "segrheo/study/case_runner.hpp"
 #include "segrheo/study/compare_case.hpp"
+#include "segrheo/study/sweep.hpp"
 #include "segrheo/version.hpp"
 
 namespace {
@@ -67,8 +72,25 @@ CLI::Validator positive() {
       "NUMBER > 0");
 }
 
-segrheo::LoadedCase load(const std::string& path) {
-  segrheo::LoadedCase loaded = segrheo::load_case_file(path);
+// --set KEY=VALUE arguments; one that is not of that form is a usage error.
+segrheo::CaseOverrides overrides_of(const std::vector<std::string>& set) {
+  segrheo::CaseOverrides out;
+  for (const auto& text : set) {
+    try {
+      out.push_back(segrheo::parse_case_override(text));
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--set", "'" + text + "': " + e.what());
+    }
+  }
+  return out;
+}
+
+constexpr const char* kSetHelp =
+    "KEY=VALUE: a case value set before it is read, as if the file said it (repeatable; dotted "
+    "keys as in the file, e.g. segregation.k=0.5 or output.times=[0,100])";
+
+segrheo::LoadedCase load(const std::string& path, const segrheo::CaseOverrides& overrides) {
+  segrheo::LoadedCase loaded = segrheo::load_case_file(path, overrides);
   for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
   return loaded;
 }
@@ -86,11 +108,15 @@ struct CalibrateArgs {
   std::string path, out_dir;
   bool resume = false, restart = false;
   int threads = 0, stop_after = 0, cycles = 0;
+  std::vector<std::string> set;
 };
 
 int calibrate(const CalibrateArgs& args) {
-  const std::string text = segrheo::read_case_file(args.path);
-  segrheo::DemCase c = segrheo::load_dem_case_text(text, args.path);
+  const auto overrides = overrides_of(args.set);
+  // The run records the case as run: the file's text, or with --set the values it was run with.
+  const std::string file_text = segrheo::read_case_file(args.path);
+  segrheo::DemCase c = segrheo::load_dem_case_text(file_text, args.path, overrides);
+  const std::string text = segrheo::case_text_with_overrides(file_text, overrides, args.path);
   if (args.threads > 0) c.scene.simulation.threads = args.threads;
   if (args.cycles > 0 && c.kind == segrheo::DemScene::rheology) {
     // --cycles takes the first N inclines of the case (steepest first); mu(I) needs three.
@@ -209,9 +235,7 @@ void add_study_options(CLI::App* cmd, StudyArgs& a) {
   cmd->add_option("--vary", a.vary,
                   "KEY=LOW:HIGH, a parameter's 95% interval (repeatable): draws the prediction's "
                   "uncertainty band (e.g. segregation.neutral_mass=3.75:5.15)");
-  cmd->add_option("--set", a.set,
-                  "KEY=VALUE, a case parameter set before solving (repeatable; e.g. "
-                  "segregation.neutral_mass=3.75)");
+  cmd->add_option("--set", a.set, kSetHelp);
   cmd->add_option("--band-samples", a.band_samples, "solves for the band (200)")
       ->check(CLI::Range(20, 100000));
 }
@@ -232,25 +256,6 @@ segrheo::LoadedReference study_reference(const StudyArgs& a) {
               << ": the DEM run is not shown steady (comparison.yaml: steady_shown)\n";
   }
   return ref;
-}
-
-// The case with the --set values; a value outside a model's range is a usage error.
-segrheo::Case with_settings(segrheo::Case c, const StudyArgs& a) {
-  for (const auto& text : a.set) {
-    const auto eq = text.find('=');
-    try {
-      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expected KEY=VALUE");
-      std::size_t used = 0;
-      const std::string value = text.substr(eq + 1);
-      const double v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument("VALUE is not a number");
-      segrheo::set_case_parameter(c, text.substr(0, eq), v);
-      segrheo::check_case_parameters(c);
-    } catch (const std::logic_error& e) {
-      throw CLI::ValidationError("--set", "'" + text + "': " + e.what());
-    }
-  }
-  return c;
 }
 
 segrheo::CompareOptions compare_options(const StudyArgs& a) {
@@ -300,11 +305,14 @@ int compare(const StudyArgs& a) {
   segrheo::CaseComparison c;
   std::string out = a.out_dir;
   if (run_dir) {
+    if (!a.set.empty())
+      throw CLI::ValidationError(
+          "--set", "applies to a case file; " + a.case_path + " is the output of a finished run");
     c = segrheo::compare_run_directory(a.case_path, ref, options);
     if (out.empty()) out = default_out(a.case_path, "_compare");
   } else {
-    const auto loaded = load(a.case_path);
-    c = segrheo::compare_case(with_settings(loaded.value, a), ref, options);
+    const auto loaded = load(a.case_path, overrides_of(a.set));
+    c = segrheo::compare_case(loaded.value, ref, options);
     if (out.empty()) out = default_out(loaded.value.output.directory, "_compare");
   }
   const auto notices = segrheo::write_comparison(out, c, ref.profile, !a.no_plot);
@@ -318,7 +326,7 @@ int compare(const StudyArgs& a) {
 
 int fit(const StudyArgs& a) {
   const auto ref = study_reference(a);
-  const auto loaded = load(a.case_path);
+  const auto loaded = load(a.case_path, overrides_of(a.set));
   segrheo::FitOptions f;
   std::stringstream keys(a.free);
   for (std::string k; std::getline(keys, k, ',');) {
@@ -334,7 +342,7 @@ int fit(const StudyArgs& a) {
   f.on_u = a.on == "f_L,u";
   const auto options = compare_options(a);
   f.range = options.range;
-  segrheo::Case start = with_settings(loaded.value, a);
+  segrheo::Case start = loaded.value;
   if (options.height_from_reference) {
     // The height is taken once, as compare takes it; the fit then moves the free keys only.
     start = segrheo::compare_case(start, ref, options).solved;
@@ -365,6 +373,114 @@ int fit(const StudyArgs& a) {
   return kOk;
 }
 
+struct SweepArgs {
+  std::string case_path, out_dir, collect, emit, reference, plot;
+  std::vector<std::string> over, set;
+  std::optional<double> y_min, y_max;
+  bool zip = false, restart = false, no_plot = false;
+  int jobs = 1;
+};
+
+void print_sweep(const std::string& what, const segrheo::SweepReport& r) {
+  const std::size_t n = r.points.size();
+  std::cout << "segrheo sweep " << what << ": " << n << " points, " << r.ok << " ok";
+  if (r.invalid > 0) std::cout << ", " << r.invalid << " invalid";
+  if (r.failed > 0) std::cout << ", " << r.failed << " failed";
+  if (r.ok + r.invalid + r.failed < n)
+    std::cout << ", " << n - r.ok - r.invalid - r.failed << " missing";
+  if (r.resumed > 0) std::cout << " (" << r.resumed << " from the interrupted run)";
+  std::cout << "; wall " << segrheo::fmt_g(r.wall_seconds, 3) << " s\n";
+  std::vector<std::string> said;
+  for (const auto& p : r.points)
+    for (const auto& w : p.warnings)
+      if (std::find(said.begin(), said.end(), w) == said.end()) said.push_back(w);
+  for (const auto& w : said) std::cerr << "warning: " << w << "\n";
+  int listed = 0;
+  for (const auto& p : r.points) {
+    if (p.status == "ok") continue;
+    if (++listed > 10) {
+      std::cout << "  ... (every point's status and error: sweep.csv)\n";
+      break;
+    }
+    std::string settings;
+    for (const auto& o : p.point.settings) {
+      if (!settings.empty()) settings += ' ';
+      settings += o.text();
+    }
+    std::cout << "  " << p.point.name << " (" << settings << "): " << p.status << ": "
+              << p.error.substr(0, p.error.find('\n')) << "\n";
+  }
+  for (const auto& notice : r.notices) std::cout << "notice: " << notice << "\n";
+  std::cout << "  output: " << r.directory << "/sweep.csv\n";
+}
+
+int sweep(const SweepArgs& a) {
+  std::optional<segrheo::LoadedReference> ref;
+  if (!a.reference.empty()) {
+    ref = segrheo::load_reference(a.reference);
+    if (!ref->shown_steady)
+      std::cerr << "warning: " << a.reference << ": the DEM run is not shown steady\n";
+  }
+  segrheo::SweepOptions o;
+  o.jobs = a.jobs;
+  o.restart = a.restart;
+  o.plot = !a.no_plot;
+  std::stringstream quantities(a.plot);
+  for (std::string q; std::getline(quantities, q, ',');)
+    if (!q.empty()) o.plot_quantities.push_back(q);
+  o.reference = ref ? &*ref : nullptr;
+  o.range.y_min = a.y_min;
+  o.range.y_max = a.y_max;
+  auto last = std::chrono::steady_clock::now();
+  o.progress = [&](const segrheo::SweepProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(2) && p.done < p.total) return;
+    last = now;
+    std::cerr << "progress: " << p.done << " of " << p.total << " points (" << p.point << " "
+              << p.status << "), wall " << duration_text(p.wall_seconds) << "\n";
+  };
+  if (!a.collect.empty()) {
+    if (!a.case_path.empty() || !a.over.empty() || !a.emit.empty())
+      throw CLI::ValidationError("--collect", "takes only the directory of an emitted sweep");
+    const auto report = segrheo::collect_sweep(a.collect, o);
+    print_sweep("--collect " + a.collect, report);
+    return report.ok == report.points.size() ? kOk : kSolver;
+  }
+  if (a.case_path.empty())
+    throw CLI::ValidationError("case", "name the case file to sweep (or --collect DIR)");
+  const auto settings = overrides_of(a.set);
+  const auto loaded = load(a.case_path, settings);
+  segrheo::SweepPlan plan;
+  plan.zip = a.zip;
+  try {
+    for (const auto& over : a.over) plan.axes.push_back(segrheo::parse_sweep_axis(over));
+    (void)segrheo::sweep_points(plan);
+  } catch (const std::invalid_argument& e) {
+    // No --over: the case file's sweep: section.
+    if (!a.over.empty() || !loaded.value.sweep)
+      throw CLI::ValidationError(
+          "--over", std::string(e.what()) + " (or give the case file a sweep: section)");
+    plan = *loaded.value.sweep;
+    if (a.zip) plan.zip = true;
+  }
+  if (!a.over.empty() && loaded.value.sweep)
+    std::cerr << "notice: --over replaces the sweep: section of " << a.case_path << "\n";
+  if (!a.emit.empty()) {
+    const auto n = segrheo::emit_sweep(a.case_path, plan, settings, a.emit);
+    std::cout << "segrheo sweep " << a.case_path << ": " << n << " points written to " << a.emit
+              << "/cases\n  run them:  cd " << a.emit
+              << " && sbatch job_array.sh   (Slurm; the script says how to run them without)\n"
+              << "  then:      segrheo sweep --collect " << a.emit << "\n";
+    return kOk;
+  }
+  o.directory =
+      a.out_dir.empty() ? default_out(loaded.value.output.directory, "_sweep") : a.out_dir;
+  o.settings = settings;
+  const auto report = segrheo::run_sweep(a.case_path, plan, o);
+  print_sweep(a.case_path, report);
+  return report.ok == report.points.size() ? kOk : kSolver;
+}
+
 }  // namespace
 
 namespace {
@@ -377,14 +493,18 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string check_path;
+  std::vector<std::string> check_set;
   auto* check = app.add_subcommand("check", "Validate a case file and report every problem");
   check->add_option("case", check_path, "case file (YAML)")->required();
+  check->add_option("--set", check_set, kSetHelp);
 
   std::string run_path;
   std::string out_dir;
+  std::vector<std::string> run_set;
   bool no_plot = false;
   auto* run = app.add_subcommand("run", "Run a case and write its output directory");
   run->add_option("case", run_path, "case file (YAML)")->required();
+  run->add_option("--set", run_set, kSetHelp);
   run->add_option("--out", out_dir, "output directory (overrides output.directory)");
   run->add_flag("--no-plot", no_plot, "do not call gnuplot");
 
@@ -396,6 +516,7 @@ int run_cli(int argc, char** argv) {
   calibrate_cmd->add_option("case", cal.path, "DEM case file (YAML with a dem: section)")
       ->required();
   calibrate_cmd->add_option("--out", cal.out_dir, "output directory (overrides output.directory)");
+  calibrate_cmd->add_option("--set", cal.set, kSetHelp);
   auto* resume = calibrate_cmd->add_flag("--resume", cal.resume,
                                          "continue the interrupted run in <out>.incomplete");
   calibrate_cmd->add_flag("--restart", cal.restart, "discard an interrupted run and start again")
@@ -431,6 +552,36 @@ int run_cli(int argc, char** argv) {
   fit_cmd->add_option("--on", fit_args.on, "what to fit: f_L, or f_L and u (f_L,u)")
       ->check(CLI::IsMember({"f_L", "f_L,u"}));
 
+  SweepArgs sw;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "Run a case over a grid of values (--over KEY=V1,V2,...), each point into its own "
+      "directory, and tabulate every point's summary in sweep.csv");
+  sweep_cmd->add_option("case", sw.case_path, "case file (YAML)");
+  sweep_cmd->add_option("--over", sw.over,
+                        "KEY=V1,V2,... or KEY=LOW:HIGH:N (N evenly spaced values): a swept key "
+                        "(repeatable; every combination, or with --zip the lists side by side)");
+  sweep_cmd->add_flag("--zip", sw.zip, "the i-th values of every --over together");
+  sweep_cmd->add_option("--jobs", sw.jobs, "points run at once (threads; 1)")
+      ->check(at_least_one());
+  sweep_cmd->add_option("--out", sw.out_dir, "output directory (default: output.directory_sweep)");
+  sweep_cmd->add_option("--set", sw.set, kSetHelp);
+  sweep_cmd->add_option("--reference", sw.reference,
+                        "DEM mixture run or CSV: each point's rms against it (f_L_rms, u_rms)");
+  sweep_cmd->add_option("--y-min", sw.y_min, "with --reference: lowest bin to use, d_S (0)");
+  sweep_cmd->add_option("--y-max", sw.y_max, "with --reference: highest bin to use, d_S");
+  sweep_cmd->add_option("--plot", sw.plot,
+                        "summary quantities to plot against the first swept key, comma-separated "
+                        "(f_0L,large_centre_of_mass,surface_velocity,f_L_rms)");
+  sweep_cmd->add_flag("--no-plot", sw.no_plot, "do not call gnuplot");
+  sweep_cmd->add_flag("--restart", sw.restart,
+                      "discard an interrupted sweep of another plan in <out>.incomplete");
+  sweep_cmd->add_option("--emit", sw.emit,
+                        "write the points as case files and a Slurm job-array script into this "
+                        "directory instead of running them");
+  sweep_cmd->add_option("--collect", sw.collect,
+                        "gather the results of an emitted sweep's directory into its sweep.csv");
+
   std::string export_path, export_dir;
   auto* dem_cmd =
       app.add_subcommand("dem", "DEM tools: export a DEM case to LAMMPS, analyse its run");
@@ -465,6 +616,7 @@ int run_cli(int argc, char** argv) {
                                                              {calibrate_cmd, &cal.out_dir},
                                                              {compare_cmd, &cmp.out_dir},
                                                              {fit_cmd, &fit_args.out_dir},
+                                                             {sweep_cmd, &sw.out_dir},
                                                              {export_cmd, &export_dir},
                                                              {analyse_cmd, &analyse_out}};
     for (const auto& [cmd, given] : outs) {
@@ -475,6 +627,7 @@ int run_cli(int argc, char** argv) {
     if (*calibrate_cmd) return calibrate(cal);
     if (*compare_cmd) return compare(cmp);
     if (*fit_cmd) return fit(fit_args);
+    if (*sweep_cmd) return sweep(sw);
     if (*export_cmd) {
       const auto c = segrheo::load_dem_case_file(export_path);
       const auto e = segrheo::export_lammps_case(c, export_dir);
@@ -505,7 +658,7 @@ int run_cli(int argc, char** argv) {
       return kOk;
     }
     if (*check && segrheo::is_dem_case_text(segrheo::read_case_file(check_path))) {
-      const auto c = segrheo::load_dem_case_file(check_path);
+      const auto c = segrheo::load_dem_case_file(check_path, overrides_of(check_set));
       if (c.kind == segrheo::DemScene::mixture) {
         std::cout << check_path << ": ok (DEM mixture case: r = " << c.scene.size_ratio
                   << ", f_T = " << c.scene.large_fraction << ", " << c.cycles << " windows)\n";
@@ -520,12 +673,22 @@ int run_cli(int argc, char** argv) {
       return kOk;
     }
     if (*check) {
-      const auto loaded = load(check_path);
+      const auto settings = overrides_of(check_set);
+      const auto loaded = load(check_path, settings);
       segrheo::check_inputs(loaded.value);
       const auto estimate = segrheo::estimate_run(loaded.value);
       std::cout << check_path << ": ok (" << loaded.value.solver.method << ", "
                 << loaded.value.segregation.model << " segregation"
                 << (estimate.worth_saying() ? "; the run takes " + estimate.text() : "") << ")\n";
+      if (loaded.value.sweep) {
+        // Every point of the file's sweep, read as `segrheo sweep` will read it.
+        const auto refused =
+            segrheo::refused_sweep_points(check_path, *loaded.value.sweep, settings);
+        const auto n = segrheo::sweep_points(*loaded.value.sweep).size();
+        std::cout << "  sweep: " << n << " points, " << n - refused.size() << " valid\n";
+        for (const auto& r : refused) std::cerr << "error: " << r << "\n";
+        if (!refused.empty()) return kBadCase;
+      }
       return kOk;
     }
     if (segrheo::is_dem_case_text(segrheo::read_case_file(run_path))) {
@@ -534,7 +697,11 @@ int run_cli(int argc, char** argv) {
                                    "calibrate " +
                                        run_path + "`"}});
     }
-    const auto loaded = load(run_path);
+    const auto loaded = load(run_path, overrides_of(run_set));
+    if (loaded.value.sweep)
+      std::cerr << "notice: " << run_path
+                << " has a sweep: section; `segrheo run` runs the case as it is, `segrheo sweep` "
+                   "runs its points\n";
     segrheo::RunOptions options;
     if (!out_dir.empty()) options.output_directory = out_dir;
     if (no_plot) options.plot = false;

@@ -11,6 +11,9 @@ target_link_libraries(bench_work_precision PRIVATE segrheo_bench_common yaml-cpp
 add_executable(bench_stability stability.cpp)
 target_link_libraries(bench_stability PRIVATE segrheo_bench_common yaml-cpp segrheo_warnings)
 
+add_executable(bench_sweep_overhead sweep_overhead.cpp)
+target_link_libraries(bench_sweep_overhead PRIVATE segrheo_bench_common segrheo_warnings)
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_transient transient_microbench.cpp)

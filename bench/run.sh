@@ -3,7 +3,8 @@
 #   1. builds the benchmark programs in build-bench/ (Release, -DSEGRHEO_BUILD_BENCH=ON, tests off),
 #   2. waits (up to 10 min) for the 1-minute load average to fall below 1.5, since the timings
 #      need an otherwise idle machine (SEGRHEO_BENCH_WAIT=0 skips the wait),
-#   3. runs bench_work_precision, bench_stability and, when Google Benchmark was found,
+#   3. runs bench_work_precision, bench_stability, bench_sweep_overhead and, when Google
+#      Benchmark was found,
 #      bench_transient (the default case, 15 repetitions, median reported),
 #   4. draws the charts with gnuplot bench/plot.gp,
 # and prints its wall time. Usage, from anywhere:
@@ -33,7 +34,7 @@ cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DSEGRHEO_BUILD_BENCH=ON \
 }
 rm -f "$configure_log"
 # Only the benchmark programs and what they link (not the CLI or other modules).
-targets=(bench_work_precision bench_stability)
+targets=(bench_work_precision bench_stability bench_sweep_overhead)
 if cmake --build build-bench --target help | grep -c bench_transient >/dev/null; then
   targets+=(bench_transient)
 fi
@@ -54,6 +55,8 @@ log "work precision ($REPS repetitions per configuration)"
 "$B/bench_work_precision" --reps "$REPS" | tee bench/results/work_precision.log
 log "stability"
 "$B/bench_stability" | tee build-bench/stability.log
+log "sweep overhead (100 closed-form points)"
+"$B/bench_sweep_overhead" | tee build-bench/sweep_overhead.log
 if [[ -x "$B/bench_transient" ]]; then
   log "Google Benchmark of the default case"
   "$B/bench_transient" --benchmark_repetitions=15 --benchmark_report_aggregates_only=true \

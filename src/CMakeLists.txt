@@ -19,6 +19,8 @@ add_library(segrheo_lib
   closures/regularised_friction.cpp
   model/case.cpp
   model/case_validation.cpp
+  model/case_override.cpp
+  model/sweep_plan.cpp
   model/reference_profile.cpp
   model/profile.cpp
   analytic/quadrature.cpp
@@ -27,10 +29,12 @@ add_library(segrheo_lib
   analytic/closed_form_solver.cpp
   io/yaml_reader.cpp
   io/case_loader.cpp
+  io/case_overrides.cpp
   io/case_paths.cpp
   io/output_lock.cpp
   io/staged_output.cpp
   io/result_writer.cpp
+  io/summary_reader.cpp
   io/gnuplot_plot.cpp
   io/profile_reader.cpp
   io/reference_reader.cpp

@@ -481,16 +481,22 @@ bool is_dem_case_text(const std::string& text) {
   }
 }
 
-DemCase load_dem_case_text(const std::string& text, const std::string& source) {
+DemCase load_dem_case_text(const std::string& text, const std::string& source,
+                           const CaseOverrides& overrides) {
   try {
-    const YAML::Node loaded = load_single_document(text, source);
+    YAML::Node loaded = load_single_document(text, source);
+    apply_case_overrides(loaded, overrides, source);
     const YAML::Node& root = loaded;
     if (!root.IsMap()) {
       throw ConfigError({{source, "", line_of(root),
                           "a DEM case file must be a YAML mapping with sections dem, contact, "
                           "intruders, protocol, measure, output"}});
     }
-    return DemCaseParser(root, source).parse();
+    try {
+      return DemCaseParser(root, source).parse();
+    } catch (const ConfigError& e) {
+      throw ConfigError(attribute_to_overrides(e.issues(), overrides));
+    }
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
@@ -498,8 +504,8 @@ DemCase load_dem_case_text(const std::string& text, const std::string& source) {
   }
 }
 
-DemCase load_dem_case_file(const std::string& path) {
-  return load_dem_case_text(read_case_file(path), path);
+DemCase load_dem_case_file(const std::string& path, const CaseOverrides& overrides) {
+  return load_dem_case_text(read_case_file(path), path, overrides);
 }
 
 }  // namespace segrheo

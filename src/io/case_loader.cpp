@@ -14,6 +14,7 @@
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/fv/face_flux.hpp"
+#include "segrheo/io/case_overrides.hpp"
 #include "segrheo/io/case_paths.hpp"
 #include "segrheo/io/text_file.hpp"
 #include "segrheo/io/yaml_reader.hpp"
@@ -101,6 +102,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
                                           const std::string& default_model,
                                           std::vector<std::string>& warnings,
                                           std::map<std::string, std::string>& calibrated_from,
+                                          const std::set<std::string>& overridden,
                                           std::optional<double>* calibrated_size_ratio = nullptr) {
   const YAML::Node sec = rd.section(root, name, true);
   if (!sec) return std::nullopt;
@@ -139,7 +141,9 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
                            "." + p.key + "' is ignored: it is used only with " + join(p.only_with));
       continue;
     }
-    const bool calibrated = calibration && calibration->reals.count(p.key) != 0;
+    // A value set on the command line replaces the calibration file's.
+    const bool calibrated = calibration && calibration->reals.count(p.key) != 0 &&
+                            overridden.count(name + "." + p.key) == 0;
     if (calibrated && given) {
       rd.issue(
           name + "." + p.key, line_of(sec[p.key]),
@@ -218,9 +222,65 @@ void report_validation(Reader& rd, const YAML::Node& root, const Case& c,
   }
 }
 
-LoadedCase parse(const std::string& text, const std::string& source) {
+// The sweep: section (for `segrheo sweep`): `over`, a map of case keys to a list of values or
+// "LOW:HIGH:N", and `zip`. Whether the values suit the keys is decided point by point.
+void read_sweep(Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node sec = rd.section(root, "sweep", false);
+  if (!sec) return;
+  const int l = line_of(sec);
+  SweepPlan plan;
+  if (auto z = rd.boolean(sec, "sweep", "zip")) plan.zip = *z;
+  const YAML::Node over = sec["over"];
+  if (!over.IsDefined() || over.IsNull()) {
+    rd.issue("sweep.over", l,
+             "missing required key: the swept keys and their values, e.g. over: "
+             "{mixture.large_fraction: [0.2, 0.5, 0.8]}");
+  } else if (!over.IsMap()) {
+    rd.issue("sweep.over", line_of(over),
+             "must be a mapping of case keys to lists of values (or LOW:HIGH:N)");
+  } else {
+    for (const auto& kv : over) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      const std::string dotted = "sweep.over." + key;
+      try {
+        if (kv.second.IsScalar()) {
+          plan.axes.push_back(parse_sweep_axis(key + "=" + kv.second.Scalar()));
+          continue;
+        }
+        if (!kv.second.IsSequence() || kv.second.size() == 0) {
+          rd.issue(dotted, line_of(kv.first),
+                   "must be a list of values, e.g. [0.2, 0.5], or LOW:HIGH:N");
+          continue;
+        }
+        SweepAxis axis{parse_case_override(key + "=x").key, {}};
+        for (const auto& item : kv.second) {
+          YAML::Emitter e;
+          e << YAML::Flow << item;  // a list value (output.times) as --set takes it
+          axis.values.push_back(item.IsScalar() ? item.Scalar() : std::string(e.c_str()));
+        }
+        plan.axes.push_back(std::move(axis));
+      } catch (const std::invalid_argument& e) {
+        rd.issue(dotted, line_of(kv.first), e.what());
+      }
+    }
+  }
+  rd.unknown_keys(sec, "sweep", {"over", "zip"});
+  if (plan.axes.empty()) return;
+  try {
+    (void)sweep_points(plan);
+    c.sweep = std::move(plan);
+  } catch (const std::invalid_argument& e) {
+    rd.issue("sweep", l, e.what());
+  }
+}
+
+LoadedCase parse(const std::string& text, const std::string& source,
+                 const CaseOverrides& overrides) {
   Reader rd(source);
-  const YAML::Node loaded = load_single_document(text, source);
+  YAML::Node loaded = load_single_document(text, source);
+  apply_case_overrides(loaded, overrides, source);
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) overridden.insert(o.key);
   // Read through a const node: yaml-cpp's non-const operator[] may add keys.
   const YAML::Node& root = loaded;
   if (!root.IsMap()) {
@@ -234,9 +294,10 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   LoadedCase out;
   Case& c = out.value;
   c.source = source;
+  for (const auto& o : overrides) c.overrides.push_back(o.text());
   rd.unknown_keys(root, "",
                   {"description", "mixture", "flow", "segregation", "diffusion", "rheology",
-                   "solver", "initial", "output"});
+                   "solver", "initial", "output", "sweep"});
   if (root["description"].IsDefined() && !root["description"].IsScalar() &&
       !root["description"].IsNull())
     rd.issue("description", line_of(root["description"]), "must be a string");
@@ -268,7 +329,7 @@ LoadedCase parse(const std::string& text, const std::string& source) {
   std::optional<double> calibrated_ratio;
   std::map<std::string, std::string> calibrated_from;  // dotted key -> calibration file
   auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
-                          out.warnings, calibrated_from, &calibrated_ratio);
+                          out.warnings, calibrated_from, overridden, &calibrated_ratio);
   if (seg && calibrated_ratio && ratio_read &&
       std::abs(*calibrated_ratio - c.mixture.size_ratio) > 1e-9 * c.mixture.size_ratio) {
     rd.issue("segregation.calibration", line_of(root["segregation"]["calibration"]),
@@ -276,9 +337,9 @@ LoadedCase parse(const std::string& text, const std::string& source) {
                  ", the mixture has size_ratio " + fmt_g(c.mixture.size_ratio));
   }
   auto dif = read_closure(rd, root, "diffusion", diffusivities(), "shear_scaled", out.warnings,
-                          calibrated_from);
-  auto rhe =
-      read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings, calibrated_from);
+                          calibrated_from, overridden);
+  auto rhe = read_closure(rd, root, "rheology", rheologies(), "mu_I", out.warnings, calibrated_from,
+                          overridden);
   if (seg) c.segregation = *seg;
   if (dif) c.diffusion = *dif;
   if (rhe) c.rheology = *rhe;
@@ -415,8 +476,10 @@ LoadedCase parse(const std::string& text, const std::string& source) {
     rd.unknown_keys(sec, "output", {"directory", "plot", "times"});
   }
 
+  read_sweep(rd, root, c);
   report_validation(rd, root, c, calibrated_from, out.warnings);
-  if (!rd.issues().empty()) throw ConfigError(rd.issues());
+  if (!rd.issues().empty()) throw ConfigError(attribute_to_overrides(rd.issues(), overrides));
+  out.warnings = attribute_warnings_to_overrides(std::move(out.warnings), source, overrides);
   return out;
 }
 
@@ -431,9 +494,10 @@ void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice
 
 }  // namespace
 
-LoadedCase load_case_text(const std::string& text, const std::string& source) {
+LoadedCase load_case_text(const std::string& text, const std::string& source,
+                          const CaseOverrides& overrides) {
   try {
-    return parse(text, source);
+    return parse(text, source, overrides);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
@@ -442,11 +506,11 @@ LoadedCase load_case_text(const std::string& text, const std::string& source) {
   }
 }
 
-LoadedCase load_case_file(const std::string& path) {
-  return load_case_text(read_case_file(path), path);
+LoadedCase load_case_file(const std::string& path, const CaseOverrides& overrides) {
+  return load_case_text(read_case_file(path), path, overrides);
 }
 
-std::string resolved_case_yaml(const Case& c) {
+std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& directory_as) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "mixture" << YAML::Value << YAML::BeginMap;
@@ -498,7 +562,9 @@ std::string resolved_case_yaml(const Case& c) {
   std::error_code ec;
   const auto directory = std::filesystem::absolute(c.output.directory, ec);
   e << YAML::Key << "directory" << YAML::Value << YAML::DoubleQuoted
-    << (ec ? c.output.directory : directory.lexically_normal().string());
+    << (directory_as ? *directory_as
+        : ec         ? c.output.directory
+                     : directory.lexically_normal().string());
   e << YAML::Key << "plot" << YAML::Value << c.output.plot;
   if (c.solver.method == "transient" && !c.output.times.empty()) {
     e << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -507,8 +573,10 @@ std::string resolved_case_yaml(const Case& c) {
   }
   e << YAML::EndMap;
   e << YAML::EndMap;
-  return std::string("# Resolved from ") + c.source + ": every default filled in.\n" + e.c_str() +
-         "\n";
+  std::string settings;
+  for (const auto& o : c.overrides) settings += " --set " + o;
+  return std::string("# Resolved from ") + c.source + (settings.empty() ? "" : " with" + settings) +
+         ": every default filled in.\n" + e.c_str() + "\n";
 }
 
 std::string nearest_key(const std::string& word, const std::vector<std::string>& candidates) {

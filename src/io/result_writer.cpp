@@ -79,7 +79,9 @@ std::string snapshot_name(double time) {
 
 std::string summary_yaml(const SolverResult& result, const Case& c, double run_seconds) {
   std::ostringstream out;
-  out << "# segrheo summary: case " << c.source << ", solver " << c.solver.method << "\n";
+  out << "# segrheo summary: case " << c.source;
+  for (const auto& o : c.overrides) out << " --set " << o;
+  out << ", solver " << c.solver.method << "\n";
   for (const auto& s : result.summary)
     out << s.key << ": " << number(s.value) << "  # [" << s.unit << "] " << s.meaning << "\n";
   out << "run_time: " << fmt_g(run_seconds, 4) << "  # [s] wall time of the solve\n";

@@ -1,6 +1,8 @@
 # Studies (docs/architecture in README.md "Layout"): running a case, the steady average of a DEM
 # mixture run, comparison with reference data, fits. Above the solvers and the DEM calibration;
 # nothing below depends on it.
+# Sweeps run their points on threads.
+find_package(Threads REQUIRED)
 add_library(segrheo_study
   case_runner.cpp
   least_squares.cpp
@@ -11,6 +13,8 @@ add_library(segrheo_study
   comparison_files.cpp
   compare_case.cpp
   uncertainty_band.cpp
+  sweep_files.cpp
+  sweep.cpp
 )
 target_include_directories(segrheo_study PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(segrheo_study PUBLIC segrheo_calibrate segrheo_lib PRIVATE segrheo_warnings)
+target_link_libraries(segrheo_study PUBLIC segrheo_calibrate segrheo_lib PRIVATE yaml-cpp Threads::Threads segrheo_warnings)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "segrheo/calibrate/dem_case.hpp"
+#include "segrheo/io/case_overrides.hpp"
 
 namespace segrheo {
 
@@ -13,7 +14,10 @@ namespace segrheo {
 // false for text that does not parse (the continuum loader then reports the syntax error).
 bool is_dem_case_text(const std::string& text);
 
-DemCase load_dem_case_text(const std::string& text, const std::string& source);
-DemCase load_dem_case_file(const std::string& path);  // throws ConfigError
+// With `overrides` (--set) applied to the file's values first (io/case_overrides.hpp). Throw
+// ConfigError.
+DemCase load_dem_case_text(const std::string& text, const std::string& source,
+                           const CaseOverrides& overrides = {});
+DemCase load_dem_case_file(const std::string& path, const CaseOverrides& overrides = {});
 
 }  // namespace segrheo

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "segrheo/closures/parameters.hpp"
 #include "segrheo/closures/rheology.hpp"
 #include "segrheo/closures/segregation_flux.hpp"
+#include "segrheo/model/sweep_plan.hpp"
 
 namespace segrheo {
 
@@ -62,7 +64,8 @@ struct OutputSettings {
 };
 
 struct Case {
-  std::string source;  // case file path (for messages)
+  std::string source;                  // case file path (for messages)
+  std::vector<std::string> overrides;  // "KEY=VALUE" set on the command line, for the record
   Mixture mixture;
   Flow flow;
   ClosureChoice segregation;
@@ -71,6 +74,7 @@ struct Case {
   SolverSettings solver;
   InitialSettings initial;
   OutputSettings output;
+  std::optional<SweepPlan> sweep;  // the file's sweep: section, for `segrheo sweep`
 
   [[nodiscard]] CaseContext context() const;
 };
