@@ -31,6 +31,7 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
 if(SEGRHEO_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,7 @@
 //   segrheo fit CASE REFERENCE --free KEY[,KEY...] [--on f_L|f_L,u] [--out DIR] [...]
 //   segrheo sweep CASE --over KEY=V1,V2,... [--over ...] [--zip] [--jobs N] [--out DIR] [...]
 //   segrheo sweep CASE --over ... --emit DIR;  segrheo sweep --collect DIR
+//   segrheo help [TOPIC]                    the case format by topic (docs/case-format.md)
 //   segrheo dem export-lammps DEM_CASE.yaml --out DIR
 //   segrheo dem analyse-lammps DEM_CASE.yaml RUN_DIR [--out DIR]
 // Exit status: 0 success, 1 bad case file, 2 solver failure, 3 I/O failure, 64 bad usage.
@@ -23,6 +24,7 @@
 #include <sstream>
 #include <string>
 
+#include "help_text.hpp"
 #include "segrheo/calibrate/calibration_run.hpp"
 #include "segrheo/calibrate/dem_case_loader.hpp"
 #include "segrheo/calibrate/lammps_calibration.hpp"
@@ -481,6 +483,40 @@ int sweep(const SweepArgs& a) {
   return report.ok == report.points.size() ? kOk : kSolver;
 }
 
+// segrheo help [TOPIC]: the sections of docs/case-format.md, and the list of case keys.
+int help(const std::string& topic) {
+  const auto& topics = help_topics();
+  if (topic.empty()) {
+    std::cout << "segrheo help TOPIC: the case format (docs/case-format.md), by topic\n";
+    for (const auto& t : topics)
+      std::cout << "  " << std::left << std::setw(13) << t.name << t.heading << "\n";
+    std::cout << "  " << std::left << std::setw(13) << "keys"
+              << "every dotted key of a case file (for --set, --over, --free)\n";
+    return kOk;
+  }
+  if (topic == "keys") {
+    for (const auto& k : case_keys()) std::cout << k << "\n";
+    return kOk;
+  }
+  std::vector<std::string> names{"keys"};
+  for (const auto& t : topics) {
+    if (topic == t.name) {
+      std::cout << t.text;
+      return kOk;
+    }
+    names.emplace_back(t.name);
+  }
+  const std::string near = segrheo::nearest_key(topic, names);
+  std::string all;
+  for (const auto& n : names) {
+    if (!all.empty()) all += ", ";
+    all += n;
+  }
+  throw CLI::ValidationError("help", "no topic '" + topic + "'" +
+                                         (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                         "; topics: " + all);
+}
+
 }  // namespace
 
 namespace {
@@ -582,6 +618,11 @@ int run_cli(int argc, char** argv) {
   sweep_cmd->add_option("--collect", sw.collect,
                         "gather the results of an emitted sweep's directory into its sweep.csv");
 
+  std::string help_topic;
+  auto* help_cmd = app.add_subcommand(
+      "help", "The case format by topic (docs/case-format.md); `segrheo help` lists the topics");
+  help_cmd->add_option("topic", help_topic, "case, set, sweep, calibration, dem, or keys");
+
   std::string export_path, export_dir;
   auto* dem_cmd =
       app.add_subcommand("dem", "DEM tools: export a DEM case to LAMMPS, analyse its run");
@@ -628,6 +669,7 @@ int run_cli(int argc, char** argv) {
     if (*compare_cmd) return compare(cmp);
     if (*fit_cmd) return fit(fit_args);
     if (*sweep_cmd) return sweep(sw);
+    if (*help_cmd) return help(help_topic);
     if (*export_cmd) {
       const auto c = segrheo::load_dem_case_file(export_path);
       const auto e = segrheo::export_lammps_case(c, export_dir);

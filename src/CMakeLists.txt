@@ -49,7 +49,7 @@ add_library(segrheo_lib
 add_dependencies(segrheo_lib segrheo_version)
 add_library(segrheo::segrheo ALIAS segrheo_lib)
 set_target_properties(segrheo_lib PROPERTIES OUTPUT_NAME segrheo)
-target_include_directories(segrheo_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(segrheo_lib PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(segrheo_lib
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp SUNDIALS::ida_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsolband_shared

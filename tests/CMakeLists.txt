@@ -28,6 +28,17 @@ add_dependencies(test_compare_cli segrheo)
 segrheo_test(test_sweep_cli cli cli/test_sweep_cli.cpp)
 add_dependencies(test_sweep_cli segrheo)
 
+# The installed package, used by a project outside the tree (not under the sanitizers: the
+# consumer is built without them).
+if(NOT SEGRHEO_SANITIZE)
+  add_test(NAME install_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 300)
+endif()
+segrheo_test(test_help_cli cli cli/test_help_cli.cpp)
+add_dependencies(test_help_cli segrheo)
+
 # DEM tests (tests/dem/CMakeLists.txt registers them with the label dem).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)

@@ -10,5 +10,6 @@ add_library(segrheo_calibrate
   lammps_calibration.cpp
   mixture_run_reader.cpp
 )
-target_include_directories(segrheo_calibrate PUBLIC ${PROJECT_SOURCE_DIR}/include)
+add_library(segrheo::calibrate ALIAS segrheo_calibrate)
+target_include_directories(segrheo_calibrate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(segrheo_calibrate PUBLIC segrheo_dem segrheo_lib PRIVATE yaml-cpp segrheo_warnings)

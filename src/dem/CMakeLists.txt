@@ -41,10 +41,11 @@ add_library(segrheo_dem
   lammps_export.cpp
 )
 add_library(segrheo::dem ALIAS segrheo_dem)
-target_include_directories(segrheo_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(segrheo_dem PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(segrheo_dem PRIVATE segrheo_warnings Eigen3::Eigen)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(segrheo_dem PUBLIC OpenMP::OpenMP_CXX)
+  set_property(GLOBAL PROPERTY SEGRHEO_WITH_OPENMP TRUE)  # for segrheoConfig.cmake
 else()
   message(WARNING "OpenMP not found: the DEM force loop runs on one thread")
 endif()

@@ -16,5 +16,6 @@ add_library(segrheo_study
   sweep_files.cpp
   sweep.cpp
 )
-target_include_directories(segrheo_study PUBLIC ${PROJECT_SOURCE_DIR}/include)
+add_library(segrheo::study ALIAS segrheo_study)
+target_include_directories(segrheo_study PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(segrheo_study PUBLIC segrheo_calibrate segrheo_lib PRIVATE yaml-cpp Threads::Threads segrheo_warnings)
