@@ -29,6 +29,8 @@ if(SEGRHEO_SANITIZE)
   target_link_options(segrheo_warnings INTERFACE -fsanitize=${SEGRHEO_SANITIZE})
 endif()
 
+# The static libraries link into the Python module (a shared object) too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(src)
 add_subdirectory(apps)
 include(cmake/install.cmake)
@@ -37,6 +39,8 @@ if(SEGRHEO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The Python module and its tests (after enable_testing).
+add_subdirectory(python)
 if(SEGRHEO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

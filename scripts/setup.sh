@@ -5,7 +5,8 @@
 set -euo pipefail
 
 pkgs=(cmake g++ make pkg-config libsundials-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-      libgmock-dev libcli11-dev libbenchmark-dev gnuplot-nox)
+      libgmock-dev libcli11-dev libbenchmark-dev gnuplot-nox
+      pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 if [[ "${1:-}" == "--dev" ]]; then
   pkgs+=(clang-14 clang-format clang-tidy libclang-rt-14-dev libomp-14-dev)
 fi

@@ -1,0 +1,131 @@
+"""The Python module against the CLI and against the physics.
+
+- A loaded case solves into numpy profiles whose depth average of f_L is f_T (mass balance), and
+  with_values() changes a copy, validated as the CLI's --set (the same message for a misspelt
+  key, as segrheo.ConfigError, a ValueError).
+- A case built from a dict gives the same profile as the same case read from a file.
+- compare() and fit() give the numbers `segrheo compare` and `segrheo fit` write.
+- A transient returns its time series; a solver failure raises segrheo.SolverError.
+- docs/python_example.py runs and draws its figure.
+"""
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import segrheo
+
+ROOT = os.environ["SEGRHEO_SOURCE_DIR"]
+CLI = os.environ["SEGRHEO_CLI"]
+CASE = os.path.join(ROOT, "cases", "fig2a_quadratic_literature.yaml")
+CALIBRATED = os.path.join(ROOT, "cases", "fig2a_quadratic.yaml")
+DEM_FIG2A = os.path.join(ROOT, "validation_data", "dem_mixture_fig2a", "run")
+
+
+def flat_yaml(path):
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if ":" in line and not line.startswith(("#", " ")):
+                key, value = line.split(":", 1)
+                out[key.strip()] = value.split("#")[0].strip()
+    return out
+
+
+def test_a_case_solves_into_profiles_that_conserve_mass():
+    case = segrheo.load_case(CASE)
+    assert case.method == "closed_form"
+    r = segrheo.solve(case)
+    p = r["profile"]
+    assert isinstance(p["y"], np.ndarray) and len(p["y"]) == 201
+    assert p["y"][0] == 0.0 and p["y"][-1] == pytest.approx(case.value("flow.height"))
+    h = p["y"][-1]
+    assert np.trapz(p["f_L"], p["y"]) / h == pytest.approx(0.5, abs=1e-3)
+    assert r["summary"]["mean_f_L"] == pytest.approx(0.5, abs=1e-6)
+    assert r["units"]["u"] == "sqrt(g d_S)"
+    assert np.all(np.diff(p["f_L"]) >= -1e-12)  # large grains rise: f_L grows with y
+
+
+def test_with_values_changes_a_copy_validated_as_the_cli():
+    case = segrheo.load_case(CASE)
+    thin = case.with_values({"mixture.large_fraction": 0.3, "solver.points": 51})
+    assert thin.overrides == ["mixture.large_fraction=0.3", "solver.points=51"]
+    r = segrheo.solve(thin)
+    assert len(r["profile"]["y"]) == 51
+    assert r["summary"]["mean_f_L"] == pytest.approx(0.3, abs=1e-6)
+    assert case.value("mixture.large_fraction") == 0.5  # the original is unchanged
+    assert "with --set mixture.large_fraction=0.3" in thin.resolved_yaml().splitlines()[0]
+
+    with pytest.raises(segrheo.ConfigError) as e:
+        case.with_values({"segregation.nuetral_mass": 4})
+    assert isinstance(e.value, ValueError)
+    cli = subprocess.run([CLI, "check", CASE, "--set", "segregation.nuetral_mass=4"],
+                         capture_output=True, text=True)
+    assert cli.returncode == 1
+    assert cli.stderr.strip() == "error: " + str(e.value)
+    with pytest.raises(KeyError):
+        case.value("segregation.nope")
+
+
+def test_a_case_from_a_dict_is_the_case_from_its_file():
+    d = {
+        "mixture": {"size_ratio": 1.5, "large_fraction": 0.5},
+        "flow": {"inclination_deg": 25, "height": 25},
+        "segregation": {"neutral_mass": 4.85, "k": 1.5, "drag_coefficient": 3},
+        "diffusion": {"b": 0.042},
+        "rheology": {"mu_s": 0.382, "mu_2": 0.643, "I_0": 0.279, "phi_max": 0.6,
+                     "phi_slope": 0.31},
+    }
+    from_dict = segrheo.solve(segrheo.case_from_dict(d))
+    from_file = segrheo.solve(segrheo.load_case(CASE))
+    np.testing.assert_allclose(from_dict["profile"]["f_L"], from_file["profile"]["f_L"],
+                               rtol=0, atol=1e-12)
+    bad = dict(d, mixture={"size_ratio": 1.5, "large_fraction": 1.5})
+    with pytest.raises(segrheo.ConfigError, match="mixture.large_fraction"):
+        segrheo.case_from_dict(bad)
+
+
+@pytest.mark.skipif(not os.path.isdir(DEM_FIG2A), reason="no DEM reference run")
+def test_compare_and_fit_give_the_numbers_of_the_cli(tmp_path):
+    case = segrheo.load_case(CALIBRATED)
+    c = segrheo.compare(case, DEM_FIG2A)
+    out = tmp_path / "cmp"
+    subprocess.run([CLI, "compare", CALIBRATED, DEM_FIG2A, "--out", str(out), "--no-plot"],
+                   check=True, capture_output=True)
+    cli = flat_yaml(out / "comparison.yaml")
+    assert c["f_L"]["rms"] == pytest.approx(float(cli["f_L_rms"]), rel=1e-6)
+    assert c["u"]["rms"] == pytest.approx(float(cli["u_rms"]), rel=1e-6)
+    assert len(c["bins"]["y"]) == int(cli["points"])
+
+    f = segrheo.fit(case, DEM_FIG2A, ["segregation.k"])
+    out = tmp_path / "fit"
+    subprocess.run([CLI, "fit", CALIBRATED, DEM_FIG2A, "--free", "segregation.k", "--out",
+                    str(out), "--no-plot"], check=True, capture_output=True)
+    text = (out / "fit.yaml").read_text()
+    k_cli = float(re.search(r"segregation\.k: \{value: ([-0-9.e+]+),", text).group(1))
+    assert f["parameters"]["segregation.k"]["value"] == pytest.approx(k_cli, rel=1e-6)
+    assert f["f_L_rms_after"] <= f["f_L_rms_before"]
+    fitted = segrheo.solve(f["case"])
+    assert fitted["summary"]["mean_f_L"] == pytest.approx(0.5, abs=1e-6)
+
+
+def test_a_transient_returns_its_series_and_a_failure_raises():
+    case = segrheo.load_case(os.path.join(ROOT, "cases", "transient_fig2a_well_mixed.yaml"))
+    quick = case.with_values({"solver.t_end": 50, "solver.cells": 40})
+    r = segrheo.solve(quick)
+    assert len(r["profile"]["y"]) == 40
+    t = r["series"]["t"]
+    assert t[0] == 0.0 and t[-1] == pytest.approx(50.0)
+    assert np.max(np.abs(r["series"]["mass_error"])) < 1e-10
+    with pytest.raises(segrheo.SolverError):
+        segrheo.solve(case.with_values({"solver.max_steps": 3}))
+
+
+def test_the_example_draws_its_figure(tmp_path):
+    png = tmp_path / "example.png"
+    subprocess.run([sys.executable, os.path.join(ROOT, "docs", "python_example.py"), "--out",
+                    str(png)], check=True, capture_output=True, env=dict(os.environ))
+    assert png.stat().st_size > 10000
