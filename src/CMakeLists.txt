@@ -26,6 +26,7 @@ add_library(segrheo_lib
   analytic/quadrature.cpp
   analytic/steady_concentration.cpp
   analytic/steady_velocity.cpp
+  analytic/closed_forms.cpp
   analytic/closed_form_solver.cpp
   io/yaml_reader.cpp
   io/case_loader.cpp

@@ -4,10 +4,9 @@
 #include <limits>
 #include <numbers>
 
+#include "segrheo/analytic/closed_forms.hpp"
 #include "segrheo/analytic/steady_concentration.hpp"
 #include "segrheo/analytic/steady_velocity.hpp"
-#include "segrheo/closures/force_based_flux.hpp"
-#include "segrheo/closures/shear_scaled_diffusivity.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/units.hpp"
@@ -16,18 +15,13 @@ namespace segrheo {
 
 namespace {
 
-struct ClosedFormParts {
-  const ForceBasedFlux* flux;
-  const ShearScaledDiffusivity* diffusion;
-};
-
-ClosedFormParts closed_form_parts(const Closures& closures) {
-  const auto* flux = dynamic_cast<const ForceBasedFlux*>(closures.segregation.get());
-  const auto* diffusion = dynamic_cast<const ShearScaledDiffusivity*>(closures.diffusion.get());
-  if (flux == nullptr || diffusion == nullptr)
-    throw SolverError(
-        "closed_form needs segregation.model: force_based and diffusion.model: shear_scaled");
-  return {flux, diffusion};
+const ClosedForm& closed_form_of(const Case& c) {
+  const ClosedForm* form = find_closed_form(c);
+  if (form == nullptr)
+    throw SolverError("closed_form: there is no closed form for segregation.model " +
+                      c.segregation.model + " with diffusion.model " + c.diffusion.model +
+                      " (there is for " + closed_form_pairs() + "); use solver.method: transient");
+  return *form;
 }
 
 double steady_inertial_number(const Case& c, const Rheology& rheology) {
@@ -37,26 +31,21 @@ double steady_inertial_number(const Case& c, const Rheology& rheology) {
 }  // namespace
 
 double segregation_number(const Case& c, const Closures& closures) {
-  const auto parts = closed_form_parts(closures);
   const double phi =
       closures.rheology->packing_fraction(steady_inertial_number(c, *closures.rheology)).value;
-  const double theta = c.flow.inclination_rad();
-  return parts.flux->alpha().alpha0() /
-         (std::tan(theta) * 6.0 * parts.diffusion->b() * parts.flux->drag_coefficient() * phi);
+  return closed_form_of(c).segregation_number(c, phi);
 }
 
 SolverResult solve_closed_form(const Case& c, const Closures& closures) {
-  const auto parts = closed_form_parts(closures);
+  const ClosedForm& form = closed_form_of(c);
   const Rheology& rheology = *closures.rheology;
   const double theta = c.flow.inclination_rad();
   const double h = c.flow.height;
   const double r = c.mixture.size_ratio;
   const double inertial = steady_inertial_number(c, rheology);
   const double phi = rheology.packing_fraction(inertial).value;
-  const double a_param = segregation_number(c, closures);
-  const AlphaProfile& alpha = parts.flux->alpha();
-
-  const SteadyConcentration conc(alpha.kind(), alpha.k(), r, a_param, c.mixture.large_fraction);
+  const double a_param = form.segregation_number(c, phi);
+  const SteadyConcentration conc = form.concentration(c, a_param, c.mixture.large_fraction);
   const SteadyVelocity vel(inertial, phi, std::cos(theta), h, c.flow.base_slip);
 
   const auto n = static_cast<std::size_t>(c.solver.points);
@@ -102,7 +91,6 @@ SolverResult solve_closed_form(const Case& c, const Closures& closures) {
   out.summary = {
       {"f_0L", conc.base_fraction(), "1", "large fraction at the base, f_L(0)"},
       {"A", a_param, "1", "segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7"},
-      {"alpha0", alpha.alpha0(), "1", "m_N/m_L - 1"},
       {"I", inertial, "1", "inertial number from mu(I) = tan(theta)"},
       {"phi", phi, "1", "packing fraction phi(I)"},
       {"mean_f_L", conc.mean_fraction(), "1", "depth average of f_L (mass-balance check)"},
@@ -111,12 +99,14 @@ SolverResult solve_closed_form(const Case& c, const Closures& closures) {
       {"large_centre_of_mass", conc.large_centre_of_mass() * h, "d_S",
        "height of the centre of mass of the large grains"},
   };
-  if (alpha.kind() == AlphaProfile::Kind::constant) {
-    const double y1 = conc.height_fraction(1.0) * h;
-    if (y1 < h)
-      out.notes.push_back("constant alpha: f_L reaches 1 at y = " + fmt_g(y1) +
-                          " d_S; above it the layer is pure large grains (f_L = 1)");
-  }
+  // After A, the form's own parameters (alpha0), in the order the summary has always had.
+  const auto extra = form.parameters(c);
+  out.summary.insert(out.summary.begin() + 2, extra.begin(), extra.end());
+  // Constant alpha reaches f_L = 1 below the surface.
+  const double y1 = conc.height_fraction(1.0) * h;
+  if (y1 < h)
+    out.notes.push_back("f_L reaches 1 at y = " + fmt_g(y1) +
+                        " d_S (constant alpha); above it the layer is pure large grains (f_L = 1)");
   return out;
 }
 

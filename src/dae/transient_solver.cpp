@@ -5,9 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "segrheo/analytic/closed_form_solver.hpp"
-#include "segrheo/analytic/steady_concentration.hpp"
-#include "segrheo/closures/force_based_flux.hpp"
 #include "segrheo/dae/ida_stepper.hpp"
 #include "segrheo/dae/segregation_dae.hpp"
 #include "segrheo/errors.hpp"
@@ -78,7 +75,6 @@ std::vector<double> initial_composition(const std::string& kind, double large_fr
 SolverResult solve_transient(const Case& c, const Closures& closures,
                              const InitialProfile& from_file, const ProgressFn& progress) {
   const SolverSettings& s = c.solver;
-  const auto* force_based = dynamic_cast<const ForceBasedFlux*>(closures.segregation.get());
   if (closures.segregation->mobility(1.0).acceptor.value != 0.0) {
     throw std::invalid_argument(
         "transient: the segregation flux does not vanish at f = 1 (for force_based: alpha "
@@ -252,6 +248,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       {"t_final", ida.time(), "sqrt(d_S/g)", "time at which the run stopped"},
       {"steady", std::isnan(t_steady) ? 0.0 : 1.0, "1", "1 if a steady state was detected"},
       {"f_0L", out.profile.f_L.front(), "1", "f_L in the base cell"},
+      {"mean_f_L", dae.mass(y) / c.flow.height, "1", "depth average of f_L at the end"},
       {"I", dae.steady_inertial_number(), "1", "inertial number from mu(I) = tan(theta)"},
       {"phi", dae.packing_fraction(), "1", "packing fraction phi(I) (uniform)"},
       {"surface_velocity", dae.surface_velocity(y), "sqrt(g d_S)", "u in the top cell"},
@@ -280,22 +277,6 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     for (int i = 0; i < n; ++i) dev = std::max(dev, std::abs(out.profile.u[i] - u_qs[i]));
     out.summary.push_back({"velocity_deviation", dev / std::abs(u_qs.back()), "1",
                            "max |u - u_quasi_steady| / u_quasi_steady(top) at the end"});
-  }
-  // Deviation from the closed form (Eq. 7) at the cell centres, where one exists and the run
-  // reached its steady state (before that the comparison means nothing).
-  if (!std::isnan(t_steady) && force_based != nullptr && c.diffusion.model == "shear_scaled" &&
-      force_based->alpha().kind() != AlphaProfile::Kind::constant) {
-    const double a_param = segregation_number(c, closures);
-    const SteadyConcentration exact(force_based->alpha().kind(), force_based->alpha().k(),
-                                    c.mixture.size_ratio, a_param, dae.mass(y) / c.flow.height);
-    double max_error = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double e =
-          std::abs(out.profile.f_L[i] - exact.fraction_at(grid.centres()[i] / c.flow.height).f);
-      max_error = std::max(max_error, e);
-    }
-    out.summary.push_back(
-        {"max_error_vs_closed_form", max_error, "1", "max |f_L - Eq. 7| at the cell centres"});
   }
   out.notes.push_back(stop_reason);
   if (c.initial.composition == "large_near_base")

@@ -1,11 +1,13 @@
 #include "segrheo/study/case_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "segrheo/analytic/closed_form_solver.hpp"
+#include "segrheo/analytic/closed_forms.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/case_loader.hpp"
@@ -49,17 +51,37 @@ bool needs_initial_file(const Case& c) {
           (c.solver.momentum == "inertial" && c.initial.velocity == "from_file"));
 }
 
+// A transient run that reached its steady state, measured against the closed form of its
+// closures where they have one (closed_forms.hpp): max |f_L - closed form| at the cell centres,
+// for the profile of the run's own depth-averaged f_L.
+void add_closed_form_error(const Case& c, SolverResult& r) {
+  const ClosedForm* form = find_closed_form(c);
+  if (form == nullptr || r.summary_value("steady") != 1.0) return;
+  const double phi = r.summary_value("phi");
+  const double a = form->segregation_number(c, phi);
+  const SteadyConcentration exact = form->concentration(c, a, r.summary_value("mean_f_L"));
+  double max_error = 0.0;
+  for (std::size_t i = 0; i < r.profile.size(); ++i)
+    max_error = std::max(max_error, std::abs(r.profile.f_L[i] -
+                                             exact.fraction_at(r.profile.y[i] / c.flow.height).f));
+  r.summary.push_back({"max_error_vs_closed_form", max_error, "1",
+                       "max |f_L - " + form->equation + "| at the cell centres"});
+}
+
 SolverResult solve_unchecked(const Case& c, const ProgressFn& progress) {
   const Closures closures = build_closures(c);
   if (c.solver.method == "closed_form") return solve_closed_form(c, closures);
   if (c.solver.method == "transient") {
     const InitialProfile from_file =
         needs_initial_file(c) ? read_profile_csv(c.initial.file) : InitialProfile{};
+    SolverResult r;
     try {
-      return solve_transient(c, closures, from_file, progress);
+      r = solve_transient(c, closures, from_file, progress);
     } catch (const std::invalid_argument& e) {
       throw SolverError(e.what());
     }
+    add_closed_form_error(c, r);
+    return r;
   }
   throw SolverError("solver.method '" + c.solver.method + "' is not available");
 }

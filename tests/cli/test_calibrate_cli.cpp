@@ -71,6 +71,28 @@ TEST_F(CliTest, CalibratePausedAndResumedEqualsUninterrupted) {
   EXPECT_NE(segrheo("calibrate " + quote(kTiny) + " --out nothing --resume").status, 0);
 }
 
+// --set on a DEM case: the run records the case it ran (the file with the value set), and a
+// resume takes the same --set (without it the case differs and the resume is refused).
+TEST_F(CliTest, CalibrateWithSetRecordsTheCaseItRan) {
+  const Result paused =
+      segrheo("calibrate " + quote(kTiny) + " --out s --stop-after 1 --set dem.seed=5");
+  ASSERT_EQ(paused.status, 0) << shown(paused);
+  const std::string record = read_text(work() / "s.incomplete" / "case.yaml");
+  EXPECT_TRUE(contains(record, "with --set dem.seed=5")) << record;
+  EXPECT_TRUE(contains(record, "seed: 5")) << record;
+  const Result other = segrheo("calibrate " + quote(kTiny) + " --out s --resume");
+  EXPECT_NE(other.status, 0) << shown(other);
+  EXPECT_TRUE(contains(other.err, "differs")) << shown(other);
+  const Result resumed =
+      segrheo("calibrate " + quote(kTiny) + " --out s --resume --set dem.seed=5");
+  ASSERT_EQ(resumed.status, 0) << shown(resumed);
+  EXPECT_TRUE(fs::exists(work() / "s" / "calibration.yaml"));
+  const Result typo = segrheo("check " + quote(kTiny) + " --set dem.sed=5");
+  EXPECT_EQ(typo.status, 1) << shown(typo);
+  EXPECT_TRUE(contains(typo.err, "(--set dem.sed=5): 'dem.sed': unknown key; did you mean 'seed'"))
+      << shown(typo);
+}
+
 TEST_F(CliTest, CalibrateRefusesABadCaseBeforeWriting) {
   std::string text = read_text(kTiny);
   const auto at = text.find("  sample_interval: 0.1\n");

@@ -218,6 +218,28 @@ TEST_F(SweepCli, TheShippedSweepsCheckAndTheCompositionSweepConservesMass) {
   EXPECT_TRUE(contains(bad.err, "p0001: ")) << shown(bad);
 }
 
+TEST_F(SweepCli, EachPointsRmsAgainstAReferenceIsCompareS) {
+  const fs::path dem =
+      fs::path(SEGRHEO_SOURCE_DIR) / "validation_data" / "dem_mixture_fig2a" / "run";
+  if (!fs::exists(dem)) GTEST_SKIP() << "no DEM reference run";
+  const std::string calibrated = quote((kCases / "fig2a_quadratic.yaml").string());
+  const auto r = segrheo("sweep " + calibrated + " --over segregation.k=1,1.5,2 --reference " +
+                         quote(dem.string()) + " --out s --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const auto rows = rows_of(work() / "s" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto cmp =
+      segrheo("compare " + calibrated + " " + quote(dem.string()) + " --out c --no-plot");
+  ASSERT_EQ(cmp.status, 0) << shown(cmp);
+  const std::string yaml = read_text(work() / "c" / "comparison.yaml");
+  const auto at = yaml.find("\nf_L_rms: ");
+  ASSERT_NE(at, std::string::npos) << yaml;
+  // The case's own k = 1.5 is point p0001.
+  EXPECT_NEAR(std::stod(rows[1].at("f_L_rms")), std::stod(yaml.substr(at + 10)), 1e-7);
+  EXPECT_FALSE(rows[0].at("u_rms").empty());
+  EXPECT_NE(rows[0].at("f_L_rms"), rows[2].at("f_L_rms"));
+}
+
 TEST_F(SweepCli, PlotsOfTheSweptQuantitiesWhenGnuplotIsThere) {
   if (!gnuplot_on_path()) GTEST_SKIP() << "gnuplot is not installed";
   const auto r = segrheo("sweep " + kCase +

@@ -1,7 +1,7 @@
 // The closed-form solver end to end on cases: the velocity profile against Bagnold's closed form
 // (monodisperse limit), against an independent fine quadrature for a mixture, base slip, and the
 // internal consistency of every profile column (tau = mu(I) P, eta = tau/gammadot, the flux
-// balance f v_L = D df/dy of Eq. 4).
+// balance f v_L = D df/dy of Eq. 4), and the closed forms found by the closures' pair.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,8 +9,10 @@
 #include <string>
 
 #include "segrheo/analytic/closed_form_solver.hpp"
+#include "segrheo/analytic/closed_forms.hpp"
 #include "segrheo/analytic/quadrature.hpp"
 #include "segrheo/analytic/steady_concentration.hpp"
+#include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/study/case_runner.hpp"
 
@@ -141,6 +143,37 @@ TEST(ClosedFormSolver, StrongerSegregationLiftsTheLargeGrains) {
     previous_a = r.summary_value("A");
     previous_f0 = r.summary_value("f_0L");
     previous_cm = r.summary_value("large_centre_of_mass");
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The closed form is found by the case's (segregation, diffusion) pair, not by asking the
+// closure objects what they are: a pair without an entry is a SolverError that names the pairs
+// that have one, and the entry's A is Eq. 7's alpha0 cot(theta) / (6 b c phi).
+TEST(ClosedForms, AreFoundByTheClosurePair) {
+  segrheo::Case c = make_case(case_text(1.5, 0.5, 25.0));
+  const segrheo::ClosedForm* form = segrheo::find_closed_form(c);
+  ASSERT_NE(form, nullptr);
+  EXPECT_EQ(form->equation, "Eq. 7");
+  const double phi = 0.55;
+  const double alpha0 = 1.437 - 1.0;
+  EXPECT_NEAR(form->segregation_number(c, phi),
+              alpha0 / (std::tan(25.0 * std::numbers::pi / 180.0) * 6.0 * 0.042 * 3.0 * phi),
+              1e-12);
+  const segrheo::Case good = c;
+  const segrheo::Closures closures = segrheo::build_closures(good);
+  EXPECT_NO_THROW((void)segrheo::solve_closed_form(good, closures));
+  c.diffusion.model = "constant_elsewhere";  // a pair no closed form solves (a Case built in code)
+  EXPECT_EQ(segrheo::find_closed_form(c), nullptr);
+  try {
+    (void)segrheo::solve_closed_form(c, closures);
+    FAIL() << "no error";
+  } catch (const segrheo::SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("force_based + shear_scaled"), std::string::npos)
+        << e.what();
   }
 }
 
