@@ -543,6 +543,9 @@ int run_cli(int argc, char** argv) {
   run->add_option("--set", run_set, kSetHelp);
   run->add_option("--out", out_dir, "output directory (overrides output.directory)");
   run->add_flag("--no-plot", no_plot, "do not call gnuplot");
+  bool force = false;
+  run->add_flag("--force", force,
+                "run a case estimated to need more than 500 MB or 5 min (refused without it)");
 
   CalibrateArgs cal;
   auto* calibrate_cmd = app.add_subcommand(
@@ -758,9 +761,20 @@ int run_cli(int argc, char** argv) {
       std::cerr << "progress: t = " << t << " of t_end = " << t_end << ", " << steps << " steps, "
                 << wall << " s\n";
     };
-    if (const auto estimate = segrheo::estimate_run(loaded.value); estimate.worth_saying())
+    if (const auto estimate = segrheo::estimate_run(loaded.value); estimate.worth_saying()) {
+      if (estimate.over_limit() && !force) {
+        throw segrheo::ConfigError(
+            {{run_path, "solver.cells", 0,
+              "this run takes " + estimate.text() +
+                  " (estimated), beyond what a run takes "
+                  "without --force (" +
+                  segrheo::fmt_g(segrheo::RunEstimate::kRunMemoryLimit / 1e6) + " MB or " +
+                  segrheo::fmt_g(segrheo::RunEstimate::kRunTimeLimit / 60.0) +
+                  " min): pass --force to run it, or take fewer cells"}});
+      }
       std::cerr << "notice: this run takes " << estimate.text()
                 << " (estimated; progress every 2 s)\n";
+    }
     const auto report = segrheo::run_case(loaded.value, options);
     std::cout << "segrheo run " << run_path << " (" << loaded.value.solver.method << ")\n"
               << segrheo::summary_text(report.result, report.run_seconds)

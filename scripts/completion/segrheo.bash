@@ -6,7 +6,7 @@
 _segrheo_options() {
   case "$1" in
     check) echo "--set" ;;
-    run) echo "--out --no-plot --set" ;;
+    run) echo "--out --no-plot --force --set" ;;
     calibrate) echo "--out --set --resume --restart --threads --cycles --stop-after" ;;
     compare) echo "--out --y-min --y-max --height-from --steady-from --block-time --no-plot --vary --set --band-samples" ;;
     fit) echo "--out --y-min --y-max --height-from --steady-from --block-time --no-plot --vary --set --band-samples --free --on" ;;

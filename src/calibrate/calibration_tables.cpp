@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "segrheo/dem/mixture_run.hpp"
+#include "segrheo/dem/protocol/mixture_run.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/version.hpp"
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <numbers>
 
-#include "segrheo/dem/spring_dashpot.hpp"
+#include "segrheo/dem/engine/spring_dashpot.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/case_paths.hpp"
 #include "segrheo/io/text_file.hpp"

@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "segrheo/dem/neutral_mass_fit.hpp"
+#include "segrheo/dem/protocol/neutral_mass_fit.hpp"
 
 namespace segrheo {
 namespace {

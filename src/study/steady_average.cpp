@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "segrheo/closures/mixture_diameter.hpp"
-#include "segrheo/dem/mixture_run.hpp"
+#include "segrheo/dem/protocol/mixture_run.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/study/least_squares.hpp"
 

@@ -233,6 +233,14 @@ TEST_F(CliTest, CheckStatesWhatALargeTransientWillTake) {
   const Result r = segrheo("check fine.yaml");
   ASSERT_EQ(r.status, 0) << shown(r);
   EXPECT_TRUE(contains(r.out, "the run takes about 956 MB of memory and 4.2 min")) << shown(r);
+  // Beyond 500 MB or 5 min, run refuses it unless --force, before writing anything.
+  const Result refused = segrheo("run fine.yaml --out big");
+  EXPECT_EQ(refused.status, 1) << shown(refused);
+  EXPECT_TRUE(contains(refused.err, "'solver.cells': this run takes about 956 MB"))
+      << shown(refused);
+  EXPECT_TRUE(contains(refused.err, "pass --force")) << shown(refused);
+  EXPECT_FALSE(fs::exists(work() / "big"));
+  EXPECT_FALSE(fs::exists(work() / "big.incomplete"));
   const Result small = segrheo("check " + quote(kQuadratic));
   EXPECT_FALSE(contains(small.out, "the run takes")) << shown(small);
 }

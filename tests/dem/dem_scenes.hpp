@@ -7,9 +7,9 @@
 #include <numbers>
 #include <random>
 
-#include "segrheo/dem/box.hpp"
-#include "segrheo/dem/particle_store.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/box.hpp"
+#include "segrheo/dem/engine/particle_store.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem::testing {
 

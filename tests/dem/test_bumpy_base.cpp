@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "segrheo/dem/box.hpp"
-#include "segrheo/dem/bumpy_base.hpp"
+#include "segrheo/dem/engine/box.hpp"
+#include "segrheo/dem/scene/bumpy_base.hpp"
 
 namespace segrheo::dem {
 namespace {

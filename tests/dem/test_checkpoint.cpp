@@ -11,8 +11,8 @@
 #include <stdexcept>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/checkpoint.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/io/checkpoint.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/blow_up_error.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/blow_up_error.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

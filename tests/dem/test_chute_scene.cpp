@@ -8,7 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "segrheo/dem/chute_scene.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo::dem {
 namespace {

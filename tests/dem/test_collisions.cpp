@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/simulation.hpp"
-#include "segrheo/dem/spring_dashpot.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
+#include "segrheo/dem/engine/spring_dashpot.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "segrheo/dem/hooke_history.hpp"
-#include "segrheo/dem/spring_dashpot.hpp"
+#include "segrheo/dem/engine/hooke_history.hpp"
+#include "segrheo/dem/engine/spring_dashpot.hpp"
 
 namespace segrheo::dem {
 namespace {

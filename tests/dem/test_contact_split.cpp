@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/contact_forces.hpp"
+#include "segrheo/dem/engine/contact_forces.hpp"
 
 namespace segrheo::dem {
 namespace {

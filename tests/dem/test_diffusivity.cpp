@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "segrheo/dem/diffusivity.hpp"
-#include "segrheo/dem/trajectory_recorder.hpp"
+#include "segrheo/dem/measure/diffusivity.hpp"
+#include "segrheo/dem/measure/trajectory_recorder.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -14,7 +14,7 @@
 #include <cstdio>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "segrheo/dem/checkpoint.hpp"
-#include "segrheo/dem/chute_scene.hpp"
-#include "segrheo/dem/intruder_hold.hpp"
-#include "segrheo/dem/intruder_protocol.hpp"
+#include "segrheo/dem/io/checkpoint.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
+#include "segrheo/dem/protocol/intruder_hold.hpp"
+#include "segrheo/dem/protocol/intruder_protocol.hpp"
 
 namespace segrheo::dem {
 namespace {

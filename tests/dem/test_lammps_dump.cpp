@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/lammps_dump.hpp"
+#include "segrheo/dem/io/lammps_dump.hpp"
 
 namespace segrheo::dem {
 namespace {

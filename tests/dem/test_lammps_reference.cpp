@@ -22,7 +22,7 @@
 #include <gtest/gtest.h>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

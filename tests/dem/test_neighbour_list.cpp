@@ -7,9 +7,9 @@
 #include <utility>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/cell_list.hpp"
-#include "segrheo/dem/neighbour_list.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/cell_list.hpp"
+#include "segrheo/dem/engine/neighbour_list.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "segrheo/dem/neutral_mass_fit.hpp"
-#include "segrheo/dem/rise_velocity.hpp"
+#include "segrheo/dem/protocol/neutral_mass_fit.hpp"
+#include "segrheo/dem/protocol/rise_velocity.hpp"
 
 namespace segrheo::dem {
 namespace {

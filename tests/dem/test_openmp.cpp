@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/cell_list.hpp"
-#include "segrheo/dem/checkpoint.hpp"
-#include "segrheo/dem/force_blocks.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/cell_list.hpp"
+#include "segrheo/dem/io/checkpoint.hpp"
+#include "segrheo/dem/engine/force_blocks.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

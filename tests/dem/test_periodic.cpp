@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/simulation.hpp"
+#include "segrheo/dem/engine/simulation.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "segrheo/dem/rheology_fit.hpp"
+#include "segrheo/dem/protocol/rheology_fit.hpp"
 
 namespace segrheo::dem {
 namespace {

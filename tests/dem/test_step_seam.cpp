@@ -9,13 +9,13 @@
 #include <cstddef>
 #include <random>
 
-#include "segrheo/dem/box.hpp"
-#include "segrheo/dem/cell_list.hpp"
-#include "segrheo/dem/gravity.hpp"
-#include "segrheo/dem/neighbour_list.hpp"
-#include "segrheo/dem/particle_store.hpp"
-#include "segrheo/dem/step_seam.hpp"
-#include "segrheo/dem/velocity_verlet.hpp"
+#include "segrheo/dem/engine/box.hpp"
+#include "segrheo/dem/engine/cell_list.hpp"
+#include "segrheo/dem/engine/gravity.hpp"
+#include "segrheo/dem/engine/neighbour_list.hpp"
+#include "segrheo/dem/engine/particle_store.hpp"
+#include "segrheo/dem/engine/step_seam.hpp"
+#include "segrheo/dem/engine/velocity_verlet.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -17,8 +17,8 @@
 #include <utility>
 #include <vector>
 
-#include "segrheo/dem/spin_barrier.hpp"
-#include "segrheo/dem/work_claims.hpp"
+#include "segrheo/dem/engine/spin_barrier.hpp"
+#include "segrheo/dem/engine/work_claims.hpp"
 
 namespace segrheo::dem {
 namespace {

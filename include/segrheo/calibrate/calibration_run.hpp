@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "segrheo/calibrate/dem_case.hpp"
-#include "segrheo/dem/calibration_analysis.hpp"
-#include "segrheo/dem/rheology_fit.hpp"
+#include "segrheo/dem/protocol/calibration_analysis.hpp"
+#include "segrheo/dem/protocol/rheology_fit.hpp"
 
 namespace segrheo {
 

@@ -16,7 +16,7 @@
 #include <string>
 
 #include "segrheo/calibrate/dem_case.hpp"
-#include "segrheo/dem/calibration_analysis.hpp"
+#include "segrheo/dem/protocol/calibration_analysis.hpp"
 
 namespace segrheo {
 

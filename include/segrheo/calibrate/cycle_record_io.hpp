@@ -17,7 +17,7 @@
 
 #include <string>
 
-#include "segrheo/dem/intruder_protocol.hpp"
+#include "segrheo/dem/protocol/intruder_protocol.hpp"
 
 namespace segrheo {
 

@@ -38,7 +38,13 @@ struct RunEstimate {
   double memory_bytes = 0.0;
   double seconds = 0.0;
   [[nodiscard]] bool worth_saying() const { return seconds > 10.0 || memory_bytes > 1e8; }
-  [[nodiscard]] std::string text() const;  // "about 0.95 GB of memory and 4 min"
+  // Beyond kRunMemoryLimit or kRunTimeLimit: `segrheo run` refuses it without --force.
+  [[nodiscard]] bool over_limit() const {
+    return memory_bytes > kRunMemoryLimit || seconds > kRunTimeLimit;
+  }
+  static constexpr double kRunMemoryLimit = 5e8;  // bytes
+  static constexpr double kRunTimeLimit = 300.0;  // s
+  [[nodiscard]] std::string text() const;         // "about 0.95 GB of memory and 4 min"
 };
 RunEstimate estimate_run(const Case& c);
 

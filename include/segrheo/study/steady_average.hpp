@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "segrheo/dem/intruder_protocol.hpp"
+#include "segrheo/dem/protocol/intruder_protocol.hpp"
 #include "segrheo/model/reference_profile.hpp"
 
 namespace segrheo {

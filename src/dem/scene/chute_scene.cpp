@@ -1,0 +1,270 @@
+#include "segrheo/dem/scene/chute_scene.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+#include "segrheo/dem/engine/box.hpp"
+
+namespace segrheo::dem {
+namespace {
+
+struct Site {
+  Vec3 x;
+  double d;
+  int type;
+};
+
+void validate(const ChuteSceneSettings& s) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(s.depth) || !positive(s.rest_fraction) || s.rest_fraction >= 0.74 ||
+      !positive(s.size_ratio) || !positive(s.intruder_ratio) || !positive(s.lattice_spacing) ||
+      s.lattice_spacing < 1.0 || !std::isfinite(s.jitter) || s.jitter < 0.0 ||
+      !std::isfinite(s.velocity_amplitude) || s.velocity_amplitude < 0.0 ||
+      !std::isfinite(s.large_fraction) || s.large_fraction < 0.0 || s.large_fraction >= 1.0 ||
+      !std::isfinite(s.incline_degrees)) {
+    throw std::invalid_argument("ChuteScene: depth, fractions, ratios or spacing out of range");
+  }
+  // The jitter must not close the gap between lattice neighbours.
+  if (2.0 * s.jitter >= (s.lattice_spacing - 1.0) * std::min(1.0, s.size_ratio)) {
+    throw std::invalid_argument("ChuteScene: jitter would let lattice neighbours overlap");
+  }
+  const double d_max = std::max({1.0, s.large_fraction > 0.0 ? s.size_ratio : 1.0,
+                                 s.intruder_heights.empty() ? 1.0 : s.intruder_ratio});
+  if (s.lx < 2.5 * d_max * s.lattice_spacing || s.lz < 2.5 * d_max * s.lattice_spacing) {
+    throw std::invalid_argument("ChuteScene: box too small for the largest grains");
+  }
+  for (const double h : s.intruder_heights) {
+    if (!std::isfinite(h) || h < 0.5 * s.intruder_ratio) {
+      throw std::invalid_argument("ChuteScene: an intruder would overlap the base");
+    }
+  }
+}
+
+// Lattice layer of grains of diameter d: n sites per row along x and along z.
+int sites_per_row(double length, double d, double spacing) {
+  return std::max(1, static_cast<int>(std::floor(length / (spacing * d))));
+}
+
+// Random sequential insertion of the mixture's grains into a loose column above y0: each grain at a
+// uniformly random place that keeps a gap to every grain placed before (no jitter is added to
+// these), large grains first because they are the harder to fit. well_mixed spreads both species
+// over the whole column, each in proportion over strata of about two large diameters, so that
+// the species' centres of mass start together (unstratified, ~400 large grains in a 50 d_S column
+// put their centre ~0.7 d_S off by chance); a layered start gives the species at the base the
+// lower part of the column, in proportion to its volume. At the default packing fraction of 0.3,
+// well below random sequential insertion's jamming limit (about 0.38), few tries fail.
+template <class Forbidden>
+std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, double y0,
+                                 long n_small, long n_large, const Forbidden& forbidden,
+                                 std::mt19937_64& rng) {
+  if (!(s.insertion_fraction > 0.0) || s.insertion_fraction > 0.35) {
+    throw std::invalid_argument("ChuteScene: insertion_fraction must be in (0, 0.35]");
+  }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // The gap counts as part of a grain's volume, so insertion_fraction is the fraction the
+  // insertion has to reach.
+  const double gap = 0.02;
+  const double r = s.size_ratio, sphere = std::numbers::pi / 6.0, area = s.lx * s.lz;
+  const double v_small = sphere * std::pow(1.0 + gap, 3) * static_cast<double>(n_small);
+  const double v_large = sphere * std::pow(r + gap, 3) * static_cast<double>(n_large);
+  const double height = (v_small + v_large) / (s.insertion_fraction * area);
+  const double split =
+      height * (s.mixture_start == MixtureStart::small_near_base ? v_small / (v_small + v_large)
+                                                                 : v_large / (v_small + v_large));
+  // The y range of each species' centres: [low, high] before the grain's radius is taken off.
+  const auto range = [&](bool large) -> std::pair<double, double> {
+    switch (s.mixture_start) {
+      case MixtureStart::small_near_base:
+        return large ? std::pair{split, height} : std::pair{0.0, split};
+      case MixtureStart::large_near_base:
+        return large ? std::pair{0.0, split} : std::pair{split, height};
+      default:
+        return {0.0, height};
+    }
+  };
+  const int strata = s.mixture_start == MixtureStart::well_mixed
+                         ? std::max(1, static_cast<int>(height / (2.0 * r)))
+                         : 1;
+  // Placed grains binned in cells at least a largest diameter plus the gap wide: a grain's
+  // neighbours lie in the 27 cells around its own (periodic in x and z).
+  const double reach_max = std::max(1.0, r) + gap;
+  const int cx = std::max(1, static_cast<int>(s.lx / reach_max));
+  const int cz = std::max(1, static_cast<int>(s.lz / reach_max));
+  const int cy = std::max(1, static_cast<int>(height / reach_max) + 2);
+  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(cx * cy * cz));
+  const auto cell_of = [&](const Vec3& x) {
+    const int ix = std::clamp(static_cast<int>(x.x / s.lx * cx), 0, cx - 1);
+    const int iy = std::clamp(static_cast<int>((x.y - y0) / height * (cy - 2)) + 1, 0, cy - 1);
+    const int iz = std::clamp(static_cast<int>(x.z / s.lz * cz), 0, cz - 1);
+    return std::array<int, 3>{ix, iy, iz};
+  };
+  const auto index = [&](int ix, int iy, int iz) {
+    return static_cast<std::size_t>((iy * cz + iz) * cx + ix);
+  };
+  std::vector<Site> sites;
+  sites.reserve(static_cast<std::size_t>(n_small + n_large));
+  const auto clear = [&](const Vec3& x, double d) {
+    const auto [ix, iy, iz] = cell_of(x);
+    for (int dy = -1; dy <= 1; ++dy) {
+      if (iy + dy < 0 || iy + dy >= cy) continue;
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (const std::size_t k :
+               cells[index((ix + dx + cx) % cx, iy + dy, (iz + dz + cz) % cz)]) {
+            const Site& o = sites[k];
+            const double reach = 0.5 * (d + o.d) + gap;
+            if (norm2(box.minimum_image(x - o.x)) < reach * reach) return false;
+          }
+        }
+      }
+    }
+    return true;
+  };
+  for (const bool large : {true, false}) {
+    const double d = large ? r : 1.0;
+    const auto [low, high] = range(large);
+    const long n = large ? n_large : n_small;
+    const long max_tries = 10000 + 2000 * n;
+    long tries = 0;
+    for (long placed = 0; placed < n;) {
+      if (++tries > max_tries) {
+        throw std::runtime_error(
+            "ChuteScene: random insertion found no room (lower "
+            "insertion_fraction)");
+      }
+      // Grain `placed` goes to stratum placed * strata / n: each stratum its share.
+      const long stratum = placed * strata / n;
+      const double slab = (high - low) / strata;
+      const double y_low = y0 + low + static_cast<double>(stratum) * slab;
+      const double y_min = std::max(y_low, y0 + low + 0.5 * d + 0.5 * gap);
+      const double y_max = std::max(y_min, std::min(y_low + slab, y0 + high - 0.5 * d - 0.5 * gap));
+      const Vec3 x{s.lx * u(rng), y_min + (y_max - y_min) * u(rng), s.lz * u(rng)};
+      if (forbidden(x, d) || !clear(x, d)) continue;
+      const auto [ix, iy, iz] = cell_of(x);
+      cells[index(ix, iy, iz)].push_back(sites.size());
+      sites.push_back({x, d, large ? kLargeType : kSmallType});
+      ++placed;
+    }
+  }
+  return sites;
+}
+
+}  // namespace
+
+ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
+  validate(s);
+  std::mt19937_64 rng(s.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Box box = Box::chute(s.lx, s.lz);
+
+  BumpyBaseSettings base_settings = s.base;
+  base_settings.lx = s.lx;
+  base_settings.lz = s.lz;
+  base_settings.seed = s.seed;
+  base_settings.type = kBaseType;
+  ParticleStore particles;
+  append_particles(particles, make_bumpy_base(base_settings));
+  const double base_top = base_settings.thickness + 0.5 * base_settings.diameter;
+
+  // Grain counts from the depth at rest: volumes phi (1 - f_L) A h and phi f_L A h.
+  const double solid = s.rest_fraction * s.lx * s.lz * s.depth;
+  const double sphere = std::numbers::pi / 6.0;
+  const double r = s.size_ratio;
+  auto small_left = static_cast<long>(std::lround(solid * (1.0 - s.large_fraction) / sphere));
+  auto large_left = static_cast<long>(std::lround(solid * s.large_fraction / (sphere * r * r * r)));
+
+  // Intruders, spread in x (evenly) and z (golden-ratio sequence), at the given heights; no grain
+  // is placed where it would touch one.
+  std::vector<Vec3> intruder_positions;
+  const double d_i = s.intruder_ratio;
+  const std::size_t n_i = s.intruder_heights.size();
+  for (std::size_t k = 0; k < n_i; ++k) {
+    const double h = s.intruder_heights[k];
+    const double kk = static_cast<double>(k) + 0.5;
+    const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+    const Vec3 x{kk * s.lx / static_cast<double>(n_i), base_top + h,
+                 s.lz * (kk * golden - std::floor(kk * golden))};
+    for (const Vec3& other : intruder_positions) {
+      if (norm2(box.minimum_image(x - other)) < d_i * d_i * 1.05) {
+        throw std::invalid_argument("ChuteScene: two intruders overlap");
+      }
+    }
+    intruder_positions.push_back(x);
+  }
+  const auto touches_intruder = [&](const Vec3& x, double d) {
+    for (const Vec3& other : intruder_positions) {
+      const double reach = 0.5 * (d_i + d) + 0.1;
+      if (norm2(box.minimum_image(x - other)) < reach * reach) return true;
+    }
+    return false;
+  };
+
+  std::vector<Site> sites;
+  const bool inserted = s.large_fraction > 0.0 && s.mixture_start != MixtureStart::lattice_layers;
+  if (inserted) {
+    sites = inserted_sites(s, box, base_top + 0.1, small_left, large_left, touches_intruder, rng);
+  } else {
+    // Layers, bottom up. A layer is all small or all large; large with probability equal to the
+    // large grains' share of the volume still to place, so the mixture is well mixed on average.
+    double y_cursor = base_top + 0.1;  // top of the previous layer
+    int layer = 0;
+    while (small_left > 0 || large_left > 0) {
+      const double v_small = static_cast<double>(small_left);
+      const double v_large = static_cast<double>(large_left) * r * r * r;
+      const bool large = u(rng) * (v_small + v_large) < v_large;
+      const double d = large ? r : 1.0;
+      const double spacing = s.lattice_spacing * d;
+      const int nx = sites_per_row(s.lx, d, s.lattice_spacing);
+      const int nz = sites_per_row(s.lz, d, s.lattice_spacing);
+      const double dx = s.lx / nx, dz = s.lz / nz;
+      const double shift = layer % 2 == 0 ? 0.5 : 0.0;
+      long& left = large ? large_left : small_left;
+      std::vector<Vec3> layer_sites;
+      for (int ix = 0; ix < nx; ++ix) {
+        for (int iz = 0; iz < nz; ++iz) {
+          layer_sites.push_back({(ix + shift) * dx, y_cursor + 0.5 * spacing, (iz + shift) * dz});
+        }
+      }
+      // A partial last layer takes a random subset of the sites.
+      std::shuffle(layer_sites.begin(), layer_sites.end(), rng);
+      const auto take = static_cast<std::size_t>(std::min<long>(left, std::ssize(layer_sites)));
+      for (std::size_t k = 0; k < take; ++k) {
+        sites.push_back({layer_sites[k], d, large ? kLargeType : kSmallType});
+      }
+      left -= static_cast<long>(take);
+      y_cursor += spacing;
+      ++layer;
+    }
+    std::erase_if(sites, [&](const Site& site) { return touches_intruder(site.x, site.d); });
+  }
+
+  const auto random_velocity = [&] {
+    const double a = 2.0 * s.velocity_amplitude;
+    return Vec3{a * (u(rng) - 0.5), a * (u(rng) - 0.5), a * (u(rng) - 0.5)};
+  };
+  for (const Site& site : sites) {
+    const Vec3 jitter = inserted
+                            ? Vec3{}
+                            : Vec3{s.jitter * (2.0 * u(rng) - 1.0), s.jitter * (2.0 * u(rng) - 1.0),
+                                   s.jitter * (2.0 * u(rng) - 1.0)};
+    const std::size_t i = particles.add_sphere(box.wrap(site.x + jitter), site.d, site.type);
+    particles.velocity()[i] = random_velocity();
+  }
+  std::vector<std::size_t> intruders;
+  for (const Vec3& x : intruder_positions) {
+    const std::size_t i = particles.add_sphere(box.wrap(x), d_i, kIntruderType);
+    particles.velocity()[i] = random_velocity();
+    intruders.push_back(i);
+  }
+
+  SimulationSettings settings = s.simulation;
+  settings.incline = s.incline_degrees * std::numbers::pi / 180.0;
+  return {Simulation(std::move(particles), box, settings), std::move(intruders), base_top};
+}
+
+}  // namespace segrheo::dem
