@@ -49,9 +49,9 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "segrheo/dem/scene/chute_scene.hpp"
-#include "segrheo/dem/io/lammps_export.hpp"
 #include "segrheo/dem/engine/simulation.hpp"
+#include "segrheo/dem/io/lammps_export.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace {
 

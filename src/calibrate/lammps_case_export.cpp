@@ -2,8 +2,8 @@
 
 #include <numbers>
 
-#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/dem/io/lammps_export.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/staged_output.hpp"
 

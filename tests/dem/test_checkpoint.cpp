@@ -11,8 +11,8 @@
 #include <stdexcept>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/io/checkpoint.hpp"
 #include "segrheo/dem/engine/simulation.hpp"
+#include "segrheo/dem/io/checkpoint.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "segrheo/dem/scene/chute_scene.hpp"
-#include "segrheo/dem/measure/depth_profiles.hpp"
 #include "segrheo/dem/engine/units.hpp"
+#include "segrheo/dem/measure/depth_profiles.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "segrheo/dem/io/checkpoint.hpp"
-#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/dem/protocol/intruder_hold.hpp"
 #include "segrheo/dem/protocol/intruder_protocol.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo::dem {
 namespace {

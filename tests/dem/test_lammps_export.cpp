@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/scene/chute_scene.hpp"
-#include "segrheo/dem/protocol/intruder_hold.hpp"
+#include "segrheo/dem/engine/spring_dashpot.hpp"
 #include "segrheo/dem/io/lammps_dump.hpp"
 #include "segrheo/dem/io/lammps_export.hpp"
-#include "segrheo/dem/engine/spring_dashpot.hpp"
+#include "segrheo/dem/protocol/intruder_hold.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -13,9 +13,9 @@
 
 #include "dem_scenes.hpp"
 #include "segrheo/dem/engine/cell_list.hpp"
-#include "segrheo/dem/io/checkpoint.hpp"
 #include "segrheo/dem/engine/force_blocks.hpp"
 #include "segrheo/dem/engine/simulation.hpp"
+#include "segrheo/dem/io/checkpoint.hpp"
 
 namespace segrheo::dem {
 namespace {

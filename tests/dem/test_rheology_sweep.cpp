@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/dem/protocol/rheology_sweep.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo::dem {
 namespace {

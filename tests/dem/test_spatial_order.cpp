@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "dem_scenes.hpp"
-#include "segrheo/dem/io/checkpoint.hpp"
 #include "segrheo/dem/engine/spatial_order.hpp"
+#include "segrheo/dem/io/checkpoint.hpp"
 
 namespace segrheo::dem {
 namespace {

@@ -26,8 +26,8 @@
 #include "segrheo/calibrate/lammps_calibration.hpp"
 #include "segrheo/calibrate/lammps_case_export.hpp"
 #include "segrheo/calibrate/mixture_run_reader.hpp"
-#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/dem/measure/depth_profiles.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 #include "test_files.hpp"
 
 namespace fs = std::filesystem;

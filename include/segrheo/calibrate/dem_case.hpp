@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/dem/protocol/intruder_protocol.hpp"
 #include "segrheo/dem/protocol/mixture_run.hpp"
 #include "segrheo/dem/protocol/rheology_sweep.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo {
 

@@ -41,8 +41,8 @@
 #include <vector>
 
 #include "segrheo/calibrate/dem_case.hpp"
-#include "segrheo/dem/protocol/calibration_analysis.hpp"
 #include "segrheo/dem/io/lammps_dump.hpp"
+#include "segrheo/dem/protocol/calibration_analysis.hpp"
 
 namespace segrheo {
 

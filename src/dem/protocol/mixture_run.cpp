@@ -5,10 +5,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/dem/measure/depth_profiles.hpp"
 #include "segrheo/dem/measure/diffusivity.hpp"
 #include "segrheo/dem/measure/trajectory_recorder.hpp"
+#include "segrheo/dem/scene/chute_scene.hpp"
 
 namespace segrheo::dem {
 

@@ -20,19 +20,19 @@
 // or infinity is caught in the step where it reaches a position: the same step for a velocity,
 // the next one for a force or an angular velocity. Checking every grain each step instead cost 4%.
 //
-// Threads (settings.threads > 1, OpenMP; ThreadedRun, src/dem/engine/threaded_run.hpp): run(steps) opens
-// one parallel region for all its steps, not one per loop: on a shared machine each fork, join or
-// barrier can cost as much as a few hundred grains' forces (bench/README.md). The contacts: each
-// thread takes a block of rows of the half list (ForceBlocks), adds the forces on grains no earlier
-// block reaches straight into the particles' arrays and lists the others (a border layer), added
-// after every thread's loop in thread order, so every grain gets its terms in the serial loop's
-// order (ForceTarget): any number of threads gives the bits of one. The borders between the blocks
-// therefore need not be fixed: after each step they move by the threads' measured speeds (work per
-// second, smoothed), since the two cores of a shared machine often run at different speeds for
-// seconds. On two threads (no external force) a step has one barrier (SpinBarrier, at its end):
-// each thread integrates the grains only it touches (gravity, 5, then 1 and 2 of the next step) as
-// soon as its contacts are done (the first sums its terms on the border grains apart, so that
-// their lines stay with the second), and the second, once the first's contacts are done (an
+// Threads (settings.threads > 1, OpenMP; ThreadedRun, src/dem/engine/threaded_run.hpp): run(steps)
+// opens one parallel region for all its steps, not one per loop: on a shared machine each fork,
+// join or barrier can cost as much as a few hundred grains' forces (bench/README.md). The contacts:
+// each thread takes a block of rows of the half list (ForceBlocks), adds the forces on grains no
+// earlier block reaches straight into the particles' arrays and lists the others (a border layer),
+// added after every thread's loop in thread order, so every grain gets its terms in the serial
+// loop's order (ForceTarget): any number of threads gives the bits of one. The borders between the
+// blocks therefore need not be fixed: after each step they move by the threads' measured speeds
+// (work per second, smoothed), since the two cores of a shared machine often run at different
+// speeds for seconds. On two threads (no external force) a step has one barrier (SpinBarrier, at
+// its end): each thread integrates the grains only it touches (gravity, 5, then 1 and 2 of the next
+// step) as soon as its contacts are done (the first sums its terms on the border grains apart, so
+// that their lines stay with the second), and the second, once the first's contacts are done (an
 // atomic flag), takes those sums, adds its border terms and integrates the border grains; the
 // split balances the two threads' whole busy time. On more threads, with an external force, or on
 // two threads when the grains are unsorted in space (the border layer is then most of the second

@@ -82,9 +82,9 @@
 #include <vector>
 
 #include "segrheo/dem/engine/box.hpp"
-#include "segrheo/dem/protocol/intruder_protocol.hpp"
 #include "segrheo/dem/engine/particle_store.hpp"
 #include "segrheo/dem/engine/simulation.hpp"
+#include "segrheo/dem/protocol/intruder_protocol.hpp"
 
 namespace segrheo::dem {
 

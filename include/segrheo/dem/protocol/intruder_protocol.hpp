@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "segrheo/dem/protocol/intruder_hold.hpp"
 #include "segrheo/dem/engine/simulation.hpp"
 #include "segrheo/dem/measure/steady_flow.hpp"
+#include "segrheo/dem/protocol/intruder_hold.hpp"
 
 namespace segrheo::dem {
 

@@ -8,8 +8,8 @@
 // protocol") can be stopped and resumed.
 #pragma once
 
-#include "segrheo/dem/protocol/intruder_protocol.hpp"
 #include "segrheo/dem/measure/steady_flow.hpp"
+#include "segrheo/dem/protocol/intruder_protocol.hpp"
 
 namespace segrheo::dem {
 

@@ -13,10 +13,10 @@
 #include <span>
 #include <vector>
 
+#include "segrheo/dem/measure/steady_flow.hpp"
 #include "segrheo/dem/protocol/calibration_analysis.hpp"
 #include "segrheo/dem/protocol/intruder_protocol.hpp"
 #include "segrheo/dem/protocol/rheology_fit.hpp"
-#include "segrheo/dem/measure/steady_flow.hpp"
 
 namespace segrheo::dem {
 

@@ -25,8 +25,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "segrheo/dem/scene/bumpy_base.hpp"
 #include "segrheo/dem/engine/simulation.hpp"
+#include "segrheo/dem/scene/bumpy_base.hpp"
 
 namespace segrheo::dem {
 
