@@ -13,6 +13,7 @@ option(SEGRHEO_WERROR "Treat compiler warnings as errors" OFF)
 option(SEGRHEO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SEGRHEO_BUILD_BENCH "Build the benchmarks" OFF)
 option(SEGRHEO_BUILD_FUZZ "Build the libFuzzer targets (clang++ only)" OFF)
+option(SEGRHEO_BUILD_PYTHON "Build the Python module (when pybind11 is installed)" ON)
 set(SEGRHEO_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
 
 find_package(SUNDIALS 6.4 REQUIRED)

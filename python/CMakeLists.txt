@@ -1,6 +1,9 @@
 # The Python module `segrheo` (pybind11), built when Debian's pybind11-dev is installed
 # (scripts/setup.sh installs it). Built against Debian's /usr/bin/python3, whose numpy, pytest
 # and matplotlib the tests and the example use.
+if(NOT SEGRHEO_BUILD_PYTHON)
+  return()
+endif()
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()

@@ -116,18 +116,21 @@ gate_werror() {
 # --- sanitize -------------------------------------------------------------------------------
 # Left out under the sanitizers (they still run in the README's ctest and the werror gate): long
 # DEM runs, 17-56 s each under ASan, whose code is covered by shorter tests here (the protocol
-# and its resume by IntruderProtocol.*, the engine by the collision, list and OpenMP tests).
+# and its resume by IntruderProtocol.*, the engine by the collision, list and OpenMP tests; --set
+# on a DEM case by CaseOverrides.*). The Python module is not built here: its tests run the
+# interpreter, which is not instrumented.
 SANITIZE_SKIP='CalibratePausedAndResumedEqualsUninterrupted|BumpyBase.IsReproducibleForASeed|'\
 'RheologySweep.InclinesGiveBulkFriction|TinyChute.FlowsDownA25DegreeIncline|'\
 'DepthProfiles.StressRatioOfASteadyLayer|ChuteScene.CollapsesOntoTheBase|'\
-'LammpsCalibrationTest.PressureNearTheBase|ChuteScene.WellMixedStartMixesGrainByGrain'
+'LammpsCalibrationTest.PressureNearTheBase|ChuteScene.WellMixedStartMixesGrainByGrain|'\
+'CalibrateWithSetRecordsTheCaseItRan'
 gate_sanitize() {
   local dir="$ROOT/build-asan" cxx="${SEGRHEO_SANITIZE_CXX:-}"
   if [[ -z "$cxx" ]]; then
     if have clang++-14; then cxx="clang++-14"; else cxx="g++"; fi
   fi
   configure_and_build "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_WERROR=OFF || return 1
+    -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_WERROR=OFF -DSEGRHEO_BUILD_PYTHON=OFF || return 1
 
   # Reports go to files as well as failing the process: a report from a child process (the CLI
   # tests run the sanitized segrheo binary) whose exit status a test does not check still fails
