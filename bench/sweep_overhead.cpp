@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   };
   const auto time_sweep = [&](int jobs) {
     segrheo::SweepOptions o;
-    o.directory = (scratch / ("j" + std::to_string(jobs))).string();
+    o.directory = (scratch / (jobs == 1 ? "j1" : "j2")).string();
     o.jobs = jobs;
     o.plot = false;
     o.restart = true;
