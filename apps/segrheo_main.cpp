@@ -450,6 +450,10 @@ int sweep(const SweepArgs& a) {
   }
   if (a.case_path.empty())
     throw CLI::ValidationError("case", "name the case file to sweep (or --collect DIR)");
+  if (segrheo::is_dem_case_text(segrheo::read_case_file(a.case_path)))
+    throw segrheo::ConfigError({{a.case_path, "dem", 0,
+                                 "this is a DEM case: a sweep runs continuum cases (vary a DEM "
+                                 "case with `segrheo calibrate --set`)"}});
   const auto settings = overrides_of(a.set);
   const auto loaded = load(a.case_path, settings);
   segrheo::SweepPlan plan;

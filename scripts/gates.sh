@@ -116,14 +116,15 @@ gate_werror() {
 # --- sanitize -------------------------------------------------------------------------------
 # Left out under the sanitizers (they still run in the README's ctest and the werror gate): long
 # DEM runs, 17-56 s each under ASan, whose code is covered by shorter tests here (the protocol
-# and its resume by IntruderProtocol.*, the engine by the collision, list and OpenMP tests; --set
+# and its resume by IntruderProtocol.ResumedRunGivesTheSameTrajectories, which holds, releases
+# and tracks as HoldReleaseAndTrack does, the engine by the collision, list and OpenMP tests; --set
 # on a DEM case by CaseOverrides.*). The Python module is not built here: its tests run the
 # interpreter, which is not instrumented.
 SANITIZE_SKIP='CalibratePausedAndResumedEqualsUninterrupted|BumpyBase.IsReproducibleForASeed|'\
 'RheologySweep.InclinesGiveBulkFriction|TinyChute.FlowsDownA25DegreeIncline|'\
 'DepthProfiles.StressRatioOfASteadyLayer|ChuteScene.CollapsesOntoTheBase|'\
 'LammpsCalibrationTest.PressureNearTheBase|ChuteScene.WellMixedStartMixesGrainByGrain|'\
-'CalibrateWithSetRecordsTheCaseItRan'
+'CalibrateWithSetRecordsTheCaseItRan|IntruderProtocol.HoldReleaseAndTrack'
 gate_sanitize() {
   local dir="$ROOT/build-asan" cxx="${SEGRHEO_SANITIZE_CXX:-}"
   if [[ -z "$cxx" ]]; then
