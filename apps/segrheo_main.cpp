@@ -754,16 +754,34 @@ int run_cli(int argc, char** argv) {
     segrheo::RunOptions options;
     if (!out_dir.empty()) options.output_directory = out_dir;
     if (no_plot) options.plot = false;
-    // Progress of long transients on stderr, at most every 2 s of wall time.
+    // Progress of long transients on stderr, at most every 2 s of wall time: the time reached,
+    // the rate the steady test watches, and when it will fall below the tolerance if it keeps
+    // decaying as it did since the last line (the approach to steady state is exponential).
     auto last = std::chrono::steady_clock::now();
     const auto started = last;
-    options.progress = [&](double t, double t_end, long steps) {
+    struct Seen {
+      double t = -1.0, log_rate = 0.0, wall = 0.0;
+    } seen;
+    options.progress = [&](const segrheo::TransientProgress& p) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last < std::chrono::seconds(2)) return;
       last = now;
       const double wall = std::chrono::duration<double>(now - started).count();
-      std::cerr << "progress: t = " << t << " of t_end = " << t_end << ", " << steps << " steps, "
-                << wall << " s\n";
+      std::cerr << "progress: t = " << segrheo::fmt_g(p.t, 4) << " of t_end = "
+                << segrheo::fmt_g(p.t_end) << ", " << p.steps << " steps, max rate "
+                << segrheo::fmt_g(p.rate, 3) << " (steady below "
+                << segrheo::fmt_g(p.steady_tolerance) << ")";
+      if (seen.t >= 0.0 && p.t > seen.t && p.rate > p.steady_tolerance) {
+        const double decay = (seen.log_rate - std::log(p.rate)) / (p.t - seen.t);
+        if (decay > 0.0) {
+          const double t_more = std::log(p.rate / p.steady_tolerance) / decay;
+          std::cerr << ", steady in about " << segrheo::fmt_g(t_more, 3) << " time units ("
+                    << duration_text(t_more * (wall - seen.wall) / (p.t - seen.t))
+                    << " at this pace)";
+        }
+      }
+      std::cerr << ", wall " << duration_text(wall) << "\n";
+      seen = {p.t, std::log(std::max(p.rate, 1e-300)), wall};
     };
     if (const auto estimate = segrheo::estimate_run(loaded.value); estimate.worth_saying()) {
       if (estimate.over_limit() && !force) {

@@ -175,6 +175,10 @@ def main():
                 variants.append(("%s = %.4g (95%% end, the other rheology fixed)" % (key, v),
                                  ["--set", "%s=%.10g" % (key, v)]))
         variants.append(("layer height from the DEM surface", ["--height-from", "reference"]))
+        # The other mixture mean diameter in I (the velocity's remedy the rheology literature
+        # leaves open: Tripathi & Khakhar 2011 do not say which mean they took).
+        variants.append(("rheology.mean_diameter = sauter (1/(f/d_L + (1-f)/d_S) in I)",
+                         ["--set", "rheology.mean_diameter=sauter"]))
         # The mixture's own diffusivity (SA3), where the run recorded the species' displacements.
         own = flat_yaml(os.path.join(out, "calibrated", "comparison.yaml")).get("dem_diffusivity")
         m = re.search(r"b_mix: \[([^,]+),", own or "")

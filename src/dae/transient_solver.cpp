@@ -208,7 +208,8 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       if (!std::isfinite(v))
         throw SolverError("non-finite state at t = " + fmt_g(t) + "; try the default scheme");
     }
-    if (progress) progress(t, s.t_end, steps);  // the caller limits how often it prints
+    if (progress)  // the caller limits how often it prints
+      progress({t, s.t_end, steps, dae.rate_norm(ida.yp().data()), s.steady_tolerance});
     previous_t = t;
     previous_y = ida.y();
     if (outcome == IdaStepper::Outcome::root) {

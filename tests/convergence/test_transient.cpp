@@ -480,3 +480,25 @@ TEST(TransientFailures, StopsAtTEndAndSaysSo) {
 }
 
 }  // namespace
+
+namespace {
+
+// The progress a run reports: the time grows step by step, and the rate the steady test watches
+// falls by orders of magnitude to the tolerance, where the run stops (what `segrheo run`'s
+// progress line and its time-to-steady estimate are built on).
+TEST(TransientProgress, ReportsTheRateTheSteadyTestWatches) {
+  segrheo::Case c = fig2a(50, "sg_logmean", 1e-6, 1e-8);
+  std::vector<segrheo::TransientProgress> seen;
+  const auto r = segrheo::solve_case(c, [&](const segrheo::TransientProgress& p) { seen.push_back(p); });
+  ASSERT_GT(seen.size(), 10u);
+  for (std::size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_GT(seen[i].t, seen[i - 1].t);
+    EXPECT_EQ(seen[i].steps, seen[i - 1].steps + 1);
+  }
+  EXPECT_DOUBLE_EQ(seen.back().steady_tolerance, 1e-8);
+  EXPECT_DOUBLE_EQ(seen.back().t, r.summary_value("t_final"));
+  EXPECT_GT(seen.front().rate, 1e3 * seen.back().rate);
+  EXPECT_LE(seen.back().rate, 1.01e-8);  // it stopped where the rate reached the tolerance
+}
+
+}  // namespace

@@ -22,8 +22,15 @@ struct InitialProfile {
   std::vector<double> u;  // optional velocities, sqrt(g d_S)
 };
 
-// Progress callback: (t, t_end, steps); called after every step (the caller limits its output).
-using ProgressFn = std::function<void(double, double, long)>;
+// Where a transient run is, after every step (the caller limits its output): the time reached,
+// the steps, and the rate the steady test watches (steady when it falls below the tolerance).
+struct TransientProgress {
+  double t = 0.0, t_end = 0.0;  // sqrt(d_S/g)
+  long steps = 0;
+  double rate = 0.0;              // max |dy/dt| over the state, per sqrt(d_S/g)
+  double steady_tolerance = 0.0;  // solver.steady_tolerance
+};
+using ProgressFn = std::function<void(const TransientProgress&)>;
 
 // Throws SolverError on an IDA failure (the message names the flag, the time and what to try) and
 // std::invalid_argument on settings the transient solver cannot honour.

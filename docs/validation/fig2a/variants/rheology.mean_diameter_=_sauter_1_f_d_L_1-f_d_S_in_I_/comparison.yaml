@@ -1,0 +1,35 @@
+# segrheo compare: prediction - reference per reference bin (comparison.csv).
+# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
+# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
+written_by: "segrheo 0.1.0 (commit 37157a660bfc-dirty)"
+case: "cases/fig2a_quadratic.yaml"
+reference: "validation_data/dem_mixture_fig2a/run"
+reference_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks)"
+layer_height: 25   # h of the prediction, from the case (flow.height)
+reference_surface: 25.959841   # where the reference's phi falls to half its bulk value
+y_range: [0, 25]
+points: 50
+points_outside_range: 6
+f_L_rms: 0.034068276
+f_L_max_abs: 0.071094438
+f_L_chi2_per_point: 570.70232
+f_L_rms_above_base_layer: 0.032033141   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 58.560938
+u_rms: 0.5411254
+u_max_abs: 0.85018507
+u_chi2_per_point: 970.80958
+phi_rms: 0.011908631
+phi_max_abs: 0.026234247
+# 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
+steady_shown: true
+plateau_fit: {s_inf: 10.7999, s_inf_se: 0.00995433, time_constant: 911.657, time_constant_se: 4.2239, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S
+averaged_from: 3590   # sqrt(d_S/g)
+averaged_blocks: 14
+dem_windows: 250
+prediction_f_0L: 0.063258509   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.4195944   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_phi: 0.56144046   # packing fraction phi(I) (1)
+prediction_surface_velocity: 9.1589039   # u(h) (sqrt(g d_S))
+notes:
+  - "1 window(s) at the end left out (not a whole block)"
+  - "the reference's surface (25.96 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"
