@@ -767,9 +767,9 @@ int run_cli(int argc, char** argv) {
       if (now - last < std::chrono::seconds(2)) return;
       last = now;
       const double wall = std::chrono::duration<double>(now - started).count();
-      std::cerr << "progress: t = " << segrheo::fmt_g(p.t, 4) << " of t_end = "
-                << segrheo::fmt_g(p.t_end) << ", " << p.steps << " steps, max rate "
-                << segrheo::fmt_g(p.rate, 3) << " (steady below "
+      std::cerr << "progress: t = " << segrheo::fmt_g(p.t, 4)
+                << " of t_end = " << segrheo::fmt_g(p.t_end) << ", " << p.steps
+                << " steps, max rate " << segrheo::fmt_g(p.rate, 3) << " (steady below "
                 << segrheo::fmt_g(p.steady_tolerance) << ")";
       if (seen.t >= 0.0 && p.t > seen.t && p.rate > p.steady_tolerance) {
         const double decay = (seen.log_rate - std::log(p.rate)) / (p.t - seen.t);

@@ -489,7 +489,8 @@ namespace {
 TEST(TransientProgress, ReportsTheRateTheSteadyTestWatches) {
   segrheo::Case c = fig2a(50, "sg_logmean", 1e-6, 1e-8);
   std::vector<segrheo::TransientProgress> seen;
-  const auto r = segrheo::solve_case(c, [&](const segrheo::TransientProgress& p) { seen.push_back(p); });
+  const auto r =
+      segrheo::solve_case(c, [&](const segrheo::TransientProgress& p) { seen.push_back(p); });
   ASSERT_GT(seen.size(), 10u);
   for (std::size_t i = 1; i < seen.size(); ++i) {
     EXPECT_GT(seen[i].t, seen[i - 1].t);
