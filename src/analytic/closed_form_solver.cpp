@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "segrheo/analytic/closed_forms.hpp"
+#include "segrheo/analytic/quadrature.hpp"
 #include "segrheo/analytic/steady_concentration.hpp"
 #include "segrheo/analytic/steady_velocity.hpp"
 #include "segrheo/errors.hpp"
@@ -22,6 +23,49 @@ const ClosedForm& closed_form_of(const Case& c) {
                       c.segregation.model + " with diffusion.model " + c.diffusion.model +
                       " (there is for " + closed_form_pairs() + "); use solver.method: transient");
   return *form;
+}
+
+// u at the output heights ys, whose fractions are known. Between two heights where 0 < f < 1 the
+// integral of du/dy = C sqrt(h - y) / d(f) is taken in z = logit(f), in which Eq. 7 gives the
+// height explicitly, h - y = h exp(-E), E = (H(f) - H(f_0L)) / (A r^2) (SteadyConcentration's
+// potential H), so that
+//   du/dz = C h^{3/2} exp(-3E/2) H'(f) f (1 - f) / (A r^2 d(f)),
+// smooth in z (8-point Gauss-Legendre) and with no solve of Eq. 7 at the quadrature nodes. An
+// interval that reaches f = 1 (the top one; the pure-large layer of constant alpha) is integrated
+// in s = sqrt(h - y) with f solved at each node (SteadyVelocity::increment).
+std::vector<double> velocity_on_profile(const std::vector<double>& ys,
+                                        const std::vector<FractionPair>& fractions,
+                                        const SteadyConcentration& conc, const SteadyVelocity& vel,
+                                        const Rheology& rheology, double h, double r,
+                                        double base_slip) {
+  const double a_r2 = conc.a_parameter() * r * r;
+  const double f0 = conc.base_fraction();
+  const double h0 = conc.potential({f0, 1.0 - f0});
+  const double scale = vel.shear_constant() * h * std::sqrt(h) / a_r2;
+  auto du_dz = [&](double z) {
+    const FractionPair p{1.0 / (1.0 + std::exp(-z)), 1.0 / (1.0 + std::exp(z))};
+    const double e = (conc.potential(p) - h0) / a_r2;
+    return scale * std::exp(-1.5 * e) * conc.potential_slope(p) * p.f * p.one_minus_f /
+           rheology.inertial_diameter(p.f, r).value;
+  };
+  auto diameter = [&](double y) {
+    return rheology.inertial_diameter(conc.fraction_at(y / h).f, r).value;
+  };
+  auto logit = [](const FractionPair& p) { return std::log(p.f) - std::log(p.one_minus_f); };
+  std::vector<double> u(ys.size());
+  double u_prev = base_slip;
+  for (std::size_t i = 0; i < ys.size(); ++i) {
+    if (i > 0) {
+      const FractionPair a = fractions[i - 1], b = fractions[i];
+      const bool inside = a.f > 0.0 && b.one_minus_f > 0.0 && b.f > a.f;
+      u_prev += inside ? gauss_legendre(du_dz, logit(a), logit(b), 1)
+                       : vel.increment(ys[i - 1], ys[i], diameter);
+    } else {
+      u_prev += vel.increment(0.0, ys[0], diameter);
+    }
+    u[i] = u_prev;
+  }
+  return u;
 }
 
 double steady_inertial_number(const Case& c, const Rheology& rheology) {
@@ -52,15 +96,14 @@ SolverResult solve_closed_form(const Case& c, const Closures& closures) {
   SolverResult out;
   Profile& p = out.profile;
   p.resize(n);
+  std::vector<FractionPair> fractions(n);
   for (std::size_t i = 0; i < n; ++i) {
     p.y[i] = h * static_cast<double>(i) / static_cast<double>(n - 1);
-    p.f_L[i] = conc.fraction_at(p.y[i] / h).f;
+    fractions[i] = conc.fraction_at(p.y[i] / h);
+    p.f_L[i] = fractions[i].f;
   }
   p.y[n - 1] = h;
-  auto diameter = [&](double y) {
-    return rheology.inertial_diameter(conc.fraction_at(y / h).f, r).value;
-  };
-  p.u = vel.velocity(p.y, diameter);
+  p.u = velocity_on_profile(p.y, fractions, conc, vel, rheology, h, r, c.flow.base_slip);
 
   const double rho = phi * kParticleDensity;
   for (std::size_t i = 0; i < n; ++i) {

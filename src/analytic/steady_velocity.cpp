@@ -19,18 +19,24 @@ double SteadyVelocity::shear_rate(double y, double diameter) const {
   return depth > 0.0 ? c_ * std::sqrt(depth) / diameter : 0.0;
 }
 
+double SteadyVelocity::increment(double y_a, double y_b,
+                                 const std::function<double(double)>& diameter, int panels) const {
+  if (!(y_b > y_a)) return 0.0;
+  // int_{ya}^{yb} C sqrt(h - y)/d(y) dy = int_{sb}^{sa} 2 C s^2 / d(h - s^2) ds, s = sqrt(h - y).
+  auto integrand = [&](double s) { return 2.0 * c_ * s * s / diameter(h_ - s * s); };
+  const double s_a = std::sqrt(std::max(h_ - y_a, 0.0));
+  const double s_b = std::sqrt(std::max(h_ - y_b, 0.0));
+  return gauss_legendre(integrand, s_b, s_a, panels);
+}
+
 std::vector<double> SteadyVelocity::velocity(const std::vector<double>& ys,
                                              const std::function<double(double)>& diameter,
                                              int panels_per_interval) const {
   std::vector<double> u(ys.size());
-  // int_{ya}^{yb} C sqrt(h - y)/d(y) dy = int_{sb}^{sa} 2 C s^2 / d(h - s^2) ds, s = sqrt(h - y).
-  auto integrand = [&](double s) { return 2.0 * c_ * s * s / diameter(h_ - s * s); };
   double y_prev = 0.0;
   double u_prev = u0_;
   for (std::size_t i = 0; i < ys.size(); ++i) {
-    const double s_a = std::sqrt(std::max(h_ - y_prev, 0.0));
-    const double s_b = std::sqrt(std::max(h_ - ys[i], 0.0));
-    u_prev += ys[i] > y_prev ? gauss_legendre(integrand, s_b, s_a, panels_per_interval) : 0.0;
+    u_prev += increment(y_prev, ys[i], diameter, panels_per_interval);
     u[i] = u_prev;
     y_prev = ys[i];
   }

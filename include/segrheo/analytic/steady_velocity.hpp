@@ -25,6 +25,12 @@ class SteadyVelocity {
   [[nodiscard]] std::vector<double> velocity(const std::vector<double>& ys,
                                              const std::function<double(double)>& diameter,
                                              int panels_per_interval = 4) const;
+  // u(y_b) - u(y_a), 0 <= y_a <= y_b <= h.
+  [[nodiscard]] double increment(double y_a, double y_b,
+                                 const std::function<double(double)>& diameter,
+                                 int panels = 4) const;
+  // C = I sqrt(phi g cos theta), so that gammadot = C sqrt(h - y) / d.
+  [[nodiscard]] double shear_constant() const { return c_; }
 
   [[nodiscard]] double inertial_number() const { return i_; }
   [[nodiscard]] double packing_fraction() const { return phi_; }
