@@ -1,6 +1,6 @@
 # Fig. 3(b) of Tripathi, Kumar, Nema & Khakhar, PRE 103, L031301 (2021), f_T = 0.2:
 # a binary mixture of size ratio 2 with 20% large grains by volume on a
-# 25 deg chute, quadratic alpha(f) with k = 2 and m_N = 11.57 (so alpha0 = m_N/r^3 - 1 = 0.446).
+# 25 deg chute, quadratic alpha(f) with the paper's k = 2 (m_N, c, b from the DEM intruder calibration below).
 # Expect strong segregation: a base practically free of large grains (f_0L below 1e-6 with these
 # fallback parameters) and a large-rich top layer; f_L reaches 1 at y = h.
 # Run:   segrheo run cases/fig3b_fT020.yaml        (writes out/fig3b_fT020/)
@@ -25,13 +25,13 @@ segregation:
   model: force_based     # v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L) [paper, Eq. 5]
   alpha: quadratic       # alpha = alpha0 (1 - f)(1 + k f) [paper, Eq. 7]
   k: 2                   # dimensionless [paper, fitted for r = 2]
-  calibration: ../validation_data/dem_intruders_r2/run/calibration.yaml
-                         # m_N = 11.15 [9.75, 13.0] (95%), c: the DEM intruder protocol of the
-                         # paper, 44 trajectories [DEM: segrheo calibrate, validation_data/]
+  calibration: ../validation_data/dem_intruders_r2_steady/run/calibration.yaml
+                         # m_N = 10.88 [9.81, 11.88] (95%), c: the DEM intruder protocol of the
+                         # paper, 96 trajectories in steady flow [DEM: segrheo calibrate, validation_data/]
 
 diffusion:
   model: shear_scaled    # D = b d_mix^2 gammadot [paper; lit: Fan et al. 2015]
-  calibration: ../validation_data/dem_intruders_r2/run/calibration.yaml
+  calibration: ../validation_data/dem_intruders_r2_steady/run/calibration.yaml
                          # b of the small grains at the tether height [DEM]
 
 rheology:

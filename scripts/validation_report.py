@@ -29,7 +29,7 @@ SCENES = [
     ("fig2b_29deg", "validation_data/dem_mixture_fig2b_29deg/run", "fig2b_theta29",
      "dem_intruders_r15", None),
     ("fig3b_r2_fT050", "validation_data/dem_mixture_fig3b_r2_f05/run", "fig3b_fT050",
-     "dem_intruders_r2", None),
+     "dem_intruders_r2_steady", None),
 ]
 
 

@@ -10,17 +10,17 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.13190896
-f_L_max_abs: 0.28422314
-f_L_rms_above_base_layer: 0.13462802   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 851.08071
-u_rms: 0.77092333
-u_max_abs: 1.1161342
-u_chi2_per_point: 2163.9889
+f_L_rms: 0.1070044
+f_L_max_abs: 0.22978019
+f_L_rms_above_base_layer: 0.10919979   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 3167.4269
+u_rms: 0.69937746
+u_max_abs: 1.0367186
+u_chi2_per_point: 1776.751
 phi_rms: 0.025984364
 phi_max_abs: 0.071712264
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
-f_L_in_band_share: 0.56   # bins whose reference lies in the prediction's band (+- 1.96 se)
+f_L_in_band_share: 0.54   # bins whose reference lies in the prediction's band (+- 1.96 se)
 u_in_band_share: 0.26
 steady_shown: true
 plateau_fit: {s_inf: 10.4456, s_inf_se: 0.0100625, time_constant: 526.82, time_constant_se: 3.84223, approach_made: 0.9999, rms: 0.12}   # (SA1): s = y_L - y_S, d_S
@@ -28,10 +28,10 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-band: "sampling: 200 solves (0 draws refused), independent split normals on the 95% intervals segregation.neutral_mass in [9.75481, 13.0184], segregation.drag_coefficient in [1.81071, 3.31233], diffusion.b in [0.0432827, 0.0530978]; pointwise 2.5-97.5% quantiles; correlations not modelled"
-prediction_f_0L: 0.0020985083   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.2211124   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+band: "sampling: 200 solves (0 draws refused), independent split normals on the 95% intervals segregation.neutral_mass in [9.80658, 11.876], segregation.drag_coefficient in [2.26989, 3.53604], diffusion.b in [0.0441343, 0.0484661]; pointwise 2.5-97.5% quantiles; correlations not modelled"
+prediction_f_0L: 0.0065756173   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.7913107   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)
-prediction_surface_velocity: 8.3418442   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 8.2624672   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

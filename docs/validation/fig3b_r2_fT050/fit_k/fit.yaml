@@ -8,10 +8,10 @@ points: 50
 converged: true   # ftol
 condition: 1   # of the scaled J^T J
 parameters:
-  segregation.k: {value: -0.17980698, ci95: [-0.39835715, 0.038743186], se: 0.10875442, start: 2, determined: true}
-A: {value: 2.2211124}   # Eq. 7's segregation number at the fit
-rms_before: {f_L: 0.13190896, u: 0.77092333}
-rms_after: {f_L: 0.070886401, u: 0.49567636}
+  segregation.k: {value: 0.19757192, ci95: [-0.047176768, 0.4423206], se: 0.12179127, start: 2, determined: true}
+A: {value: 1.7913107}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.1070044, u: 0.69937746}
+rms_after: {f_L: 0.061579017, u: 0.47400301}
 notes:
   - "1 window(s) at the end left out (not a whole block)"
   - "A is not fitted: none of the free keys enters it (Eq. 7)"

@@ -9,12 +9,12 @@ flow:
 segregation:
   model: force_based
   alpha: quadratic
-  drag_coefficient: 2.341450539
-  k: -0.17980698072144616
-  neutral_mass: 11.14942947
+  drag_coefficient: 2.76490543
+  k: 0.1975719157862976
+  neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.04819021463
+  b: 0.04630019403
 rheology:
   model: mu_I
   mean_diameter: volume

@@ -8,9 +8,9 @@ points: 50
 converged: true   # ftol
 condition: 1   # of the scaled J^T J
 parameters:
-  diffusion.b: {value: 0.11059065, ci95: [0.10121201, 0.11996929], se: 0.0046669778, start: 0.048190215, determined: true}
-A: {value: 0.96785653, ci95: [0.88577743, 1.0499356]}   # Eq. 7's segregation number at the fit
-rms_before: {f_L: 0.13190896, u: 0.77092333}
-rms_after: {f_L: 0.046617868, u: 0.42969204}
+  diffusion.b: {value: 0.085692484, ci95: [0.078425331, 0.092959636], se: 0.0036162633, start: 0.046300194, determined: true}
+A: {value: 0.96785657, ci95: [0.88577746, 1.0499357]}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.1070044, u: 0.69937746}
+rms_after: {f_L: 0.046617868, u: 0.42969206}
 notes:
   - "1 window(s) at the end left out (not a whole block)"

@@ -9,12 +9,12 @@ flow:
 segregation:
   model: force_based
   alpha: quadratic
-  drag_coefficient: 2.341450539
+  drag_coefficient: 2.76490543
   k: 2
-  neutral_mass: 11.14942947
+  neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.11059065235163676
+  b: 0.08569248360186586
 rheology:
   model: mu_I
   mean_diameter: volume

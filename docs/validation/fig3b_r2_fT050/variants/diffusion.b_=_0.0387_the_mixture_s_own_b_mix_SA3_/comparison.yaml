@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.15409713
-f_L_max_abs: 0.33365388
-f_L_rms_above_base_layer: 0.15727467   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 717.88973
-u_rms: 0.82766461
-u_max_abs: 1.1803363
-u_chi2_per_point: 2495.1627
+f_L_rms: 0.12796707
+f_L_max_abs: 0.27547232
+f_L_rms_above_base_layer: 0.13060431   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 981.77354
+u_rms: 0.7601493
+u_max_abs: 1.1040986
+u_chi2_per_point: 2103.3856
 phi_rms: 0.025984364
 phi_max_abs: 0.071712264
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.00048426409   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.7657852   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.002584945   # large fraction at the base, f_L(0) (1)
+prediction_A: 2.1431016   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)
-prediction_surface_velocity: 8.4060392   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 8.3298116   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25.458669]
 points: 51
 points_outside_range: 5
-f_L_rms: 0.12389681
-f_L_max_abs: 0.25748397
-f_L_rms_above_base_layer: 0.12639901   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 769.3125
-u_rms: 0.89393216
-u_max_abs: 1.2914027
-u_chi2_per_point: 2830.9111
+f_L_rms: 0.099116832
+f_L_max_abs: 0.20275517
+f_L_rms_above_base_layer: 0.10110769   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 3017.7499
+u_rms: 0.82039985
+u_max_abs: 1.2097985
+u_chi2_per_point: 2373.5797
 phi_rms: 0.037897696
 phi_max_abs: 0.1987175
 # 5 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.0020985083   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.2211124   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.0065756173   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.7913107   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)
-prediction_surface_velocity: 8.5724626   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 8.4908911   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

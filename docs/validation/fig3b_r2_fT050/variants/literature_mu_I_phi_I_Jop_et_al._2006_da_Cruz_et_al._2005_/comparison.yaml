@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.13243542
-f_L_max_abs: 0.28539453
-f_L_rms_above_base_layer: 0.1351654   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 837.45123
-u_rms: 0.74767516
-u_max_abs: 1.0921048
-u_chi2_per_point: 2715.2176
+f_L_rms: 0.10759228
+f_L_max_abs: 0.2310391
+f_L_rms_above_base_layer: 0.10980033   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 3053.5587
+u_rms: 0.80155533
+u_max_abs: 1.1515788
+u_chi2_per_point: 3054.4603
 phi_rms: 0.027721171
 phi_max_abs: 0.069003634
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.002038911   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.23188   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.0064267317   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.7999947   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.55873183   # packing fraction phi(I) (1)
-prediction_surface_velocity: 6.2812644   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 6.2217904   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

@@ -10,15 +10,15 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.13122243
-f_L_max_abs: 0.28269648
-f_L_rms_above_base_layer: 0.13392726   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 870.11099
-u_rms: 0.12414673
-u_max_abs: 0.2730562
-u_chi2_per_point: 273.1847
-phi_rms: 0.023987853
-phi_max_abs: 0.075251634
+f_L_rms: 0.10630389
+f_L_max_abs: 0.22828178
+f_L_rms_above_base_layer: 0.10848415   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 3308.6583
+u_rms: 0.12520575
+u_max_abs: 0.26397648
+u_chi2_per_point: 263.085
+phi_rms: 0.024143706
+phi_max_abs: 0.074950974
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 steady_shown: true
 plateau_fit: {s_inf: 10.4456, s_inf_se: 0.0100625, time_constant: 526.82, time_constant_se: 3.84223, approach_made: 0.9999, rms: 0.12}   # (SA1): s = y_L - y_S, d_S
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.002178083   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.2071981   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
-prediction_phi: 0.56497983   # packing fraction phi(I) (1)
-prediction_surface_velocity: 7.2871777   # u(h) (sqrt(g d_S))
+prediction_f_0L: 0.0067561541   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.7810367   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_phi: 0.56467917   # packing fraction phi(I) (1)
+prediction_surface_velocity: 7.3064049   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

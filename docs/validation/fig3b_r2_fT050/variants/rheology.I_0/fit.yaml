@@ -8,9 +8,9 @@ points: 50
 converged: true   # ftol
 condition: 1   # of the scaled J^T J
 parameters:
-  rheology.I_0: {value: 0.73738931, ci95: [0.70980635, 0.76497226], se: 0.013901178, start: 0.84655616, determined: true}
-A: {value: 2.2071981, ci95: [2.2037044, 2.2106918]}   # Eq. 7's segregation number at the fit
-rms_before: {f_L: 0.13190896, u: 0.77092333}
-rms_after: {f_L: 0.13122243, u: 0.12414673}
+  rheology.I_0: {value: 0.74666273, ci95: [0.72394708, 0.76937837], se: 0.011448166, start: 0.84655616, determined: true}
+A: {value: 1.7810367, ci95: [1.7787138, 1.7833596]}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.1070044, u: 0.69937746}
+rms_after: {f_L: 0.10630389, u: 0.12520575}
 notes:
   - "1 window(s) at the end left out (not a whole block)"

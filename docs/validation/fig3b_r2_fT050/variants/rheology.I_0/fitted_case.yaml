@@ -9,16 +9,16 @@ flow:
 segregation:
   model: force_based
   alpha: quadratic
-  drag_coefficient: 2.341450539
+  drag_coefficient: 2.76490543
   k: 2
-  neutral_mass: 11.14942947
+  neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.04819021463
+  b: 0.04630019403
 rheology:
   model: mu_I
   mean_diameter: volume
-  I_0: 0.7373893073236868
+  I_0: 0.7466627255146251
   mu_2: 0.9214125821
   mu_s: 0.3714751977
   phi_max: 0.5888872132

@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.12798734
-f_L_max_abs: 0.27551723
-f_L_rms_above_base_layer: 0.13062501   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 980.95894
-u_rms: 3.7091507
-u_max_abs: 5.1725092
-u_chi2_per_point: 55205.775
+f_L_rms: 0.10265089
+f_L_max_abs: 0.2204981
+f_L_rms_above_base_layer: 0.10475169   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 4150.8713
+u_rms: 3.7291479
+u_max_abs: 5.1941899
+u_chi2_per_point: 55791.951
 phi_rms: 0.021058853
 phi_max_abs: 0.092043369
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.0025822563   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.1434915   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.0077540882   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.72871   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.58177157   # packing fraction phi(I) (1)
-prediction_surface_velocity: 2.1982965   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 2.1766158   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

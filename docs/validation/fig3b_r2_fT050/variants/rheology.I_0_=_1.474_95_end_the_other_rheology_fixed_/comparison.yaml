@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.13588298
-f_L_max_abs: 0.29307761
-f_L_rms_above_base_layer: 0.13868436   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 766.80456
-u_rms: 5.0810897
-u_max_abs: 6.9414394
-u_chi2_per_point: 97883.519
+f_L_rms: 0.11146091
+f_L_max_abs: 0.23935714
+f_L_rms_above_base_layer: 0.11375174   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 2401.7675
+u_rms: 4.9619641
+u_max_abs: 6.8106997
+u_chi2_per_point: 93296.849
 phi_rms: 0.041636603
 phi_max_abs: 0.062008753
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.0016781862   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.3045663   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.005504988   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.8586156   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.54110936   # packing fraction phi(I) (1)
-prediction_surface_velocity: 14.276096   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 14.145356   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

@@ -9,17 +9,17 @@ flow:
 segregation:
   model: force_based
   alpha: quadratic
-  drag_coefficient: 2.341450539
+  drag_coefficient: 2.76490543
   k: 2
-  neutral_mass: 11.14942947
+  neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.04819021463
+  b: 0.04630019403
 rheology:
   model: mu_I
   mean_diameter: volume
   I_0: 0.8465561593
-  mu_2: 0.988788622752446
+  mu_2: 0.9822995021348052
   mu_s: 0.3714751977
   phi_max: 0.5888872132
   phi_slope: 0.1555928739

@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.13949224
-f_L_max_abs: 0.3011371
-f_L_rms_above_base_layer: 0.14236827   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 721.80134
-u_rms: 8.8243037
-u_max_abs: 12.052521
-u_chi2_per_point: 297757.87
+f_L_rms: 0.11554444
+f_L_max_abs: 0.24820027
+f_L_rms_above_base_layer: 0.11792181   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 1873.6256
+u_rms: 8.6689288
+u_max_abs: 11.881091
+u_chi2_per_point: 287354.64
 phi_rms: 0.058200845
 phi_max_abs: 0.080254597
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.0013524011   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.3849865   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.0046365159   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.9234739   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.52286351   # packing fraction phi(I) (1)
-prediction_surface_velocity: 19.417299   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 19.245869   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

@@ -10,13 +10,13 @@ reference_surface: 25.458669   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.12994978
-f_L_max_abs: 0.27986921
-f_L_rms_above_base_layer: 0.13262821   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 909.36837
-u_rms: 1.4506141
-u_max_abs: 2.0639472
-u_chi2_per_point: 9024.613
+f_L_rms: 0.10482373
+f_L_max_abs: 0.22512188
+f_L_rms_above_base_layer: 0.10697193   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 3627.7943
+u_rms: 1.4978289
+u_max_abs: 2.1153877
+u_chi2_per_point: 9580.2277
 phi_rms: 0.021365537
 phi_max_abs: 0.081834686
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,9 +26,9 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.0023312546   # large fraction at the base, f_L(0) (1)
-prediction_A: 2.1817764   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.0071489489   # large fraction at the base, f_L(0) (1)
+prediction_A: 1.7595865   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.57156288   # packing fraction phi(I) (1)
-prediction_surface_velocity: 5.308814   # u(h) (sqrt(g d_S))
+prediction_surface_velocity: 5.2573734   # u(h) (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"

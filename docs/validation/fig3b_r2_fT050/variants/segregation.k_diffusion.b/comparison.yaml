@@ -11,12 +11,12 @@ y_range: [0, 25]
 points: 50
 points_outside_range: 6
 f_L_rms: 0.043225057
-f_L_max_abs: 0.090169453
-f_L_rms_above_base_layer: 0.040903979   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 242124.35
+f_L_max_abs: 0.090169458
+f_L_rms_above_base_layer: 0.040903978   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 242124.38
 u_rms: 0.42252787
 u_max_abs: 0.71730206
-u_chi2_per_point: 699.864
+u_chi2_per_point: 699.86399
 phi_rms: 0.025984364
 phi_max_abs: 0.071712264
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,8 +26,8 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
-prediction_f_0L: 0.077208315   # large fraction at the base, f_L(0) (1)
-prediction_A: 0.48060853   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
+prediction_f_0L: 0.07720832   # large fraction at the base, f_L(0) (1)
+prediction_A: 0.48060844   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)
 prediction_surface_velocity: 7.9437587   # u(h) (sqrt(g d_S))
 notes:

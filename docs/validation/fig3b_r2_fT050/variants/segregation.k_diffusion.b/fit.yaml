@@ -6,12 +6,12 @@ case: "cases/fig3b_fT050.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f05/run"
 points: 50
 converged: true   # ftol
-condition: 293.7909   # of the scaled J^T J
+condition: 293.79098   # of the scaled J^T J
 parameters:
-  segregation.k: {value: 6.6073335, ci95: [0.016663467, 13.198004], se: 3.2779057, start: 2, determined: true}
-  diffusion.b: {value: 0.22270908, ci95: [0.063173738, 0.38224443], se: 0.079345773, start: 0.048190215, determined: true}
-A: {value: 0.48060853, ci95: [0.13632957, 0.8248875]}   # Eq. 7's segregation number at the fit
-rms_before: {f_L: 0.13190896, u: 0.77092333}
+  segregation.k: {value: 6.6073352, ci95: [0.016662961, 13.198007], se: 3.2779067, start: 2, determined: true}
+  diffusion.b: {value: 0.17256882, ci95: [0.048950916, 0.29618673], se: 0.061482039, start: 0.046300194, determined: true}
+A: {value: 0.48060844, ci95: [0.13632949, 0.8248874]}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.1070044, u: 0.69937746}
 rms_after: {f_L: 0.043225057, u: 0.42252787}
 notes:
   - "1 window(s) at the end left out (not a whole block)"

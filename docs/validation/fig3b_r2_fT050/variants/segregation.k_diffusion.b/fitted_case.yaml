@@ -9,12 +9,12 @@ flow:
 segregation:
   model: force_based
   alpha: quadratic
-  drag_coefficient: 2.341450539
-  k: 6.60733353086545
-  neutral_mass: 11.14942947
+  drag_coefficient: 2.76490543
+  k: 6.607335180731961
+  neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.22270908192763592
+  b: 0.17256882201754195
 rheology:
   model: mu_I
   mean_diameter: volume
