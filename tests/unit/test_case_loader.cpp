@@ -872,13 +872,14 @@ TEST(ShippedCases, EachFigureCurveHasItsParameters) {
         EXPECT_EQ(c.diffusion.parameters.reals, reference.value.diffusion.parameters.reals);
         EXPECT_EQ(c.rheology.parameters.reals, reference.value.rheology.parameters.reals);
       } else {
-        const auto intruders =
-            provided(curve.r == 1.5 ? "dem_intruders_r15" : "dem_intruders_r2", "segregation");
+        const auto intruders = provided(
+            curve.r == 1.5 ? "dem_intruders_r15" : "dem_intruders_r2_steady", "segregation");
         EXPECT_EQ(seg.real("neutral_mass"), intruders.at("neutral_mass"));
         EXPECT_EQ(seg.real("drag_coefficient"), intruders.at("drag_coefficient"));
-        EXPECT_EQ(c.diffusion.parameters.real("b"),
-                  provided(curve.r == 1.5 ? "dem_intruders_r15" : "dem_intruders_r2", "diffusion")
-                      .at("b"));
+        EXPECT_EQ(
+            c.diffusion.parameters.real("b"),
+            provided(curve.r == 1.5 ? "dem_intruders_r15" : "dem_intruders_r2_steady", "diffusion")
+                .at("b"));
         for (const auto& [key, value] : rheology) {
           EXPECT_EQ(c.rheology.parameters.real(key), value) << key;
         }
