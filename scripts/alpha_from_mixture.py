@@ -29,12 +29,16 @@ import glob
 import math
 import os
 import re
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from validation_report import flat_yaml as flat  # noqa: E402  (the report's reader of its YAML)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "docs", "validation")
@@ -47,16 +51,6 @@ SCENES = [
 ]
 WINDOW = 20.0  # time units per mixture window (the reference runs' measure.profile_interval)
 BLOCK = 100.0
-
-
-def flat(path):
-    out = {}
-    with open(path) as f:
-        for line in f:
-            m = re.match(r"^\s*([A-Za-z_0-9]+):\s*(.*?)\s*(#.*)?$", line)
-            if m:
-                out[m.group(1)] = m.group(2)
-    return out
 
 
 def windows(run):
