@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "segrheo/io/text_file.hpp"
+
 namespace segrheo {
 
 namespace fs = std::filesystem;
@@ -105,14 +107,7 @@ StagedOutput::~StagedOutput() {
 fs::path StagedOutput::staged(const std::string& name) const { return staging_ / name; }
 
 void StagedOutput::write(const std::string& name, const std::string& text) const {
-  fs::path temporary = staged(name);
-  temporary += ".tmp";
-  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  std::error_code ec;
-  if (out) fs::rename(temporary, staged(name), ec);
-  if (!out || ec) throw std::runtime_error("cannot write " + staged(name).string());
+  write_text_file(staged(name), text);
 }
 
 void StagedOutput::commit() {

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -93,17 +92,6 @@ void write_table_and_plots(SweepReport& report, const std::string& case_path,
   write("sweep.gp", script);
   const std::string notice = render_plots(plot_dir, "sweep.gp");
   if (!notice.empty()) report.notices.push_back(notice);
-}
-
-void write_whole(const fs::path& path, const std::string& text) {
-  const fs::path tmp = fs::path(path.string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
 }
 
 // Every point read as the case file with its values (a millisecond each), before any runs.
@@ -286,7 +274,7 @@ SweepReport collect_sweep(const std::string& directory, const SweepOptions& opti
   count(report);
   write_table_and_plots(
       report, record.case_path, options, dir,
-      [&](const std::string& name, const std::string& t) { write_whole(dir / name, t); });
+      [&](const std::string& name, const std::string& t) { write_text_file(dir / name, t); });
   report.wall_seconds = seconds_since(start);
   return report;
 }

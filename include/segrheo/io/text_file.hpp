@@ -15,6 +15,10 @@ std::string read_text_file(const std::filesystem::path& path);
 // ConfigError "cannot open the case file" / "cannot read the case file" naming `path`.
 std::string read_case_file(const std::string& path);
 
+// Writes `text` to `path` whole: into PATH.tmp, renamed to PATH once complete, so that a reader
+// never sees half a file; std::runtime_error "cannot write PATH".
+void write_text_file(const std::filesystem::path& path, const std::string& text);
+
 // The comma-separated cells of `line`, each trimmed of blanks (and a trailing CR).
 std::vector<std::string> split_csv_line(const std::string& line);
 
