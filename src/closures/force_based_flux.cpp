@@ -63,6 +63,10 @@ double ForceBasedFlux::speed(const FlowConditions& flow) const {
          (drag_coefficient_ * std::numbers::pi * flow.viscosity);
 }
 
+FlowSensitivity ForceBasedFlux::speed_sensitivity(const FlowConditions& flow) const {
+  return {-speed(flow) / flow.viscosity, 0.0};  // speed ~ 1 / eta (Eq. 5)
+}
+
 MobilityFactors ForceBasedFlux::mobility(double f) const {
   switch (alpha_.kind()) {
     case AlphaProfile::Kind::constant:

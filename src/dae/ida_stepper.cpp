@@ -29,6 +29,8 @@ std::string flag_name(long flag) {
 struct IdaStepper::Impl {
   Residual residual;
   RootFunction root;
+  TridiagonalJacobian jacobian;
+  std::vector<double> lower, diagonal, upper;  // the jacobian's output, reused
   std::exception_ptr error;
   SUNContext ctx = nullptr;
   void* ida = nullptr;
@@ -75,6 +77,26 @@ int root_trampoline(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user
   auto* impl = static_cast<IdaStepper::Impl*>(user);
   try {
     g[0] = impl->root(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
+    return 0;
+  } catch (...) {
+    impl->error = std::current_exception();
+    return -1;
+  }
+}
+
+int jacobian_trampoline(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector, SUNMatrix jac,
+                        void* user, N_Vector, N_Vector, N_Vector) {
+  auto* impl = static_cast<IdaStepper::Impl*>(user);
+  try {
+    impl->jacobian(t, cj, N_VGetArrayPointer(y), impl->lower, impl->diagonal, impl->upper);
+    const sunindextype n = impl->n;
+    for (sunindextype j = 0; j < n; ++j) {  // column j: rows j - 1, j, j + 1
+      realtype* column = SM_COLUMN_B(jac, j);
+      const auto u = static_cast<std::size_t>(j);
+      SM_COLUMN_ELEMENT_B(column, j, j) = impl->diagonal[u];
+      if (j > 0) SM_COLUMN_ELEMENT_B(column, j - 1, j) = impl->upper[u - 1];
+      if (j + 1 < n) SM_COLUMN_ELEMENT_B(column, j + 1, j) = impl->lower[u + 1];
+    }
     return 0;
   } catch (...) {
     impl->error = std::current_exception();
@@ -157,7 +179,7 @@ IdaStepper::IdaStepper(Residual residual, const std::vector<double>& y0,
   m.check(IDASetId(m.ida, m.id), "IDASetId");
   m.check(IDASetMaxNumSteps(m.ida, settings.max_steps), "IDASetMaxNumSteps");
   m.check(IDASetStopTime(m.ida, settings.t_stop), "IDASetStopTime");
-  m.matrix = SUNBandMatrix(m.n, settings.half_bandwidth, settings.half_bandwidth, m.ctx);
+  m.matrix = SUNBandMatrix(m.n, settings.upper_bandwidth, settings.lower_bandwidth, m.ctx);
   m.solver = SUNLinSol_Band(m.y, m.matrix, m.ctx);
   if (m.matrix == nullptr || m.solver == nullptr) throw SolverError("IDA: cannot allocate band");
   m.check(IDASetLinearSolver(m.ida, m.solver, m.matrix), "IDASetLinearSolver");
@@ -170,6 +192,13 @@ void IdaStepper::set_root(RootFunction g) {
   impl_->check(IDARootInit(impl_->ida, 1, root_trampoline), "IDARootInit");
   int direction = -1;
   impl_->check(IDASetRootDirection(impl_->ida, &direction), "IDASetRootDirection");
+}
+
+void IdaStepper::set_tridiagonal_jacobian(TridiagonalJacobian jacobian) {
+  if (SM_UBAND_B(impl_->matrix) < 1 || SM_LBAND_B(impl_->matrix) < 1)
+    throw SolverError("IDA: a tridiagonal Jacobian needs both bandwidths >= 1");
+  impl_->jacobian = std::move(jacobian);
+  impl_->check(IDASetJacFn(impl_->ida, jacobian_trampoline), "IDASetJacFn");
 }
 
 void IdaStepper::consistent_initial_conditions(double t_first_output) {

@@ -9,8 +9,6 @@
 
 namespace segrheo {
 
-namespace {}
-
 SegregationDae::Momentum SegregationDae::parse_momentum(const std::string& name) {
   if (name == "quasi_steady") return Momentum::quasi_steady;
   if (name == "inertial") return Momentum::inertial;
@@ -24,7 +22,7 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       grid_(std::move(grid)),
       momentum_(momentum),
       dilatant_(c.solver.dilatancy && momentum == Momentum::inertial),
-      stride_(dilatant_ ? 3 : 2),
+      stride_(momentum == Momentum::quasi_steady ? 1 : (dilatant_ ? 3 : 2)),
       size_ratio_(c.mixture.size_ratio),
       cos_theta_(std::cos(c.flow.inclination_rad())),
       sin_theta_(std::sin(c.flow.inclination_rad())),
@@ -43,6 +41,9 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
     p_centre_[i] = rho_ * cos_theta_ * depth;
     tau_centre_[i] = rho_ * sin_theta_ * depth;
   }
+  shear_scale_.resize(n);
+  for (int i = 0; i < n; ++i)
+    shear_scale_[i] = i_steady_ * std::sqrt(p_centre_[i] / kParticleDensity);
   depth15_centre_.resize(n);
   for (int i = 0; i < n; ++i) depth15_centre_[i] = std::pow(h - grid_.centres()[i], 1.5);
   depth15_face_.resize(n + 1);
@@ -56,9 +57,90 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
   }
 }
 
-double SegregationDae::shear_rate_quasi_steady(int cell, double f) const {
-  const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
-  return i_steady_ * std::sqrt(p_centre_[cell] / kParticleDensity) / d;
+int SegregationDae::lower_bandwidth() const {
+  if (momentum_ == Momentum::quasi_steady) return 1;
+  return dilatant_ ? 5 : 3;
+}
+
+int SegregationDae::upper_bandwidth() const {
+  if (momentum_ == Momentum::quasi_steady) return 1;
+  return dilatant_ ? 6 : 3;
+}
+
+ValueDerivative SegregationDae::shear_rate_quasi_steady(int cell, double f) const {
+  const ValueDerivative d = closures_.rheology->inertial_diameter(f, size_ratio_);
+  const double g = shear_scale_[cell] / d.value;
+  return {g, -g * d.derivative / d.value};
+}
+
+FaceState SegregationDae::quasi_steady_face(int face, double a, double b, double ga,
+                                            double gb) const {
+  const double g = 0.5 * (ga + gb);
+  const double viscosity = tau_face_[face] / g;
+  FaceState state;
+  state.dy = grid_.centre_spacing(face);
+  state.speed = viscosity > 0.0 ? closures_.segregation->speed({cos_theta_, viscosity, g}) : 0.0;
+  state.diffusivity = closures_.diffusion->diffusivity(0.5 * (a + b), g).value;
+  return state;
+}
+
+void SegregationDae::face_sensitivities(const double* y, std::vector<FaceSensitivity>& out) const {
+  if (momentum_ != Momentum::quasi_steady)
+    throw std::invalid_argument("face_sensitivities: quasi_steady momentum only");
+  const int n = grid_.cells();
+  out.resize(static_cast<std::size_t>(n));
+  ValueDerivative g_below = shear_rate_quasi_steady(0, y[0]);
+  for (int k = 1; k < n; ++k) {
+    const double a = y[k - 1], b = y[k];
+    const ValueDerivative g_above = shear_rate_quasi_steady(k, b);
+    // Face fields as functions of (a, b): gammadot the mean of the centres', eta = tau / gammadot.
+    const double g = 0.5 * (g_below.value + g_above.value);
+    const double dg_da = 0.5 * g_below.derivative, dg_db = 0.5 * g_above.derivative;
+    const double viscosity = tau_face_[k] / g;
+    const FlowConditions flow{cos_theta_, viscosity, g};
+    FaceState state;
+    state.dy = grid_.centre_spacing(k);
+    double dspeed_dg = 0.0;
+    if (viscosity > 0.0) {
+      state.speed = closures_.segregation->speed(flow);
+      const FlowSensitivity ds = closures_.segregation->speed_sensitivity(flow);
+      dspeed_dg = ds.shear_rate - ds.viscosity * viscosity / g;
+    }
+    const double m = 0.5 * (a + b);
+    const ValueDerivative d = closures_.diffusion->diffusivity(m, g);
+    const double dd_dg = closures_.diffusion->shear_rate_derivative(m, g);
+    state.diffusivity = d.value;
+    const FluxSensitivity j = scheme_.flux_sensitivity(a, b, state, *closures_.segregation);
+    auto chained = [&](double explicit_part, double dg) {
+      return explicit_part + j.speed * dspeed_dg * dg +
+             j.diffusivity * (0.5 * d.derivative + dd_dg * dg);
+    };
+    out[static_cast<std::size_t>(k)] = {j.flux, chained(j.a, dg_da), chained(j.b, dg_db)};
+    g_below = g_above;
+  }
+}
+
+void SegregationDae::jacobian(double cj, const double* y, std::vector<double>& lower,
+                              std::vector<double>& diagonal, std::vector<double>& upper) const {
+  const int n = grid_.cells();
+  std::vector<FaceSensitivity> faces;
+  face_sensitivities(y, faces);
+  lower.assign(static_cast<std::size_t>(n), 0.0);
+  diagonal.assign(static_cast<std::size_t>(n), cj);
+  upper.assign(static_cast<std::size_t>(n), 0.0);
+  const auto& dy = grid_.widths();
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    // r_i = f_i' + (J_{i+1} - J_i) / dy_i, J_0 = J_n = 0.
+    if (i + 1 < n) {
+      diagonal[u] += faces[u + 1].below / dy[u];
+      upper[u] = faces[u + 1].above / dy[u];
+    }
+    if (i > 0) {
+      diagonal[u] -= faces[u].above / dy[u];
+      lower[u] = -faces[u].below / dy[u];
+    }
+  }
 }
 
 SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
@@ -115,12 +197,7 @@ double SegregationDae::cell_packing_fraction(const double* y, int cell) const {
 }
 
 SegregationDae::FaceFields SegregationDae::face_fields(const double* y, int face) const {
-  const int n = grid_.cells();
-  if (momentum_ == Momentum::quasi_steady) {
-    const double g = 0.5 * (y[s_index(face - 1)] + y[s_index(face)]);
-    return {g, tau_face_[face] / g, tau_face_[face]};
-  }
-  if (face == n) return {0.0, 0.0, 0.0};
+  if (face == grid_.cells()) return {0.0, 0.0, 0.0};
   return regularised(face_shear_rate(y, face), face_pressure(y, face), face_diameter(y, face));
 }
 
@@ -140,21 +217,25 @@ double SegregationDae::face_flux(const double* y, int face) const {
 int SegregationDae::residual(double t, const double* y, const double* yp, double* r) const {
   const int n = grid_.cells();
   const auto& dy = grid_.widths();
+  const bool quasi_steady = momentum_ == Momentum::quasi_steady;
   double flux_below = 0.0;  // J on the base face
+  double g_below = quasi_steady ? shear_rate_quasi_steady(0, y[0]).value : 0.0;
   for (int i = 0; i < n; ++i) {
-    const double flux_above = (i + 1 < n) ? face_flux(y, i + 1) : 0.0;  // J = 0 on the surface
+    double flux_above = 0.0;  // J = 0 on the surface
+    if (i + 1 < n && quasi_steady) {
+      const double a = y[i], b = y[i + 1];
+      const double g_above = shear_rate_quasi_steady(i + 1, b).value;
+      flux_above = scheme_.flux(a, b, quasi_steady_face(i + 1, a, b, g_below, g_above),
+                                *closures_.segregation);
+      g_below = g_above;
+    } else if (i + 1 < n) {
+      flux_above = face_flux(y, i + 1);
+    }
     r[f_index(i)] = yp[f_index(i)] + (flux_above - flux_below) / dy[i];
     if (source_) r[f_index(i)] -= source_(t, i);
     flux_below = flux_above;
   }
-  if (momentum_ == Momentum::quasi_steady) {
-    for (int i = 0; i < n; ++i) {
-      const double f = y[f_index(i)];
-      const double d = closures_.rheology->inertial_diameter(f, size_ratio_).value;
-      const double inertial = y[s_index(i)] * d / std::sqrt(p_centre_[i] / kParticleDensity);
-      r[s_index(i)] = closures_.rheology->friction(inertial).value - tau_centre_[i] / p_centre_[i];
-    }
-  } else {
+  if (!quasi_steady) {
     double stress_below = face_fields(y, 0).stress;
     for (int i = 0; i < n; ++i) {
       const double stress_above = face_fields(y, i + 1).stress;
@@ -190,21 +271,19 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
 std::vector<double> SegregationDae::composition_rate(double t, const std::vector<double>& f) const {
   if (momentum_ != Momentum::quasi_steady)
     throw std::invalid_argument("composition_rate: quasi_steady momentum only");
-  const std::vector<double> y = initial_state(f, {});
-  const std::vector<double> yp(y.size(), 0.0);
-  std::vector<double> r(y.size());
-  (void)residual(t, y.data(), yp.data(), r.data());
+  if (static_cast<int>(f.size()) != grid_.cells())
+    throw std::invalid_argument("composition_rate: f size");
+  const std::vector<double> yp(f.size(), 0.0);
   std::vector<double> rate(f.size());
-  for (int i = 0; i < grid_.cells(); ++i) rate[i] = -r[f_index(i)];
+  (void)residual(t, f.data(), yp.data(), rate.data());
+  for (double& v : rate) v = -v;
   return rate;
 }
 
 std::vector<double> SegregationDae::differential_ids() const {
   std::vector<double> id(size(), 1.0);
-  for (int i = 0; i < grid_.cells(); ++i) {
-    if (momentum_ == Momentum::quasi_steady) id[s_index(i)] = 0.0;
-    if (dilatant_) id[p_index(i)] = 0.0;
-  }
+  if (dilatant_)
+    for (int i = 0; i < grid_.cells(); ++i) id[p_index(i)] = 0.0;
   return id;
 }
 
@@ -230,10 +309,7 @@ std::vector<double> SegregationDae::initial_state(const std::vector<double>& f,
   std::vector<double> y(size(), 0.0);
   for (int i = 0; i < n; ++i) {
     y[f_index(i)] = f[i];
-    if (momentum_ == Momentum::quasi_steady)
-      y[s_index(i)] = shear_rate_quasi_steady(i, f[i]);
-    else
-      y[s_index(i)] = u.empty() ? base_slip_ : u[i];
+    if (momentum_ == Momentum::inertial) y[s_index(i)] = u.empty() ? base_slip_ : u[i];
     if (dilatant_) y[p_index(i)] = p_centre_[i];  // a guess; IDACalcIC makes it consistent
   }
   return y;
@@ -302,7 +378,7 @@ Profile SegregationDae::profile(const double* y) const {
     const double scale = d / std::sqrt(p.P[i] / kParticleDensity);
     if (momentum_ == Momentum::quasi_steady) {
       p.u[i] = u_qs[i];
-      p.gammadot[i] = y[s_index(i)];
+      p.gammadot[i] = shear_rate_quasi_steady(i, f[i]).value;
       p.tau[i] = tau_centre_[i];
       p.eta[i] = p.tau[i] / p.gammadot[i];
     } else {

@@ -100,12 +100,15 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     }
   }
   const std::vector<double> y0 = dae.initial_state(f0, u0);
-  const std::vector<double> yp0(y0.size(), 0.0);
+  // Quasi-steady: an ODE in f, whose consistent y'(0) is its rate; otherwise IDACalcIC finds it.
+  const std::vector<double> yp0 = dae.has_exact_jacobian() ? dae.composition_rate(0.0, f0)
+                                                           : std::vector<double>(y0.size(), 0.0);
 
   IdaSettings settings;
   settings.rtol = s.rtol;
   settings.atol = s.atol;
-  settings.half_bandwidth = dae.half_bandwidth();
+  settings.lower_bandwidth = dae.lower_bandwidth();
+  settings.upper_bandwidth = dae.upper_bandwidth();
   settings.max_steps = s.max_steps;
   settings.t_stop = s.t_end;
   // Near the surface 1 - f spans many decades: control its error relatively, as that of f near 0.
@@ -120,7 +123,13 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   ida.set_root([&dae, &s](double, const double*, const double* yp) {
     return dae.rate_norm(yp) - s.steady_tolerance;
   });
-  ida.consistent_initial_conditions(std::min(1e-3, s.t_end));
+  if (dae.has_exact_jacobian()) {
+    ida.set_tridiagonal_jacobian(
+        [&dae](double, double cj, const double* y, std::vector<double>& lo, std::vector<double>& di,
+               std::vector<double>& up) { dae.jacobian(cj, y, lo, di, up); });
+  } else {
+    ida.consistent_initial_conditions(std::min(1e-3, s.t_end));
+  }
 
   SolverResult out;
   const double mass0 = dae.mass(ida.y().data());

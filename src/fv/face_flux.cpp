@@ -11,6 +11,13 @@ double bernoulli(double x) {
   return x / std::expm1(x);  // expm1 -> inf for large x gives 0; -> -1 for very negative x
 }
 
+double bernoulli_derivative(double x) {
+  // B' = B (1 - B - x) / x, from e^x B(x) = B(x) + x; the series -1/2 + x/6 near 0.
+  if (std::abs(x) < 1e-5) return -0.5 + x / 6.0;
+  const double b = bernoulli(x);
+  return b * (1.0 - b - x) / x;
+}
+
 namespace {
 
 // Acceptor factors enter the face velocity floored at 0 and softened below kSoftening,
@@ -25,6 +32,17 @@ double soft_acceptor(double q) {
   return q * q / (q + kSoftening);
 }
 
+double soft_acceptor_derivative(double q) {
+  if (q <= 0.0) return 0.0;
+  const double s = q + kSoftening;
+  return q * (q + 2.0 * kSoftening) / (s * s);
+}
+
+// A two-point mean and its partial derivatives in p and q.
+struct MeanSensitivity {
+  double value, p, q;
+};
+
 // Logarithmic mean (p - q) / ln(p / q): the exact mean of an exponential profile, between the
 // geometric and arithmetic means, and 0 when either factor is 0.
 double log_mean(double p, double q) {
@@ -34,9 +52,27 @@ double log_mean(double p, double q) {
   return (p - q) / std::log(p / q);
 }
 
+MeanSensitivity log_mean_sensitivity(double p, double q) {
+  if (p <= 0.0 || q <= 0.0) return {0.0, 0.0, 0.0};
+  const double e = (p - q) / (p + q);
+  if (std::abs(e) < 1e-4) {  // the series of L and of dL/dp = 1/2 - e/3 + e^2/6 (q: e -> -e)
+    return {0.5 * (p + q) * (1.0 - e * e / 3.0), 0.5 - e / 3.0 + e * e / 6.0,
+            0.5 + e / 3.0 + e * e / 6.0};
+  }
+  const double l = (p - q) / std::log(p / q);
+  const double k = l / (p - q);  // 1 / ln(p/q)
+  return {l, k * (1.0 - l / p), -k * (1.0 - l / q)};
+}
+
 double harmonic_mean(double p, double q) {
   const double s = p + q;
   return s > 0.0 ? 2.0 * p * q / s : 0.0;
+}
+
+MeanSensitivity harmonic_mean_sensitivity(double p, double q) {
+  const double s = p + q;
+  if (!(s > 0.0)) return {0.0, 0.0, 0.0};
+  return {2.0 * p * q / s, 2.0 * q * q / (s * s), 2.0 * p * p / (s * s)};
 }
 
 // SG flux J = (D/dy)[B(-Pe) a - B(Pe) b] for face velocity v, using B(-x) = B(x) + x.
@@ -47,10 +83,58 @@ double scharfetter_gummel(double a, double b, double v, const FaceState& face) {
   return face.diffusivity / face.dy * ((bp + pe) * a - bp * b);
 }
 
-template <double (*Mean)(double, double)>
+// The SG flux and its derivatives in a, b (at fixed v and D), v and D.
+FluxSensitivity scharfetter_gummel_sensitivity(double a, double b, double v,
+                                               const FaceState& face) {
+  FluxSensitivity s;
+  if (!(face.diffusivity > 0.0)) {
+    s.flux = v > 0.0 ? v * a : v * b;
+    s.a = v > 0.0 ? v : 0.0;
+    s.b = v > 0.0 ? 0.0 : v;
+    s.speed = v > 0.0 ? a : b;  // d/dv; the caller multiplies by dv/d speed
+    return s;
+  }
+  const double k = face.diffusivity / face.dy;
+  const double pe = v / k;
+  const double bp = bernoulli(pe);
+  const double dbp = bernoulli_derivative(pe);
+  s.flux = k * ((bp + pe) * a - bp * b);
+  s.a = k * (bp + pe);
+  s.b = -k * bp;
+  s.speed = (dbp + 1.0) * a - dbp * b;  // dJ/dv
+  s.diffusivity = s.flux / face.diffusivity - pe / face.dy * s.speed;
+  return s;
+}
+
+template <double (*Mean)(double, double), MeanSensitivity (*MeanDerivatives)(double, double)>
 class ScharfetterGummel final : public FaceFluxScheme {
  public:
   explicit ScharfetterGummel(std::string name) : name_(std::move(name)) {}
+  [[nodiscard]] FluxSensitivity flux_sensitivity(
+      double a, double b, const FaceState& face,
+      const SegregationFlux& segregation) const override {
+    const ValueDerivative donor = segregation.mobility(0.5 * (a + b)).donor;
+    const ValueDerivative acc_a = segregation.mobility(a).acceptor;
+    const ValueDerivative acc_b = segregation.mobility(b).acceptor;
+    const MeanSensitivity mean =
+        MeanDerivatives(soft_acceptor(acc_a.value), soft_acceptor(acc_b.value));
+    const double v_per_speed = donor.value * mean.value;
+    const double v = face.speed * v_per_speed;
+    const double dv_da =
+        face.speed *
+        (0.5 * donor.derivative * mean.value +
+         donor.value * mean.p * soft_acceptor_derivative(acc_a.value) * acc_a.derivative);
+    const double dv_db =
+        face.speed *
+        (0.5 * donor.derivative * mean.value +
+         donor.value * mean.q * soft_acceptor_derivative(acc_b.value) * acc_b.derivative);
+    FluxSensitivity s = scharfetter_gummel_sensitivity(a, b, v, face);
+    const double dj_dv = s.speed;
+    s.a += dj_dv * dv_da;
+    s.b += dj_dv * dv_db;
+    s.speed = dj_dv * v_per_speed;
+    return s;
+  }
   [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] double flux(double a, double b, const FaceState& face,
                             const SegregationFlux& segregation) const override {
@@ -67,6 +151,26 @@ class ScharfetterGummel final : public FaceFluxScheme {
 class DonorAcceptorUpwind final : public FaceFluxScheme {
  public:
   [[nodiscard]] std::string name() const override { return "upwind"; }
+  [[nodiscard]] FluxSensitivity flux_sensitivity(
+      double a, double b, const FaceState& face,
+      const SegregationFlux& segregation) const override {
+    const bool up = face.speed >= 0.0;
+    const double donor = up ? a : b;
+    const double receiver = up ? b : a;
+    const ValueDerivative m_d = segregation.mobility(donor).donor;
+    const ValueDerivative m_r = segregation.mobility(receiver).acceptor;
+    const double per_speed = m_d.value * donor * m_r.value;
+    const double d_donor = face.speed * (m_d.derivative * donor + m_d.value) * m_r.value;
+    const double d_receiver = face.speed * m_d.value * donor * m_r.derivative;
+    const double k = face.diffusivity / face.dy;
+    FluxSensitivity s;
+    s.flux = face.speed * per_speed - k * (b - a);
+    s.a = (up ? d_donor : d_receiver) + k;
+    s.b = (up ? d_receiver : d_donor) - k;
+    s.speed = per_speed;
+    s.diffusivity = -(b - a) / face.dy;
+    return s;
+  }
   [[nodiscard]] double flux(double a, double b, const FaceState& face,
                             const SegregationFlux& segregation) const override {
     const bool up = face.speed >= 0.0;
@@ -81,6 +185,24 @@ class DonorAcceptorUpwind final : public FaceFluxScheme {
 class Central final : public FaceFluxScheme {
  public:
   [[nodiscard]] std::string name() const override { return "central"; }
+  [[nodiscard]] FluxSensitivity flux_sensitivity(
+      double a, double b, const FaceState& face,
+      const SegregationFlux& segregation) const override {
+    const double m = 0.5 * (a + b);
+    const MobilityFactors mob = segregation.mobility(m);
+    const double per_speed = mob.donor.value * mob.acceptor.value * m;
+    const double d_m = face.speed * (mob.donor.derivative * mob.acceptor.value * m +
+                                     mob.donor.value * mob.acceptor.derivative * m +
+                                     mob.donor.value * mob.acceptor.value);
+    const double k = face.diffusivity / face.dy;
+    FluxSensitivity s;
+    s.flux = face.speed * per_speed - k * (b - a);
+    s.a = 0.5 * d_m + k;
+    s.b = 0.5 * d_m - k;
+    s.speed = per_speed;
+    s.diffusivity = -(b - a) / face.dy;
+    return s;
+  }
   [[nodiscard]] double flux(double a, double b, const FaceState& face,
                             const SegregationFlux& segregation) const override {
     const double m = 0.5 * (a + b);
@@ -98,8 +220,10 @@ const std::vector<std::string>& face_flux_scheme_names() {
 }
 
 std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name) {
-  if (name == "sg_logmean") return std::make_unique<ScharfetterGummel<log_mean>>(name);
-  if (name == "sg_harmonic") return std::make_unique<ScharfetterGummel<harmonic_mean>>(name);
+  if (name == "sg_logmean")
+    return std::make_unique<ScharfetterGummel<log_mean, log_mean_sensitivity>>(name);
+  if (name == "sg_harmonic")
+    return std::make_unique<ScharfetterGummel<harmonic_mean, harmonic_mean_sensitivity>>(name);
   if (name == "upwind") return std::make_unique<DonorAcceptorUpwind>();
   if (name == "central") return std::make_unique<Central>();
   throw std::invalid_argument("unknown face-flux scheme '" + name + "'");

@@ -195,6 +195,10 @@ class ConstantSpeedFlux final : public segrheo::SegregationFlux {
  public:
   explicit ConstantSpeedFlux(double v0) : v0_(v0) {}
   [[nodiscard]] double speed(const segrheo::FlowConditions&) const override { return v0_; }
+  [[nodiscard]] segrheo::FlowSensitivity speed_sensitivity(
+      const segrheo::FlowConditions&) const override {
+    return {};
+  }
   [[nodiscard]] segrheo::MobilityFactors mobility(double f) const override {
     return {{1.0, 0.0}, {1.0 - f, -1.0}};
   }
@@ -209,6 +213,7 @@ class ConstantDiffusivity final : public segrheo::Diffusivity {
   [[nodiscard]] segrheo::ValueDerivative diffusivity(double, double) const override {
     return {d0_, 0.0};
   }
+  [[nodiscard]] double shear_rate_derivative(double, double) const override { return 0.0; }
 
  private:
   double d0_;

@@ -7,38 +7,13 @@
 #include <functional>
 #include <map>
 
+#include "closure_examples.hpp"
 #include "segrheo/closures/registry.hpp"
 
 namespace {
 
 using segrheo::CaseContext;
-using segrheo::ClosureSpec;
-using segrheo::ParameterSet;
-using segrheo::ParameterSpec;
-
-// Realistic values where the name is known; otherwise a value inside the spec's bounds.
-ParameterSet example_parameters(const ClosureSpec& spec, const std::string& choice_override = "") {
-  static const std::map<std::string, double> known{
-      {"neutral_mass", 4.85}, {"k", 1.5},       {"drag_coefficient", 3.0},
-      {"b", 0.042},           {"mu_s", 0.382},  {"mu_2", 0.643},
-      {"I_0", 0.279},         {"phi_max", 0.6}, {"phi_slope", 0.31}};
-  ParameterSet p;
-  for (const ParameterSpec& s : spec.parameters) {
-    if (s.kind == ParameterSpec::Kind::choice) {
-      p.choices[s.key] = choice_override.empty() ? s.default_choice : choice_override;
-      bool allowed = false;
-      for (const auto& a : s.allowed) allowed = allowed || a == p.choices[s.key];
-      if (!allowed) p.choices[s.key] = s.default_choice;
-      continue;
-    }
-    double v = s.lower ? s.lower->limit + 0.5 : 0.5;
-    if (s.upper && v >= s.upper->limit)
-      v = 0.5 * ((s.lower ? s.lower->limit : 0.0) + s.upper->limit);
-    if (known.contains(s.key)) v = known.at(s.key);
-    p.reals[s.key] = v;
-  }
-  return p;
-}
+using segrheo::testing::example_parameters;
 
 double central_difference(const std::function<double(double)>& g, double x, double h = 1e-6) {
   return (g(x + h) - g(x - h)) / (2.0 * h);
@@ -64,6 +39,14 @@ TEST(ClosureRegistry, SegregationFluxDerivatives) {
                           entry.spec.name + "/" + alpha);
         EXPECT_GE(closure->velocity(f, flow).value, 0.0);  // the large grains rise
       }
+      const segrheo::FlowSensitivity ds = closure->speed_sensitivity(flow);
+      const double h = 1e-6;
+      const double d_eta =
+          (closure->speed({0.9, 12.0 + h, 0.3}) - closure->speed({0.9, 12.0 - h, 0.3})) / (2 * h);
+      const double d_g =
+          (closure->speed({0.9, 12.0, 0.3 + h}) - closure->speed({0.9, 12.0, 0.3 - h})) / (2 * h);
+      EXPECT_NEAR(ds.viscosity, d_eta, 1e-7 * (1.0 + std::abs(d_eta))) << entry.spec.name;
+      EXPECT_NEAR(ds.shear_rate, d_g, 1e-7 * (1.0 + std::abs(d_g))) << entry.spec.name;
     }
   }
 }
@@ -75,6 +58,10 @@ TEST(ClosureRegistry, DiffusivityDerivatives) {
       expect_derivative([&](double x) { return closure->diffusivity(x, 0.4); }, f, entry.spec.name);
       EXPECT_GT(closure->diffusivity(f, 0.4).value, 0.0);
       EXPECT_EQ(closure->diffusivity(f, 0.0).value, 0.0);  // no shear, no diffusion
+      const double d_g =
+          central_difference([&](double g) { return closure->diffusivity(f, g).value; }, 0.4);
+      EXPECT_NEAR(closure->shear_rate_derivative(f, 0.4), d_g, 1e-8 * (1.0 + std::abs(d_g)))
+          << entry.spec.name;
     }
   }
 }

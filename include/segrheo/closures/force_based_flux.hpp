@@ -18,6 +18,7 @@ class ForceBasedFlux final : public SegregationFlux {
   // speed = alpha0 r^2 cos(theta) / (c pi eta); mobility: donor 1 + k f (quadratic) or 1,
   // acceptor 1 - f (linear, quadratic) or 1 (constant alpha: the flux does not vanish at f = 1).
   [[nodiscard]] double speed(const FlowConditions& flow) const override;
+  [[nodiscard]] FlowSensitivity speed_sensitivity(const FlowConditions& flow) const override;
   [[nodiscard]] MobilityFactors mobility(double f) const override;
 
   [[nodiscard]] const AlphaProfile& alpha() const { return alpha_; }

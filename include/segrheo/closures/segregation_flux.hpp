@@ -17,6 +17,13 @@ struct FlowConditions {
 // factor from the cell the grains leave and the acceptor factor from the cell they enter; an
 // acceptor that vanishes at f = 1 makes the flux vanish into a cell of pure large grains, which
 // is what keeps a scheme's f <= 1 (docs/theory.md, "Transient problem", face flux).
+// Partial derivatives of SegregationFlux::speed in the flow conditions (for the solvers' exact
+// Jacobian: in quasi-steady flow the viscosity and shear rate are functions of f).
+struct FlowSensitivity {
+  double viscosity = 0.0;   // d speed / d eta
+  double shear_rate = 0.0;  // d speed / d gammadot
+};
+
 struct MobilityFactors {
   ValueDerivative donor;
   ValueDerivative acceptor;
@@ -27,6 +34,7 @@ class SegregationFlux {
   virtual ~SegregationFlux() = default;
   // The flow-dependent part of v_L, in sqrt(g d_S) (may be negative for sinking large grains).
   [[nodiscard]] virtual double speed(const FlowConditions& flow) const = 0;
+  [[nodiscard]] virtual FlowSensitivity speed_sensitivity(const FlowConditions& flow) const = 0;
   // The composition-dependent factors; donor(0) and acceptor(0) are finite.
   [[nodiscard]] virtual MobilityFactors mobility(double f) const = 0;
   // v_L (in sqrt(g d_S), positive upwards) and dv_L/df at fixed flow conditions.

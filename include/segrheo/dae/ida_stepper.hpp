@@ -19,7 +19,9 @@ struct IdaSettings {
   // 1 / (rtol min(|y|, |1 - y|) + atol), so that 1 - y is controlled relatively near y = 1 as y is
   // near 0 (IDAWFtolerances). Empty: the usual 1 / (rtol |y| + atol) everywhere.
   std::vector<bool> fraction_components;
-  int half_bandwidth = 3;  // banded Jacobian by difference quotients with this bandwidth
+  // The banded Jacobian's bandwidths (by difference quotients unless set_tridiagonal_jacobian).
+  int lower_bandwidth = 3;
+  int upper_bandwidth = 3;
   long max_steps = 200000;
   double t_stop = 1e7;
 };
@@ -49,6 +51,12 @@ class IdaStepper {
 
   // One root function, searched for in the decreasing direction (e.g. ||y'|| - tol).
   void set_root(RootFunction g);
+  // An exact Jacobian dF/dy + cj dF/dy' for a tridiagonal problem (both bandwidths 1), given by
+  // its diagonals: row i holds lower[i] at column i - 1, diagonal[i] at i, upper[i] at i + 1.
+  using TridiagonalJacobian =
+      std::function<void(double t, double cj, const double* y, std::vector<double>& lower,
+                         std::vector<double>& diagonal, std::vector<double>& upper)>;
+  void set_tridiagonal_jacobian(TridiagonalJacobian jacobian);
   // IDACalcIC with IDA_YA_YDP_INIT: algebraic y and all y' made consistent. Throws SolverError.
   void consistent_initial_conditions(double t_first_output);
 

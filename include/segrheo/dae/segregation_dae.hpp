@@ -5,10 +5,12 @@
 //   f_i' + (J_{i+1/2} - J_{i-1/2}) / dy_i = 0,   J = f v_L - D df/dy by a FaceFluxScheme,
 //   J = 0 on the base face and on the surface face (no closure is evaluated at y = h).
 // Momentum, one of
-//   quasi_steady: the shear rate gammadot_i at each cell centre is algebraic,
-//                   mu(I_i) - tau_i / P_i = 0,   I_i = gammadot_i d_I(f_i) / sqrt(P_i / rho_p),
+//   quasi_steady: the shear rate at each cell centre follows from f through mu(I_i) = tau_i / P_i
+//                 = tan(theta), i.e. I_i = I_steady,
+//                   gammadot_i = I_steady sqrt(P_i / rho_p) / d_I(f_i),
 //                 with the static stresses tau = rho g sin(theta)(h - y), P = rho g cos(theta)(h -
-//                 y);
+//                 y): it is eliminated, the state is f alone, and the Jacobian (exact, from the
+//                 closures' derivatives: jacobian()) is tridiagonal;
 //   inertial:     the velocity u_i is differential,
 //                   u_i' = (tau_{i+1/2} - tau_{i-1/2}) / (rho dy_i) + g sin(theta),
 //                 tau = P mu_r(gammadot) at faces with gammadot = du/dy, u(0) = u_slip, tau(h) = 0,
@@ -24,8 +26,9 @@
 //   = 0,
 // with I_i the mean of I on the cell's sheared faces (one-sided in the top cell: at steady state I
 // is uniform, so this is exact there).
-// Unknowns are interleaved per cell, y = (f_0, s_0, [P_0,] f_1, s_1, ...), s = gammadot or u, so
-// that the Jacobian is banded with half-bandwidth 3 (5 with dilatancy).
+// Unknowns are interleaved per cell, y = (f_0, [u_0, [P_0,]] f_1, ...), so that the Jacobian is
+// banded: bandwidths 1/1 (quasi-steady), 3/3 (inertial), 5 below and 6 above (dilatant, whose
+// pressure equation of cell i reaches phi of cell i + 1, hence u and P of cell i + 2).
 #pragma once
 
 #include <functional>
@@ -49,9 +52,10 @@ class SegregationDae {
                  Momentum momentum);
 
   [[nodiscard]] int size() const { return stride_ * grid_.cells(); }
-  [[nodiscard]] int half_bandwidth() const { return dilatant_ ? 5 : 3; }
+  [[nodiscard]] int lower_bandwidth() const;
+  [[nodiscard]] int upper_bandwidth() const;
   [[nodiscard]] int f_index(int cell) const { return stride_ * cell; }
-  [[nodiscard]] int s_index(int cell) const { return stride_ * cell + 1; }
+  [[nodiscard]] int s_index(int cell) const { return stride_ * cell + 1; }  // inertial only
   [[nodiscard]] int p_index(int cell) const { return stride_ * cell + 2; }  // dilatant only
   [[nodiscard]] bool dilatant() const { return dilatant_; }
   [[nodiscard]] const Grid& grid() const { return grid_; }
@@ -59,18 +63,31 @@ class SegregationDae {
 
   // F(t, y, y'); returns 0, or 1 (recoverable: a non-finite value, IDA retries a smaller step).
   int residual(double t, const double* y, const double* yp, double* r) const;
+
+  // Quasi-steady momentum: the flux J_k through interior face k (between cells k - 1 and k) and
+  // its derivatives in the two compositions, exact (closure and scheme derivatives chained).
+  struct FaceSensitivity {
+    double flux = 0.0, below = 0.0, above = 0.0;  // J_k, dJ_k/df_{k-1}, dJ_k/df_k
+  };
+  [[nodiscard]] bool has_exact_jacobian() const { return momentum_ == Momentum::quasi_steady; }
+  // Entries k = 1 .. cells - 1 of `out` (resized to cells; entry 0 unused).
+  void face_sensitivities(const double* y, std::vector<FaceSensitivity>& out) const;
+  // dF/dy + cj dF/dy' as the three diagonals of the tridiagonal Jacobian (quasi-steady only):
+  // row i has lower[i] at column i - 1, diagonal[i] at i, upper[i] at i + 1.
+  void jacobian(double cj, const double* y, std::vector<double>& lower,
+                std::vector<double>& diagonal, std::vector<double>& upper) const;
   // A volumetric source S_i(t) added to the transport of cell i (cell average, 1/sqrt(d_S/g)):
   // f_i' + div J = S_i. For manufactured-solution tests; none by default.
   void set_source(std::function<double(double t, int cell)> source) { source_ = std::move(source); }
-  // Quasi-steady momentum only: df/dt for compositions f (per cell), with gammadot from its
-  // algebraic equation solved exactly (I = I_steady). For explicit time stepping.
+  // Quasi-steady momentum only: df/dt for compositions f (per cell). For explicit time stepping
+  // and the consistent y'(0).
   [[nodiscard]] std::vector<double> composition_rate(double t, const std::vector<double>& f) const;
   // 1 for differential unknowns, 0 for algebraic (IDASetId).
   [[nodiscard]] std::vector<double> differential_ids() const;
 
   // The initial state for compositions f (per cell) and, for inertial momentum, velocities u
-  // (per cell; empty = rest). The algebraic gammadot gets the quasi-steady value, y' = 0;
-  // IDACalcIC then makes them consistent.
+  // (per cell; empty = rest); with dilatancy, a guess of the pressure that IDACalcIC makes
+  // consistent.
   [[nodiscard]] std::vector<double> initial_state(const std::vector<double>& f,
                                                   const std::vector<double>& u) const;
   // The quasi-steady velocity at the cell centres for composition f (used for velocity: steady).
@@ -95,7 +112,12 @@ class SegregationDae {
     double viscosity;
     double stress;  // tau (signed, inertial)
   };
-  [[nodiscard]] double shear_rate_quasi_steady(int cell, double f) const;
+  // gammadot_i = I_steady sqrt(P_i / rho_p) / d_I(f) and its derivative in f.
+  [[nodiscard]] ValueDerivative shear_rate_quasi_steady(int cell, double f) const;
+  // Quasi-steady face k: the scheme's face state for compositions a (below) and b (above) with
+  // centre shear rates ga, gb.
+  [[nodiscard]] FaceState quasi_steady_face(int face, double a, double b, double ga,
+                                            double gb) const;
   // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d.
   [[nodiscard]] FaceFields regularised(double g, double p, double d) const;
   [[nodiscard]] FaceFields face_fields(const double* y, int face) const;
@@ -118,6 +140,7 @@ class SegregationDae {
   RegularisedFriction friction_;
   double i_steady_, phi_, rho_;
   std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;
+  std::vector<double> shear_scale_;  // I_steady sqrt(P_i / rho_p): gammadot_i d_I(f_i)
   std::vector<double> depth15_centre_, depth15_face_;  // (h - y)^{3/2}, for the velocity
   std::function<double(double, int)> source_;
 };

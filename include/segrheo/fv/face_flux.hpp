@@ -33,6 +33,15 @@ struct FaceState {
   double diffusivity = 0.0;  // D at the face, d_S sqrt(g d_S)
 };
 
+// A face flux and its partial derivatives: in the two cell values at fixed face speed and
+// diffusivity, and in those two (the residual assembly chains them to f for the exact Jacobian).
+struct FluxSensitivity {
+  double flux = 0.0;
+  double a = 0.0, b = 0.0;   // dJ/da, dJ/db
+  double speed = 0.0;        // dJ/d(FaceState::speed)
+  double diffusivity = 0.0;  // dJ/d(FaceState::diffusivity)
+};
+
 class FaceFluxScheme {
  public:
   virtual ~FaceFluxScheme() = default;
@@ -40,10 +49,13 @@ class FaceFluxScheme {
   // Upward flux of large grains through the face, in sqrt(g d_S) (volume fraction times speed).
   [[nodiscard]] virtual double flux(double a, double b, const FaceState& face,
                                     const SegregationFlux& segregation) const = 0;
+  [[nodiscard]] virtual FluxSensitivity flux_sensitivity(
+      double a, double b, const FaceState& face, const SegregationFlux& segregation) const = 0;
 };
 
-// The Bernoulli function B(x) = x / (e^x - 1), B(0) = 1, accurate for all x.
+// The Bernoulli function B(x) = x / (e^x - 1), B(0) = 1, accurate for all x, and B'(x).
 double bernoulli(double x);
+double bernoulli_derivative(double x);
 
 // By name: "sg_harmonic", "upwind", "central". Throws std::invalid_argument.
 std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name);
