@@ -28,6 +28,7 @@ add_library(segrheo_lib
   analytic/steady_velocity.cpp
   analytic/closed_forms.cpp
   analytic/closed_form_solver.cpp
+  analytic/solver_choice.cpp
   io/yaml_reader.cpp
   io/case_loader.cpp
   io/case_overrides.cpp
@@ -46,6 +47,7 @@ add_library(segrheo_lib
   dae/ida_stepper.cpp
   dae/transient_solver.cpp
   dae/explicit_stepper.cpp
+  dae/steady_solver.cpp
 )
 add_dependencies(segrheo_lib segrheo_version)
 add_library(segrheo::segrheo ALIAS segrheo_lib)

@@ -79,7 +79,9 @@ FaceState SegregationDae::quasi_steady_face(int face, double a, double b, double
   const double viscosity = tau_face_[face] / g;
   FaceState state;
   state.dy = grid_.centre_spacing(face);
-  state.speed = viscosity > 0.0 ? closures_.segregation->speed({cos_theta_, viscosity, g}) : 0.0;
+  state.speed = viscosity > 0.0
+                    ? segregation_scale_ * closures_.segregation->speed({cos_theta_, viscosity, g})
+                    : 0.0;
   state.diffusivity = closures_.diffusion->diffusivity(0.5 * (a + b), g).value;
   return state;
 }
@@ -102,9 +104,9 @@ void SegregationDae::face_sensitivities(const double* y, std::vector<FaceSensiti
     state.dy = grid_.centre_spacing(k);
     double dspeed_dg = 0.0;
     if (viscosity > 0.0) {
-      state.speed = closures_.segregation->speed(flow);
+      state.speed = segregation_scale_ * closures_.segregation->speed(flow);
       const FlowSensitivity ds = closures_.segregation->speed_sensitivity(flow);
-      dspeed_dg = ds.shear_rate - ds.viscosity * viscosity / g;
+      dspeed_dg = segregation_scale_ * (ds.shear_rate - ds.viscosity * viscosity / g);
     }
     const double m = 0.5 * (a + b);
     const ValueDerivative d = closures_.diffusion->diffusivity(m, g);

@@ -7,6 +7,7 @@
 
 #include "segrheo/dae/ida_stepper.hpp"
 #include "segrheo/dae/segregation_dae.hpp"
+#include "segrheo/dae/steady_solver.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/fv/face_flux.hpp"
@@ -234,10 +235,49 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     }
   }
   map_row(ida.time(), ida.y());
+  // Newton finish: once steady, the steady residual itself is solved, so the final profile
+  // carries the grid's error alone, not the time stepping's (docs/theory.md, "Steady problem").
+  std::vector<double> final_state = ida.y();
+  std::vector<SummaryItem> finish;
+  if (s.newton_finish && dae.has_exact_jacobian() && !std::isnan(t_steady)) {
+    const double rate_at_stop = dae.rate_norm(ida.yp().data());
+    // The steady problem without the acceptor softening of the time stepping (kept 0 < f < 1 by
+    // Newton's step control instead): the discrete steady state of solver.method: steady.
+    const auto exact_scheme = make_face_flux_scheme(s.scheme, 0.0);
+    const SegregationDae steady_problem(c, closures, grid, *exact_scheme,
+                                        SegregationDae::Momentum::quasi_steady);
+    NewtonOutcome newton =
+        newton_steady_state(steady_problem, final_state, dae.mass(final_state.data()));
+    if (!newton.converged) {  // a layer too sharp for it: the run's own softened problem
+      newton = newton_steady_state(dae, final_state, dae.mass(final_state.data()));
+      if (newton.converged)
+        out.notes.push_back(
+            "the Newton finish kept the acceptor softening of the time stepping "
+            "(it moves f by about " +
+            fmt_g(kAcceptorSoftening) + ")");
+    }
+    if (newton.converged) {
+      double change = 0.0;
+      for (int i = 0; i < n; ++i)
+        change = std::max(change, std::abs(newton.f[static_cast<std::size_t>(i)] -
+                                           final_state[static_cast<std::size_t>(dae.f_index(i))]));
+      final_state = newton.f;
+      finish = {{"steady_residual", newton.steady_residual, "1/sqrt(d_S/g)",
+                 "max |df/dt| of the final profile, after the Newton finish"},
+                {"rate_at_steady_stop", rate_at_stop, "1/sqrt(d_S/g)",
+                 "max |df/dt| when the run was found steady"},
+                {"newton_iterations", static_cast<double>(newton.iterations), "1",
+                 "Newton iterations of the finish"},
+                {"newton_change", change, "1", "max |f_L change| made by the Newton finish"}};
+    } else {
+      out.notes.push_back("the Newton finish did not converge (" + newton.failure +
+                          "): the final profile is the time stepping's");
+    }
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const double* y = ida.y().data();
+  const double* y = final_state.data();
   out.profile = dae.profile(y);
   double f_min = 1.0, f_max = 0.0;
   for (const auto& row : out.map.f)
@@ -276,8 +316,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       {"ida_error_test_failures", static_cast<double>(st.error_test_failures), "1", "IDA"},
       {"ida_last_order", static_cast<double>(st.last_order), "1", "IDA BDF order at the end"},
       {"ida_last_step", st.last_step, "sqrt(d_S/g)", "IDA step size at the end"},
-      {"solve_seconds", seconds, "s", "wall time of IDA from the initial state to the stop"},
+      {"solve_seconds", seconds, "s",
+       "wall time of IDA from the initial state to the stop, and of the Newton finish"},
   };
+  out.summary.insert(out.summary.end(), finish.begin(), finish.end());
   if (dae.momentum() == SegregationDae::Momentum::inertial) {
     // How far the velocity is from the quasi-steady mu(I) profile of the current composition.
     std::vector<double> f(n);

@@ -20,22 +20,21 @@ double bernoulli_derivative(double x) {
 
 namespace {
 
-// Acceptor factors enter the face velocity floored at 0 and softened below kSoftening,
-// q -> q^2 / (q + kSoftening): a cell that IDA's tolerance puts a hair above f = 1 accepts nothing,
+// Acceptor factors enter the face velocity floored at 0 and softened below `softening` (the
+// time-stepping default kAcceptorSoftening, 1e-6), q -> q^2 / (q + softening): a cell that IDA's
+// tolerance puts a hair above f = 1 accepts nothing,
 // and the factor is C^1 at q = 0, so that a top cell whose 1 - f is below the tolerance does not
-// make the Newton iteration chatter. It changes f only where 1 - f < kSoftening. (Letting the
+// make the Newton iteration chatter. It changes f only where 1 - f < softening. (Letting the
 // factor go negative instead is unstable: it reverses the flux on both faces of the cell.)
-constexpr double kSoftening = 1e-6;
-
-double soft_acceptor(double q) {
-  q = std::max(q, 0.0);
-  return q * q / (q + kSoftening);
+double soft_acceptor(double q, double softening) {
+  if (q <= 0.0) return 0.0;
+  return q * q / (q + softening);
 }
 
-double soft_acceptor_derivative(double q) {
+double soft_acceptor_derivative(double q, double softening) {
   if (q <= 0.0) return 0.0;
-  const double s = q + kSoftening;
-  return q * (q + 2.0 * kSoftening) / (s * s);
+  const double s = q + softening;
+  return q * (q + 2.0 * softening) / (s * s);
 }
 
 // A two-point mean and its partial derivatives in p and q.
@@ -109,25 +108,26 @@ FluxSensitivity scharfetter_gummel_sensitivity(double a, double b, double v,
 template <double (*Mean)(double, double), MeanSensitivity (*MeanDerivatives)(double, double)>
 class ScharfetterGummel final : public FaceFluxScheme {
  public:
-  explicit ScharfetterGummel(std::string name) : name_(std::move(name)) {}
+  ScharfetterGummel(std::string name, double softening)
+      : name_(std::move(name)), softening_(softening) {}
   [[nodiscard]] FluxSensitivity flux_sensitivity(
       double a, double b, const FaceState& face,
       const SegregationFlux& segregation) const override {
     const ValueDerivative donor = segregation.mobility(0.5 * (a + b)).donor;
     const ValueDerivative acc_a = segregation.mobility(a).acceptor;
     const ValueDerivative acc_b = segregation.mobility(b).acceptor;
-    const MeanSensitivity mean =
-        MeanDerivatives(soft_acceptor(acc_a.value), soft_acceptor(acc_b.value));
+    const MeanSensitivity mean = MeanDerivatives(soft_acceptor(acc_a.value, softening_),
+                                                 soft_acceptor(acc_b.value, softening_));
     const double v_per_speed = donor.value * mean.value;
     const double v = face.speed * v_per_speed;
     const double dv_da =
-        face.speed *
-        (0.5 * donor.derivative * mean.value +
-         donor.value * mean.p * soft_acceptor_derivative(acc_a.value) * acc_a.derivative);
+        face.speed * (0.5 * donor.derivative * mean.value +
+                      donor.value * mean.p * soft_acceptor_derivative(acc_a.value, softening_) *
+                          acc_a.derivative);
     const double dv_db =
-        face.speed *
-        (0.5 * donor.derivative * mean.value +
-         donor.value * mean.q * soft_acceptor_derivative(acc_b.value) * acc_b.derivative);
+        face.speed * (0.5 * donor.derivative * mean.value +
+                      donor.value * mean.q * soft_acceptor_derivative(acc_b.value, softening_) *
+                          acc_b.derivative);
     FluxSensitivity s = scharfetter_gummel_sensitivity(a, b, v, face);
     const double dj_dv = s.speed;
     s.a += dj_dv * dv_da;
@@ -139,13 +139,14 @@ class ScharfetterGummel final : public FaceFluxScheme {
   [[nodiscard]] double flux(double a, double b, const FaceState& face,
                             const SegregationFlux& segregation) const override {
     const double v = face.speed * segregation.mobility(0.5 * (a + b)).donor.value *
-                     Mean(soft_acceptor(segregation.mobility(a).acceptor.value),
-                          soft_acceptor(segregation.mobility(b).acceptor.value));
+                     Mean(soft_acceptor(segregation.mobility(a).acceptor.value, softening_),
+                          soft_acceptor(segregation.mobility(b).acceptor.value, softening_));
     return scharfetter_gummel(a, b, v, face);
   }
 
  private:
   std::string name_;
+  double softening_;
 };
 
 class DonorAcceptorUpwind final : public FaceFluxScheme {
@@ -219,11 +220,14 @@ const std::vector<std::string>& face_flux_scheme_names() {
   return names;
 }
 
-std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name) {
+std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name,
+                                                      double acceptor_softening) {
   if (name == "sg_logmean")
-    return std::make_unique<ScharfetterGummel<log_mean, log_mean_sensitivity>>(name);
+    return std::make_unique<ScharfetterGummel<log_mean, log_mean_sensitivity>>(name,
+                                                                               acceptor_softening);
   if (name == "sg_harmonic")
-    return std::make_unique<ScharfetterGummel<harmonic_mean, harmonic_mean_sensitivity>>(name);
+    return std::make_unique<ScharfetterGummel<harmonic_mean, harmonic_mean_sensitivity>>(
+        name, acceptor_softening);
   if (name == "upwind") return std::make_unique<DonorAcceptorUpwind>();
   if (name == "central") return std::make_unique<Central>();
   throw std::invalid_argument("unknown face-flux scheme '" + name + "'");

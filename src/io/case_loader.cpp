@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 
+#include "segrheo/analytic/solver_choice.hpp"
 #include "segrheo/closures/registry.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
@@ -23,6 +24,27 @@
 namespace segrheo {
 
 namespace {
+
+// The methods a solver key is used by, as bits.
+constexpr unsigned kClosedForm = 1, kSteady = 2, kTransient = 4, kAuto = 8;
+
+unsigned method_bit(const std::string& method) {
+  if (method == "closed_form") return kClosedForm;
+  if (method == "steady") return kSteady;
+  if (method == "transient") return kTransient;
+  return kAuto;
+}
+
+std::string method_names(unsigned methods) {
+  std::vector<std::string> names;
+  if (methods & kClosedForm) names.push_back("closed_form");
+  if (methods & kSteady) names.push_back("steady");
+  if (methods & kTransient) names.push_back("transient");
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    out += (k == 0 ? "" : (k + 1 == names.size() ? " or " : ", ")) + names[k];
+  return out;
+}
 
 using Reader = YamlSectionReader;
 
@@ -345,27 +367,40 @@ LoadedCase parse(const std::string& text, const std::string& source,
   if (rhe) c.rheology = *rhe;
 
   // solver
+  // Keys used by which methods; a key the method does not use is reported as ignored, not
+  // refused. Under auto the method is known only once the whole case is read (solver_choice.hpp),
+  // so its keys are read for every method and the warnings wait until then.
+  struct GivenKey {
+    std::string key;
+    int line;
+    unsigned methods;
+  };
+  std::vector<GivenKey> given_solver_keys;
   if (const YAML::Node sec = rd.section(root, "solver", false)) {
     const int l = line_of(sec);
-    if (auto m = rd.choice(sec, "solver", "method", {"closed_form", "transient"}, false, l))
+    if (auto m = rd.choice(sec, "solver", "method", {"auto", "closed_form", "steady", "transient"},
+                           false, l))
       c.solver.method = *m;
-    const bool transient = c.solver.method == "transient";
-    // Keys of the other method are reported as ignored, not refused.
-    auto used = [&](const std::string& key, bool for_transient) {
+    const unsigned method = method_bit(c.solver.method);
+    auto used = [&](const std::string& key, unsigned methods) {
       const YAML::Node node = sec[key];
       if (!node.IsDefined() || node.IsNull()) return false;
-      if (for_transient != transient) {
-        out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(node)) + ": 'solver." +
-                               key + "' is ignored: it is used only with solver.method: " +
-                               (for_transient ? "transient" : "closed_form"));
+      if (method == kAuto) {
+        given_solver_keys.push_back({key, line_of(node), methods});
+        return true;
+      }
+      if ((methods & method) == 0) {
+        out.warnings.push_back(
+            rd.file() + ":" + std::to_string(line_of(node)) + ": 'solver." + key +
+            "' is ignored: it is used only with solver.method: " + method_names(methods));
         return false;
       }
       return true;
     };
     // An int setting: values beyond its range are refused here, before they are narrowed.
-    auto integer_in = [&](const std::string& key, IntegerRange range, bool for_transient) {
+    auto integer_in = [&](const std::string& key, IntegerRange range, unsigned methods) {
       std::optional<long> v;
-      if (!used(key, for_transient)) return v;
+      if (!used(key, methods)) return v;
       v = rd.integer(sec, "solver", key);
       if (v && (*v < range.low || *v > range.high)) {
         rd.issue("solver." + key, line_of(sec[key]),
@@ -375,50 +410,67 @@ LoadedCase parse(const std::string& text, const std::string& source,
       }
       return v;
     };
-    auto real = [&](const std::string& key) {
+    auto real = [&](const std::string& key, unsigned methods) {
       std::optional<double> v;
-      if (used(key, true)) v = rd.real(sec, "solver", key, false, l);
+      if (used(key, methods)) v = rd.real(sec, "solver", key, false, l);
       return v;
     };
-    auto choice = [&](const std::string& key, const std::vector<std::string>& allowed) {
+    auto choice = [&](const std::string& key, const std::vector<std::string>& allowed,
+                      unsigned methods) {
       std::optional<std::string> v;
-      if (used(key, true)) v = rd.choice(sec, "solver", key, allowed, false, l);
+      if (used(key, methods)) v = rd.choice(sec, "solver", key, allowed, false, l);
       return v;
     };
-    if (auto n = integer_in("points", kPointsRange, false)) c.solver.points = static_cast<int>(*n);
-    if (auto n = integer_in("cells", kCellsRange, true)) c.solver.cells = static_cast<int>(*n);
-    if (auto n = integer_in("max_steps", kMaxStepsRange, true)) c.solver.max_steps = *n;
-    if (auto g = choice("grid", {"uniform", "clustered"})) c.solver.grid = *g;
-    if (auto v = choice("scheme", face_flux_scheme_names())) c.solver.scheme = *v;
-    if (auto v = choice("momentum", {"quasi_steady", "inertial"})) c.solver.momentum = *v;
-    if (auto v = real("stretching")) c.solver.stretching = *v;
-    if (auto v = real("rtol")) c.solver.rtol = *v;
-    if (auto v = real("atol")) c.solver.atol = *v;
-    if (auto v = real("t_end")) c.solver.t_end = *v;
-    if (auto v = real("steady_tolerance")) c.solver.steady_tolerance = *v;
-    if (auto v = real("regularization")) c.solver.regularization = *v;
-    if (used("dilatancy", true))
-      if (auto v = rd.boolean(sec, "solver", "dilatancy")) c.solver.dilatancy = *v;
-    rd.unknown_keys(
-        sec, "solver",
-        {"method", "points", "cells", "grid", "stretching", "scheme", "momentum", "rtol", "atol",
-         "t_end", "steady_tolerance", "regularization", "max_steps", "dilatancy"});
-    if (transient && c.solver.dilatancy && c.solver.momentum != "inertial") {
+    auto boolean = [&](const std::string& key, unsigned methods) {
+      std::optional<bool> v;
+      if (used(key, methods)) v = rd.boolean(sec, "solver", key);
+      return v;
+    };
+    constexpr unsigned kFiniteVolume = kSteady | kTransient;
+    if (auto n = integer_in("points", kPointsRange, kClosedForm))
+      c.solver.points = static_cast<int>(*n);
+    if (auto n = integer_in("cells", kCellsRange, kFiniteVolume))
+      c.solver.cells = static_cast<int>(*n);
+    if (auto n = integer_in("max_steps", kMaxStepsRange, kTransient)) c.solver.max_steps = *n;
+    if (auto g = choice("grid", {"uniform", "clustered"}, kFiniteVolume)) c.solver.grid = *g;
+    if (auto v = choice("scheme", face_flux_scheme_names(), kFiniteVolume)) c.solver.scheme = *v;
+    if (auto v = choice("extrapolation", {"none", "richardson"}, kSteady))
+      c.solver.extrapolation = *v;
+    if (auto v = choice("momentum", {"quasi_steady", "inertial"}, kTransient))
+      c.solver.momentum = *v;
+    if (auto v = real("stretching", kFiniteVolume)) c.solver.stretching = *v;
+    if (auto v = real("rtol", kTransient)) c.solver.rtol = *v;
+    if (auto v = real("atol", kTransient)) c.solver.atol = *v;
+    if (auto v = real("t_end", kTransient)) c.solver.t_end = *v;
+    if (auto v = real("steady_tolerance", kTransient)) c.solver.steady_tolerance = *v;
+    if (auto v = real("regularization", kTransient)) c.solver.regularization = *v;
+    if (auto v = boolean("dilatancy", kTransient)) c.solver.dilatancy = *v;
+    if (auto v = boolean("newton_finish", kTransient)) c.solver.newton_finish = *v;
+    rd.unknown_keys(sec, "solver",
+                    {"method", "points", "cells", "grid", "stretching", "scheme", "extrapolation",
+                     "momentum", "rtol", "atol", "t_end", "steady_tolerance", "regularization",
+                     "max_steps", "dilatancy", "newton_finish"});
+    const bool maybe_transient = (method & (kTransient | kAuto)) != 0;
+    if (maybe_transient && c.solver.dilatancy && c.solver.momentum != "inertial") {
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["dilatancy"])) +
                              ": 'solver.dilatancy' has no effect with quasi_steady momentum: I, "
                              "hence phi(I), is uniform there");
       c.solver.dilatancy = false;
     }
-    if (transient && c.solver.grid != "clustered" && sec["stretching"].IsDefined())
+    if ((method & (kFiniteVolume | kAuto)) != 0 && c.solver.grid != "clustered" &&
+        sec["stretching"].IsDefined())
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["stretching"])) +
                              ": 'solver.stretching' is ignored: it is used only with grid: "
                              "clustered");
   }
-  const bool transient = c.solver.method == "transient";
+  const bool transient =
+      c.solver.method == "transient" || c.solver.method == "auto";  // auto: perhaps
+  int initial_line = 0;
 
   // initial (transient only)
   if (const YAML::Node sec = rd.section(root, "initial", false)) {
     const int l = line_of(sec);
+    initial_line = l;
     if (!transient)
       out.warnings.push_back(rd.file() + ":" + std::to_string(l) +
                              ": section 'initial' is ignored: it is used only with "
@@ -476,6 +528,22 @@ LoadedCase parse(const std::string& text, const std::string& source,
     rd.unknown_keys(sec, "output", {"directory", "plot", "times"});
   }
 
+  if (c.solver.method == "auto") {
+    const SolverChoice choice = choose_solver(c);
+    c.solver.method = choice.method;
+    c.solver.auto_method = choice.method;
+    c.solver.method_reason = "auto: " + choice.reason;
+    const unsigned method = method_bit(choice.method);
+    const std::string chose =
+        " is ignored: solver.method auto chose " + choice.method + " (" + choice.reason + ")";
+    for (const GivenKey& k : given_solver_keys)
+      if ((k.methods & method) == 0)
+        out.warnings.push_back(rd.file() + ":" + std::to_string(k.line) + ": 'solver." + k.key +
+                               "'" + chose);
+    if (initial_line > 0 && choice.method != "transient")
+      out.warnings.push_back(rd.file() + ":" + std::to_string(initial_line) +
+                             ": section 'initial'" + chose);
+  }
   read_sweep(rd, root, c);
   report_validation(rd, root, c, calibrated_from, out.warnings);
   if (!rd.issues().empty()) throw ConfigError(attribute_to_overrides(rd.issues(), overrides));
@@ -535,7 +603,13 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
     if (c.solver.grid == "clustered")
       e << YAML::Key << "stretching" << YAML::Value << round_trip_text(c.solver.stretching);
     e << YAML::Key << "scheme" << YAML::Value << c.solver.scheme;
+  }
+  if (c.solver.method == "steady")
+    e << YAML::Key << "extrapolation" << YAML::Value << c.solver.extrapolation;
+  if (c.solver.method == "transient") {
     e << YAML::Key << "momentum" << YAML::Value << c.solver.momentum;
+    if (c.solver.momentum == "quasi_steady")
+      e << YAML::Key << "newton_finish" << YAML::Value << c.solver.newton_finish;
     e << YAML::Key << "rtol" << YAML::Value << round_trip_text(c.solver.rtol);
     e << YAML::Key << "atol" << YAML::Value << round_trip_text(c.solver.atol);
     e << YAML::Key << "t_end" << YAML::Value << round_trip_text(c.solver.t_end);

@@ -81,7 +81,9 @@ std::string summary_yaml(const SolverResult& result, const Case& c, double run_s
   std::ostringstream out;
   out << "# segrheo summary: case " << c.source;
   for (const auto& o : c.overrides) out << " --set " << o;
-  out << ", solver " << c.solver.method << "\n";
+  out << ", solver " << c.solver.method;
+  if (c.solver.auto_method == c.solver.method) out << " (" << c.solver.method_reason << ")";
+  out << "\n";
   for (const auto& s : result.summary)
     out << s.key << ": " << number(s.value) << "  # [" << s.unit << "] " << s.meaning << "\n";
   out << "run_time: " << fmt_g(run_seconds, 4) << "  # [s] wall time of the solve\n";

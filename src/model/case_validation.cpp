@@ -157,9 +157,10 @@ void check_incline(const Case& c, CaseValidation& out) {
 void check_solver(const Case& c, CaseValidation& out) {
   const SolverSettings& s = c.solver;
   const bool transient = s.method == "transient";
-  if (!(s.method == "closed_form" || transient)) {
+  const bool steady = s.method == "steady";
+  if (!(s.method == "closed_form" || steady || transient || s.method == "auto")) {
     add(out.errors, "solver.method",
-        "'" + s.method + "' is not a method; use closed_form or transient", {});
+        "'" + s.method + "' is not a method; use auto, closed_form, steady or transient", {});
     return;
   }
   const auto integer = [&](const char* key, long v, IntegerRange range) {
@@ -180,31 +181,48 @@ void check_solver(const Case& c, CaseValidation& out) {
       add(out.errors, std::string("solver.") + key,
           std::string(key) + " = '" + v + "' is not one of " + listed(allowed), {});
   };
-  if (!transient) {
-    integer("points", s.points, kPointsRange);
-  } else {
+  if (s.method == "closed_form") integer("points", s.points, kPointsRange);
+  if (steady || transient) {
     integer("cells", s.cells, kCellsRange);
-    integer("max_steps", s.max_steps, kMaxStepsRange);
     named("grid", s.grid, {"uniform", "clustered"});
     named("scheme", s.scheme, face_flux_scheme_names());
-    named("momentum", s.momentum, {"quasi_steady", "inertial"});
     positive("stretching", s.stretching);
+  }
+  if (steady) {
+    named("extrapolation", s.extrapolation, {"none", "richardson"});
+    if (s.extrapolation == "richardson" && s.grid != "uniform")
+      add(out.errors, "solver.extrapolation",
+          "richardson combines the grids N and 3N at the coarse cell centres, which coincide "
+          "only on a uniform grid; use grid: uniform",
+          {"solver"});
+    if (s.extrapolation == "richardson" && 3L * s.cells > kCellsRange.high)
+      add(out.errors, "solver.extrapolation",
+          "richardson solves on 3 x cells = " + std::to_string(3L * s.cells) +
+              " cells, above the limit " + std::to_string(kCellsRange.high),
+          {"solver"});
+  }
+  if (transient) {
+    integer("max_steps", s.max_steps, kMaxStepsRange);
+    named("momentum", s.momentum, {"quasi_steady", "inertial"});
     positive("rtol", s.rtol);
     positive("atol", s.atol);
     positive("t_end", s.t_end);
     positive("steady_tolerance", s.steady_tolerance);
     positive("regularization", s.regularization);
   }
-  if (transient && c.segregation.model == "force_based" &&
+  if ((transient || steady) && c.segregation.model == "force_based" &&
       c.segregation.parameters.choices.contains("alpha") &&
       c.segregation.parameters.choice("alpha") == "constant") {
     add(out.errors, "segregation.alpha",
-        "constant alpha gives a flux f alpha0 that does not vanish at f = 1, so no transient "
-        "scheme can keep f <= 1; solver.method: transient needs alpha: linear or quadratic "
-        "(closed_form handles constant alpha, capped at f = 1)",
+        "constant alpha gives a flux f alpha0 that does not vanish at f = 1, so no "
+        "finite-volume scheme can keep f <= 1; solver.method: " +
+            s.method +
+            " needs alpha: linear or quadratic (closed_form handles constant alpha, capped at f = "
+            "1)",
         {"solver"});
   }
-  if (!transient && (c.segregation.model != "force_based" || c.diffusion.model != "shear_scaled")) {
+  if (s.method == "closed_form" &&
+      (c.segregation.model != "force_based" || c.diffusion.model != "shear_scaled")) {
     add(out.errors, "solver.method",
         "closed_form (Eq. 7) needs segregation.model: force_based and "
         "diffusion.model: shear_scaled",

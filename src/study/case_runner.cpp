@@ -8,6 +8,8 @@
 
 #include "segrheo/analytic/closed_form_solver.hpp"
 #include "segrheo/analytic/closed_forms.hpp"
+#include "segrheo/analytic/solver_choice.hpp"
+#include "segrheo/dae/steady_solver.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/case_loader.hpp"
@@ -51,15 +53,19 @@ bool needs_initial_file(const Case& c) {
           (c.solver.momentum == "inertial" && c.initial.velocity == "from_file"));
 }
 
-// A transient run that reached its steady state, measured against the closed form of its
-// closures where they have one (closed_forms.hpp): max |f_L - closed form| at the cell centres,
-// for the profile of the run's own depth-averaged f_L.
+// A finite-volume steady state (steady, or a transient run that reached it), measured against
+// the closed form of its closures where they have one (closed_forms.hpp): max |f_L - closed
+// form| at the cell centres.
 void add_closed_form_error(const Case& c, SolverResult& r) {
   const ClosedForm* form = find_closed_form(c);
   if (form == nullptr || r.summary_value("steady") != 1.0) return;
   const double phi = r.summary_value("phi");
   const double a = form->segregation_number(c, phi);
-  const SteadyConcentration exact = form->concentration(c, a, r.summary_value("mean_f_L"));
+  // The steady solver's mass is f_T h by construction (its Richardson profile is of point values,
+  // whose midpoint sum is not exactly the mass); a transient run's is its own.
+  const double mean_f =
+      c.solver.method == "steady" ? c.mixture.large_fraction : r.summary_value("mean_f_L");
+  const SteadyConcentration exact = form->concentration(c, a, mean_f);
   double max_error = 0.0;
   for (std::size_t i = 0; i < r.profile.size(); ++i)
     max_error = std::max(max_error, std::abs(r.profile.f_L[i] -
@@ -68,9 +74,31 @@ void add_closed_form_error(const Case& c, SolverResult& r) {
                        "max |f_L - " + form->equation + "| at the cell centres"});
 }
 
-SolverResult solve_unchecked(const Case& c, const ProgressFn& progress) {
+// The closed form of the case's closures at the cell heights, as the steady solver's first guess.
+ProfileGuess closed_form_guess(const Case& c, const Closures& closures) {
+  const ClosedForm* form = find_closed_form(c);
+  if (form == nullptr) return {};
+  const double i_steady = closures.rheology->inertial_number_at(std::tan(c.flow.inclination_rad()));
+  const double phi = closures.rheology->packing_fraction(i_steady).value;
+  const SteadyConcentration exact =
+      form->concentration(c, form->segregation_number(c, phi), c.mixture.large_fraction);
+  const double h = c.flow.height;
+  return [exact, h](double y) { return exact.fraction_at(y / h).f; };
+}
+
+SolverResult solve_method(const Case& c, const ProgressFn& progress) {
   const Closures closures = build_closures(c);
   if (c.solver.method == "closed_form") return solve_closed_form(c, closures);
+  if (c.solver.method == "steady") {
+    SolverResult r;
+    try {
+      r = solve_steady(c, closures, closed_form_guess(c, closures));
+    } catch (const std::invalid_argument& e) {
+      throw SolverError(e.what());
+    }
+    add_closed_form_error(c, r);
+    return r;
+  }
   if (c.solver.method == "transient") {
     const InitialProfile from_file =
         needs_initial_file(c) ? read_profile_csv(c.initial.file) : InitialProfile{};
@@ -86,6 +114,21 @@ SolverResult solve_unchecked(const Case& c, const ProgressFn& progress) {
   throw SolverError("solver.method '" + c.solver.method + "' is not available");
 }
 
+SolverResult solve_unchecked(const Case& case_in, const ProgressFn& progress) {
+  Case c = case_in;
+  if (c.solver.method == "auto") {  // a Case built in code; the loader resolves a file's auto
+    const SolverChoice choice = choose_solver(c);
+    c.solver.method = choice.method;
+    c.solver.auto_method = choice.method;
+    c.solver.method_reason = "auto: " + choice.reason;
+  }
+  SolverResult r = solve_method(c, progress);
+  if (c.solver.auto_method == c.solver.method)  // not when the method was changed since
+    r.notes.insert(r.notes.begin(),
+                   "solver.method " + c.solver.method + " (" + c.solver.method_reason + ")");
+  return r;
+}
+
 }  // namespace
 
 void check_inputs(const Case& c) {
@@ -94,9 +137,15 @@ void check_inputs(const Case& c) {
 
 RunEstimate estimate_run(const Case& c) {
   RunEstimate e;
-  if (c.solver.method != "transient") {
+  if (c.solver.method == "closed_form") {
     e.memory_bytes = 1e6 + 1e3 * c.solver.points;
     e.seconds = 1e-5 * c.solver.points;
+    return e;
+  }
+  if (c.solver.method == "steady") {  // a few Newton iterations of O(N) each (x4 for Richardson)
+    const double cells = c.solver.cells * (c.solver.extrapolation == "richardson" ? 4.0 : 1.0);
+    e.memory_bytes = 2e6 + 200.0 * cells;
+    e.seconds = 1e-5 + 2e-6 * cells;
     return e;
   }
   // Measured on the 2-core development machine (transient_fig2a_well_mixed.yaml at 100 to

@@ -322,7 +322,7 @@ TEST(CaseLoader, UnknownModelOrChoiceListsWhatIsAllowed) {
   {
     const std::string text = edit(kBase, "  method: closed_form", "  method: newton");
     expect_issue(issues_of(text), "solver.method", line_number(text, "  method: newton"),
-                 {"'newton' is not allowed", "allowed: closed_form"});
+                 {"'newton' is not allowed", "allowed: auto, closed_form, steady, transient"});
   }
 }
 

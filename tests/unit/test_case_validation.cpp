@@ -86,6 +86,7 @@ TEST(CaseValidation, EachRuleHoldsForACaseBuiltInCode) {
   }
   {
     Case c = valid_case();
+    c.solver.method = "closed_form";
     c.diffusion.model = "fickian";  // closed_form needs shear_scaled (an unknown model: skipped)
     expect_one(validate_case(c), "solver.method", "closed_form (Eq. 7)");
   }

@@ -112,7 +112,9 @@ void expect_exact_jacobian(const segrheo::Case& c, const segrheo::Closures& clos
     if (i > 0) check(i - 1, lower[u]);
     if (i + 1 < n) check(i + 1, upper[u]);
     for (int j = 0; j < n; ++j) {  // nothing outside the three diagonals
-      if (std::abs(j - i) > 1) EXPECT_EQ(fd[u][static_cast<std::size_t>(j)], 0.0) << what;
+      if (std::abs(j - i) > 1) {
+        EXPECT_EQ(fd[u][static_cast<std::size_t>(j)], 0.0) << what;
+      }
     }
   }
   std::printf("  %-52s max relative deviation %.1e\n", what.c_str(), worst);

@@ -79,6 +79,9 @@ class SegregationDae {
   // A volumetric source S_i(t) added to the transport of cell i (cell average, 1/sqrt(d_S/g)):
   // f_i' + div J = S_i. For manufactured-solution tests; none by default.
   void set_source(std::function<double(double t, int cell)> source) { source_ = std::move(source); }
+  // Quasi-steady: the segregation speed scaled by s (1 by default; 0 leaves pure diffusion, whose
+  // steady state is well mixed), for continuation in the steady solver.
+  void set_segregation_scale(double s) { segregation_scale_ = s; }
   // Quasi-steady momentum only: df/dt for compositions f (per cell). For explicit time stepping
   // and the consistent y'(0).
   [[nodiscard]] std::vector<double> composition_rate(double t, const std::vector<double>& f) const;
@@ -143,6 +146,7 @@ class SegregationDae {
   std::vector<double> shear_scale_;  // I_steady sqrt(P_i / rho_p): gammadot_i d_I(f_i)
   std::vector<double> depth15_centre_, depth15_face_;  // (h - y)^{3/2}, for the velocity
   std::function<double(double, int)> source_;
+  double segregation_scale_ = 1.0;
 };
 
 }  // namespace segrheo

@@ -57,8 +57,14 @@ class FaceFluxScheme {
 double bernoulli(double x);
 double bernoulli_derivative(double x);
 
-// By name: "sg_harmonic", "upwind", "central". Throws std::invalid_argument.
-std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name);
+// The SG schemes' softening of the acceptor factors below this value, q -> q^2 / (q + s), for
+// time stepping (a cell a hair above f = 1 accepts nothing, and Newton does not chatter there);
+// the steady solver, which keeps 0 < f < 1 itself, uses 0 (docs/theory.md, "Steady problem").
+inline constexpr double kAcceptorSoftening = 1e-6;
+
+// By name: "sg_logmean", "sg_harmonic", "upwind", "central". Throws std::invalid_argument.
+std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(
+    const std::string& name, double acceptor_softening = kAcceptorSoftening);
 const std::vector<std::string>& face_flux_scheme_names();
 
 }  // namespace segrheo

@@ -33,14 +33,19 @@ struct ClosureChoice {
 };
 
 struct SolverSettings {
-  std::string method = "closed_form";  // closed_form | transient
-  int points = 201;                    // closed_form: output points on [0, h]
-  // transient (finite volumes + IDA)
+  std::string method = "auto";  // auto | closed_form | steady | transient
+  std::string auto_method;      // what solver.method: auto chose (empty when the case named one)
+  std::string method_reason;    // and why
+  int points = 201;             // closed_form: output points on [0, h]
+  // steady and transient (finite volumes)
   int cells = 100;
   std::string grid = "uniform";  // uniform | clustered
   double stretching = 2.0;       // clustered: base cell / surface cell = cosh^2(stretching)
   std::string scheme = "sg_logmean";
+  std::string extrapolation = "none";  // steady: none | richardson (grids N and 3N)
+  // transient (IDA)
   std::string momentum = "quasi_steady";  // quasi_steady | inertial
+  bool newton_finish = true;              // quasi-steady: Newton on the steady residual once steady
   double rtol = 1e-4;
   double atol = 1e-10;
   double t_end = 1e7;              // in sqrt(d_S/g)

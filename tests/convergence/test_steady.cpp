@@ -1,0 +1,175 @@
+// The steady finite-volume solver and the transient run's Newton finish, against Eq. 7 (the exact
+// steady profile of the continuum), against each other (one discrete steady state), and for
+// conservation; the order of the scheme and of its Richardson extrapolation; the fallback paths
+// on hard cases; and the choice that solver.method: auto makes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "segrheo/analytic/solver_choice.hpp"
+#include "segrheo/dae/steady_solver.hpp"
+#include "segrheo/io/case_loader.hpp"
+#include "segrheo/study/case_runner.hpp"
+
+namespace {
+
+const char* kFig2a = R"(
+mixture: {size_ratio: 1.5, large_fraction: 0.5}
+flow: {inclination_deg: 25, height: 25}
+segregation: {neutral_mass: 4.85, alpha: quadratic, k: 1.5, drag_coefficient: 3}
+diffusion: {b: 0.042}
+rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
+)";
+
+segrheo::Case fig2a(const std::string& method, int cells) {
+  segrheo::Case c = segrheo::load_case_text(kFig2a, "<fig2a>").value;
+  c.solver.method = method;
+  c.solver.cells = cells;
+  return c;
+}
+
+double observed_order(double coarse, double fine, double ratio = 2.0) {
+  return std::log(coarse / fine) / std::log(ratio);
+}
+
+TEST(SteadySolver, IsTheTransientRunsSteadyStateToRoundOff) {
+  const auto steady = segrheo::solve_case(fig2a("steady", 100));
+  const auto transient = segrheo::solve_case(fig2a("transient", 100));
+  double diff = 0.0;
+  for (std::size_t i = 0; i < steady.profile.size(); ++i)
+    diff = std::max(diff, std::abs(steady.profile.f_L[i] - transient.profile.f_L[i]));
+  std::printf(
+      "  N = 100: steady %.3e, transient + Newton %.3e vs Eq. 7; max difference %.1e; "
+      "steady residual %.1e, %.1e; Newton change %.1e\n",
+      steady.summary_value("max_error_vs_closed_form"),
+      transient.summary_value("max_error_vs_closed_form"), diff,
+      steady.summary_value("steady_residual"), transient.summary_value("steady_residual"),
+      transient.summary_value("newton_change"));
+  EXPECT_LT(diff, 1e-11);
+  EXPECT_LT(std::abs(steady.summary_value("mass_error")), 1e-14);  // the mass row, to round-off
+  EXPECT_LT(steady.summary_value("steady_residual"), 1e-13);
+  EXPECT_LT(transient.summary_value("steady_residual"), 1e-13);
+  // The finish moved the state by more than the grid cares about: the stepping's error is gone.
+  EXPECT_GT(transient.summary_value("newton_change"), 1e-7);
+  EXPECT_LT(transient.summary_value("max_error_vs_closed_form"),
+            segrheo::solve_case([] {
+              auto c = fig2a("transient", 100);
+              c.solver.newton_finish = false;
+              return c;
+            }())
+                .summary_value("max_error_vs_closed_form"));
+}
+
+TEST(SteadySolver, SecondOrderAndTheGridsErrorAtN400) {
+  std::vector<double> e;
+  for (int n : {50, 100, 200, 400})
+    e.push_back(segrheo::solve_case(fig2a("steady", n)).summary_value("max_error_vs_closed_form"));
+  std::printf("  steady N = 50..400: %.3e %.3e %.3e %.3e, order %.3f %.3f %.3f\n", e[0], e[1], e[2],
+              e[3], observed_order(e[0], e[1]), observed_order(e[1], e[2]),
+              observed_order(e[2], e[3]));
+  EXPECT_NEAR(observed_order(e[2], e[3]), 2.0, 0.15);
+  EXPECT_LE(e[3], 6e-6);
+  // The transient run with its Newton finish reaches the same grid error at N = 400.
+  const auto t = segrheo::solve_case(fig2a("transient", 400));
+  std::printf("  transient + Newton finish at N = 400: %.3e\n",
+              t.summary_value("max_error_vs_closed_form"));
+  EXPECT_NEAR(t.summary_value("max_error_vs_closed_form"), e[3], 1e-10);
+}
+
+TEST(SteadySolver, RichardsonExtrapolationIsFourthOrder) {
+  std::vector<double> e;
+  const std::vector<int> cells{25, 50, 100, 200};
+  for (int n : cells) {
+    auto c = fig2a("steady", n);
+    c.solver.extrapolation = "richardson";
+    e.push_back(segrheo::solve_case(c).summary_value("max_error_vs_closed_form"));
+  }
+  std::printf("  richardson N = 25..200: %.3e %.3e %.3e %.3e, order %.2f %.2f %.2f\n", e[0], e[1],
+              e[2], e[3], observed_order(e[0], e[1]), observed_order(e[1], e[2]),
+              observed_order(e[2], e[3]));
+  EXPECT_GT(observed_order(e[1], e[2]), 3.5);
+  EXPECT_LE(e[2], 1e-6);  // N = 100 (and its 300-cell partner) already below 1e-6
+}
+
+// A sharp layer (A ~ 50 for b = 0.00185): Newton from the well-mixed state cannot reach it, the
+// continuation in the segregation strength does, and finds what Newton from Eq. 7 finds.
+TEST(SteadySolver, ContinuationTakesOverWhereNewtonFromWellMixedFails) {
+  auto c = fig2a("steady", 200);
+  c.diffusion.parameters.reals["b"] = 0.00185;
+  const segrheo::Closures closures = segrheo::build_closures(c);
+  const auto blind = segrheo::solve_steady(c, closures);
+  const auto guided = segrheo::solve_case(c);
+  std::printf("  A ~ 50: %s (%s); f_0L %.3e\n", blind.notes.front().c_str(),
+              blind.notes.size() > 1 ? blind.notes[1].c_str() : "", blind.summary_value("f_0L"));
+  EXPECT_NE(blind.notes.front().find("continuation"), std::string::npos) << blind.notes.front();
+  // Newton from Eq. 7 solves the exact discrete problem; the continuation's path ended on the
+  // problem with the time stepping's acceptor softening (1e-6), which moves the top cells by
+  // about that much and, through the mass, the rest of the profile by as much.
+  double diff = 0.0;
+  for (std::size_t i = 0; i < blind.profile.size(); ++i)
+    diff = std::max(diff, std::abs(blind.profile.f_L[i] - guided.profile.f_L[i]));
+  std::printf("  max difference from Newton on the exact problem %.1e\n", diff);
+  EXPECT_LT(diff, 1e-5);
+  EXPECT_NE(guided.notes.front().find("from the closed form"), std::string::npos)
+      << guided.notes.front();
+  EXPECT_LT(blind.summary_value("steady_residual"), 1e-12);
+}
+
+TEST(SteadySolver, NewtonFromWellMixedWhereTheLayerIsMild) {
+  const auto c = fig2a("steady", 100);
+  const auto r = segrheo::solve_steady(c, segrheo::build_closures(c));
+  EXPECT_NE(r.notes.front().find("well-mixed"), std::string::npos) << r.notes.front();
+  EXPECT_LT(r.summary_value("steady_residual"), 1e-13);
+}
+
+TEST(AutoMethod, ModelsNoMoreThanTheSceneNeeds) {
+  auto c = segrheo::load_case_text(kFig2a, "<fig2a>").value;
+  EXPECT_EQ(c.solver.method, "closed_form");  // the loader resolved auto
+  EXPECT_NE(c.solver.method_reason.find("Eq. 7"), std::string::npos) << c.solver.method_reason;
+  c.solver.method = "auto";
+  EXPECT_EQ(segrheo::choose_solver(c).method, "closed_form");
+  auto timed = c;
+  timed.output.times = {10.0};
+  EXPECT_EQ(segrheo::choose_solver(timed).method, "transient");
+  auto horizon = c;
+  horizon.solver.t_end = 500.0;
+  EXPECT_EQ(segrheo::choose_solver(horizon).method, "transient");
+  auto start = c;
+  start.initial.composition = "small_near_base";
+  EXPECT_EQ(segrheo::choose_solver(start).method, "transient");
+  auto rest = c;
+  rest.solver.momentum = "inertial";
+  EXPECT_EQ(segrheo::choose_solver(rest).method, "transient");
+  auto no_closed_form = c;
+  no_closed_form.diffusion.model = "a model without a closed form";
+  EXPECT_EQ(segrheo::choose_solver(no_closed_form).method, "steady");
+  auto named = c;
+  named.solver.method = "steady";
+  EXPECT_EQ(segrheo::choose_solver(named).method, "steady");
+  // The summary says what ran and why.
+  const auto r = segrheo::solve_case(c);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.front().find("solver.method closed_form (auto:"), std::string::npos)
+      << r.notes.front();
+}
+
+TEST(AutoMethod, KeysOfTheMethodNotChosenAreNamedInTheWarning) {
+  const auto loaded =
+      segrheo::load_case_text(std::string(kFig2a) + "solver: {cells: 400, points: 51}\n", "<x>");
+  EXPECT_EQ(loaded.value.solver.method, "closed_form");
+  EXPECT_EQ(loaded.value.solver.points, 51);
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_NE(loaded.warnings[0].find("'solver.cells' is ignored: solver.method auto chose "
+                                    "closed_form"),
+            std::string::npos)
+      << loaded.warnings[0];
+  const auto timed = segrheo::load_case_text(
+      std::string(kFig2a) + "solver: {cells: 40}\noutput: {times: [1, 10]}\n", "<y>");
+  EXPECT_EQ(timed.value.solver.method, "transient");
+  EXPECT_EQ(timed.value.solver.cells, 40);
+  EXPECT_TRUE(timed.warnings.empty());
+}
+
+}  // namespace
