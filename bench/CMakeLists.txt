@@ -35,3 +35,6 @@ find_package(Threads REQUIRED)
 add_executable(bench_machine_jitter machine_jitter.cpp)
 target_link_libraries(bench_machine_jitter PRIVATE segrheo_bench_common Threads::Threads
                                                    segrheo_warnings)
+
+add_executable(bench_methods_work_precision methods_work_precision.cpp)
+target_link_libraries(bench_methods_work_precision PRIVATE segrheo_bench_common segrheo_warnings)

@@ -25,26 +25,19 @@ std::string fig2a_label() { return "cases/fig2a_quadratic.yaml"; }
 std::string fig2a_path() { return std::string(SEGRHEO_SOURCE_DIR) + "/" + fig2a_label(); }
 
 segrheo::Case fig2a_case(const TransientSettings& s, double b) {
-  const std::string path = fig2a_path();
-  YAML::Node root = YAML::LoadFile(path);
-  YAML::Node solver;
-  solver["method"] = "transient";
-  solver["cells"] = s.cells;
-  solver["grid"] = s.grid;
-  if (s.grid == "clustered") solver["stretching"] = s.stretching;
-  solver["scheme"] = s.scheme;
-  solver["rtol"] = s.rtol;
-  solver["atol"] = s.atol;
-  solver["steady_tolerance"] = s.steady_tolerance;
-  root["solver"] = solver;
-  YAML::Node initial;
-  initial["composition"] = "well_mixed";
-  root["initial"] = initial;
-  if (b > 0.0) root["diffusion"]["b"] = b;
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << root;
-  return segrheo::load_case_text(out.c_str(), path + " (transient settings of bench/)").value;
+  // As --set overrides of the file (its calibration files stay relative to it).
+  auto number = [](double v) { return format("%.17g", v); };
+  segrheo::CaseOverrides o{{"solver.method", "transient"},
+                           {"solver.cells", std::to_string(s.cells)},
+                           {"solver.grid", s.grid},
+                           {"solver.scheme", s.scheme},
+                           {"solver.rtol", number(s.rtol)},
+                           {"solver.atol", number(s.atol)},
+                           {"solver.steady_tolerance", number(s.steady_tolerance)},
+                           {"initial.composition", "well_mixed"}};
+  if (s.grid == "clustered") o.push_back({"solver.stretching", number(s.stretching)});
+  if (b > 0.0) o.push_back({"diffusion.b", number(b)});
+  return segrheo::load_case_file(fig2a_path(), o).value;
 }
 
 std::string results_dir() { return std::string(SEGRHEO_SOURCE_DIR) + "/bench/results"; }

@@ -25,8 +25,8 @@ struct TransientSettings {
   double steady_tolerance = segrheo::SolverSettings{}.steady_tolerance;
 };
 
-// cases/fig2a_quadratic.yaml with its solver: section replaced by solver.method: transient and
-// the settings given, and diffusion.b replaced when b > 0; validated by load_case_text.
+// cases/fig2a_quadratic.yaml with solver.method: transient and the settings given, and
+// diffusion.b replaced when b > 0, as --set overrides of the file (load_case_file).
 segrheo::Case fig2a_case(const TransientSettings& s, double b = 0.0);
 
 // The path of cases/fig2a_quadratic.yaml in the source tree.

@@ -133,7 +133,8 @@ struct GridSteadyState {
 };
 
 GridSteadyState steady_on_grid(const Case& c, const SegregationDae& base, const Closures& closures,
-                               const ProfileGuess& guess, bool pseudo_transient) {
+                               const ProfileGuess& guess, const std::string& guess_name,
+                               bool guess_first, bool pseudo_transient) {
   SegregationDae dae = base;  // its own copy: continuation changes the segregation scale
   const Grid& grid = dae.grid();
   const int n = grid.cells();
@@ -141,14 +142,27 @@ GridSteadyState steady_on_grid(const Case& c, const SegregationDae& base, const 
   const double mass = f_t * c.flow.height;
   GridSteadyState out;
 
-  std::vector<double> f0(static_cast<std::size_t>(n), f_t);
-  if (guess) {
-    for (int i = 0; i < n; ++i)
-      f0[static_cast<std::size_t>(i)] = std::clamp(guess(grid.centres()[i]), 1e-300, 1.0 - 1e-12);
+  // Newton from the well-mixed state (13 iterations on Fig. 2(a), cheaper than computing a
+  // closed form to start from), or first from `guess` when it is already close (Richardson's
+  // fine grid); then from the other.
+  auto newton_from = [&](bool from_guess) {
+    std::vector<double> f0(static_cast<std::size_t>(n), f_t);
+    if (from_guess) {
+      for (int i = 0; i < n; ++i)
+        f0[static_cast<std::size_t>(i)] = std::clamp(guess(grid.centres()[i]), 1e-300, 1.0 - 1e-12);
+    }
+    out.path = from_guess ? guess_name : "Newton from the well-mixed state";
+    NewtonSettings settings;
+    if (!from_guess) settings.max_iterations = 30;
+    NewtonOutcome r = newton_steady_state(dae, f0, mass, settings);
+    out.iterations += r.iterations;
+    return r;
+  };
+  NewtonOutcome result = newton_from(guess && guess_first);
+  if (!result.converged && guess) {
+    out.failures.push_back(out.path + ": " + result.failure);
+    result = newton_from(!guess_first);
   }
-  out.path = guess ? "Newton from the closed form" : "Newton from the well-mixed state";
-  NewtonOutcome result = newton_steady_state(dae, f0, mass);
-  out.iterations = result.iterations;
   if (!result.converged) {
     out.failures.push_back(out.path + ": " + result.failure);
     // Continuation: s = 0 is pure diffusion (well mixed); raise s to 1 by steps that Newton
@@ -217,15 +231,16 @@ GridSteadyState steady_on_grid(const Case& c, const SegregationDae& base, const 
 // kAcceptorSoftening: in the top cells, and through the mass everywhere). A layer so sharp that
 // 1 - f near the surface falls below what a double holds next to 1 can defeat the exact problem.
 GridSteadyState steady_state(const Case& c, const Closures& closures, const Grid& grid,
-                             const ProfileGuess& guess) {
+                             const ProfileGuess& guess, const std::string& guess_name,
+                             bool guess_first) {
   const auto exact = make_face_flux_scheme(c.solver.scheme, 0.0);
   const SegregationDae dae(c, closures, grid, *exact, SegregationDae::Momentum::quasi_steady);
   try {
-    return steady_on_grid(c, dae, closures, guess, false);
+    return steady_on_grid(c, dae, closures, guess, guess_name, guess_first, false);
   } catch (const SolverError& e) {
     const auto softened = make_face_flux_scheme(c.solver.scheme);
     const SegregationDae soft(c, closures, grid, *softened, SegregationDae::Momentum::quasi_steady);
-    GridSteadyState out = steady_on_grid(c, soft, closures, guess, true);
+    GridSteadyState out = steady_on_grid(c, soft, closures, guess, guess_name, guess_first, true);
     out.path += ", with the acceptor softened below 1 - f = " + fmt_g(kAcceptorSoftening) +
                 " (without it: " + e.what() + ")";
     return out;
@@ -247,7 +262,8 @@ SolverResult solve_steady(const Case& c, const Closures& closures, const Profile
   const Grid grid(Grid::parse(s.grid), s.cells, c.flow.height, s.stretching);
   const SegregationDae dae(c, closures, grid, *scheme, SegregationDae::Momentum::quasi_steady);
   const double mass = c.mixture.large_fraction * c.flow.height;
-  GridSteadyState state = steady_state(c, closures, grid, guess);
+  GridSteadyState state =
+      steady_state(c, closures, grid, guess, "Newton from the closed form", false);
   std::vector<double> f = state.f;
   double correction = 0.0;
   if (s.extrapolation == "richardson") {
@@ -265,7 +281,8 @@ SolverResult solve_steady(const Case& c, const Closures& closures, const Profile
       const double t = (y - yc[k - 1]) / (yc[k] - yc[k - 1]);
       return coarse_f[k - 1] + t * (coarse_f[k] - coarse_f[k - 1]);
     };
-    const GridSteadyState fine_state = steady_state(c, closures, fine_grid, from_coarse);
+    const GridSteadyState fine_state =
+        steady_state(c, closures, fine_grid, from_coarse, "Newton from the N-cell solution", true);
     state.iterations += fine_state.iterations;
     for (std::size_t i = 0; i < f.size(); ++i) {
       const double extrapolated = (9.0 * fine_state.f[3 * i + 1] - coarse_f[i]) / 8.0;

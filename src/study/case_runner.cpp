@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "segrheo/analytic/closed_form_solver.hpp"
@@ -74,16 +76,22 @@ void add_closed_form_error(const Case& c, SolverResult& r) {
                        "max |f_L - " + form->equation + "| at the cell centres"});
 }
 
-// The closed form of the case's closures at the cell heights, as the steady solver's first guess.
+// The closed form of the case's closures at the cell heights, a fallback start of the steady
+// solver's Newton iteration; built on its first use only (it costs more than a Newton solve).
 ProfileGuess closed_form_guess(const Case& c, const Closures& closures) {
   const ClosedForm* form = find_closed_form(c);
   if (form == nullptr) return {};
-  const double i_steady = closures.rheology->inertial_number_at(std::tan(c.flow.inclination_rad()));
-  const double phi = closures.rheology->packing_fraction(i_steady).value;
-  const SteadyConcentration exact =
-      form->concentration(c, form->segregation_number(c, phi), c.mixture.large_fraction);
-  const double h = c.flow.height;
-  return [exact, h](double y) { return exact.fraction_at(y / h).f; };
+  auto exact = std::make_shared<std::optional<SteadyConcentration>>();
+  const Rheology* rheology = closures.rheology.get();
+  return [c, form, rheology, exact](double y) {
+    if (!exact->has_value()) {
+      const double i_steady = rheology->inertial_number_at(std::tan(c.flow.inclination_rad()));
+      const double phi = rheology->packing_fraction(i_steady).value;
+      exact->emplace(
+          form->concentration(c, form->segregation_number(c, phi), c.mixture.large_fraction));
+    }
+    return (*exact)->fraction_at(y / c.flow.height).f;
+  };
 }
 
 SolverResult solve_method(const Case& c, const ProgressFn& progress) {

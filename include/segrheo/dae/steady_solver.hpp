@@ -37,8 +37,8 @@ struct NewtonOutcome {
 NewtonOutcome newton_steady_state(const SegregationDae& dae, std::vector<double> f_guess,
                                   double mass, const NewtonSettings& settings = {});
 
-// solver.method: steady. Newton from `guess` (f_L at height y; the caller passes the closed form
-// where the case's closures have one) or else from the well-mixed state; if that fails, by
+// solver.method: steady. Newton from the well-mixed state, and if that fails from `guess` (f_L at
+// height y; the caller passes the closed form where the case's closures have one); then by
 // continuation in the segregation strength (the speed scaled by s from 0, where the well-mixed
 // state is exact, to 1); if that fails too, from a pseudo-transient run (IDA from the well-mixed
 // start until the rate is below 1e-5). The summary says which path found it. Throws SolverError
