@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       if (round == 0) {
         k.max_error =
             k.method == "closed_form" ? 0.0 : bench::summary_or_nan(r, "max_error_vs_closed_form");
-        k.steps = k.method.rfind("transient", 0) == 0 ? r.summary_value("ida_steps")
+        k.steps = k.method.rfind("transient", 0) == 0 ? r.summary_value("steps")
                   : k.method == "closed_form"         ? 0.0
                                                       : r.summary_value("newton_iterations");
       }

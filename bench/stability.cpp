@@ -367,7 +367,7 @@ SchemeRun run_scheme(const segrheo::Case& c) {
     out.steady_f_min = *std::min_element(f.begin(), f.end());
     out.steady_f_max = *std::max_element(f.begin(), f.end());
     out.max_error = bench::summary_or_nan(r, "max_error_vs_closed_form");
-    out.ida_steps = r.summary_value("ida_steps");
+    out.ida_steps = r.summary_value("steps");
     out.monotone = true;
     for (std::size_t i = 1; i < f.size(); ++i)
       out.monotone = out.monotone && f[i] >= f[i - 1] - kMonotoneSlack;

@@ -21,7 +21,7 @@ void BM_DefaultMethodFig2a(benchmark::State& state, double rtol) {
   for (auto _ : state) {
     const segrheo::SolverResult r = segrheo::solve_case(c);
     max_error = bench::summary_or_nan(r, "max_error_vs_closed_form");
-    steps = r.summary_value("ida_steps");
+    steps = r.summary_value("steps");
     benchmark::DoNotOptimize(max_error);
   }
   state.counters["max_error"] = max_error;

@@ -56,7 +56,7 @@ void run_once(const segrheo::Case& c, Row& row) {
     row.solve.push_back(r.summary_value("solve_seconds"));
     if (!row.status.empty()) return;
     row.max_error = bench::summary_or_nan(r, "max_error_vs_closed_form");  // steady runs only
-    row.ida_steps = r.summary_value("ida_steps");
+    row.ida_steps = r.summary_value("steps");
     row.f_min = r.summary_value("f_min");
     row.f_max = r.summary_value("f_max");
     row.t_final = r.summary_value("t_final");

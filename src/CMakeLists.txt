@@ -48,6 +48,7 @@ add_library(segrheo_lib
   dae/transient_solver.cpp
   dae/explicit_stepper.cpp
   dae/steady_solver.cpp
+  dae/rosenbrock_stepper.cpp
 )
 add_dependencies(segrheo_lib segrheo_version)
 add_library(segrheo::segrheo ALIAS segrheo_lib)

@@ -145,6 +145,34 @@ void SegregationDae::jacobian(double cj, const double* y, std::vector<double>& l
   }
 }
 
+void SegregationDae::rate_and_jacobian(double t, const double* f, std::vector<double>& rate,
+                                       std::vector<double>& lower, std::vector<double>& diagonal,
+                                       std::vector<double>& upper) const {
+  const int n = grid_.cells();
+  std::vector<FaceSensitivity> faces;
+  face_sensitivities(f, faces);
+  rate.assign(static_cast<std::size_t>(n), 0.0);
+  lower.assign(static_cast<std::size_t>(n), 0.0);
+  diagonal.assign(static_cast<std::size_t>(n), 0.0);
+  upper.assign(static_cast<std::size_t>(n), 0.0);
+  const auto& dy = grid_.widths();
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    // df_i/dt = -(J_{i+1} - J_i) / dy_i + S_i, J_0 = J_n = 0.
+    if (i + 1 < n) {
+      rate[u] -= faces[u + 1].flux / dy[u];
+      diagonal[u] -= faces[u + 1].below / dy[u];
+      upper[u] = -faces[u + 1].above / dy[u];
+    }
+    if (i > 0) {
+      rate[u] += faces[u].flux / dy[u];
+      diagonal[u] += faces[u].above / dy[u];
+      lower[u] = faces[u].below / dy[u];
+    }
+    if (source_) rate[u] += source_(t, i);
+  }
+}
+
 SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
   const StressViscosity sv = friction_(g, p, d);
   return {std::abs(g), sv.viscosity, sv.stress};
@@ -233,7 +261,7 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
     } else if (i + 1 < n) {
       flux_above = face_flux(y, i + 1);
     }
-    r[f_index(i)] = yp[f_index(i)] + (flux_above - flux_below) / dy[i];
+    r[f_index(i)] = (yp != nullptr ? yp[f_index(i)] : 0.0) + (flux_above - flux_below) / dy[i];
     if (source_) r[f_index(i)] -= source_(t, i);
     flux_below = flux_above;
   }
@@ -275,9 +303,8 @@ std::vector<double> SegregationDae::composition_rate(double t, const std::vector
     throw std::invalid_argument("composition_rate: quasi_steady momentum only");
   if (static_cast<int>(f.size()) != grid_.cells())
     throw std::invalid_argument("composition_rate: f size");
-  const std::vector<double> yp(f.size(), 0.0);
   std::vector<double> rate(f.size());
-  (void)residual(t, f.data(), yp.data(), rate.data());
+  (void)residual(t, f.data(), nullptr, rate.data());
   for (double& v : rate) v = -v;
   return rate;
 }

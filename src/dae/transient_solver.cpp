@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "segrheo/dae/ida_stepper.hpp"
+#include "segrheo/dae/rosenbrock_stepper.hpp"
 #include "segrheo/dae/segregation_dae.hpp"
 #include "segrheo/dae/steady_solver.hpp"
 #include "segrheo/errors.hpp"
@@ -46,6 +48,139 @@ double linear_average(double lo, double hi, const std::vector<double>& ys,
   }
   return total / (hi - lo);
 }
+
+// The time integrator as the run loop sees it: one step at a time, the state and its rate, the
+// state inside the last step, whether the steady test has fired, and its counters.
+class TimeStepper {
+ public:
+  enum class Outcome { step, steady, stop };
+  virtual ~TimeStepper() = default;
+  virtual Outcome step() = 0;
+  [[nodiscard]] virtual double time() const = 0;
+  [[nodiscard]] virtual const std::vector<double>& y() const = 0;
+  [[nodiscard]] virtual const std::vector<double>& yp() const = 0;
+  [[nodiscard]] virtual std::vector<double> interpolate(double t) const = 0;
+  [[nodiscard]] virtual double steady_time() const = 0;  // once step() said steady
+  [[nodiscard]] virtual long steps() const = 0;
+  [[nodiscard]] virtual std::vector<SummaryItem> statistics() const = 0;
+};
+
+// IDA (every momentum model): the steady test is IDA's root of max |y'| - tolerance.
+class IdaTimeStepper final : public TimeStepper {
+ public:
+  IdaTimeStepper(const SegregationDae& dae, const SolverSettings& s, const std::vector<double>& y0,
+                 const std::vector<double>& yp0, IdaSettings settings)
+      : ida_([&dae](double t, const double* y, const double* yp,
+                    double* r) { return dae.residual(t, y, yp, r); },
+             y0, yp0, dae.differential_ids(), settings) {
+    ida_.set_root([&dae, tolerance = s.steady_tolerance](double, const double*, const double* yp) {
+      return dae.rate_norm(yp) - tolerance;
+    });
+    if (dae.has_exact_jacobian()) {
+      ida_.set_tridiagonal_jacobian(
+          [&dae](double, double cj, const double* y, std::vector<double>& lo,
+                 std::vector<double>& di,
+                 std::vector<double>& up) { dae.jacobian(cj, y, lo, di, up); });
+    } else {
+      ida_.consistent_initial_conditions(std::min(1e-3, s.t_end));
+    }
+  }
+  Outcome step() override {
+    const IdaStepper::Outcome o = ida_.step();
+    ++steps_;
+    if (o == IdaStepper::Outcome::root) return Outcome::steady;
+    return o == IdaStepper::Outcome::stop ? Outcome::stop : Outcome::step;
+  }
+  [[nodiscard]] double time() const override { return ida_.time(); }
+  [[nodiscard]] const std::vector<double>& y() const override { return ida_.y(); }
+  [[nodiscard]] const std::vector<double>& yp() const override { return ida_.yp(); }
+  [[nodiscard]] std::vector<double> interpolate(double t) const override {
+    return ida_.interpolate(t);
+  }
+  [[nodiscard]] double steady_time() const override { return ida_.time(); }
+  [[nodiscard]] long steps() const override { return steps_; }
+  [[nodiscard]] std::vector<SummaryItem> statistics() const override {
+    const IdaStatistics st = ida_.statistics();
+    return {
+        {"steps", static_cast<double>(st.steps), "1", "time steps (IDA's internal steps)"},
+        {"ida_residual_evaluations", static_cast<double>(st.residual_evaluations), "1", "IDA"},
+        {"ida_jacobian_evaluations", static_cast<double>(st.jacobian_evaluations), "1", "IDA"},
+        {"ida_nonlinear_iterations", static_cast<double>(st.nonlinear_iterations), "1", "IDA"},
+        {"ida_nonlinear_failures", static_cast<double>(st.nonlinear_failures), "1", "IDA"},
+        {"ida_error_test_failures", static_cast<double>(st.error_test_failures), "1", "IDA"},
+        {"ida_last_order", static_cast<double>(st.last_order), "1", "IDA BDF order at the end"},
+        {"last_step", st.last_step, "sqrt(d_S/g)", "time step at the end"},
+    };
+  }
+
+ private:
+  IdaStepper ida_;
+  long steps_ = 0;
+};
+
+// RODAS3 (quasi-steady momentum): the steady test after each step; the time it was met is placed
+// inside the step where max |f'| crossed the tolerance, linearly in log(rate) (the rate decays
+// exponentially there).
+class RosenbrockTimeStepper final : public TimeStepper {
+ public:
+  RosenbrockTimeStepper(const SegregationDae& dae, const SolverSettings& s,
+                        const std::vector<double>& f0, RosenbrockSettings settings)
+      : dae_(dae),
+        tolerance_(s.steady_tolerance),
+        rodas_(
+            [&dae](double t, const double* f, std::vector<double>& rate) {
+              rate.resize(static_cast<std::size_t>(dae.grid().cells()));
+              (void)dae.residual(t, f, nullptr, rate.data());
+              for (double& v : rate) v = -v;
+            },
+            [&dae](double t, const double* f, std::vector<double>& rate, std::vector<double>& lo,
+                   std::vector<double>& di,
+                   std::vector<double>& up) { dae.rate_and_jacobian(t, f, rate, lo, di, up); },
+            f0, std::move(settings)) {
+    rate_ = dae_.rate_norm(rodas_.yp().data());
+  }
+  Outcome step() override {
+    const double before = rate_;
+    const Outcome o =
+        rodas_.step() == RosenbrockStepper::Outcome::stop ? Outcome::stop : Outcome::step;
+    rate_ = dae_.rate_norm(rodas_.yp().data());
+    if (rate_ < tolerance_) {
+      const double t0 = rodas_.previous_time(), t1 = rodas_.time();
+      const double w = before > tolerance_ && rate_ > 0.0
+                           ? std::log(before / tolerance_) / std::log(before / rate_)
+                           : 1.0;
+      steady_time_ = t0 + std::clamp(w, 0.0, 1.0) * (t1 - t0);
+      return Outcome::steady;
+    }
+    return o;
+  }
+  [[nodiscard]] double time() const override { return rodas_.time(); }
+  [[nodiscard]] const std::vector<double>& y() const override { return rodas_.y(); }
+  [[nodiscard]] const std::vector<double>& yp() const override { return rodas_.yp(); }
+  [[nodiscard]] std::vector<double> interpolate(double t) const override {
+    return rodas_.interpolate(t);
+  }
+  [[nodiscard]] double steady_time() const override { return steady_time_; }
+  [[nodiscard]] long steps() const override { return rodas_.statistics().steps; }
+  [[nodiscard]] std::vector<SummaryItem> statistics() const override {
+    const RosenbrockStatistics& st = rodas_.statistics();
+    return {
+        {"steps", static_cast<double>(st.steps), "1", "time steps (RODAS3, accepted)"},
+        {"rejected_steps", static_cast<double>(st.rejected), "1", "RODAS3 steps rejected"},
+        {"rate_evaluations", static_cast<double>(st.rate_evaluations), "1",
+         "RODAS3 evaluations of df/dt alone"},
+        {"jacobian_evaluations", static_cast<double>(st.jacobian_evaluations), "1",
+         "RODAS3 evaluations of df/dt with its Jacobian"},
+        {"last_step", st.last_step, "sqrt(d_S/g)", "time step at the end"},
+    };
+  }
+
+ private:
+  const SegregationDae& dae_;
+  double tolerance_;
+  RosenbrockStepper rodas_;
+  double rate_ = 0.0, steady_time_ = 0.0;
+};
 
 }  // namespace
 
@@ -105,32 +240,39 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   const std::vector<double> yp0 = dae.has_exact_jacobian() ? dae.composition_rate(0.0, f0)
                                                            : std::vector<double>(y0.size(), 0.0);
 
-  IdaSettings settings;
-  settings.rtol = s.rtol;
-  settings.atol = s.atol;
-  settings.lower_bandwidth = dae.lower_bandwidth();
-  settings.upper_bandwidth = dae.upper_bandwidth();
-  settings.max_steps = s.max_steps;
-  settings.t_stop = s.t_end;
   // Near the surface 1 - f spans many decades: control its error relatively, as that of f near 0.
   // (With the usual weights IDA lets a near-full cell drift a few rtol above 1.)
-  settings.fraction_components.assign(y0.size(), false);
-  for (int i = 0; i < n; ++i) settings.fraction_components[dae.f_index(i)] = true;
+  std::vector<bool> fractions(y0.size(), false);
+  for (int i = 0; i < n; ++i) fractions[static_cast<std::size_t>(dae.f_index(i))] = true;
 
   const auto start = std::chrono::steady_clock::now();
-  IdaStepper ida([&dae](double t, const double* y, const double* yp,
-                        double* r) { return dae.residual(t, y, yp, r); },
-                 y0, yp0, dae.differential_ids(), settings);
-  ida.set_root([&dae, &s](double, const double*, const double* yp) {
-    return dae.rate_norm(yp) - s.steady_tolerance;
-  });
-  if (dae.has_exact_jacobian()) {
-    ida.set_tridiagonal_jacobian(
-        [&dae](double, double cj, const double* y, std::vector<double>& lo, std::vector<double>& di,
-               std::vector<double>& up) { dae.jacobian(cj, y, lo, di, up); });
+  std::unique_ptr<TimeStepper> stepper;
+  // auto: the third-order one-step method where its cheap steps win (rtol >= 1e-5, measured on
+  // Fig. 2(a): 185 steps against IDA's 317 at 1e-4, even at 1e-5), IDA's variable order below.
+  const bool rodas = s.integrator == "rodas3" ||
+                     (s.integrator == "auto" && dae.has_exact_jacobian() && s.rtol >= 1e-5);
+  if (rodas) {
+    if (!dae.has_exact_jacobian())
+      throw std::invalid_argument("solver.integrator: rodas3 needs quasi_steady momentum");
+    RosenbrockSettings settings;
+    settings.rtol = s.rtol;
+    settings.atol = s.atol;
+    settings.fraction_components = fractions;
+    settings.max_steps = s.max_steps;
+    settings.t_stop = s.t_end;
+    stepper = std::make_unique<RosenbrockTimeStepper>(dae, s, y0, settings);
   } else {
-    ida.consistent_initial_conditions(std::min(1e-3, s.t_end));
+    IdaSettings settings;
+    settings.rtol = s.rtol;
+    settings.atol = s.atol;
+    settings.lower_bandwidth = dae.lower_bandwidth();
+    settings.upper_bandwidth = dae.upper_bandwidth();
+    settings.max_steps = s.max_steps;
+    settings.t_stop = s.t_end;
+    settings.fraction_components = fractions;
+    stepper = std::make_unique<IdaTimeStepper>(dae, s, y0, yp0, settings);
   }
+  TimeStepper& ida = *stepper;
 
   SolverResult out;
   const double mass0 = dae.mass(ida.y().data());
@@ -141,7 +283,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       {"u_surface", "sqrt(g d_S)", "velocity of the top cell"},
       {"mass_error", "1", "(int f dy - initial) / initial"},
       {"rate", "1/sqrt(d_S/g)", "max |df/dt| (and |du/dt|, inertial)"},
-      {"ida_steps", "1", "IDA steps so far"},
+      {"steps", "1", "time steps so far"},
   };
   auto record = [&](double t, const double* y, const double* yp, long steps) {
     out.series.rows.push_back({t, dae.large_centre_of_mass(y), dae.segregation_intensity(y),
@@ -197,10 +339,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   for (;;) {
     if (steps >= s.max_steps)
       throw SolverError("stopped after solver.max_steps = " + std::to_string(s.max_steps) +
-                        " IDA steps at t = " + fmt_g(ida.time()) + " (t_end = " + fmt_g(s.t_end) +
+                        " time steps at t = " + fmt_g(ida.time()) + " (t_end = " + fmt_g(s.t_end) +
                         ", max rate " + fmt_g(dae.rate_norm(ida.yp().data())) +
                         "): raise solver.max_steps, loosen solver.rtol, or use fewer cells");
-    const IdaStepper::Outcome outcome = ida.step();
+    const TimeStepper::Outcome outcome = ida.step();
     ++steps;
     const double t = ida.time();
     while (next_output < outputs.size() && outputs[next_output] <= t) {
@@ -222,13 +364,13 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       progress({t, s.t_end, steps, dae.rate_norm(ida.yp().data()), s.steady_tolerance});
     previous_t = t;
     previous_y = ida.y();
-    if (outcome == IdaStepper::Outcome::root) {
-      t_steady = t;
-      stop_reason =
-          "steady state at t = " + fmt_g(t) + " (max rate < " + fmt_g(s.steady_tolerance) + ")";
+    if (outcome == TimeStepper::Outcome::steady) {
+      t_steady = ida.steady_time();
+      stop_reason = "steady state at t = " + fmt_g(t_steady) + " (max rate < " +
+                    fmt_g(s.steady_tolerance) + ")";
       break;
     }
-    if (outcome == IdaStepper::Outcome::stop) {
+    if (outcome == TimeStepper::Outcome::stop) {
       stop_reason = "t_end = " + fmt_g(s.t_end) + " reached before steady state (max rate " +
                     fmt_g(dae.rate_norm(ida.yp().data())) + " > " + fmt_g(s.steady_tolerance) + ")";
       break;
@@ -290,13 +432,14 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       f_min = std::min(f_min, v);
       f_max = std::max(f_max, v);
     }
-  const IdaStatistics st = ida.statistics();
   double max_mass_error = 0.0;
   for (const auto& row : out.series.rows)
     max_mass_error = std::max(max_mass_error, std::abs(row[4]));
   out.summary = {
       {"t_final", ida.time(), "sqrt(d_S/g)", "time at which the run stopped"},
       {"steady", std::isnan(t_steady) ? 0.0 : 1.0, "1", "1 if a steady state was detected"},
+      {"t_steady", std::isnan(t_steady) ? ida.time() : t_steady, "sqrt(d_S/g)",
+       "when max |df/dt| fell below solver.steady_tolerance (t_final if it did not)"},
       {"f_0L", out.profile.f_L.front(), "1", "f_L in the base cell"},
       {"mean_f_L", dae.mass(y) / c.flow.height, "1", "depth average of f_L at the end"},
       {"I", dae.steady_inertial_number(), "1", "inertial number from mu(I) = tan(theta)"},
@@ -308,17 +451,15 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       {"max_mass_error", max_mass_error, "1", "max relative change of int f dy over the run"},
       {"f_min", f_min, "1", "smallest f_L at any recorded time"},
       {"f_max", f_max, "1", "largest f_L at any recorded time"},
-      {"ida_steps", static_cast<double>(st.steps), "1", "IDA internal steps"},
-      {"ida_residual_evaluations", static_cast<double>(st.residual_evaluations), "1", "IDA"},
-      {"ida_jacobian_evaluations", static_cast<double>(st.jacobian_evaluations), "1", "IDA"},
-      {"ida_nonlinear_iterations", static_cast<double>(st.nonlinear_iterations), "1", "IDA"},
-      {"ida_nonlinear_failures", static_cast<double>(st.nonlinear_failures), "1", "IDA"},
-      {"ida_error_test_failures", static_cast<double>(st.error_test_failures), "1", "IDA"},
-      {"ida_last_order", static_cast<double>(st.last_order), "1", "IDA BDF order at the end"},
-      {"ida_last_step", st.last_step, "sqrt(d_S/g)", "IDA step size at the end"},
       {"solve_seconds", seconds, "s",
-       "wall time of IDA from the initial state to the stop, and of the Newton finish"},
+       "wall time of the time stepping from the initial state to the stop, and of the Newton "
+       "finish"},
   };
+  const std::vector<SummaryItem> counters = ida.statistics();
+  out.summary.insert(out.summary.end() - 1, counters.begin(), counters.end());
+  const std::string stepping =
+      std::string("time stepping: ") +
+      (rodas ? "RODAS3 (Rosenbrock, exact tridiagonal Jacobian)" : "IDA (BDF)");
   out.summary.insert(out.summary.end(), finish.begin(), finish.end());
   if (dae.momentum() == SegregationDae::Momentum::inertial) {
     // How far the velocity is from the quasi-steady mu(I) profile of the current composition.
@@ -331,6 +472,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
                            "max |u - u_quasi_steady| / u_quasi_steady(top) at the end"});
   }
   out.notes.push_back(stop_reason);
+  out.notes.push_back(stepping);
   if (c.initial.composition == "large_near_base")
     out.notes.push_back(
         "large_near_base is Rayleigh-Taylor unstable in DEM (the large layer overturns); a 1D "

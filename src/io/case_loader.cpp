@@ -438,6 +438,8 @@ LoadedCase parse(const std::string& text, const std::string& source,
       c.solver.extrapolation = *v;
     if (auto v = choice("momentum", {"quasi_steady", "inertial"}, kTransient))
       c.solver.momentum = *v;
+    if (auto v = choice("integrator", {"auto", "rodas3", "ida"}, kTransient))
+      c.solver.integrator = *v;
     if (auto v = real("stretching", kFiniteVolume)) c.solver.stretching = *v;
     if (auto v = real("rtol", kTransient)) c.solver.rtol = *v;
     if (auto v = real("atol", kTransient)) c.solver.atol = *v;
@@ -448,8 +450,8 @@ LoadedCase parse(const std::string& text, const std::string& source,
     if (auto v = boolean("newton_finish", kTransient)) c.solver.newton_finish = *v;
     rd.unknown_keys(sec, "solver",
                     {"method", "points", "cells", "grid", "stretching", "scheme", "extrapolation",
-                     "momentum", "rtol", "atol", "t_end", "steady_tolerance", "regularization",
-                     "max_steps", "dilatancy", "newton_finish"});
+                     "momentum", "integrator", "rtol", "atol", "t_end", "steady_tolerance",
+                     "regularization", "max_steps", "dilatancy", "newton_finish"});
     const bool maybe_transient = (method & (kTransient | kAuto)) != 0;
     if (maybe_transient && c.solver.dilatancy && c.solver.momentum != "inertial") {
       out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["dilatancy"])) +
@@ -608,6 +610,7 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
     e << YAML::Key << "extrapolation" << YAML::Value << c.solver.extrapolation;
   if (c.solver.method == "transient") {
     e << YAML::Key << "momentum" << YAML::Value << c.solver.momentum;
+    e << YAML::Key << "integrator" << YAML::Value << c.solver.integrator;
     if (c.solver.momentum == "quasi_steady")
       e << YAML::Key << "newton_finish" << YAML::Value << c.solver.newton_finish;
     e << YAML::Key << "rtol" << YAML::Value << round_trip_text(c.solver.rtol);

@@ -204,6 +204,12 @@ void check_solver(const Case& c, CaseValidation& out) {
   if (transient) {
     integer("max_steps", s.max_steps, kMaxStepsRange);
     named("momentum", s.momentum, {"quasi_steady", "inertial"});
+    named("integrator", s.integrator, {"auto", "rodas3", "ida"});
+    if (s.integrator == "rodas3" && s.momentum == "inertial")
+      add(out.errors, "solver.integrator",
+          "rodas3 integrates the quasi-steady ODE in f; inertial momentum is a DAE: use ida or "
+          "auto",
+          {"solver"});
     positive("rtol", s.rtol);
     positive("atol", s.atol);
     positive("t_end", s.t_end);

@@ -345,7 +345,7 @@ TEST_F(CliTest, TransientRunWritesSeriesSnapshotsAndMap) {
   EXPECT_LE(summary_number(dir / "summary.yaml", "max_mass_error"), 1e-12);
   const auto series = lines_of(read_text(dir / "timeseries.csv"));
   EXPECT_NE(std::find(series.begin(), series.end(),
-                      "t,y_cm_large,segregation_intensity,u_surface,mass_error,rate,ida_steps"),
+                      "t,y_cm_large,segregation_intensity,u_surface,mass_error,rate,steps"),
             series.end());
   // The resolved case runs again and gives the same answer.
   const Result again = segrheo("run res/case.resolved.yaml --out res2 --no-plot");
@@ -378,7 +378,7 @@ TEST_F(CliTest, TransientResumesFromItsOwnProfile) {
   EXPECT_EQ(summary_number(s_resumed, "steady"), 1.0);
   EXPECT_NEAR(summary_number(s_resumed, "f_0L"), summary_number(s_whole, "f_0L"), 1e-5);
   EXPECT_LE(summary_number(s_resumed, "max_error_vs_closed_form"), 1e-4);
-  EXPECT_LT(summary_number(s_resumed, "ida_steps"), summary_number(s_whole, "ida_steps"));
+  EXPECT_LT(summary_number(s_resumed, "steps"), summary_number(s_whole, "steps"));
 }
 
 TEST_F(CliTest, TransientWithConstantAlphaIsRefusedWithAReason) {

@@ -60,8 +60,7 @@ TEST(TransientSteadyState, ConvergesToEq7AtSecondOrder) {
     errors.push_back(r.summary_value("max_error_vs_closed_form"));
     const double order =
         errors.size() > 1 ? observed_order(errors[errors.size() - 2], errors.back()) : std::nan("");
-    std::printf("  %6d %14.4e %8.3f %10.0f\n", n, errors.back(), order,
-                r.summary_value("ida_steps"));
+    std::printf("  %6d %14.4e %8.3f %10.0f\n", n, errors.back(), order, r.summary_value("steps"));
   }
   for (std::size_t k = 2; k < errors.size(); ++k) {
     const double order = observed_order(errors[k - 1], errors[k]);
@@ -505,6 +504,47 @@ TEST(TransientProgress, ReportsTheRateTheSteadyTestWatches) {
   EXPECT_DOUBLE_EQ(seen.back().t, r.summary_value("t_final"));
   EXPECT_GT(seen.front().rate, 1e3 * seen.back().rate);
   EXPECT_LE(seen.back().rate, 1.01e-8);  // it stopped where the rate reached the tolerance
+}
+
+}  // namespace
+
+namespace {
+
+// The two time integrators of the quasi-steady problem, RODAS3 and IDA, tell the same story in
+// time: the centre of mass of the large grains and the intensity agree at every time IDA
+// recorded (RODAS3's series interpolated linearly between its steps), and so do the steady
+// times (0.1%); RODAS3 keeps the mass to round-off.
+TEST(TransientIntegrators, RodasAndIdaAgreeInTime) {
+  auto rodas_case = fig2a(100, "sg_logmean", 1e-7, 1e-8);
+  rodas_case.solver.integrator = "rodas3";
+  auto ida_case = rodas_case;
+  ida_case.solver.integrator = "ida";
+  const auto rodas = segrheo::solve_case(rodas_case);
+  const auto ida = segrheo::solve_case(ida_case);
+  auto at = [](const segrheo::TimeSeries& s, double t, std::size_t column) {
+    for (std::size_t k = 1; k < s.rows.size(); ++k)
+      if (s.rows[k][0] >= t) {
+        const double w = (t - s.rows[k - 1][0]) / (s.rows[k][0] - s.rows[k - 1][0]);
+        return (1.0 - w) * s.rows[k - 1][column] + w * s.rows[k][column];
+      }
+    return s.rows.back()[column];
+  };
+  double worst_cm = 0.0, worst_intensity = 0.0;
+  for (const auto& row : ida.series.rows) {
+    if (row[0] <= 0.0 || row[0] > rodas.series.rows.back()[0]) continue;
+    worst_cm = std::max(worst_cm, std::abs(at(rodas.series, row[0], 1) - row[1]));
+    worst_intensity = std::max(worst_intensity, std::abs(at(rodas.series, row[0], 2) - row[2]));
+  }
+  std::printf(
+      "  rtol 1e-7: max |y_cm difference| %.2e d_S, intensity %.2e; t_steady %.1f and "
+      "%.1f; steps %.0f and %.0f\n",
+      worst_cm, worst_intensity, rodas.summary_value("t_steady"), ida.summary_value("t_steady"),
+      rodas.summary_value("steps"), ida.summary_value("steps"));
+  EXPECT_LT(worst_cm, 1e-4);
+  EXPECT_LT(worst_intensity, 1e-5);
+  EXPECT_NEAR(rodas.summary_value("t_steady"), ida.summary_value("t_steady"),
+              1e-3 * ida.summary_value("t_steady"));
+  EXPECT_LT(rodas.summary_value("max_mass_error"), 1e-13);
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ class SegregationDae {
   [[nodiscard]] Momentum momentum() const { return momentum_; }
 
   // F(t, y, y'); returns 0, or 1 (recoverable: a non-finite value, IDA retries a smaller step).
+  // Quasi-steady: y' = nullptr stands for y' = 0, so that -F is df/dt.
   int residual(double t, const double* y, const double* yp, double* r) const;
 
   // Quasi-steady momentum: the flux J_k through interior face k (between cells k - 1 and k) and
@@ -82,6 +83,11 @@ class SegregationDae {
   // Quasi-steady: the segregation speed scaled by s (1 by default; 0 leaves pure diffusion, whose
   // steady state is well mixed), for continuation in the steady solver.
   void set_segregation_scale(double s) { segregation_scale_ = s; }
+  // Quasi-steady: df/dt = F(t, f) and its Jacobian dF/df by diagonals (as jacobian()) in one
+  // pass over the faces, for the one-step integrator (rosenbrock_stepper.hpp).
+  void rate_and_jacobian(double t, const double* f, std::vector<double>& rate,
+                         std::vector<double>& lower, std::vector<double>& diagonal,
+                         std::vector<double>& upper) const;
   // Quasi-steady momentum only: df/dt for compositions f (per cell). For explicit time stepping
   // and the consistent y'(0).
   [[nodiscard]] std::vector<double> composition_rate(double t, const std::vector<double>& f) const;

@@ -43,8 +43,9 @@ struct SolverSettings {
   double stretching = 2.0;       // clustered: base cell / surface cell = cosh^2(stretching)
   std::string scheme = "sg_logmean";
   std::string extrapolation = "none";  // steady: none | richardson (grids N and 3N)
-  // transient (IDA)
+  // transient
   std::string momentum = "quasi_steady";  // quasi_steady | inertial
+  std::string integrator = "auto";        // auto (rodas3 if quasi_steady, else ida) | rodas3 | ida
   bool newton_finish = true;              // quasi-steady: Newton on the steady residual once steady
   double rtol = 1e-4;
   double atol = 1e-10;
