@@ -313,7 +313,9 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     const double hi = grid.faces()[static_cast<std::size_t>(group_start[g + 1])];
     out.map.y.push_back(0.5 * (lo + hi));
   }
+  const bool with_map = c.output.spacetime;  // else the run does not pay for the map
   auto map_row = [&](double t, const std::vector<double>& y) {
+    if (!with_map) return;
     out.map.times.push_back(t);
     std::vector<double> f;
     f.reserve(group_start.size() - 1);
@@ -351,7 +353,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
       out.snapshots.push_back({to, dae.profile(y_out.data())});
       ++next_output;
     }
-    while (next_map <= t) {
+    while (with_map && next_map <= t) {
       map_row(next_map, ida.interpolate(std::max(next_map, previous_t)));
       next_map *= map_factor;
     }

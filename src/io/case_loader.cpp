@@ -506,6 +506,13 @@ LoadedCase parse(const std::string& text, const std::string& source,
     if (auto d = rd.text(sec, "output", "directory", false, l))
       c.output.directory = d->empty() ? *d : case_relative_path(source, *d);
     if (auto p = rd.boolean(sec, "output", "plot")) c.output.plot = *p;
+    if (auto m = rd.boolean(sec, "output", "spacetime")) {
+      c.output.spacetime = *m;
+      if (!transient)
+        out.warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["spacetime"])) +
+                               ": 'output.spacetime' is ignored: it is used only with "
+                               "solver.method: transient");
+    }
     const YAML::Node times = sec["times"];
     if (times.IsDefined() && !times.IsNull()) {
       if (!transient)
@@ -527,7 +534,7 @@ LoadedCase parse(const std::string& text, const std::string& source,
         }
       }
     }
-    rd.unknown_keys(sec, "output", {"directory", "plot", "times"});
+    rd.unknown_keys(sec, "output", {"directory", "plot", "spacetime", "times"});
   }
 
   if (c.solver.method == "auto") {
@@ -643,6 +650,8 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
         : ec         ? c.output.directory
                      : directory.lexically_normal().string());
   e << YAML::Key << "plot" << YAML::Value << c.output.plot;
+  if (c.solver.method == "transient")
+    e << YAML::Key << "spacetime" << YAML::Value << c.output.spacetime;
   if (c.solver.method == "transient" && !c.output.times.empty()) {
     e << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (double t : c.output.times) e << round_trip_text(t);

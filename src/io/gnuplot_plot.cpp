@@ -46,22 +46,24 @@ std::string profile_plot_script(const std::string& title) {
   return s.str();
 }
 
-std::string transient_plot_script(const std::string& title) {
+std::string transient_plot_script(const std::string& title, bool with_map) {
   std::ostringstream s;
-  s << profile_plot_script(title) << "set output 'spacetime.png'\n"
-    << "set title " << gnuplot_quoted("f_L(y, t): " + title) << " noenhanced\n"
-    << "set logscale x\n"
-    << "set xlabel 't / sqrt(d_S/g)'\n"
-    << "set ylabel 'y / d_S'\n"
-    << "set xrange [0.01:*]\n"
-    << "set yrange [*:*]\n"
-    << "set cbrange [0:1]\n"
-    << "set cblabel 'f_L'\n"
-    << "set view map\n"
-    << "unset key\n"
-    << "splot 'spacetime.csv' using ($1 > 0 ? $1 : 1/0):2:3 with pm3d\n"
-    << "unset view\n"
-    << "set output 'timeseries.png'\n"
+  s << profile_plot_script(title);
+  if (with_map)
+    s << "set output 'spacetime.png'\n"
+      << "set title " << gnuplot_quoted("f_L(y, t): " + title) << " noenhanced\n"
+      << "set logscale x\n"
+      << "set xlabel 't / sqrt(d_S/g)'\n"
+      << "set ylabel 'y / d_S'\n"
+      << "set xrange [0.01:*]\n"
+      << "set yrange [*:*]\n"
+      << "set cbrange [0:1]\n"
+      << "set cblabel 'f_L'\n"
+      << "set view map\n"
+      << "unset key\n"
+      << "splot 'spacetime.csv' using ($1 > 0 ? $1 : 1/0):2:3 with pm3d\n"
+      << "unset view\n";
+  s << "set output 'timeseries.png'\n"
     << "set title " << gnuplot_quoted("segregation in time: " + title) << " noenhanced\n"
     << "set key autotitle columnhead top left\n"
     << "set xrange [0.01:*]\n"

@@ -1,8 +1,10 @@
 #include "segrheo/io/result_writer.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "segrheo/format.hpp"
 #include "segrheo/version.hpp"
@@ -13,6 +15,18 @@ namespace {
 std::string number(double v) {
   if (std::isnan(v)) return "nan";
   return fmt_g(v, 12);
+}
+
+// The same text as number(), appended: std::to_chars with 12 significant digits is printf's
+// %.12g, at a tenth of its cost (the space-time map has some 45,000 numbers).
+void append_number(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12).ptr;
+  out.append(buf, end);
 }
 }  // namespace
 
@@ -32,12 +46,15 @@ std::string profile_csv(const Profile& profile, const Case& c) {
     out << "# rows are the finite-volume cell centres (cell averages of f_L)\n";
   for (std::size_t j = 0; j < cols.size(); ++j) out << (j ? "," : "") << cols[j].name;
   out << "\n";
+  std::string rows;
   for (std::size_t i = 0; i < profile.size(); ++i) {
-    for (std::size_t j = 0; j < cols.size(); ++j)
-      out << (j ? "," : "") << number(profile.column(j)[i]);
-    out << "\n";
+    for (std::size_t j = 0; j < cols.size(); ++j) {
+      if (j > 0) rows += ',';
+      append_number(rows, profile.column(j)[i]);
+    }
+    rows += '\n';
   }
-  return out.str();
+  return out.str() + rows;
 }
 
 std::string time_series_csv(const TimeSeries& series, const Case& c) {
@@ -49,11 +66,15 @@ std::string time_series_csv(const TimeSeries& series, const Case& c) {
   for (std::size_t j = 0; j < series.columns.size(); ++j)
     out << (j ? "," : "") << series.columns[j].name;
   out << "\n";
+  std::string rows;
   for (const auto& row : series.rows) {
-    for (std::size_t j = 0; j < row.size(); ++j) out << (j ? "," : "") << number(row[j]);
-    out << "\n";
+    for (std::size_t j = 0; j < row.size(); ++j) {
+      if (j > 0) rows += ',';
+      append_number(rows, row[j]);
+    }
+    rows += '\n';
   }
-  return out.str();
+  return out.str() + rows;
 }
 
 std::string space_time_csv(const SpaceTimeMap& map, const Case& c) {
@@ -63,12 +84,24 @@ std::string space_time_csv(const SpaceTimeMap& map, const Case& c) {
       << "# t [sqrt(d_S/g)], y [d_S] (cell centres), f_L [1]; one block per time, blank-line\n"
       << "# separated (gnuplot: splot with pm3d)\n"
       << "t,y,f_L\n";
+  std::string rows;
+  rows.reserve(map.times.size() * (map.y.size() * 48 + 1));
+  std::vector<std::string> heights(map.y.size());  // the same in every block: formatted once
+  for (std::size_t i = 0; i < map.y.size(); ++i) append_number(heights[i], map.y[i]);
   for (std::size_t k = 0; k < map.times.size(); ++k) {
-    for (std::size_t i = 0; i < map.y.size(); ++i)
-      out << number(map.times[k]) << "," << number(map.y[i]) << "," << number(map.f[k][i]) << "\n";
-    out << "\n";
+    std::string time;
+    append_number(time, map.times[k]);
+    for (std::size_t i = 0; i < map.y.size(); ++i) {
+      rows += time;
+      rows += ',';
+      rows += heights[i];
+      rows += ',';
+      append_number(rows, map.f[k][i]);
+      rows += '\n';
+    }
+    rows += '\n';
   }
-  return out.str();
+  return out.str() + rows;
 }
 
 std::string snapshot_name(double time) {

@@ -198,7 +198,8 @@ RunReport run_case(const Case& c, const RunOptions& options) {
   const bool transient = resolved.solver.method == "transient";
   if (transient) {
     out.write("timeseries.csv", time_series_csv(report.result.series, resolved));
-    out.write("spacetime.csv", space_time_csv(report.result.map, resolved));
+    if (resolved.output.spacetime)
+      out.write("spacetime.csv", space_time_csv(report.result.map, resolved));
     if (!report.result.snapshots.empty()) {
       std::filesystem::create_directories(out.staged("snapshots"));
       for (const auto& snap : report.result.snapshots)
@@ -206,8 +207,9 @@ RunReport run_case(const Case& c, const RunOptions& options) {
     }
   }
   if (resolved.output.plot) {
-    out.write("plot.gp", transient ? transient_plot_script(resolved.source)
-                                   : profile_plot_script(resolved.source));
+    out.write("plot.gp", transient
+                             ? transient_plot_script(resolved.source, resolved.output.spacetime)
+                             : profile_plot_script(resolved.source));
     const std::string notice = render_plots(out.staged(""), "plot.gp");
     if (!notice.empty()) report.notices.push_back(notice);
   }

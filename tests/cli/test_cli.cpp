@@ -28,6 +28,7 @@
 #include "cli_fixture.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
+#include "segrheo/io/gnuplot_plot.hpp"
 
 namespace fs = std::filesystem;
 
@@ -352,6 +353,29 @@ TEST_F(CliTest, TransientRunWritesSeriesSnapshotsAndMap) {
   ASSERT_EQ(again.status, 0) << shown(again);
   EXPECT_EQ(summary_number(work() / "res2" / "summary.yaml", "t_final"),
             summary_number(dir / "summary.yaml", "t_final"));
+}
+
+// output.spacetime: false spares the map: no spacetime.csv, no spacetime plot in the plot
+// script, the other files as they are with it.
+TEST_F(CliTest, TransientWithoutTheMapWritesTheRestUnchanged) {
+  const Result with = segrheo("run " + quote(kTransient) + " --out with --no-plot");
+  const Result without =
+      segrheo("run " + quote(kTransient) + " --out without --no-plot --set output.spacetime=false");
+  ASSERT_EQ(with.status, 0) << shown(with);
+  ASSERT_EQ(without.status, 0) << shown(without);
+  EXPECT_TRUE(fs::exists(work() / "with" / "spacetime.csv"));
+  EXPECT_FALSE(fs::exists(work() / "without" / "spacetime.csv"));
+  EXPECT_FALSE(contains(segrheo::transient_plot_script("x", false), "spacetime"));
+  EXPECT_TRUE(contains(segrheo::transient_plot_script("x", true), "spacetime"));
+  auto data = [](const fs::path& file) {  // without the comment lines (provenance)
+    std::string out;
+    for (const auto& line : lines_of(read_text(file)))
+      if (line.empty() || line[0] != '#') out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(data(work() / "with" / "profile.csv"), data(work() / "without" / "profile.csv"));
+  EXPECT_EQ(data(work() / "with" / "timeseries.csv"), data(work() / "without" / "timeseries.csv"));
+  EXPECT_EQ(listing(work() / "without" / "snapshots").size(), 5u);
 }
 
 // A long transient resumes from the profile.csv of a run that stopped at t_end: from there it

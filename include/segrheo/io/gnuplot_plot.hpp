@@ -18,7 +18,7 @@ std::string profile_plot_script(const std::string& title);
 
 // The same for a transient run, plus the space-time map (spacetime.png, from spacetime.csv) and the
 // time series (timeseries.png, from timeseries.csv).
-std::string transient_plot_script(const std::string& title);
+std::string transient_plot_script(const std::string& title, bool with_map = true);
 
 // The gnuplot executable on PATH, if any.
 std::optional<std::filesystem::path> find_gnuplot();

@@ -67,6 +67,7 @@ struct OutputSettings {
   std::string directory = "out";
   bool plot = true;
   std::vector<double> times;  // transient: snapshot times, sqrt(d_S/g)
+  bool spacetime = true;      // transient: the space-time map (spacetime.csv, spacetime.png)
 };
 
 struct Case {
