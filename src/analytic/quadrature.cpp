@@ -4,36 +4,80 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace segrheo {
 
+namespace {
+
+// The tanh-sinh nodes on [-1, 1], by level: level 0 holds t = 0, +-1, .., +-4 (step 1); level l
+// the new nodes t = +-step, +-3 step, .. <= 4 of step 2^-l. For each, the weight
+// (pi/2) cosh(t) / cosh(u)^2 and the distances to the ends 2 / (1 + e^{-2u}) and 2 / (1 + e^{2u})
+// (free of cancellation), u = (pi/2) sinh(t): computed once, as every integral uses the same.
+struct TanhSinhNode {
+  double weight, from_a, to_b;
+};
+
+constexpr int kMaxTabulatedLevel = 12;
+constexpr double kTMax = 4.0;  // beyond, the weights are below 1e-37 of the centre weight
+
+const std::vector<std::vector<TanhSinhNode>>& tanh_sinh_nodes() {
+  static const std::vector<std::vector<TanhSinhNode>> levels = [] {
+    constexpr double kHalfPi = 0.5 * std::numbers::pi;
+    auto node = [&](double t) {
+      const double u = kHalfPi * std::sinh(t);
+      const double cu = std::cosh(u);
+      return TanhSinhNode{kHalfPi * std::cosh(t) / (cu * cu), 2.0 / (1.0 + std::exp(-2.0 * u)),
+                          2.0 / (1.0 + std::exp(2.0 * u))};
+    };
+    std::vector<std::vector<TanhSinhNode>> out(kMaxTabulatedLevel + 1);
+    out[0].push_back(node(0.0));
+    for (double t = 1.0; t <= kTMax; t += 1.0) {
+      out[0].push_back(node(t));
+      out[0].push_back(node(-t));
+    }
+    double step = 1.0;
+    for (int level = 1; level <= kMaxTabulatedLevel; ++level) {
+      step *= 0.5;
+      for (double t = step; t <= kTMax; t += 2.0 * step) {
+        out[static_cast<std::size_t>(level)].push_back(node(t));
+        out[static_cast<std::size_t>(level)].push_back(node(-t));
+      }
+    }
+    return out;
+  }();
+  return levels;
+}
+
+}  // namespace
+
 QuadratureResult tanh_sinh(const EndpointIntegrand& g, double a, double b, double rel_tol,
                            double abs_tol, int max_level) {
+  if (max_level > kMaxTabulatedLevel)
+    throw std::invalid_argument("tanh_sinh: max_level above " + std::to_string(kMaxTabulatedLevel));
   const double half = 0.5 * (b - a);
-  constexpr double kHalfPi = 0.5 * std::numbers::pi;
-  // Beyond t_max the weights are below 1e-37 of the centre weight: negligible for integrands
-  // that are at worst algebraically singular at the ends.
-  constexpr double kTMax = 4.0;
+  const auto& levels = tanh_sinh_nodes();
   QuadratureResult out;
-  auto node = [&](double t) {
-    const double u = kHalfPi * std::sinh(t);
-    const double cu = std::cosh(u);
-    const double weight = half * kHalfPi * std::cosh(t) / (cu * cu);
-    // Distances to the ends, free of cancellation: b - x = 2 half / (1 + e^{2u}).
-    const double to_b = 2.0 * half / (1.0 + std::exp(2.0 * u));
-    const double from_a = 2.0 * half / (1.0 + std::exp(-2.0 * u));
-    const double x = (u < 0.0) ? a + from_a : b - to_b;
-    ++out.evaluations;
-    if (weight == 0.0 || from_a <= 0.0 || to_b <= 0.0) return 0.0;
-    return weight * g(x, from_a, to_b);
+  auto level_sum = [&](int level) {
+    double sum = 0.0;
+    for (const TanhSinhNode& n : levels[static_cast<std::size_t>(level)]) {
+      ++out.evaluations;
+      const double from_a = half * n.from_a, to_b = half * n.to_b;
+      const double weight = half * n.weight;
+      if (weight == 0.0 || from_a <= 0.0 || to_b <= 0.0) continue;
+      // x from the nearer end, as the distances themselves.
+      const double x = from_a < to_b ? a + from_a : b - to_b;
+      sum += weight * g(x, from_a, to_b);
+    }
+    return sum;
   };
   double step = 1.0;
-  double sum = node(0.0);
-  for (double t = step; t <= kTMax; t += step) sum += node(t) + node(-t);
+  double sum = level_sum(0);
   double estimate = step * sum;
   for (int level = 1; level <= max_level; ++level) {
     step *= 0.5;
-    for (double t = step; t <= kTMax; t += 2.0 * step) sum += node(t) + node(-t);
+    sum += level_sum(level);
     const double next = step * sum;
     out.error_estimate = std::abs(next - estimate);
     estimate = next;

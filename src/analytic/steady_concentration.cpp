@@ -57,14 +57,23 @@ SteadyConcentration::SteadyConcentration(AlphaProfile::Kind kind, double k, doub
       throw SolverError("closed form: f_0L is below 1e-300 (A = " + fmt_g(a_) +
                         " is too strong a segregation for double precision)");
   }
-  // Illinois false position on [x_lo, x_hi] with r_lo <= 0 < r_hi.
+  // Newton on [x_lo, x_hi] with r_lo <= 0 < r_hi, safeguarded by the bracket (Illinois false
+  // position when a Newton step would leave it). The derivative comes free with the residual:
+  // dM/df0 = 1 - w(f0) + H'(f0) / (A r^2) int w df, and w(f0) = 1, so
+  // d(residual)/dx = f0 H'(f0) / (A r^2) (M(f0) - f0).
   int side = 0;
   double x = x_lo;
+  double newton = std::numeric_limits<double>::quiet_NaN();
   for (int it = 0; it < 200; ++it) {
     x = (x_lo * r_hi - x_hi * r_lo) / (r_hi - r_lo);
+    if (newton > x_lo && newton < x_hi) x = newton;
     if (!(x > x_lo && x < x_hi)) x = 0.5 * (x_lo + x_hi);
-    const double rx = residual(x);
+    const double f0 = std::exp(x);
+    const double m = mass_balance(f0);
+    const double rx = m - f_t_;
     if (rx == 0.0) break;
+    const double slope = f0 * potential_slope({f0, 1.0 - f0}) / (a_ * r_ * r_) * (m - f0);
+    newton = slope > 0.0 ? x - rx / slope : std::numeric_limits<double>::quiet_NaN();
     if (rx < 0.0) {
       x_lo = x;
       r_lo = rx;
@@ -76,7 +85,11 @@ SteadyConcentration::SteadyConcentration(AlphaProfile::Kind kind, double k, doub
       if (side == +1) r_lo *= 0.5;
       side = +1;
     }
-    if (x_hi - x_lo <= 1e-15 * (1.0 + std::abs(x))) break;
+    if (x_hi - x_lo <= 1e-15 * (1.0 + std::abs(x)) ||
+        std::abs(newton - x) <= 1e-15 * (1.0 + std::abs(x))) {
+      if (newton > x_lo && newton < x_hi) x = newton;
+      break;
+    }
   }
   f0_ = std::exp(x);
   h0_ = potential({f0_, 1.0 - f0_});
