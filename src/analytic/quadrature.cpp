@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 namespace segrheo {
@@ -14,37 +13,46 @@ namespace {
 // The tanh-sinh nodes on [-1, 1], by level: level 0 holds t = 0, +-1, .., +-4 (step 1); level l
 // the new nodes t = +-step, +-3 step, .. <= 4 of step 2^-l. For each, the weight
 // (pi/2) cosh(t) / cosh(u)^2 and the distances to the ends 2 / (1 + e^{-2u}) and 2 / (1 + e^{2u})
-// (free of cancellation), u = (pi/2) sinh(t): computed once, as every integral uses the same.
+// (free of cancellation), u = (pi/2) sinh(t): the same for every integral.
 struct TanhSinhNode {
   double weight, from_a, to_b;
 };
 
-constexpr int kMaxTabulatedLevel = 12;
+// Levels 0..8 (2,049 nodes, tens of microseconds to make) are tabulated; finer ones, which
+// smooth integrands never reach, are computed when asked for.
+constexpr int kMaxTabulatedLevel = 8;
 constexpr double kTMax = 4.0;  // beyond, the weights are below 1e-37 of the centre weight
 
-const std::vector<std::vector<TanhSinhNode>>& tanh_sinh_nodes() {
-  static const std::vector<std::vector<TanhSinhNode>> levels = [] {
-    constexpr double kHalfPi = 0.5 * std::numbers::pi;
-    auto node = [&](double t) {
-      const double u = kHalfPi * std::sinh(t);
-      const double cu = std::cosh(u);
-      return TanhSinhNode{kHalfPi * std::cosh(t) / (cu * cu), 2.0 / (1.0 + std::exp(-2.0 * u)),
-                          2.0 / (1.0 + std::exp(2.0 * u))};
-    };
-    std::vector<std::vector<TanhSinhNode>> out(kMaxTabulatedLevel + 1);
-    out[0].push_back(node(0.0));
+TanhSinhNode node_at(double t) {
+  constexpr double kHalfPi = 0.5 * std::numbers::pi;
+  const double u = kHalfPi * std::sinh(t);
+  const double cu = std::cosh(u);
+  return {kHalfPi * std::cosh(t) / (cu * cu), 2.0 / (1.0 + std::exp(-2.0 * u)),
+          2.0 / (1.0 + std::exp(2.0 * u))};
+}
+
+std::vector<TanhSinhNode> level_nodes(int level) {
+  std::vector<TanhSinhNode> out;
+  if (level == 0) {
+    out.push_back(node_at(0.0));
     for (double t = 1.0; t <= kTMax; t += 1.0) {
-      out[0].push_back(node(t));
-      out[0].push_back(node(-t));
+      out.push_back(node_at(t));
+      out.push_back(node_at(-t));
     }
-    double step = 1.0;
-    for (int level = 1; level <= kMaxTabulatedLevel; ++level) {
-      step *= 0.5;
-      for (double t = step; t <= kTMax; t += 2.0 * step) {
-        out[static_cast<std::size_t>(level)].push_back(node(t));
-        out[static_cast<std::size_t>(level)].push_back(node(-t));
-      }
-    }
+    return out;
+  }
+  const double step = std::ldexp(1.0, -level);
+  for (double t = step; t <= kTMax; t += 2.0 * step) {
+    out.push_back(node_at(t));
+    out.push_back(node_at(-t));
+  }
+  return out;
+}
+
+const std::vector<std::vector<TanhSinhNode>>& tabulated_levels() {
+  static const std::vector<std::vector<TanhSinhNode>> levels = [] {
+    std::vector<std::vector<TanhSinhNode>> out;
+    for (int level = 0; level <= kMaxTabulatedLevel; ++level) out.push_back(level_nodes(level));
     return out;
   }();
   return levels;
@@ -54,14 +62,16 @@ const std::vector<std::vector<TanhSinhNode>>& tanh_sinh_nodes() {
 
 QuadratureResult tanh_sinh(const EndpointIntegrand& g, double a, double b, double rel_tol,
                            double abs_tol, int max_level) {
-  if (max_level > kMaxTabulatedLevel)
-    throw std::invalid_argument("tanh_sinh: max_level above " + std::to_string(kMaxTabulatedLevel));
   const double half = 0.5 * (b - a);
-  const auto& levels = tanh_sinh_nodes();
+  const auto& tabulated = tabulated_levels();
   QuadratureResult out;
+  std::vector<TanhSinhNode> finer;
   auto level_sum = [&](int level) {
+    if (level > kMaxTabulatedLevel) finer = level_nodes(level);
+    const auto& nodes =
+        level > kMaxTabulatedLevel ? finer : tabulated[static_cast<std::size_t>(level)];
     double sum = 0.0;
-    for (const TanhSinhNode& n : levels[static_cast<std::size_t>(level)]) {
+    for (const TanhSinhNode& n : nodes) {
       ++out.evaluations;
       const double from_a = half * n.from_a, to_b = half * n.to_b;
       const double weight = half * n.weight;
