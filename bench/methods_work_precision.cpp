@@ -1,8 +1,10 @@
 // Work precision of the solution methods on the Fig. 2(a) case (sg_logmean, uniform grid): the
 // steady profile's max error against Eq. 7 at the cell centres against the median wall time of
 // segrheo::solve_case, for
-//   transient           IDA from the well-mixed start to the detected steady state, no finish
-//   transient+newton    the same with the Newton finish (the default)
+//   ida                 IDA from the well-mixed start to the detected steady state, no finish
+//                       (the transient run as it was before RODAS3 and the Newton finish)
+//   ida+newton          the same with the Newton finish
+//   rodas3+newton       RODAS3 with the Newton finish (the default transient)
 //   steady              Newton on the steady finite-volume problem
 //   steady+richardson   the same on N and 3N cells, extrapolated
 //   closed_form         Eq. 7 itself with its velocity profile (201 points; error 0 by definition)
@@ -38,7 +40,8 @@ segrheo::Case make_case(const std::string& method, int cells, double rtol) {
   s.cells = cells;
   if (!std::isnan(rtol)) s.rtol = rtol;
   segrheo::Case c = bench::fig2a_case(s);
-  c.solver.newton_finish = method == "transient+newton";
+  c.solver.newton_finish = method.ends_with("+newton");
+  c.solver.integrator = method.starts_with("rodas3") ? "rodas3" : "ida";
   if (method == "steady" || method == "steady+richardson") {
     c.solver.method = "steady";
     c.solver.extrapolation = method == "steady+richardson" ? "richardson" : "none";
@@ -86,7 +89,7 @@ int main(int argc, char** argv) {
       quick ? std::vector<double>{1e-4} : std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6};
   const double none = std::numeric_limits<double>::quiet_NaN();
   std::vector<Config> configs;
-  for (const std::string method : {"transient", "transient+newton"})
+  for (const std::string method : {"ida", "ida+newton", "rodas3+newton"})
     for (double rtol : rtols)
       for (int n : cells) configs.push_back({method, n, rtol, make_case(method, n, rtol), {}});
   for (const std::string method : {"steady", "steady+richardson"})
@@ -102,7 +105,8 @@ int main(int argc, char** argv) {
       if (round == 0) {
         k.max_error =
             k.method == "closed_form" ? 0.0 : bench::summary_or_nan(r, "max_error_vs_closed_form");
-        k.steps = k.method.rfind("transient", 0) == 0 ? r.summary_value("steps")
+        k.steps = k.method.find("steady") == std::string::npos && k.method != "closed_form"
+                      ? r.summary_value("steps")
                   : k.method == "closed_form"         ? 0.0
                                                       : r.summary_value("newton_iterations");
       }
@@ -119,12 +123,13 @@ int main(int argc, char** argv) {
       "# %d rounds, each timing every configuration once (round-robin), after one warm-up solve\n",
       reps);
   csv +=
-      "# method: transient (IDA to steady_tolerance 1e-8, no finish) | transient+newton (the "
-      "same, Newton finish; the default) | steady | steady+richardson | closed_form (201 points)\n"
+      "# method: ida (IDA to steady_tolerance 1e-8, no finish: the transient before RODAS3 and the "
+      "Newton finish) | ida+newton | rodas3+newton (the default transient) | steady | "
+      "steady+richardson | closed_form (201 points)\n"
       "# cells: N (closed_form: output points); rtol: IDA's (transients only)\n"
       "# median_seconds, min_seconds: wall time in s of segrheo::solve_case (one thread)\n"
       "# max_error: max |f_L - Eq. 7| at the cell centres (1, volume fraction)\n"
-      "# steps: IDA steps (transients), Newton iterations (steady), 0 (closed form)\n";
+      "# steps: time steps (transients), Newton iterations (steady), 0 (closed form)\n";
   csv += "method,cells,rtol,median_seconds,min_seconds,max_error,steps\n";
   for (const Config& k : configs) {
     double low = k.wall.front();

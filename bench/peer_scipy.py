@@ -166,6 +166,7 @@ def main():
         "sqrt(d_S/g)",
         "cells,rtol,median_seconds,min_seconds,max_error,nfev,njev,t_final,status",
     ]
+    rows.sort(key=lambda r: (r[1], r[0]))  # by rtol, then N: the chart's lines run over N
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     tmp = args.out + ".tmp"
     with open(tmp, "w") as fh:

@@ -3,7 +3,8 @@
 #   1. builds the benchmark programs in build-bench/ (Release, -DSEGRHEO_BUILD_BENCH=ON, tests off),
 #   2. waits (up to 10 min) for the 1-minute load average to fall below 1.5, since the timings
 #      need an otherwise idle machine (SEGRHEO_BENCH_WAIT=0 skips the wait),
-#   3. runs bench_work_precision, bench_stability, bench_sweep_overhead and, when Google
+#   3. runs bench_work_precision, bench_methods_work_precision, the scipy peer
+#      (bench/peer_scipy.py, with build/python), bench_stability, bench_sweep_overhead and, when Google
 #      Benchmark was found,
 #      bench_transient (the default case, 15 repetitions, median reported),
 #   4. draws the charts with gnuplot bench/plot.gp,
@@ -34,7 +35,7 @@ cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DSEGRHEO_BUILD_BENCH=ON \
 }
 rm -f "$configure_log"
 # Only the benchmark programs and what they link (not the CLI or other modules).
-targets=(bench_work_precision bench_stability bench_sweep_overhead)
+targets=(bench_work_precision bench_methods_work_precision bench_stability bench_sweep_overhead)
 if cmake --build build-bench --target help | grep -c bench_transient >/dev/null; then
   targets+=(bench_transient)
 fi
@@ -53,6 +54,14 @@ mkdir -p bench/results
 B=build-bench/bench
 log "work precision ($REPS repetitions per configuration)"
 "$B/bench_work_precision" --reps "$REPS" | tee bench/results/work_precision.log
+log "work precision of the methods"
+"$B/bench_methods_work_precision" --reps "$REPS" | tee build-bench/methods.log
+if [[ -d build/python ]] && /usr/bin/python3 -c 'import scipy' 2>/dev/null; then
+  log "peer: scipy solve_ivp on the same model (needs the Python module in build/python)"
+  PYTHONPATH=build/python /usr/bin/python3 bench/peer_scipy.py | tee build-bench/peer.log
+else
+  log "no build/python module or no scipy: the peer is not run"
+fi
 log "stability"
 "$B/bench_stability" | tee build-bench/stability.log
 log "sweep overhead (100 closed-form points)"
@@ -64,7 +73,8 @@ if [[ -x "$B/bench_transient" ]]; then
 fi
 if command -v gnuplot >/dev/null 2>&1; then
   gnuplot bench/plot.gp
-  log "wrote bench/results/work_precision.png, bench/results/stability_map.png"
+  gnuplot bench/plot_methods.gp
+  log "wrote bench/results/work_precision.png, work_precision_methods.png, stability_map.png"
 else
   log "gnuplot not found: no charts"
 fi
