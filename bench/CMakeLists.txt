@@ -38,3 +38,6 @@ target_link_libraries(bench_machine_jitter PRIVATE segrheo_bench_common Threads:
 
 add_executable(bench_methods_work_precision methods_work_precision.cpp)
 target_link_libraries(bench_methods_work_precision PRIVATE segrheo_bench_common segrheo_warnings)
+
+add_executable(bench_steady_stability steady_stability.cpp)
+target_link_libraries(bench_steady_stability PRIVATE segrheo_bench_common segrheo_warnings)

@@ -35,7 +35,8 @@ cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DSEGRHEO_BUILD_BENCH=ON \
 }
 rm -f "$configure_log"
 # Only the benchmark programs and what they link (not the CLI or other modules).
-targets=(bench_work_precision bench_methods_work_precision bench_stability bench_sweep_overhead)
+targets=(bench_work_precision bench_methods_work_precision bench_stability bench_steady_stability
+         bench_sweep_overhead)
 if cmake --build build-bench --target help | grep -c bench_transient >/dev/null; then
   targets+=(bench_transient)
 fi
@@ -64,6 +65,8 @@ else
 fi
 log "stability"
 "$B/bench_stability" | tee build-bench/stability.log
+log "steady solver across hard cases"
+"$B/bench_steady_stability" | tee build-bench/steady_stability.log
 log "sweep overhead (100 closed-form points)"
 "$B/bench_sweep_overhead" | tee build-bench/sweep_overhead.log
 if [[ -x "$B/bench_transient" ]]; then
