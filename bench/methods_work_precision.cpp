@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
             k.method == "closed_form" ? 0.0 : bench::summary_or_nan(r, "max_error_vs_closed_form");
         k.steps = k.method.find("steady") == std::string::npos && k.method != "closed_form"
                       ? r.summary_value("steps")
-                  : k.method == "closed_form"         ? 0.0
-                                                      : r.summary_value("newton_iterations");
+                  : k.method == "closed_form" ? 0.0
+                                              : r.summary_value("newton_iterations");
       }
     }
     std::fprintf(stderr, "round %d of %d done\n", round + 1, reps);

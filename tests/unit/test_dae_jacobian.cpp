@@ -168,7 +168,8 @@ TEST(DeclaredBandwidth, EqualsTheBandTheResidualFills) {
     std::vector<double> u;
     if (mode.momentum == SegregationDae::Momentum::inertial) {
       u = dae.quasi_steady_velocity(f);
-      for (std::size_t i = 0; i < u.size(); ++i) u[i] *= 1.0 + 0.05 * std::sin(1.0 + i);
+      for (std::size_t i = 0; i < u.size(); ++i)
+        u[i] *= 1.0 + 0.05 * std::sin(1.0 + static_cast<double>(i));
     }
     std::vector<double> y = dae.initial_state(f, u);
     if (mode.dilatancy)
