@@ -10,7 +10,7 @@ segregation:
   model: force_based
   alpha: quadratic
   drag_coefficient: 3.074105729
-  k: 1.3368313245493555
+  k: 1.336831324550128
   neutral_mass: 4.454125297
 diffusion:
   model: shear_scaled

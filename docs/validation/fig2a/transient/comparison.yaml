@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 897c913778c2-dirty)"
+written_by: "segrheo 0.1.0 (commit a6884b2e6008-dirty)"
 case: "cases/transient_fig2a_well_mixed.yaml"
 reference: "validation_data/dem_mixture_fig2a/run"
 reference_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks)"
@@ -10,26 +10,26 @@ reference_surface: 25.959841   # where the reference's phi falls to half its bul
 y_range: [0, 25]
 points: 50
 points_outside_range: 6
-f_L_rms: 0.034066379
-f_L_max_abs: 0.071068261
-f_L_chi2_per_point: 571.17939
-f_L_rms_above_base_layer: 0.032028765   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 58.634644
-u_rms: 0.4002125
-u_max_abs: 0.64785301
-u_chi2_per_point: 543.32951
+f_L_rms: 0.034067626
+f_L_max_abs: 0.071075459
+f_L_chi2_per_point: 571.10081
+f_L_rms_above_base_layer: 0.032030587   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 58.635343
+u_rms: 0.40022035
+u_max_abs: 0.64786141
+u_chi2_per_point: 543.3494
 phi_rms: 0.011908631
 phi_max_abs: 0.026234247
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
-separation_rms: 1.1050717   # y_L - y_S against time, over the reference's 250 times (d_S)
+separation_rms: 1.1050683   # y_L - y_S against time, over the reference's 250 times (d_S)
 steady_shown: true
 plateau_fit: {s_inf: 10.7999, s_inf_se: 0.00995433, time_constant: 911.657, time_constant_se: 4.2239, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S
 averaged_from: 3590   # sqrt(d_S/g)
 averaged_blocks: 14
 dem_windows: 250
-prediction_f_0L: 0.064256944   # f_L in the base cell (1)
+prediction_f_0L: 0.064252033   # f_L in the base cell (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
-prediction_surface_velocity: 8.9535891   # u in the top cell (sqrt(g d_S))
+prediction_surface_velocity: 8.9535972   # u in the top cell (sqrt(g d_S))
 notes:
   - "1 window(s) at the end left out (not a whole block)"
   - "the reference's surface (25.96 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"

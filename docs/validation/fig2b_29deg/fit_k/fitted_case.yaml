@@ -10,7 +10,7 @@ segregation:
   model: force_based
   alpha: quadratic
   drag_coefficient: 3.074105729
-  k: -0.0710606045898695
+  k: -0.07106060459025612
   neutral_mass: 4.454125297
 diffusion:
   model: shear_scaled

@@ -10,7 +10,7 @@ segregation:
   model: force_based
   alpha: quadratic
   drag_coefficient: 2.76490543
-  k: 0.1975719157862976
+  k: 0.19757191578607
   neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled

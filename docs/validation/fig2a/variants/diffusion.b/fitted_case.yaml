@@ -14,7 +14,7 @@ segregation:
   neutral_mass: 4.454125297
 diffusion:
   model: shear_scaled
-  b: 0.04902768857761744
+  b: 0.04902768857761125
 rheology:
   model: mu_I
   mean_diameter: volume

@@ -18,7 +18,7 @@ diffusion:
 rheology:
   model: mu_I
   mean_diameter: volume
-  I_0: 0.7931022008232501
+  I_0: 0.7931022010824641
   mu_2: 0.9214125821
   mu_s: 0.3714751977
   phi_max: 0.5888872132

@@ -10,11 +10,11 @@ segregation:
   model: force_based
   alpha: quadratic
   drag_coefficient: 3.074105729
-  k: 1.907915466468428
+  k: 1.9079154664587528
   neutral_mass: 4.454125297
 diffusion:
   model: shear_scaled
-  b: 0.05415229951055669
+  b: 0.054152299510434626
 rheology:
   model: mu_I
   mean_diameter: volume

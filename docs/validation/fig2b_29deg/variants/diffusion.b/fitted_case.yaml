@@ -14,7 +14,7 @@ segregation:
   neutral_mass: 4.454125297
 diffusion:
   model: shear_scaled
-  b: 0.08613455457013884
+  b: 0.08613455457012735
 rheology:
   model: mu_I
   mean_diameter: volume

@@ -18,7 +18,7 @@ diffusion:
 rheology:
   model: mu_I
   mean_diameter: volume
-  I_0: 0.9120825832691962
+  I_0: 0.9120825832692185
   mu_2: 0.9214125821
   mu_s: 0.3714751977
   phi_max: 0.5888872132

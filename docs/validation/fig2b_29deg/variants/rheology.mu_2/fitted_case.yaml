@@ -19,7 +19,7 @@ rheology:
   model: mu_I
   mean_diameter: volume
   I_0: 0.8465561593
-  mu_2: 0.8950388972102242
+  mu_2: 0.8950388972102241
   mu_s: 0.3714751977
   phi_max: 0.5888872132
   phi_slope: 0.1555928739

@@ -10,11 +10,11 @@ segregation:
   model: force_based
   alpha: quadratic
   drag_coefficient: 3.074105729
-  k: 0.7639775125273776
+  k: 0.7639775125828425
   neutral_mass: 4.454125297
 diffusion:
   model: shear_scaled
-  b: 0.06812912696744242
+  b: 0.06812912696882917
 rheology:
   model: mu_I
   mean_diameter: volume

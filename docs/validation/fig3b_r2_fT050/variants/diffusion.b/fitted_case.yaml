@@ -14,7 +14,7 @@ segregation:
   neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.08569248360186586
+  b: 0.08569248360188632
 rheology:
   model: mu_I
   mean_diameter: volume

@@ -10,11 +10,11 @@ segregation:
   model: force_based
   alpha: quadratic
   drag_coefficient: 2.76490543
-  k: 6.607335180731961
+  k: 6.607335180995375
   neutral_mass: 10.88171818
 diffusion:
   model: shear_scaled
-  b: 0.17256882201754195
+  b: 0.1725688220224579
 rheology:
   model: mu_I
   mean_diameter: volume
