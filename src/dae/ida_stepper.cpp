@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <string>
 
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
@@ -30,6 +31,7 @@ struct IdaStepper::Impl {
   Residual residual;
   RootFunction root;
   TridiagonalJacobian jacobian;
+  BandJacobian band_jacobian;
   std::vector<double> lower, diagonal, upper;  // the jacobian's output, reused
   std::exception_ptr error;
   SUNContext ctx = nullptr;
@@ -97,6 +99,24 @@ int jacobian_trampoline(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector,
       if (j > 0) SM_COLUMN_ELEMENT_B(column, j - 1, j) = impl->upper[u - 1];
       if (j + 1 < n) SM_COLUMN_ELEMENT_B(column, j + 1, j) = impl->lower[u + 1];
     }
+    return 0;
+  } catch (...) {
+    impl->error = std::current_exception();
+    return -1;
+  }
+}
+
+int band_jacobian_trampoline(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector, SUNMatrix jac,
+                             void* user, N_Vector, N_Vector, N_Vector) {
+  auto* impl = static_cast<IdaStepper::Impl*>(user);
+  try {
+    const sunindextype upper = SM_UBAND_B(jac), lower = SM_LBAND_B(jac);
+    impl->band_jacobian(t, cj, N_VGetArrayPointer(y), [&](int row, int column, double value) {
+      if (column - row > upper || row - column > lower)
+        throw SolverError("band Jacobian: entry (" + std::to_string(row) + ", " +
+                          std::to_string(column) + ") outside the declared bands");
+      SM_ELEMENT_B(jac, row, column) += value;
+    });
     return 0;
   } catch (...) {
     impl->error = std::current_exception();
@@ -199,6 +219,11 @@ void IdaStepper::set_tridiagonal_jacobian(TridiagonalJacobian jacobian) {
     throw SolverError("IDA: a tridiagonal Jacobian needs both bandwidths >= 1");
   impl_->jacobian = std::move(jacobian);
   impl_->check(IDASetJacFn(impl_->ida, jacobian_trampoline), "IDASetJacFn");
+}
+
+void IdaStepper::set_band_jacobian(BandJacobian jacobian) {
+  impl_->band_jacobian = std::move(jacobian);
+  impl_->check(IDASetJacFn(impl_->ida, band_jacobian_trampoline), "IDASetJacFn");
 }
 
 void IdaStepper::consistent_initial_conditions(double t_first_output) {

@@ -173,6 +173,94 @@ void SegregationDae::rate_and_jacobian(double t, const double* f, std::vector<do
   }
 }
 
+void SegregationDae::band_jacobian(
+    double cj, const double* y,
+    const std::function<void(int row, int column, double value)>& add) const {
+  if (!has_exact_band_jacobian())
+    throw std::invalid_argument("band_jacobian: inertial momentum without dilatancy only");
+  const int n = grid_.cells();
+  const auto& dy = grid_.widths();
+  // Face k: the shear rate from u on either side (u(0) = slip below the base cell), the
+  // diameter from the mean f (f_0 on the base face), the viscosity and stress of the regularised
+  // rheology, and the flux J_k on interior faces, each with its derivatives.
+  struct FaceDerivatives {
+    double dtau_du_below = 0.0, dtau_du_above = 0.0, dtau_df_below = 0.0, dtau_df_above = 0.0;
+    double dj_du_below = 0.0, dj_du_above = 0.0, dj_df_below = 0.0, dj_df_above = 0.0;
+  };
+  std::vector<FaceDerivatives> faces(static_cast<std::size_t>(n));  // face n: tau = 0, J = 0
+  for (int k = 0; k < n; ++k) {
+    FaceDerivatives& fd = faces[static_cast<std::size_t>(k)];
+    const double spacing = k == 0 ? grid_.centres()[0] : grid_.centre_spacing(k);
+    const double g = face_shear_rate(y, k);
+    const double a = k == 0 ? y[f_index(0)] : y[f_index(k - 1)];
+    const double b = y[f_index(k)];
+    const double m = k == 0 ? b : 0.5 * (a + b);
+    const double dm_da = k == 0 ? 0.0 : 0.5, dm_db = k == 0 ? 1.0 : 0.5;
+    const ValueDerivative d = closures_.rheology->inertial_diameter(m, size_ratio_);
+    const StressViscositySensitivity fr = friction_.sensitivity(g, face_pressure(y, k), d.value);
+    const double dtau_dg = fr.viscosity + g * fr.viscosity_shear_rate;
+    const double dtau_dd = g * fr.viscosity_diameter;
+    fd.dtau_du_above = dtau_dg / spacing;
+    fd.dtau_du_below = k == 0 ? 0.0 : -dtau_dg / spacing;
+    fd.dtau_df_below = dtau_dd * d.derivative * dm_da;
+    fd.dtau_df_above = dtau_dd * d.derivative * dm_db;
+    if (k == 0) continue;  // no flux through the base
+    const double abs_g = std::abs(g), sign = g > 0.0 ? 1.0 : (g < 0.0 ? -1.0 : 0.0);
+    const FlowConditions flow{cos_theta_, fr.viscosity, abs_g};
+    FaceState state;
+    state.dy = spacing;
+    double ds_dg = 0.0, ds_dd = 0.0;
+    if (fr.viscosity > 0.0) {
+      state.speed = closures_.segregation->speed(flow);
+      const FlowSensitivity ss = closures_.segregation->speed_sensitivity(flow);
+      ds_dg = ss.viscosity * fr.viscosity_shear_rate + ss.shear_rate * sign;
+      ds_dd = ss.viscosity * fr.viscosity_diameter;
+    }
+    const ValueDerivative diff = closures_.diffusion->diffusivity(m, abs_g);
+    const double dd_dg = closures_.diffusion->shear_rate_derivative(m, abs_g) * sign;
+    state.diffusivity = diff.value;
+    const FluxSensitivity j = scheme_.flux_sensitivity(a, b, state, *closures_.segregation);
+    const double dj_dg = j.speed * ds_dg + j.diffusivity * dd_dg;
+    fd.dj_du_above = dj_dg / spacing;
+    fd.dj_du_below = -dj_dg / spacing;
+    auto dj_df = [&](double explicit_part, double dm) {
+      return explicit_part +
+             (j.speed * ds_dd * d.derivative + j.diffusivity * diff.derivative) * dm;
+    };
+    fd.dj_df_below = dj_df(j.a, dm_da);
+    fd.dj_df_above = dj_df(j.b, dm_db);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int fi = f_index(i), ui = s_index(i);
+    add(fi, fi, cj);
+    add(ui, ui, cj);
+    const double w = 1.0 / dy[i], wu = 1.0 / (rho_ * dy[i]);
+    // r_f = f' + (J_{i+1} - J_i) / dy; r_u = u' - (tau_{i+1} - tau_i) / (rho dy) - g sin.
+    if (i + 1 < n) {
+      const FaceDerivatives& up = faces[static_cast<std::size_t>(i + 1)];
+      add(fi, f_index(i), w * up.dj_df_below);
+      add(fi, f_index(i + 1), w * up.dj_df_above);
+      add(fi, s_index(i), w * up.dj_du_below);
+      add(fi, s_index(i + 1), w * up.dj_du_above);
+      add(ui, f_index(i), -wu * up.dtau_df_below);
+      add(ui, f_index(i + 1), -wu * up.dtau_df_above);
+      add(ui, s_index(i), -wu * up.dtau_du_below);
+      add(ui, s_index(i + 1), -wu * up.dtau_du_above);
+    }
+    const FaceDerivatives& low = faces[static_cast<std::size_t>(i)];
+    if (i > 0) {
+      add(fi, f_index(i - 1), -w * low.dj_df_below);
+      add(fi, f_index(i), -w * low.dj_df_above);
+      add(fi, s_index(i - 1), -w * low.dj_du_below);
+      add(fi, s_index(i), -w * low.dj_du_above);
+      add(ui, f_index(i - 1), wu * low.dtau_df_below);
+      add(ui, s_index(i - 1), wu * low.dtau_du_below);
+    }
+    add(ui, f_index(i), wu * low.dtau_df_above);
+    add(ui, s_index(i), wu * low.dtau_du_above);
+  }
+}
+
 SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
   const StressViscosity sv = friction_(g, p, d);
   return {std::abs(g), sv.viscosity, sv.stress};

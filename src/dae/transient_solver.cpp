@@ -82,6 +82,11 @@ class IdaTimeStepper final : public TimeStepper {
                  std::vector<double>& di,
                  std::vector<double>& up) { dae.jacobian(cj, y, lo, di, up); });
     } else {
+      if (dae.has_exact_band_jacobian())
+        ida_.set_band_jacobian(
+            [&dae](double, double cj, const double* y, const IdaStepper::BandAdder& add) {
+              dae.band_jacobian(cj, y, add);
+            });
       ida_.consistent_initial_conditions(std::min(1e-3, s.t_end));
     }
   }

@@ -2,6 +2,7 @@
 // flow starts from rest (include/segrheo/closures/regularised_friction.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -63,3 +64,26 @@ TEST(RegularisedFriction, RejectsNonPositiveScale) {
 }
 
 }  // namespace
+
+// The viscosity's derivatives (for the exact Jacobian of inertial runs) against central
+// differences, from rest through the regularised range to well sheared, both signs.
+TEST(RegularisedFriction, SensitivityMatchesDifferences) {
+  const auto rh = rheology();
+  const segrheo::RegularisedFriction friction(rh, 1e-5);
+  const double p = 12.0, d = 1.2;
+  for (double g : {-0.8, -1e-3, -2e-6, 0.0, 3e-6, 1e-4, 0.05, 0.8}) {
+    const auto s = friction.sensitivity(g, p, d);
+    const auto v = friction(g, p, d);
+    EXPECT_NEAR(s.viscosity, v.viscosity, 1e-12 * v.viscosity) << g;
+    EXPECT_NEAR(s.stress, v.stress, 1e-12 * std::abs(v.viscosity)) << g;
+    const double hg = std::max(1e-9, 1e-5 * std::abs(g)), hd = 1e-6;
+    const double dg =
+        (friction(g + hg, p, d).viscosity - friction(g - hg, p, d).viscosity) / (2 * hg);
+    const double dd =
+        (friction(g, p, d + hd).viscosity - friction(g, p, d - hd).viscosity) / (2 * hd);
+    EXPECT_NEAR(s.viscosity_shear_rate, dg, 1e-5 * (std::abs(dg) + 1.0)) << g;
+    // The differences themselves carry the cancellation of (mu(I) - mu_s) / I at I ~ 1e-6
+    // (round-off 1e-10 of eta divided by the step): 1e-5 of eta is what they resolve there.
+    EXPECT_NEAR(s.viscosity_diameter, dd, 1e-5 * (std::abs(dd) + 1.0)) << g;
+  }
+}

@@ -20,6 +20,13 @@ struct StressViscosity {
   double viscosity = 0.0;  // eta = tau / gammadot > 0
 };
 
+// The same with the viscosity's partial derivatives, for the exact Jacobian of inertial runs.
+struct StressViscositySensitivity {
+  double stress = 0.0, viscosity = 0.0;
+  double viscosity_shear_rate = 0.0;  // d eta / d gammadot (signed gammadot)
+  double viscosity_diameter = 0.0;    // d eta / d d
+};
+
 class RegularisedFriction {
  public:
   // gammadot_r > 0 in sqrt(g / d_S); the rheology must outlive this object.
@@ -27,6 +34,7 @@ class RegularisedFriction {
 
   // At shear rate g (signed), pressure p > 0 and mixture diameter d.
   [[nodiscard]] StressViscosity operator()(double g, double p, double d) const;
+  [[nodiscard]] StressViscositySensitivity sensitivity(double g, double p, double d) const;
 
  private:
   const Rheology& rheology_;

@@ -57,6 +57,12 @@ class IdaStepper {
       std::function<void(double t, double cj, const double* y, std::vector<double>& lower,
                          std::vector<double>& diagonal, std::vector<double>& upper)>;
   void set_tridiagonal_jacobian(TridiagonalJacobian jacobian);
+  // An exact banded Jacobian dF/dy + cj dF/dy', entry by entry: add(row, column, value) adds to
+  // an entry (IDA zeroes the matrix first); entries must lie inside the declared bands.
+  using BandAdder = std::function<void(int row, int column, double value)>;
+  using BandJacobian =
+      std::function<void(double t, double cj, const double* y, const BandAdder& add)>;
+  void set_band_jacobian(BandJacobian jacobian);
   // IDACalcIC with IDA_YA_YDP_INIT: algebraic y and all y' made consistent. Throws SolverError.
   void consistent_initial_conditions(double t_first_output);
 

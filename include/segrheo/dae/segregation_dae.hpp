@@ -71,6 +71,14 @@ class SegregationDae {
     double flux = 0.0, below = 0.0, above = 0.0;  // J_k, dJ_k/df_{k-1}, dJ_k/df_k
   };
   [[nodiscard]] bool has_exact_jacobian() const { return momentum_ == Momentum::quasi_steady; }
+  // Inertial momentum without dilatancy: dF/dy + cj dF/dy', exact, entry by entry through
+  // add(row, column, value) (within the declared bands; with dilatancy IDA's difference
+  // quotients form it).
+  [[nodiscard]] bool has_exact_band_jacobian() const {
+    return momentum_ == Momentum::inertial && !dilatant_;
+  }
+  void band_jacobian(double cj, const double* y,
+                     const std::function<void(int row, int column, double value)>& add) const;
   // Entries k = 1 .. cells - 1 of `out` (resized to cells; entry 0 unused).
   void face_sensitivities(const double* y, std::vector<FaceSensitivity>& out) const;
   // dF/dy + cj dF/dy' as the three diagonals of the tridiagonal Jacobian (quasi-steady only):
