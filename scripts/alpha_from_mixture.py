@@ -48,6 +48,12 @@ SCENES = [
     ("fig2a", "dem_mixture_fig2a", "dem_intruders_r15", 1.5, 25.0, 1.5, 25.0),
     ("fig2b_29deg", "dem_mixture_fig2b_29deg", "dem_intruders_r15", 1.5, 29.0, 1.5, 25.0),
     ("fig3b_r2_fT050", "dem_mixture_fig3b_r2_f05", "dem_intruders_r2_steady", 2.0, 25.0, 2.0, 25.0),
+    # Skipped until their runs exist (scripts/dem_reference_runs.sh).
+    ("fig3a_fT020", "dem_mixture_fig3a_fT020", "dem_intruders_r15", 1.5, 25.0, 1.5, 25.0),
+    ("fig3a_fT080", "dem_mixture_fig3a_fT080", "dem_intruders_r15", 1.5, 25.0, 1.5, 25.0),
+    ("fig3b_r2_fT020", "dem_mixture_fig3b_r2_f02", "dem_intruders_r2_steady", 2.0, 25.0, 2.0, 25.0),
+    ("fig3b_r2_fT080", "dem_mixture_fig3b_r2_f08", "dem_intruders_r2_steady", 2.0, 25.0, 2.0, 25.0),
+    ("fig2b_23deg", "dem_mixture_fig2b_23deg", "dem_intruders_r15", 1.5, 23.0, 1.5, 25.0),
 ]
 WINDOW = 20.0  # time units per mixture window (the reference runs' measure.profile_interval)
 BLOCK = 100.0

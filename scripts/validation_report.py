@@ -30,6 +30,17 @@ SCENES = [
      "dem_intruders_r15", None),
     ("fig3b_r2_fT050", "validation_data/dem_mixture_fig3b_r2_f05/run", "fig3b_fT050",
      "dem_intruders_r2_steady", None),
+    # Queued in scripts/dem_reference_runs.sh; each is skipped until its run/ exists.
+    ("fig3a_fT020", "validation_data/dem_mixture_fig3a_fT020/run", "fig3a_fT020",
+     "dem_intruders_r15", None),
+    ("fig3a_fT080", "validation_data/dem_mixture_fig3a_fT080/run", "fig3a_fT080",
+     "dem_intruders_r15", None),
+    ("fig3b_r2_fT020", "validation_data/dem_mixture_fig3b_r2_f02/run", "fig3b_fT020",
+     "dem_intruders_r2_steady", None),
+    ("fig3b_r2_fT080", "validation_data/dem_mixture_fig3b_r2_f08/run", "fig3b_fT080",
+     "dem_intruders_r2_steady", None),
+    ("fig2b_23deg", "validation_data/dem_mixture_fig2b_23deg/run", "fig2b_theta23",
+     "dem_intruders_r15", None),
 ]
 
 
