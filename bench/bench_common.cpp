@@ -181,4 +181,28 @@ void write_file(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
+std::optional<StudyOptions> parse_study_options(int argc, char** argv, int default_reps) {
+  StudyOptions o;
+  o.reps = default_reps;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--reps" && i + 1 < argc) {
+      o.reps = std::atoi(argv[++i]);
+      if (o.reps < 1) break;
+    } else if (a == "--out" && i + 1 < argc) {
+      o.out = argv[++i];
+    } else if (a == "--quick") {
+      o.quick = true;
+    } else {
+      o.reps = 0;
+      break;
+    }
+  }
+  if (o.reps < 1) {
+    std::fprintf(stderr, "usage: %s [--reps R] [--out FILE] [--quick]\n", argv[0]);
+    return std::nullopt;
+  }
+  return o;
+}
+
 }  // namespace bench

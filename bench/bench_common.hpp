@@ -5,6 +5,7 @@
 
 #include <sched.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,15 @@ std::string command_line(int argc, char** argv);
 
 // Makes the parent directory of `path` and writes `text` to it; throws std::runtime_error.
 void write_file(const std::string& path, const std::string& text);
+
+// The options the studies share: --reps R (>= 1), --out FILE, --quick. nullopt, after a usage
+// line on stderr, for anything else.
+struct StudyOptions {
+  int reps = 7;
+  bool quick = false;
+  std::string out;
+};
+std::optional<StudyOptions> parse_study_options(int argc, char** argv, int default_reps);
 
 // printf-style formatting into a std::string.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));

@@ -85,30 +85,14 @@ std::string describe(const Row& r) {
       r.max_error, r.ida_steps, r.status.c_str());
 }
 
-int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--reps R] [--out FILE] [--quick]\n", argv0);
-  return 64;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 7;
-  bool quick = false;
-  std::string out_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--reps" && i + 1 < argc) {
-      reps = std::atoi(argv[++i]);
-      if (reps < 1) return usage(argv[0]);
-    } else if (a == "--out" && i + 1 < argc) {
-      out_path = argv[++i];
-    } else if (a == "--quick") {
-      quick = true;
-    } else {
-      return usage(argv[0]);
-    }
-  }
+  const auto options = bench::parse_study_options(argc, argv, 7);
+  if (!options) return 64;
+  const int reps = options->reps;
+  const bool quick = options->quick;
+  std::string out_path = options->out;
   if (out_path.empty())  // a --quick run must not overwrite the committed results
     out_path = (quick ? bench::quick_output_dir() : bench::results_dir()) + "/work_precision.csv";
   const std::string header = bench::provenance_header(argc, argv);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../unit/fig2a_case_text.hpp"
 #include "segrheo/analytic/closed_form_solver.hpp"
 #include "segrheo/analytic/quadrature.hpp"
 #include "segrheo/dae/explicit_stepper.hpp"
@@ -26,14 +27,8 @@
 
 namespace {
 
-const char* kFig2a = R"(
-mixture: {size_ratio: 1.5, large_fraction: 0.5}
-flow: {inclination_deg: 25, height: 25}
-segregation: {neutral_mass: 4.85, alpha: quadratic, k: 1.5, drag_coefficient: 3}
-diffusion: {b: 0.042}
-rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
-solver: {method: transient}
-)";
+const std::string kFig2a =
+    std::string(segrheo::testing::kFig2aCaseText) + "solver: {method: transient}\n";
 
 segrheo::Case fig2a(int cells, const std::string& scheme = "sg_logmean", double rtol = 1e-9,
                     double steady = 1e-11) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "closure_examples.hpp"
+#include "fig2a_case_text.hpp"
 #include "segrheo/closures/registry.hpp"
 #include "segrheo/dae/segregation_dae.hpp"
 #include "segrheo/fv/face_flux.hpp"
@@ -19,13 +20,7 @@ namespace {
 using segrheo::SegregationDae;
 using segrheo::testing::example_parameters;
 
-const char* kFig2a = R"(
-mixture: {size_ratio: 1.5, large_fraction: 0.5}
-flow: {inclination_deg: 25, height: 25}
-segregation: {neutral_mass: 4.85, alpha: quadratic, k: 1.5, drag_coefficient: 3}
-diffusion: {b: 0.042}
-rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
-)";
+const char* const kFig2a = segrheo::testing::kFig2aCaseText;
 
 segrheo::Case fig2a(int cells) {
   segrheo::Case c = segrheo::load_case_text(kFig2a, "<fig2a>").value;
