@@ -4,7 +4,10 @@ build and then the new one (`segrheo run CASE --out DIR --no-plot [--set ...]`),
 spell of the shared machine hits both alike; medians over the rounds, and their ratio.
 
     /usr/bin/python3 bench/side_by_side.py --old OLD/segrheo --new build/apps/segrheo \
-        [--rounds R] [--out bench/results/side_by_side.csv]
+        [--rounds R] [--cpu C] [--out bench/results/side_by_side.csv]
+
+--cpu C pins every run to processor C (taskset): on the shared development machine the two
+processors differ by up to 1.6x in speed, and which one a run lands on is otherwise chance.
 
 Times, all in s: `solve_seconds` of summary.yaml (the time stepping or the steady solve; absent
 for the closed form), `run_time` (segrheo's own wall time of the solve: closures, solve, profile),
@@ -45,10 +48,11 @@ def summary_values(path):
     return out
 
 
-def run(binary, case, sets, work):
+def run(binary, case, sets, work, cpu):
     out = os.path.join(work, "out")
     shutil.rmtree(out, ignore_errors=True)
-    cmd = [binary, "run", os.path.join(ROOT, case), "--out", out, "--no-plot"]
+    cmd = ([] if cpu is None else ["taskset", "-c", str(cpu)]) + \
+        [binary, "run", os.path.join(ROOT, case), "--out", out, "--no-plot"]
     for s in sets:
         cmd += ["--set", s]
     t0 = time.perf_counter()
@@ -67,6 +71,7 @@ def main():
     ap.add_argument("--old", required=True)
     ap.add_argument("--new", required=True)
     ap.add_argument("--rounds", type=int, default=9)
+    ap.add_argument("--cpu", type=int, default=None)
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "side_by_side.csv"))
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="segrheo-side-by-side-")
@@ -74,7 +79,7 @@ def main():
     for r in range(args.rounds):
         for k, (_, case, sets) in enumerate(CASES):
             for build, binary in (("old", args.old), ("new", args.new)):
-                res = run(binary, case, sets, work)
+                res = run(binary, case, sets, work, args.cpu)
                 if res is not None:
                     results[(k, build)].append(res)
         print(f"round {r + 1} of {args.rounds}", file=sys.stderr)
@@ -93,7 +98,7 @@ def main():
         f"# command: {' '.join(sys.argv)}",
         f"# date: {time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())}; source: {commit}; "
         f"nproc {os.cpu_count()}; load average at end {load}",
-        f"# {args.rounds} rounds; medians; all times in s; max_error: max |f_L - Eq. 7| at the "
+        f"# {args.rounds} rounds; processor: {'any' if args.cpu is None else args.cpu}; medians; all times in s; max_error: max |f_L - Eq. 7| at the "
         "cell centres (1; nan for the closed form); ratio: old / new",
         "case,build,runs,solve_seconds,run_time,process_seconds,max_error",
     ]

@@ -337,12 +337,16 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
   const auto& dy = grid_.widths();
   const bool quasi_steady = momentum_ == Momentum::quasi_steady;
   double flux_below = 0.0;  // J on the base face
-  double g_below = quasi_steady ? shear_rate_quasi_steady(0, y[0]).value : 0.0;
+  // The values alone (shear_rate_quasi_steady's derivative is for the Jacobian).
+  auto shear_rate = [&](int cell, double f) {
+    return shear_scale_[cell] / closures_.rheology->inertial_diameter(f, size_ratio_).value;
+  };
+  double g_below = quasi_steady ? shear_rate(0, y[0]) : 0.0;
   for (int i = 0; i < n; ++i) {
     double flux_above = 0.0;  // J = 0 on the surface
     if (i + 1 < n && quasi_steady) {
       const double a = y[i], b = y[i + 1];
-      const double g_above = shear_rate_quasi_steady(i + 1, b).value;
+      const double g_above = shear_rate(i + 1, b);
       flux_above = scheme_.flux(a, b, quasi_steady_face(i + 1, a, b, g_below, g_above),
                                 *closures_.segregation);
       g_below = g_above;
