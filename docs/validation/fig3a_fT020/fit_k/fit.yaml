@@ -1,0 +1,18 @@
+# segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
+# ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
+# Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
+written_by: "segrheo 0.1.0 (commit 91845f8bfc96-dirty)"
+case: "cases/fig3a_fT020.yaml"
+reference: "validation_data/dem_mixture_fig3a_fT020/run"
+points: 50
+converged: true   # ftol
+condition: 1   # of the scaled J^T J
+parameters:
+  segregation.k: {value: 0.062576133, ci95: [-0.31209727, 0.43724954], se: 0.1864441, start: 1.5, determined: true}
+A: {value: 1.4195944}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.085727354, u: 0.11125603}
+rms_after: {f_L: 0.066619987, u: 0.15009096}
+notes:
+  - "the run has not made 98% of its fitted approach to the plateau (made 96.7%); averaged over its last half, which is not shown steady"
+  - "the reference's surface (26.14 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"
+  - "A is not fitted: none of the free keys enters it (Eq. 7)"
