@@ -13,6 +13,7 @@ add_library(segrheo_lib
   closures/parameters.cpp
   closures/alpha_profile.cpp
   closures/force_based_flux.cpp
+  closures/percolation_flux.cpp
   closures/shear_scaled_diffusivity.cpp
   closures/mixture_mu_i.cpp
   closures/registry.cpp

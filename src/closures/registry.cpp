@@ -2,6 +2,7 @@
 
 #include "segrheo/closures/force_based_flux.hpp"
 #include "segrheo/closures/mixture_mu_i.hpp"
+#include "segrheo/closures/percolation_flux.hpp"
 #include "segrheo/closures/shear_scaled_diffusivity.hpp"
 
 namespace segrheo {
@@ -9,6 +10,7 @@ namespace segrheo {
 const ClosureRegistry<SegregationFlux>& segregation_fluxes() {
   static const ClosureRegistry<SegregationFlux> registry({
       closure_entry<SegregationFlux, ForceBasedFlux>(),
+      closure_entry<SegregationFlux, PercolationFlux>(),
   });
   return registry;
 }

@@ -168,3 +168,85 @@ TEST(AutoMethod, KeysOfTheMethodNotChosenAreNamedInTheWarning) {
 }
 
 }  // namespace
+
+namespace {
+
+// The percolation model (Fan et al. 2014) has no closed form in the registry, so auto runs the
+// steady solver; its steady continuum profile is nevertheless known: S f (1 - f) = b d_mix^2
+// f_y gives y(f) = (b / S) [H(f) - H(f_0)], H = ln f - r^2 ln(1 - f) - (r - 1)^2 f, f_0 from the
+// mass. The reference below inverts H by bisection and finds f_0 by bisection on the mass
+// (Simpson in logit f); the finite-volume profile converges to it at second order.
+struct PercolationProfile {
+  double r, s_over_b, h, f_t, f0 = 0.0;
+  [[nodiscard]] double potential(double f) const {
+    return std::log(f) - r * r * std::log1p(-f) - (r - 1.0) * (r - 1.0) * f;
+  }
+  [[nodiscard]] double at(double y) const {  // f with H(f) = H(f0) + (S/b) y, by bisection in logit
+    const double target = potential(f0) + s_over_b * y;
+    double lo = -800.0, hi = 800.0;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const double f = 1.0 / (1.0 + std::exp(-mid));
+      const double one_minus = 1.0 / (1.0 + std::exp(mid));
+      const double value = std::log(f) - r * r * std::log(one_minus) - (r - 1.0) * (r - 1.0) * f;
+      (value < target ? lo : hi) = mid;
+    }
+    return 1.0 / (1.0 + std::exp(-0.5 * (lo + hi)));
+  }
+  // The depth average of f, in z = logit(f) where dy/dz = (b/S) H'(f) f (1 - f) is explicit:
+  // (1/h) int_{z(f0)}^{z(f(h))} f dy/dz dz (Simpson, 4,000 intervals).
+  [[nodiscard]] double mean() const {
+    auto logit = [](double f) { return std::log(f) - std::log1p(-f); };
+    const double z0 = logit(f0), z1 = logit(at(h));
+    auto integrand = [&](double z) {
+      const double f = 1.0 / (1.0 + std::exp(-z)), q = 1.0 / (1.0 + std::exp(z));
+      const double slope = 1.0 / f + r * r / q - (r - 1.0) * (r - 1.0);  // H'(f)
+      return f * slope * f * q / s_over_b;
+    };
+    const int n = 4000;
+    double sum = integrand(z0) + integrand(z1);
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * integrand(z0 + (z1 - z0) * i / n);
+    return sum * (z1 - z0) / (3.0 * n) / h;
+  }
+  void solve_f0() {
+    double lo = -700.0, hi = std::log(f_t);  // ln f0
+    for (int it = 0; it < 60; ++it) {
+      f0 = std::exp(0.5 * (lo + hi));
+      (mean() < f_t ? lo : hi) = 0.5 * (lo + hi);
+    }
+    f0 = std::exp(0.5 * (lo + hi));
+  }
+};
+
+TEST(PercolationModel, AutoRunsTheSteadySolverWhichConvergesToTheExactProfile) {
+  const std::string text = std::string(kFig2a).replace(
+      std::string(kFig2a).find("segregation: {"),
+      std::string(
+          "segregation: {neutral_mass: 4.85, alpha: quadratic, k: 1.5, drag_coefficient: 3}")
+          .size(),
+      "segregation: {model: percolation}");
+  auto loaded = segrheo::load_case_text(text, "<percolation>");
+  EXPECT_EQ(loaded.value.solver.method, "steady") << loaded.value.solver.method_reason;
+  PercolationProfile exact{1.5, 0.26 * std::log(1.5) / 0.042, 25.0, 0.5};
+  exact.solve_f0();
+  std::vector<double> errors;
+  for (int n : {200, 400, 800, 1600}) {
+    auto c = loaded.value;
+    c.solver.cells = n;
+    const auto r = segrheo::solve_case(c);
+    double err = 0.0;
+    for (std::size_t i = 0; i < r.profile.size(); ++i)
+      err = std::max(err, std::abs(r.profile.f_L[i] - exact.at(r.profile.y[i])));
+    errors.push_back(err);
+    EXPECT_LT(r.summary_value("steady_residual"), 1e-12);
+    EXPECT_LT(std::abs(r.summary_value("mass_error")), 1e-13);
+  }
+  std::printf(
+      "  percolation (S/b = %.2f per d_S, f_0L = %.2e): N = 200..1600 errors %.3e %.3e "
+      "%.3e %.3e, order %.2f %.2f\n",
+      exact.s_over_b, exact.f0, errors[0], errors[1], errors[2], errors[3],
+      observed_order(errors[1], errors[2]), observed_order(errors[2], errors[3]));
+  EXPECT_NEAR(observed_order(errors[2], errors[3]), 2.0, 0.2);
+}
+
+}  // namespace
