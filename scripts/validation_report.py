@@ -138,6 +138,32 @@ def cell(y, key):
     return "%.3g" % number(y[key]) if key in y else "-"
 
 
+def percolation_case(segrheo, case, folder):
+    """The scene of `case` (its mixture, flow and rheology, calibrated values resolved) with the
+    percolation flux of Fan et al. (2014) and that model's own diffusivity, D = 0.042 gammadot
+    d_mix^2, at its literature C_s = 0.26: written as folder/case.yaml, returned."""
+    tmp = os.path.join(folder, "resolved")
+    shutil.rmtree(tmp, ignore_errors=True)
+    run([segrheo, "run", case, "--out", tmp, "--no-plot"])
+    with open(os.path.join(tmp, "case.resolved.yaml")) as f:
+        text = f.read()
+    shutil.rmtree(tmp, ignore_errors=True)
+    block = lambda name: re.compile(r"^%s:\n(?:  .*\n)+" % name, re.M)
+    text = block("segregation").sub(
+        "segregation:\n  model: percolation\n  percolation_coefficient: 0.26\n", text)
+    text = block("diffusion").sub("diffusion:\n  model: shear_scaled\n  b: 0.042\n", text)
+    text = block("solver").sub("", text)
+    text = block("output").sub("", text)
+    text = re.sub(r"^# Resolved from .*\n", "# %s's scene with the percolation flux of Fan et al. "
+                  "(2014) and its diffusivity, written by scripts/validation_report.py\n" % case,
+                  text, flags=re.M)
+    path = os.path.join(folder, "case.yaml")
+    os.makedirs(folder, exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+    return os.path.relpath(path, ROOT)  # relative, so no file names this machine's paths
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--segrheo", default=os.path.join(ROOT, "build", "apps", "segrheo"))
@@ -225,12 +251,25 @@ def main():
             run([args.segrheo, "compare", "cases/%s.yaml" % transient, reference, "--out", d] +
                 provided(intruders) + provided("dem_rheology_mono") + extra)
             transient_result = (transient, flat_yaml(os.path.join(d, "comparison.yaml")))
+        # Another published flux on the same scene: the percolation model at its literature C_s
+        # and with C_s fitted (its one free parameter; the profile depends on S/b alone).
+        perc = os.path.join(out, "percolation")
+        perc_case = percolation_case(args.segrheo, cases["calibrated"], perc)
+        run([args.segrheo, "compare", perc_case, reference, "--out",
+             os.path.join(perc, "literature")] + extra)
+        run([args.segrheo, "fit", perc_case, reference, "--free",
+             "segregation.percolation_coefficient", "--out", os.path.join(perc, "fit")] + extra)
+        perc_lit = flat_yaml(os.path.join(perc, "literature", "comparison.yaml"))
+        perc_fit = flat_yaml(os.path.join(perc, "fit", "comparison.yaml"))
+        cs = re.search(r"segregation.percolation_coefficient: \{value: ([^,]+), ci95: \[([^,]+), "
+                       r"([^\]]+)\]", open(os.path.join(perc, "fit", "fit.yaml")).read())
+        percolation = (perc_lit, perc_fit, cs.groups() if cs else ("nan", "nan", "nan"))
         cal = flat_yaml(os.path.join(out, "calibrated", "comparison.yaml"))
         lit = flat_yaml(os.path.join(out, "literature", "comparison.yaml"))
         fit = flat_yaml(os.path.join(out, "fit_k", "comparison.yaml"))
         fit_y = open(os.path.join(out, "fit_k", "fit.yaml")).read()
         k = re.search(r"segregation.k: \{value: ([^,]+), ci95: \[([^,]+), ([^\]]+)\]", fit_y)
-        rows.append((scene, cal, fit, lit, k.groups() if k else ("?", "?", "?")))
+        rows.append((scene, cal, fit, lit, k.groups() if k else ("?", "?", "?"), percolation))
         sections.append((scene, reference, case, cal, fit, lit, k, sensitivity, transient_result))
     write_markdown(args.out, rows, sections)
     relative_fitted_cases(figures)
@@ -263,12 +302,27 @@ def write_markdown(out, rows, sections):
           "",
           "| scene | (a) own calibration, no fit: f_L rms | f_L rms without y < 1 | u rms | f_L bins in band | (b) best k: value [95%] | f_L rms | (c) paper's values: f_L rms | u rms |",
           "|---|---|---|---|---|---|---|---|---|"]
-    for scene, cal, fit, lit, k in rows:
+    for scene, cal, fit, lit, k, _ in rows:
         md.append("| %s | %.3f | %.3f | %.3f | %.0f%% | %.3g [%.3g, %.3g] | %.3f | %.3f | %.3f |" % (
             scene, number(cal["f_L_rms"]), number(cal["f_L_rms_above_base_layer"]),
             number(cal["u_rms"]), 100 * number(cal.get("f_L_in_band_share", "nan")),
             float(k[0]), float(k[1]), float(k[2]), number(fit["f_L_rms"]),
             number(lit["f_L_rms"]), number(lit["u_rms"])))
+    md += ["",
+           "**Flux models side by side** (f_L rms against the same DEM profile): the force-based",
+           "theory with the project's calibration, with no fit and with its best k, beside the",
+           "percolation flux of Fan et al. (2014) / Schlick et al. (2015), v_L = C_s d_S ln(r)",
+           "gammadot (1 - f) with its own D = 0.042 gammadot d_mix^2 (docs/theory.md, \"Other flux",
+           "models\"), at its literature C_s = 0.26 and with C_s fitted (the steady profile depends",
+           "on C_s / b alone); both on the scene's calibrated rheology",
+           "(`docs/validation/<scene>/percolation/`).",
+           "",
+           "| scene | force-based, no fit | force-based, best k | percolation, C_s = 0.26 | percolation, best C_s [95%] | f_L rms |",
+           "|---|---|---|---|---|---|"]
+    for scene, cal, fit, lit, k, (p_lit, p_fit, cs) in rows:
+        md.append("| %s | %.3f | %.3f | %.3f | %.3g [%.3g, %.3g] | %.3f |" % (
+            scene, number(cal["f_L_rms"]), number(fit["f_L_rms"]), number(p_lit["f_L_rms"]),
+            float(cs[0]), float(cs[1]), float(cs[2]), number(p_fit["f_L_rms"])))
     md.append("")
     for scene, reference, case, cal, fit, lit, k, sensitivity, transient in sections:
         md += ["## %s" % scene, "",
@@ -286,6 +340,7 @@ def write_markdown(out, rows, sections):
                "| (a) own calibration | ![](validation/%s/calibrated/f_L.png) | ![](validation/%s/calibrated/u.png) |" % (scene, scene),
                "| (b) best k | ![](validation/%s/fit_k/f_L.png) | ![](validation/%s/fit_k/u.png) |" % (scene, scene),
                "| (c) paper's values | ![](validation/%s/literature/f_L.png) | ![](validation/%s/literature/u.png) |" % (scene, scene),
+               "| (d) percolation flux, best C_s | ![](validation/%s/percolation/fit/f_L.png) | ![](validation/%s/percolation/fit/u.png) |" % (scene, scene),
                "",
                "What moves the no-fit prediction (one change at a time from (a)):",
                "",

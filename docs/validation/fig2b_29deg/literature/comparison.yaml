@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 91845f8bfc96-dirty)"
+written_by: "segrheo 0.1.0 (commit bae27ab7083d-dirty)"
 case: "cases/fig2b_theta29_literature.yaml"
 reference: "validation_data/dem_mixture_fig2b_29deg/run"
 reference_averaging: "120 windows from t = 2550 to 4950 in 24 blocks of 100 (standard errors over blocks)"

@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 91845f8bfc96-dirty)"
+written_by: "segrheo 0.1.0 (commit bae27ab7083d-dirty)"
 case: "cases/fig3b_fT050.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f05/run"
 points: 50

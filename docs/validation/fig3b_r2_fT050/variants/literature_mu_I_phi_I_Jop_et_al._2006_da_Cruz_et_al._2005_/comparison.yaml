@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 91845f8bfc96-dirty)"
+written_by: "segrheo 0.1.0 (commit bae27ab7083d-dirty)"
 case: "cases/fig3b_fT050.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f05/run"
 reference_averaging: "145 windows from t = 2090 to 4990 in 29 blocks of 100 (standard errors over blocks)"
