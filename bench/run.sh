@@ -25,6 +25,7 @@ JOBS="${SEGRHEO_JOBS:-2}"
 start=$(date +%s)
 log() { printf 'bench/run.sh: %s\n' "$*" >&2; }
 
+scripts/setup.sh --bench  # python3-scipy for the peer
 log "building build-bench/"
 configure_log="$(mktemp)"
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DSEGRHEO_BUILD_BENCH=ON \
@@ -57,11 +58,11 @@ log "work precision ($REPS repetitions per configuration)"
 "$B/bench_work_precision" --reps "$REPS" | tee bench/results/work_precision.log
 log "work precision of the methods"
 "$B/bench_methods_work_precision" --reps "$REPS" | tee build-bench/methods.log
-if [[ -d build/python ]] && /usr/bin/python3 -c 'import scipy' 2>/dev/null; then
+if [[ -d build/python ]]; then
   log "peer: scipy solve_ivp on the same model (needs the Python module in build/python)"
   PYTHONPATH=build/python /usr/bin/python3 bench/peer_scipy.py | tee build-bench/peer.log
 else
-  log "no build/python module or no scipy: the peer is not run"
+  log "no build/python module (the README's build makes it): the peer is not run"
 fi
 log "stability"
 "$B/bench_stability" | tee build-bench/stability.log

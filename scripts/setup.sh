@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages segrheo's build, tests and plots need.
 # Idempotent: quiet and fast when everything is present.
-# Usage: scripts/setup.sh [--dev]   (--dev adds the quality-gate tools: clang, sanitizers, fuzzer)
+# Usage: scripts/setup.sh [--dev | --bench]
+#   --dev adds the quality-gate tools (clang, sanitizers, fuzzer); --bench adds what the
+#   benchmarks' peer needs (python3-scipy, for bench/peer_scipy.py; not a dependency of segrheo).
 set -euo pipefail
 
 pkgs=(cmake g++ make pkg-config libsundials-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
@@ -9,6 +11,9 @@ pkgs=(cmake g++ make pkg-config libsundials-dev libeigen3-dev libyaml-cpp-dev li
       pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 if [[ "${1:-}" == "--dev" ]]; then
   pkgs+=(clang-14 clang-format clang-tidy libclang-rt-14-dev libomp-14-dev)
+fi
+if [[ "${1:-}" == "--bench" ]]; then
+  pkgs+=(python3-scipy)
 fi
 
 missing=()
