@@ -468,9 +468,16 @@ double SegregationDae::segregation_intensity(const double* y) const {
 double SegregationDae::surface_velocity(const double* y) const {
   const int top = grid_.cells() - 1;
   if (momentum_ == Momentum::inertial) return y[s_index(top)];
-  std::vector<double> f(grid_.cells());
-  for (int i = 0; i < grid_.cells(); ++i) f[i] = y[f_index(i)];
-  return quasi_steady_velocity(f)[top];
+  // quasi_steady_velocity's sum up to the top cell's centre, without the profile (every step
+  // records it).
+  const double c = 2.0 / 3.0 * i_steady_ * std::sqrt(phi_ * cos_theta_);
+  double u = base_slip_;
+  for (int i = 0; i <= top; ++i) {
+    const double d = closures_.rheology->inertial_diameter(y[f_index(i)], size_ratio_).value;
+    const double to = i < top ? depth15_face_[i + 1] : depth15_centre_[i];
+    u += c / d * (depth15_face_[i] - to);
+  }
+  return u;
 }
 
 double SegregationDae::rate_norm(const double* yp) const {
