@@ -93,9 +93,14 @@ def main():
                             capture_output=True, text=True).stdout.strip()
     with open("/proc/loadavg") as fh:
         load = " ".join(fh.read().split()[:3])
+    def version(binary):
+        return subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
+    # The builds by their versions, not by where they lie on this machine.
+    command = " ".join("OLD" if a == args.old else "NEW" if a == args.new else a for a in sys.argv)
     lines = [
         "# segrheo side by side: two builds, alternating in each round (bench/side_by_side.py)",
-        f"# command: {' '.join(sys.argv)}",
+        f"# command: {command}",
+        f"# OLD: {version(args.old)}; NEW: {version(args.new)}",
         f"# date: {time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())}; source: {commit}; "
         f"nproc {os.cpu_count()}; load average at end {load}",
         f"# {args.rounds} rounds; processor: {'any' if args.cpu is None else args.cpu}; medians; all times in s; max_error: max |f_L - Eq. 7| at the "
