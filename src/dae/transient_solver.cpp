@@ -277,10 +277,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     settings.fraction_components = fractions;
     stepper = std::make_unique<IdaTimeStepper>(dae, s, y0, yp0, settings);
   }
-  TimeStepper& ida = *stepper;
+  TimeStepper& stepping = *stepper;
 
   SolverResult out;
-  const double mass0 = dae.mass(ida.y().data());
+  const double mass0 = dae.mass(stepping.y().data());
   out.series.columns = {
       {"t", "sqrt(d_S/g)", "time"},
       {"y_cm_large", "d_S", "centre of mass of the large grains"},
@@ -295,13 +295,13 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
                                dae.surface_velocity(y), (dae.mass(y) - mass0) / mass0,
                                yp ? dae.rate_norm(yp) : std::nan(""), static_cast<double>(steps)});
   };
-  record(0.0, ida.y().data(), ida.yp().data(), 0);
+  record(0.0, stepping.y().data(), stepping.yp().data(), 0);
 
   std::vector<double> outputs = c.output.times;
   std::sort(outputs.begin(), outputs.end());
   std::size_t next_output = 0;
   while (next_output < outputs.size() && outputs[next_output] <= 0.0) {
-    out.snapshots.push_back({outputs[next_output], dae.profile(ida.y().data())});
+    out.snapshots.push_back({outputs[next_output], dae.profile(stepping.y().data())});
     ++next_output;
   }
   // Space-time map: log-spaced sample times from 1e-2 to t_end (and t = 0), at most
@@ -334,7 +334,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
     }
     out.map.f.push_back(std::move(f));
   };
-  map_row(0.0, ida.y());
+  map_row(0.0, stepping.y());
   double next_map = 1e-2;
   const double map_factor = std::pow(std::max(s.t_end, 1.0) / 1e-2, 1.0 / 150.0);
 
@@ -342,54 +342,56 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   double t_steady = std::nan("");
   long steps = 0;
   double previous_t = 0.0;
-  std::vector<double> previous_y = ida.y();
+  std::vector<double> previous_y = stepping.y();
   for (;;) {
     if (steps >= s.max_steps)
       throw SolverError("stopped after solver.max_steps = " + std::to_string(s.max_steps) +
-                        " time steps at t = " + fmt_g(ida.time()) + " (t_end = " + fmt_g(s.t_end) +
-                        ", max rate " + fmt_g(dae.rate_norm(ida.yp().data())) +
+                        " time steps at t = " + fmt_g(stepping.time()) +
+                        " (t_end = " + fmt_g(s.t_end) + ", max rate " +
+                        fmt_g(dae.rate_norm(stepping.yp().data())) +
                         "): raise solver.max_steps, loosen solver.rtol, or use fewer cells");
-    const TimeStepper::Outcome outcome = ida.step();
+    const TimeStepper::Outcome outcome = stepping.step();
     ++steps;
-    const double t = ida.time();
+    const double t = stepping.time();
     while (next_output < outputs.size() && outputs[next_output] <= t) {
       const double to = outputs[next_output];
-      const std::vector<double> y_out = to >= previous_t ? ida.interpolate(to) : previous_y;
+      const std::vector<double> y_out = to >= previous_t ? stepping.interpolate(to) : previous_y;
       out.snapshots.push_back({to, dae.profile(y_out.data())});
       ++next_output;
     }
     while (with_map && next_map <= t) {
-      map_row(next_map, ida.interpolate(std::max(next_map, previous_t)));
+      map_row(next_map, stepping.interpolate(std::max(next_map, previous_t)));
       next_map *= map_factor;
     }
-    record(t, ida.y().data(), ida.yp().data(), steps);
-    for (double v : ida.y()) {
+    record(t, stepping.y().data(), stepping.yp().data(), steps);
+    for (double v : stepping.y()) {
       if (!std::isfinite(v))
         throw SolverError("non-finite state at t = " + fmt_g(t) + "; try the default scheme");
     }
     if (progress)  // the caller limits how often it prints
-      progress({t, s.t_end, steps, dae.rate_norm(ida.yp().data()), s.steady_tolerance});
+      progress({t, s.t_end, steps, dae.rate_norm(stepping.yp().data()), s.steady_tolerance});
     previous_t = t;
-    previous_y = ida.y();
+    previous_y = stepping.y();
     if (outcome == TimeStepper::Outcome::steady) {
-      t_steady = ida.steady_time();
+      t_steady = stepping.steady_time();
       stop_reason = "steady state at t = " + fmt_g(t_steady) + " (max rate < " +
                     fmt_g(s.steady_tolerance) + ")";
       break;
     }
     if (outcome == TimeStepper::Outcome::stop) {
       stop_reason = "t_end = " + fmt_g(s.t_end) + " reached before steady state (max rate " +
-                    fmt_g(dae.rate_norm(ida.yp().data())) + " > " + fmt_g(s.steady_tolerance) + ")";
+                    fmt_g(dae.rate_norm(stepping.yp().data())) + " > " + fmt_g(s.steady_tolerance) +
+                    ")";
       break;
     }
   }
-  map_row(ida.time(), ida.y());
+  map_row(stepping.time(), stepping.y());
   // Newton finish: once steady, the steady residual itself is solved, so the final profile
   // carries the grid's error alone, not the time stepping's (docs/theory.md, "Steady problem").
-  std::vector<double> final_state = ida.y();
+  std::vector<double> final_state = stepping.y();
   std::vector<SummaryItem> finish;
   if (s.newton_finish && dae.has_exact_jacobian() && !std::isnan(t_steady)) {
-    const double rate_at_stop = dae.rate_norm(ida.yp().data());
+    const double rate_at_stop = dae.rate_norm(stepping.yp().data());
     // The steady problem without the acceptor softening of the time stepping (kept 0 < f < 1 by
     // Newton's step control instead): the discrete steady state of solver.method: steady.
     const auto exact_scheme = make_face_flux_scheme(s.scheme, 0.0);
@@ -443,9 +445,9 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   for (const auto& row : out.series.rows)
     max_mass_error = std::max(max_mass_error, std::abs(row[4]));
   out.summary = {
-      {"t_final", ida.time(), "sqrt(d_S/g)", "time at which the run stopped"},
+      {"t_final", stepping.time(), "sqrt(d_S/g)", "time at which the run stopped"},
       {"steady", std::isnan(t_steady) ? 0.0 : 1.0, "1", "1 if a steady state was detected"},
-      {"t_steady", std::isnan(t_steady) ? ida.time() : t_steady, "sqrt(d_S/g)",
+      {"t_steady", std::isnan(t_steady) ? stepping.time() : t_steady, "sqrt(d_S/g)",
        "when max |df/dt| fell below solver.steady_tolerance (t_final if it did not)"},
       {"f_0L", out.profile.f_L.front(), "1", "f_L in the base cell"},
       {"mean_f_L", dae.mass(y) / c.flow.height, "1", "depth average of f_L at the end"},
@@ -462,7 +464,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
        "wall time of the time stepping from the initial state to the stop, and of the Newton "
        "finish"},
   };
-  const std::vector<SummaryItem> counters = ida.statistics();
+  const std::vector<SummaryItem> counters = stepping.statistics();
   out.summary.insert(out.summary.end() - 1, counters.begin(), counters.end());
   const std::string stepping =
       std::string("time stepping: ") +
