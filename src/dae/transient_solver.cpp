@@ -466,7 +466,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   };
   const std::vector<SummaryItem> counters = stepping.statistics();
   out.summary.insert(out.summary.end() - 1, counters.begin(), counters.end());
-  const std::string stepping =
+  const std::string stepping_note =
       std::string("time stepping: ") +
       (rodas ? "RODAS3 (Rosenbrock, exact tridiagonal Jacobian)" : "IDA (BDF)");
   out.summary.insert(out.summary.end(), finish.begin(), finish.end());
@@ -481,7 +481,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
                            "max |u - u_quasi_steady| / u_quasi_steady(top) at the end"});
   }
   out.notes.push_back(stop_reason);
-  out.notes.push_back(stepping);
+  out.notes.push_back(stepping_note);
   if (c.initial.composition == "large_near_base")
     out.notes.push_back(
         "large_near_base is Rayleigh-Taylor unstable in DEM (the large layer overturns); a 1D "
