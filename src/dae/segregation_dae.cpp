@@ -124,24 +124,13 @@ void SegregationDae::face_sensitivities(const double* y, std::vector<FaceSensiti
 
 void SegregationDae::jacobian(double cj, const double* y, std::vector<double>& lower,
                               std::vector<double>& diagonal, std::vector<double>& upper) const {
-  const int n = grid_.cells();
-  std::vector<FaceSensitivity> faces;
-  face_sensitivities(y, faces);
-  lower.assign(static_cast<std::size_t>(n), 0.0);
-  diagonal.assign(static_cast<std::size_t>(n), cj);
-  upper.assign(static_cast<std::size_t>(n), 0.0);
-  const auto& dy = grid_.widths();
-  for (int i = 0; i < n; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    // r_i = f_i' + (J_{i+1} - J_i) / dy_i, J_0 = J_n = 0.
-    if (i + 1 < n) {
-      diagonal[u] += faces[u + 1].below / dy[u];
-      upper[u] = faces[u + 1].above / dy[u];
-    }
-    if (i > 0) {
-      diagonal[u] -= faces[u].above / dy[u];
-      lower[u] = -faces[u].below / dy[u];
-    }
+  // r = f' - df/dt, so dr/df + cj dr/df' = -d(df/dt)/df + cj.
+  std::vector<double> rate;
+  rate_and_jacobian(0.0, y, rate, lower, diagonal, upper);
+  for (std::size_t i = 0; i < diagonal.size(); ++i) {
+    lower[i] = -lower[i];
+    diagonal[i] = cj - diagonal[i];
+    upper[i] = -upper[i];
   }
 }
 
