@@ -54,6 +54,7 @@ add_library(segrheo_lib
   dae/explicit_stepper.cpp
   dae/steady_solver.cpp
   dae/rosenbrock_stepper.cpp
+  dae/rate_jacobian.cpp
 )
 add_dependencies(segrheo_lib segrheo_version)
 add_library(segrheo::segrheo ALIAS segrheo_lib)

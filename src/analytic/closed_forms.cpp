@@ -42,6 +42,8 @@ const std::vector<ClosedForm>& closed_forms() {
 }  // namespace
 
 const ClosedForm* find_closed_form(const Case& c) {
+  // Every entry assumes equal densities: a pressure linear in depth.
+  if (c.mixture.density_ratio != 1.0) return nullptr;
   for (const auto& f : closed_forms())
     if (f.segregation == c.segregation.model && f.diffusion == c.diffusion.model) return &f;
   return nullptr;

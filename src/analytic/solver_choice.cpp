@@ -19,6 +19,10 @@ SolverChoice choose_solver(const Case& c) {
   if (const ClosedForm* form = find_closed_form(c))
     return {"closed_form", form->segregation + " + " + form->diffusion + " has a closed form (" +
                                form->equation + ")"};
+  if (c.mixture.density_ratio != 1.0)
+    return {"steady", "mixture.density_ratio = " + fmt_g(c.mixture.density_ratio) +
+                          " makes the pressure non-linear in depth, which no closed form assumes: "
+                          "the steady finite-volume problem is solved directly"};
   return {"steady", c.segregation.model + " + " + c.diffusion.model +
                         " has no closed form: the steady finite-volume problem is solved directly"};
 }

@@ -8,8 +8,13 @@
 namespace segrheo {
 
 namespace {
-double alpha0_of(double neutral_mass, double size_ratio) {
-  return neutral_mass / (size_ratio * size_ratio * size_ratio) - 1.0;
+// m_L = R r^3 m_S: the intruder's mass with its own particle density.
+double large_mass(const CaseContext& context) {
+  const double r = context.size_ratio;
+  return context.density_ratio * r * r * r;
+}
+double alpha0_of(double neutral_mass, const CaseContext& context) {
+  return neutral_mass / large_mass(context) - 1.0;
 }
 }  // namespace
 
@@ -17,13 +22,15 @@ ForceBasedFlux::ForceBasedFlux(const ParameterSet& p, const CaseContext& context
     : neutral_mass_(p.real("neutral_mass")),
       drag_coefficient_(p.real("drag_coefficient")),
       size_ratio_(context.size_ratio),
-      alpha_(AlphaProfile::parse(p.choice("alpha")), alpha0_of(neutral_mass_, size_ratio_),
+      density_ratio_(context.density_ratio),
+      alpha_(AlphaProfile::parse(p.choice("alpha")), alpha0_of(neutral_mass_, context),
              p.has("k") ? p.real("k") : 0.0) {}
 
 ClosureSpec ForceBasedFlux::spec() {
   ClosureSpec s;
   s.name = "force_based";
-  s.summary = "v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L) (Tripathi et al. 2021, Eq. 5)";
+  s.summary =
+      "v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L), m_L = R r^3 (Tripathi et al. 2021, Eq. 5)";
   ParameterSpec k = real_parameter("k", "1", "k in alpha = alpha0 (1 - f)(1 + k f)");
   k.only_with = {"alpha=quadratic"};
   s.parameters = {
@@ -38,9 +45,11 @@ ClosureSpec ForceBasedFlux::spec() {
   s.check = [](const ParameterSet& p, const CaseContext& context) {
     std::vector<ParameterProblem> out;
     const double r = context.size_ratio;
-    if (p.has("neutral_mass") && r >= 1.0) {
-      const double m_l = r * r * r;
-      const double alpha0 = alpha0_of(p.real("neutral_mass"), r);
+    // Grains of one density segregate by size alone, so the large ones must rise; with a density
+    // difference either sign is physical (heavy large grains may sink).
+    if (p.has("neutral_mass") && r >= 1.0 && context.density_ratio == 1.0) {
+      const double m_l = large_mass(context);
+      const double alpha0 = alpha0_of(p.real("neutral_mass"), context);
       if (!(alpha0 > 0.0)) {
         out.push_back({"neutral_mass", "m_N = " + fmt_g(p.real("neutral_mass")) +
                                            " gives alpha0 = m_N/m_L - 1 = " + fmt_g(alpha0) +
@@ -59,7 +68,8 @@ ClosureSpec ForceBasedFlux::spec() {
 }
 
 double ForceBasedFlux::speed(const FlowConditions& flow) const {
-  return alpha_.alpha0() * size_ratio_ * size_ratio_ * flow.cos_theta /
+  // m_L / d_L = R r^2.
+  return alpha_.alpha0() * density_ratio_ * size_ratio_ * size_ratio_ * flow.cos_theta /
          (drag_coefficient_ * std::numbers::pi * flow.viscosity);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
@@ -18,36 +19,6 @@ constexpr double kC21 = 4.0, kC31 = 1.0, kC32 = -1.0, kC41 = 1.0, kC42 = -1.0, k
 constexpr double kOrderOfError = 3.0;  // the step controller's exponent is 1 / 3
 constexpr double kRoundOff = 1e-12;
 
-// M = I/(h gamma) - J for a tridiagonal J, factored (Thomas, no pivoting: M is an M-matrix for
-// the diffusion-dominated Jacobians here), then solved for as many right-hand sides as needed.
-class TridiagonalFactor {
- public:
-  TridiagonalFactor(double shift, const std::vector<double>& lower,
-                    const std::vector<double>& diagonal, const std::vector<double>& upper)
-      : upper_(upper), multiplier_(diagonal.size()), inverse_pivot_(diagonal.size()) {
-    for (std::size_t i = 0; i < diagonal.size(); ++i) {
-      // M = I/(h gamma) - J: M_ii = shift - diagonal_i, M_i,i-1 = -lower_i, M_i,i+1 = -upper_i.
-      double pivot = shift - diagonal[i];
-      if (i > 0) {
-        multiplier_[i] = lower[i] * inverse_pivot_[i - 1];  // -M_i,i-1 / pivot_i-1
-        pivot -= multiplier_[i] * upper[i - 1];
-      }
-      inverse_pivot_[i] = 1.0 / pivot;
-    }
-  }
-  // x = M^-1 b, in place.
-  void solve(std::vector<double>& x) const {
-    const std::size_t n = x.size();
-    for (std::size_t i = 1; i < n; ++i) x[i] += multiplier_[i] * x[i - 1];
-    x[n - 1] *= inverse_pivot_[n - 1];
-    for (std::size_t i = n - 1; i-- > 0;) x[i] = (x[i] + upper_[i] * x[i + 1]) * inverse_pivot_[i];
-  }
-
- private:
-  const std::vector<double>& upper_;
-  std::vector<double> multiplier_, inverse_pivot_;
-};
-
 bool finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
@@ -61,7 +32,7 @@ RosenbrockStepper::RosenbrockStepper(Rate rate, RateAndJacobian rate_and_jacobia
       settings_(std::move(settings)),
       y_(std::move(y0)) {
   if (settings_.fraction_components.empty()) settings_.fraction_components.assign(y_.size(), false);
-  rate_and_jacobian_(0.0, y_.data(), f_, lower_, diagonal_, upper_);
+  rate_and_jacobian_(0.0, y_.data(), f_, jacobian_);
   ++stats_.jacobian_evaluations;
   if (!finite(f_)) throw SolverError("the rate is not finite at the initial state");
   // First step from the sizes of y and F in the error norm (Hairer, Norsett & Wanner, II.4).
@@ -98,13 +69,13 @@ RosenbrockStepper::Outcome RosenbrockStepper::step() {
     throw SolverError("stopped after solver.max_steps = " + std::to_string(settings_.max_steps) +
                       " steps at t = " + fmt_g(t_));
   const std::size_t n = y_.size();
-  auto& [u1, u2, u3, u4, stage, f_stage, y_next, f_next, lower_next, diagonal_next, upper_next] =
-      scratch_;
+  auto& [u1, u2, u3, u4, stage, f_stage, y_next, f_next, jacobian_next] = scratch_;
   for (auto* v : {&u1, &u2, &u3, &u4, &stage, &f_stage, &y_next}) v->resize(n);
   bool rejected_before = false;
   for (;;) {
     const double h = std::min(h_, settings_.t_stop - t_);
-    const TridiagonalFactor m(1.0 / (h * kGamma), lower_, diagonal_, upper_);
+    // M = I/(h gamma) - J, factored once for the four stages.
+    const ShiftedJacobianFactor m(1.0 / (h * kGamma), jacobian_);
     u1 = f_;
     m.solve(u1);
     const double inv_h = 1.0 / h;
@@ -125,7 +96,7 @@ RosenbrockStepper::Outcome RosenbrockStepper::step() {
     clamp_round_off(y_next);
     if (settings_.fixed_step > 0.0 && std::isfinite(error)) error = 0.5;  // no error control
     if (std::isfinite(error) && error <= 1.0 && finite(y_next)) {
-      rate_and_jacobian_(t_ + h, y_next.data(), f_next, lower_next, diagonal_next, upper_next);
+      rate_and_jacobian_(t_ + h, y_next.data(), f_next, jacobian_next);
       ++stats_.jacobian_evaluations;
       if (!finite(f_next)) error = 4.0;  // retry shorter: the closures fail there
     } else if (!std::isfinite(error) || !finite(y_next)) {
@@ -136,9 +107,7 @@ RosenbrockStepper::Outcome RosenbrockStepper::step() {
       f_previous_.swap(f_);
       y_.swap(y_next);
       f_.swap(f_next);
-      lower_.swap(lower_next);
-      diagonal_.swap(diagonal_next);
-      upper_.swap(upper_next);
+      std::swap(jacobian_, jacobian_next);
       t_previous_ = t_;
       t_ = (h == settings_.t_stop - t_) ? settings_.t_stop : t_ + h;
       ++stats_.steps;

@@ -24,11 +24,16 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       dilatant_(c.solver.dilatancy && momentum == Momentum::inertial),
       stride_(momentum == Momentum::quasi_steady ? 1 : (dilatant_ ? 3 : 2)),
       size_ratio_(c.mixture.size_ratio),
+      density_ratio_(c.mixture.density_ratio),
       cos_theta_(std::cos(c.flow.inclination_rad())),
       sin_theta_(std::sin(c.flow.inclination_rad())),
       tan_theta_(std::tan(c.flow.inclination_rad())),
       base_slip_(c.flow.base_slip),
+      variable_density_(c.mixture.density_ratio != 1.0),
       friction_(*closures.rheology, c.solver.regularization) {
+  if (variable_density_ && momentum != Momentum::quasi_steady)
+    throw std::invalid_argument(
+        "a density difference (mixture.density_ratio != 1) needs solver.momentum: quasi_steady");
   i_steady_ = closures_.rheology->inertial_number_at(tan_theta_);
   phi_ = closures_.rheology->packing_fraction(i_steady_).value;
   rho_ = phi_ * kParticleDensity;
@@ -41,9 +46,10 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
     p_centre_[i] = rho_ * cos_theta_ * depth;
     tau_centre_[i] = rho_ * sin_theta_ * depth;
   }
-  shear_scale_.resize(n);
+  std::vector<double> shear_scale(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
-    shear_scale_[i] = i_steady_ * std::sqrt(p_centre_[i] / kParticleDensity);
+    shear_scale[static_cast<std::size_t>(i)] =
+        i_steady_ * std::sqrt(p_centre_[i] / kParticleDensity);
   depth15_centre_.resize(n);
   for (int i = 0; i < n; ++i) depth15_centre_[i] = std::pow(h - grid_.centres()[i], 1.5);
   depth15_face_.resize(n + 1);
@@ -57,6 +63,48 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
     p_face_[j] = rho_ * cos_theta_ * depth;
     tau_face_[j] = rho_ * sin_theta_ * depth;
   }
+  constant_field_ = {p_face_, p_centre_, tau_face_, std::move(shear_scale)};
+  if (variable_density_) {
+    pressure_weight_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      pressure_weight_[static_cast<std::size_t>(i)] =
+          rho_ * cos_theta_ * (density_ratio_ - 1.0) * grid_.widths()[i];
+  }
+}
+
+const SegregationDae::PressureField& SegregationDae::pressure_field(const double* f) const {
+  if (!variable_density_) return constant_field_;
+  const int n = grid_.cells();
+  const auto cells = static_cast<std::size_t>(n);
+  PressureField& p = scratch_.field;
+  p.face.resize(cells + 1);
+  p.centre.resize(cells);
+  p.stress_face.resize(cells + 1);
+  p.shear_scale.resize(cells);
+  const auto& yc = grid_.centres();
+  const auto& yf = grid_.faces();
+  const double weight = rho_ * cos_theta_;  // phi rho_S g cos(theta)
+  p.face[cells] = 0.0;
+  p.stress_face[cells] = 0.0;
+  for (int i = n - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    const double rho = 1.0 + (density_ratio_ - 1.0) * f[i];  // rho_p(f_i) / rho_S
+    p.centre[u] = p.face[u + 1] + weight * rho * (yf[i + 1] - yc[i]);
+    p.face[u] = p.face[u + 1] + weight * rho * (yf[i + 1] - yf[i]);
+    p.stress_face[u] = tan_theta_ * p.face[u];
+    p.shear_scale[u] = i_steady_ * std::sqrt(p.centre[u] / (kParticleDensity * rho));
+  }
+  return p;
+}
+
+SegregationDae::CellDepths SegregationDae::velocity_depths(const PressureField& field,
+                                                           const double* f, int cell) const {
+  if (!variable_density_)
+    return {depth15_face_[cell], depth15_centre_[cell], depth15_face_[cell + 1]};
+  const auto u = static_cast<std::size_t>(cell);
+  const double scale = 1.0 / (rho_ * cos_theta_ * (1.0 + (density_ratio_ - 1.0) * f[cell]));
+  return {std::pow(field.face[u] * scale, 1.5), std::pow(field.centre[u] * scale, 1.5),
+          std::pow(field.face[u + 1] * scale, 1.5)};
 }
 
 int SegregationDae::lower_bandwidth() const {
@@ -65,21 +113,35 @@ int SegregationDae::lower_bandwidth() const {
 }
 
 int SegregationDae::upper_bandwidth() const {
-  if (momentum_ == Momentum::quasi_steady) return 1;
+  // A density difference couples each face to every cell above it.
+  if (momentum_ == Momentum::quasi_steady) return variable_density_ ? grid_.cells() - 1 : 1;
   return dilatant_ ? 6 : 3;
 }
 
-ValueDerivative SegregationDae::shear_rate_quasi_steady(int cell, double f) const {
+ValueDerivative SegregationDae::shear_rate_quasi_steady(const PressureField& field, int cell,
+                                                        double f, double* pressure_slope) const {
+  const auto u = static_cast<std::size_t>(cell);
   const ValueDerivative d = closures_.rheology->inertial_diameter(f, size_ratio_);
   const double inverse = 1.0 / d.value;
-  const double g = shear_scale_[cell] * inverse;
-  return {g, -g * d.derivative * inverse};
+  const double g = field.shear_scale[u] * inverse;
+  double derivative = -g * d.derivative * inverse;
+  double slope = 0.0;
+  if (variable_density_) {
+    // gammadot ~ sqrt(P_i / rho_p(f_i)); P_i holds the part of cell i above its centre.
+    slope = 0.5 * g / field.centre[u];
+    const double own = pressure_weight_[u] * (grid_.faces()[cell + 1] - grid_.centres()[cell]) /
+                       grid_.widths()[cell];
+    derivative +=
+        slope * own - 0.5 * g * (density_ratio_ - 1.0) / (1.0 + (density_ratio_ - 1.0) * f);
+  }
+  if (pressure_slope != nullptr) *pressure_slope = slope;
+  return {g, derivative};
 }
 
-FaceState SegregationDae::quasi_steady_face(int face, double a, double b, double ga,
-                                            double gb) const {
+FaceState SegregationDae::quasi_steady_face(const PressureField& field, int face, double a,
+                                            double b, double ga, double gb) const {
   const double g = 0.5 * (ga + gb);
-  const double viscosity = tau_face_[face] / g;
+  const double viscosity = field.stress_face[static_cast<std::size_t>(face)] / g;
   FaceState state;
   state.dy = grid_.centre_spacing(face);
   state.speed = viscosity > 0.0
@@ -105,11 +167,17 @@ void SegregationDae::face_sensitivities(const double* y, std::vector<FaceSensiti
   states.assign(cells, FaceState{});
   chain.assign(cells, FaceChain{});
   j.resize(cells);
-  for (int i = 0; i < n; ++i) g[static_cast<std::size_t>(i)] = shear_rate_quasi_steady(i, y[i]);
+  const PressureField& field = pressure_field(y);
+  std::vector<double>& slope = scratch_.pressure_slope;
+  slope.resize(cells);
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    g[u] = shear_rate_quasi_steady(field, i, y[i], &slope[u]);
+  }
   for (std::size_t k = 1; k < cells; ++k) {
     // Face fields as functions of (a, b): gammadot the mean of the centres', eta = tau / gammadot.
     const double gf = 0.5 * (g[k - 1].value + g[k].value);
-    const double viscosity = tau_face_[k] / gf;
+    const double viscosity = field.stress_face[k] / gf;
     FaceState& state = states[k];
     state.dy = grid_.centre_spacing(static_cast<int>(k));
     if (viscosity > 0.0) {
@@ -117,6 +185,7 @@ void SegregationDae::face_sensitivities(const double* y, std::vector<FaceSensiti
           closures_.segregation->speed_sensitivity({cos_theta_, viscosity, gf});
       state.speed = segregation_scale_ * ds.value;
       chain[k].dspeed_dg = segregation_scale_ * (ds.shear_rate - ds.viscosity * viscosity / gf);
+      chain[k].dspeed_dtau = segregation_scale_ * ds.viscosity / gf;
     }
     const double m = 0.5 * (y[k - 1] + y[k]);
     const DiffusivitySensitivity d = closures_.diffusion->sensitivity(m, gf);
@@ -132,14 +201,28 @@ void SegregationDae::face_sensitivities(const double* y, std::vector<FaceSensiti
     };
     out[k] = {j[k].flux, chained(j[k].a, 0.5 * g[k - 1].derivative),
               chained(j[k].b, 0.5 * g[k].derivative)};
+    if (variable_density_) {
+      // Cell k lies wholly above the centre k - 1 and face k; every cell j > k lies above both
+      // centres and the face (its own centre's share is in g[k].derivative).
+      const double dj_dg = j[k].speed * chain[k].dspeed_dg + j[k].diffusivity * chain[k].dd_dg;
+      const double dj_dtau = j[k].speed * chain[k].dspeed_dtau * tan_theta_;  // per unit dP_face
+      out[k].above += (dj_dg * 0.5 * slope[k - 1] + dj_dtau) * pressure_weight_[k];
+      out[k].coupling = dj_dg * 0.5 * (slope[k - 1] + slope[k]) + dj_dtau;
+    }
   }
 }
 
 void SegregationDae::jacobian(double cj, const double* y, std::vector<double>& lower,
                               std::vector<double>& diagonal, std::vector<double>& upper) const {
+  if (!has_exact_jacobian())
+    throw std::invalid_argument("jacobian: quasi_steady momentum with equal densities only");
   // r = f' - df/dt, so dr/df + cj dr/df' = -d(df/dt)/df + cj.
   std::vector<double> rate;
-  rate_and_jacobian(0.0, y, rate, lower, diagonal, upper);
+  RateJacobian j;
+  rate_and_jacobian(0.0, y, rate, j);
+  lower = std::move(j.lower);
+  diagonal = std::move(j.diagonal);
+  upper = std::move(j.upper);
   for (std::size_t i = 0; i < diagonal.size(); ++i) {
     lower[i] = -lower[i];
     diagonal[i] = cj - diagonal[i];
@@ -148,15 +231,15 @@ void SegregationDae::jacobian(double cj, const double* y, std::vector<double>& l
 }
 
 void SegregationDae::rate_and_jacobian(double t, const double* f, std::vector<double>& rate,
-                                       std::vector<double>& lower, std::vector<double>& diagonal,
-                                       std::vector<double>& upper) const {
+                                       RateJacobian& jacobian) const {
   const int n = grid_.cells();
   std::vector<FaceSensitivity>& faces = scratch_.faces;
   face_sensitivities(f, faces);
   rate.assign(static_cast<std::size_t>(n), 0.0);
-  lower.assign(static_cast<std::size_t>(n), 0.0);
-  diagonal.assign(static_cast<std::size_t>(n), 0.0);
-  upper.assign(static_cast<std::size_t>(n), 0.0);
+  jacobian.reset(static_cast<std::size_t>(n), variable_density_);
+  std::vector<double>& lower = jacobian.lower;
+  std::vector<double>& diagonal = jacobian.diagonal;
+  std::vector<double>& upper = jacobian.upper;
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
     const double w = inverse_width_[u];
@@ -172,6 +255,15 @@ void SegregationDae::rate_and_jacobian(double t, const double* f, std::vector<do
       lower[u] = faces[u].below * w;
     }
     if (source_) rate[u] += source_(t, i);
+    if (variable_density_) {
+      // -(J_{i+1} - J_i) / dy_i with J_k's dependence on the cells j > k, a_k pressure_weight(j):
+      // (a_i - a_{i+1}) w_i on every column j > i, less a_{i+1} w_i on column i + 1.
+      const double a_below = i > 0 ? faces[u].coupling : 0.0;
+      const double a_above = i + 1 < n ? faces[u + 1].coupling : 0.0;
+      jacobian.row[u] = (a_below - a_above) * w;
+      jacobian.column[u] = pressure_weight_[u];
+      if (i + 1 < n) upper[u] += a_above * w * pressure_weight_[u + 1];
+    }
   }
 }
 
@@ -344,8 +436,10 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
   const bool quasi_steady = momentum_ == Momentum::quasi_steady;
   double flux_below = 0.0;  // J on the base face
   // The values alone (shear_rate_quasi_steady's derivative is for the Jacobian).
+  const PressureField* field = quasi_steady ? &pressure_field(y) : nullptr;
   auto shear_rate = [&](int cell, double f) {
-    return shear_scale_[cell] / closures_.rheology->inertial_diameter(f, size_ratio_).value;
+    return field->shear_scale[static_cast<std::size_t>(cell)] /
+           closures_.rheology->inertial_diameter(f, size_ratio_).value;
   };
   // Quasi-steady (f alone): the face states first, then the scheme over all faces at once.
   std::vector<double>& quasi_steady_flux = scratch_.flux;
@@ -356,7 +450,8 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
     double g_below = shear_rate(0, y[0]);
     for (int k = 1; k < n; ++k) {
       const double g_above = shear_rate(k, y[k]);
-      states[static_cast<std::size_t>(k)] = quasi_steady_face(k, y[k - 1], y[k], g_below, g_above);
+      states[static_cast<std::size_t>(k)] =
+          quasi_steady_face(*field, k, y[k - 1], y[k], g_below, g_above);
       g_below = g_above;
     }
     quasi_steady_flux.assign(cells, 0.0);
@@ -428,13 +523,16 @@ std::vector<double> SegregationDae::quasi_steady_velocity(const std::vector<doub
   // gammadot = C sqrt(h - y) / d_i in cell i (uniform composition in a cell), C = I sqrt(phi g
   // cos): u rises by (2 C / 3 d_i) [(h - y_lo)^{3/2} - (h - y_hi)^{3/2}] across [y_lo, y_hi],
   // exactly.
+  // With a density difference, h - y becomes P / (phi g cos(theta) rho_p(f_i)) (velocity_depths).
   const double c = 2.0 / 3.0 * i_steady_ * std::sqrt(phi_ * cos_theta_);
+  const PressureField& field = pressure_field(f.data());
   std::vector<double> u(grid_.cells());
   double u_face = base_slip_;
   for (int i = 0; i < grid_.cells(); ++i) {
     const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
-    u[i] = u_face + c / d * (depth15_face_[i] - depth15_centre_[i]);
-    u_face += c / d * (depth15_face_[i] - depth15_face_[i + 1]);
+    const CellDepths z = velocity_depths(field, f.data(), i);
+    u[i] = u_face + c / d * (z.below - z.centre);
+    u_face += c / d * (z.below - z.above);
   }
   return u;
 }
@@ -487,11 +585,12 @@ double SegregationDae::surface_velocity(const double* y) const {
   // quasi_steady_velocity's sum up to the top cell's centre, without the profile (every step
   // records it).
   const double c = 2.0 / 3.0 * i_steady_ * std::sqrt(phi_ * cos_theta_);
+  const PressureField& field = pressure_field(y);
   double u = base_slip_;
   for (int i = 0; i <= top; ++i) {
     const double d = closures_.rheology->inertial_diameter(y[f_index(i)], size_ratio_).value;
-    const double to = i < top ? depth15_face_[i + 1] : depth15_centre_[i];
-    u += c / d * (depth15_face_[i] - to);
+    const CellDepths z = velocity_depths(field, y, i);
+    u += c / d * (z.below - (i < top ? z.above : z.centre));
   }
   return u;
 }
@@ -511,19 +610,21 @@ Profile SegregationDae::profile(const double* y) const {
   p.resize(n);
   std::vector<double> f(n);
   for (int i = 0; i < n; ++i) f[i] = y[f_index(i)];
-  const std::vector<double> u_qs =
-      momentum_ == Momentum::quasi_steady ? quasi_steady_velocity(f) : std::vector<double>();
+  const bool quasi_steady = momentum_ == Momentum::quasi_steady;
+  const std::vector<double> u_qs = quasi_steady ? quasi_steady_velocity(f) : std::vector<double>();
+  const PressureField& field = quasi_steady ? pressure_field(f.data()) : constant_field_;
   for (int i = 0; i < n; ++i) {
     p.y[i] = grid_.centres()[i];
     p.f_L[i] = f[i];
-    p.P[i] = dilatant_ ? y[p_index(i)] : p_centre_[i];
+    p.P[i] = dilatant_ ? y[p_index(i)] : field.centre[static_cast<std::size_t>(i)];
     p.phi[i] = dilatant_ ? cell_packing_fraction(y, i) : phi_;
     const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
-    const double scale = d / std::sqrt(p.P[i] / kParticleDensity);
-    if (momentum_ == Momentum::quasi_steady) {
+    const double rho_p = kParticleDensity * (1.0 + (density_ratio_ - 1.0) * f[i]);
+    const double scale = d / std::sqrt(p.P[i] / rho_p);
+    if (quasi_steady) {
       p.u[i] = u_qs[i];
-      p.gammadot[i] = shear_rate_quasi_steady(i, f[i]).value;
-      p.tau[i] = tau_centre_[i];
+      p.gammadot[i] = shear_rate_quasi_steady(field, i, f[i]).value;
+      p.tau[i] = variable_density_ ? tan_theta_ * p.P[i] : tau_centre_[i];
       p.eta[i] = p.tau[i] / p.gammadot[i];
     } else {
       p.u[i] = y[s_index(i)];

@@ -52,8 +52,8 @@ NewtonOutcome newton_steady_state(const SegregationDae& dae, std::vector<double>
   const double height = dae.grid().height();
   NewtonOutcome out;
   std::vector<SegregationDae::FaceSensitivity> faces;
-  std::vector<double> p(static_cast<std::size_t>(n)), q(static_cast<std::size_t>(n)),
-      step(static_cast<std::size_t>(n)), trial(static_cast<std::size_t>(n));
+  const auto cells = static_cast<std::size_t>(n);
+  std::vector<double> p(cells), q(cells), r(cells), step(cells), trial(cells);
   dae.face_sensitivities(f.data(), faces);
   double current = merit(faces, mass_of(f, dy) - mass, height);
   auto finish = [&](bool converged, std::string why) {
@@ -64,29 +64,46 @@ NewtonOutcome newton_steady_state(const SegregationDae& dae, std::vector<double>
     return out;
   };
   for (out.iterations = 1; out.iterations <= settings.max_iterations; ++out.iterations) {
-    // Face rows: below_k step_{k-1} + above_k step_k = -J_k, so step_k = p_k + q_k step_0;
-    // the mass row sum dy_i step_i = M - mass(f) then gives step_0.
+    // Face rows: below_k step_{k-1} + above_k step_k + coupling_k sum_{j > k} w_j step_j = -J_k
+    // (w_j = pressure_weight(j), zero for equal densities). With S = sum_j w_j step_j and the
+    // prefix pi_k = sum_{j <= k} w_j step_j, the sum above face k is S - pi_k, so from the base
+    // up step_k = p_k + q_k step_0 + r_k S; the mass row sum dy_i step_i = M - mass(f) and S's
+    // own definition then give step_0 and S (S = 0 exactly for equal densities).
     p[0] = 0.0;
     q[0] = 1.0;
+    r[0] = 0.0;
+    const double w0 = dae.pressure_weight(0);
+    double pi_p = 0.0, pi_q = w0, pi_r = 0.0;
     for (int k = 1; k < n; ++k) {
       const auto u = static_cast<std::size_t>(k);
-      const double above = faces[u].above;
-      if (!(std::abs(above) > 0.0) || !std::isfinite(above))
+      const double a = faces[u].coupling, w = dae.pressure_weight(k);
+      const double pivot = faces[u].above - a * w;
+      if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot))
         return finish(false, "the Jacobian is singular at face " + std::to_string(k));
-      p[u] = (-faces[u].flux - faces[u].below * p[u - 1]) / above;
-      q[u] = -faces[u].below * q[u - 1] / above;
+      p[u] = (-faces[u].flux - faces[u].below * p[u - 1] + a * pi_p) / pivot;
+      q[u] = (-faces[u].below * q[u - 1] + a * pi_q) / pivot;
+      r[u] = (-faces[u].below * r[u - 1] - a + a * pi_r) / pivot;
+      pi_p += w * p[u];
+      pi_q += w * q[u];
+      pi_r += w * r[u];
     }
-    double wp = 0.0, wq = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    double wp = 0.0, wq = 0.0, wr = 0.0;
+    for (std::size_t i = 0; i < cells; ++i) {
       wp += dy[i] * p[i];
       wq += dy[i] * q[i];
+      wr += dy[i] * r[i];
     }
-    const double step0 = (mass - mass_of(f, dy) - wp) / wq;
-    if (!std::isfinite(step0)) return finish(false, "the Newton step is not finite");
+    // [wq wr; pi_q pi_r - 1] (step_0, S) = (M - mass - wp, -pi_p).
+    const double rhs = mass - mass_of(f, dy) - wp;
+    const double det = wq * (pi_r - 1.0) - wr * pi_q;
+    const double sum = (-wq * pi_p - pi_q * rhs) / det;
+    const double step0 = (rhs - wr * sum) / wq;
+    if (!std::isfinite(step0) || !std::isfinite(sum))
+      return finish(false, "the Newton step is not finite");
     double largest = 1.0;  // the longest step fraction that keeps 0 < f < 1 (with a margin)
     double relative = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      step[i] = p[i] + q[i] * step0;
+      step[i] = p[i] + q[i] * step0 + r[i] * sum;
       if (step[i] < 0.0) largest = std::min(largest, 0.9 * f[i] / -step[i]);
       if (step[i] > 0.0) largest = std::min(largest, 0.9 * (1.0 - f[i]) / step[i]);
       // Relative to the cell's distance from 0 and 1, but never finer than the round-off of f

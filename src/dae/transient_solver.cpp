@@ -81,14 +81,16 @@ class IdaTimeStepper final : public TimeStepper {
           [&dae](double, double cj, const double* y, std::vector<double>& lo,
                  std::vector<double>& di,
                  std::vector<double>& up) { dae.jacobian(cj, y, lo, di, up); });
-    } else {
-      if (dae.has_exact_band_jacobian())
-        ida_.set_band_jacobian(
-            [&dae](double, double cj, const double* y, const IdaStepper::BandAdder& add) {
-              dae.band_jacobian(cj, y, add);
-            });
-      ida_.consistent_initial_conditions(std::min(1e-3, s.t_end));
+    } else if (dae.has_exact_band_jacobian()) {
+      ida_.set_band_jacobian(
+          [&dae](double, double cj, const double* y, const IdaStepper::BandAdder& add) {
+            dae.band_jacobian(cj, y, add);
+          });
     }
+    // (Quasi-steady with a density difference: IDA's difference quotients over the full upper
+    // band; y'(0) is the rate, consistent already.)
+    if (dae.momentum() != SegregationDae::Momentum::quasi_steady)
+      ida_.consistent_initial_conditions(std::min(1e-3, s.t_end));
   }
   Outcome step() override {
     const IdaStepper::Outcome o = ida_.step();
@@ -138,9 +140,9 @@ class RosenbrockTimeStepper final : public TimeStepper {
               (void)dae.residual(t, f, nullptr, rate.data());
               for (double& v : rate) v = -v;
             },
-            [&dae](double t, const double* f, std::vector<double>& rate, std::vector<double>& lo,
-                   std::vector<double>& di,
-                   std::vector<double>& up) { dae.rate_and_jacobian(t, f, rate, lo, di, up); },
+            [&dae](double t, const double* f, std::vector<double>& rate, RateJacobian& j) {
+              dae.rate_and_jacobian(t, f, rate, j);
+            },
             f0, std::move(settings)) {
     rate_ = dae_.rate_norm(rodas_.yp().data());
   }
@@ -242,8 +244,9 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   }
   const std::vector<double> y0 = dae.initial_state(f0, u0);
   // Quasi-steady: an ODE in f, whose consistent y'(0) is its rate; otherwise IDACalcIC finds it.
-  const std::vector<double> yp0 = dae.has_exact_jacobian() ? dae.composition_rate(0.0, f0)
-                                                           : std::vector<double>(y0.size(), 0.0);
+  const bool quasi_steady = dae.momentum() == SegregationDae::Momentum::quasi_steady;
+  const std::vector<double> yp0 =
+      quasi_steady ? dae.composition_rate(0.0, f0) : std::vector<double>(y0.size(), 0.0);
 
   // Near the surface 1 - f spans many decades: control its error relatively, as that of f near 0.
   // (With the usual weights IDA lets a near-full cell drift a few rtol above 1.)
@@ -254,10 +257,10 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   std::unique_ptr<TimeStepper> stepper;
   // auto: the third-order one-step method where its cheap steps win (rtol >= 1e-5, measured on
   // Fig. 2(a): 185 steps against IDA's 317 at 1e-4, even at 1e-5), IDA's variable order below.
-  const bool rodas = s.integrator == "rodas3" ||
-                     (s.integrator == "auto" && dae.has_exact_jacobian() && s.rtol >= 1e-5);
+  const bool rodas =
+      s.integrator == "rodas3" || (s.integrator == "auto" && quasi_steady && s.rtol >= 1e-5);
   if (rodas) {
-    if (!dae.has_exact_jacobian())
+    if (!quasi_steady)
       throw std::invalid_argument("solver.integrator: rodas3 needs quasi_steady momentum");
     RosenbrockSettings settings;
     settings.rtol = s.rtol;
@@ -390,7 +393,7 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   // carries the grid's error alone, not the time stepping's (docs/theory.md, "Steady problem").
   std::vector<double> final_state = stepping.y();
   std::vector<SummaryItem> finish;
-  if (s.newton_finish && dae.has_exact_jacobian() && !std::isnan(t_steady)) {
+  if (s.newton_finish && quasi_steady && !std::isnan(t_steady)) {
     const double rate_at_stop = dae.rate_norm(stepping.yp().data());
     // The steady problem without the acceptor softening of the time stepping (kept 0 < f < 1 by
     // Newton's step control instead): the discrete steady state of solver.method: steady.

@@ -330,10 +330,12 @@ LoadedCase parse(const std::string& text, const std::string& source,
     const int l = line_of(sec);
     auto r = rd.real(sec, "mixture", "size_ratio", true, l);
     auto ft = rd.real(sec, "mixture", "large_fraction", true, l);
+    auto rho = rd.real(sec, "mixture", "density_ratio", false, l);
     if (r) c.mixture.size_ratio = *r;
     if (ft) c.mixture.large_fraction = *ft;
+    if (rho) c.mixture.density_ratio = *rho;
     ratio_read = r.has_value();
-    rd.unknown_keys(sec, "mixture", {"size_ratio", "large_fraction"});
+    rd.unknown_keys(sec, "mixture", {"size_ratio", "large_fraction", "density_ratio"});
   }
 
   // flow
@@ -593,6 +595,8 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
   e << YAML::Key << "mixture" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "size_ratio" << YAML::Value << round_trip_text(c.mixture.size_ratio);
   e << YAML::Key << "large_fraction" << YAML::Value << round_trip_text(c.mixture.large_fraction);
+  if (c.mixture.density_ratio != 1.0)  // the default, left out as the file did
+    e << YAML::Key << "density_ratio" << YAML::Value << round_trip_text(c.mixture.density_ratio);
   e << YAML::EndMap;
   e << YAML::Key << "flow" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "inclination_deg" << YAML::Value << round_trip_text(c.flow.inclination_deg);

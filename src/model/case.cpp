@@ -9,7 +9,9 @@ namespace segrheo {
 
 double Flow::inclination_rad() const { return inclination_deg * std::numbers::pi / 180.0; }
 
-CaseContext Case::context() const { return {mixture.size_ratio, flow.inclination_rad()}; }
+CaseContext Case::context() const {
+  return {mixture.size_ratio, flow.inclination_rad(), mixture.density_ratio};
+}
 
 namespace {
 template <class Interface>

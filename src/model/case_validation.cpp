@@ -77,6 +77,12 @@ void check_scene(const Case& c, CaseValidation& out) {
   if (!(ft > 0.0 && ft < 1.0))
     add(out.errors, "mixture.large_fraction",
         "f_T = " + fmt_g(ft) + " must lie strictly between 0 and 1", {});
+  const double rho = c.mixture.density_ratio;
+  if (!(rho >= 0.01 && rho <= 100.0))
+    add(out.errors, "mixture.density_ratio",
+        "R = rho_L/rho_S = " + fmt_g(rho) +
+            " must lie in [0.01, 100] (the particle densities of real grains differ by far less)",
+        {});
   const double th = c.flow.inclination_deg, h = c.flow.height;
   if (!(th > 0.0 && th < 90.0))
     add(out.errors, "flow.inclination_deg",
@@ -104,9 +110,10 @@ void check_scene(const Case& c, CaseValidation& out) {
         "u(0) = " + fmt_g(c.flow.base_slip) + " must be >= 0 (in sqrt(g d_S))", {});
 }
 
-// Equal grains cannot segregate by size; a force-based flux with m_N != 1 would still move them.
+// Equal grains cannot segregate by size; a force-based flux with m_N != 1 would still move them
+// (with a density difference they do segregate, and m_N = 1 is the neutral mass of r = 1).
 void check_equal_sizes(const Case& c, CaseValidation& out) {
-  if (c.mixture.size_ratio != 1.0) return;
+  if (c.mixture.size_ratio != 1.0 || c.mixture.density_ratio != 1.0) return;
   const auto it = c.segregation.parameters.reals.find("neutral_mass");
   if (it == c.segregation.parameters.reals.end() || std::abs(it->second - 1.0) < 1e-12) return;
   add(out.warnings, "mixture.size_ratio",
@@ -226,6 +233,21 @@ void check_solver(const Case& c, CaseValidation& out) {
             " needs alpha: linear or quadratic (closed_form handles constant alpha, capped at f = "
             "1)",
         {"solver"});
+  }
+  if (c.mixture.density_ratio != 1.0) {
+    // The pressure is summed from the surface through a composition-dependent bulk density: the
+    // quasi-steady ODE carries it exactly, the inertial DAE and the closed forms do not.
+    if (s.momentum == "inertial")
+      add(out.errors, "solver.momentum",
+          "inertial momentum is not built for a density difference (mixture.density_ratio = " +
+              fmt_g(c.mixture.density_ratio) + "): use momentum: quasi_steady",
+          {"mixture"});
+    if (s.method == "closed_form")
+      add(out.errors, "solver.method",
+          "closed_form (Eq. 7) assumes a pressure linear in depth, i.e. equal densities; with "
+          "mixture.density_ratio = " +
+              fmt_g(c.mixture.density_ratio) + " use steady, transient or auto",
+          {"mixture"});
   }
   if (s.method == "closed_form" &&
       (c.segregation.model != "force_based" || c.diffusion.model != "shear_scaled")) {

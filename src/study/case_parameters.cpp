@@ -15,6 +15,7 @@ auto field(C& c, const std::string& key) -> decltype(&c.flow.height) {
   if (key == "flow.base_slip") return &c.flow.base_slip;
   if (key == "mixture.size_ratio") return &c.mixture.size_ratio;
   if (key == "mixture.large_fraction") return &c.mixture.large_fraction;
+  if (key == "mixture.density_ratio") return &c.mixture.density_ratio;
   const auto dot = key.find('.');
   if (dot == std::string::npos) return nullptr;
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
@@ -45,8 +46,9 @@ void check_case_parameters(const Case& c) {
 }
 
 std::vector<std::string> case_parameter_keys(const Case& c) {
-  std::vector<std::string> keys = {"flow.inclination_deg", "flow.height", "flow.base_slip",
-                                   "mixture.size_ratio", "mixture.large_fraction"};
+  std::vector<std::string> keys = {"flow.inclination_deg",   "flow.height",
+                                   "flow.base_slip",         "mixture.size_ratio",
+                                   "mixture.large_fraction", "mixture.density_ratio"};
   const std::pair<const char*, const ClosureChoice*> closures[] = {
       {"segregation", &c.segregation}, {"diffusion", &c.diffusion}, {"rheology", &c.rheology}};
   for (const auto& [section, closure] : closures) {

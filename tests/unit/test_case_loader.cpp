@@ -516,6 +516,51 @@ TEST(CaseLoader, EqualSizesThatStillSegregateAreWarnedAbout) {
   EXPECT_TRUE(load_ok(kBase).warnings.empty());
 }
 
+// A density difference (mixture.density_ratio R, default 1): R is bounded; with R != 1 either sign
+// of alpha0 is physical (here m_N = 4.85 < m_L = 2.5 r^3: the large, heavy grains sink); the closed
+// forms and the inertial momentum assume equal densities and are refused; auto solves the steady
+// problem.
+TEST(CaseLoader, DensityRatioIsReadAndBounded) {
+  const std::string steady = edit(kBase, "  method: closed_form", "  method: steady");
+  for (const std::string& value : {std::string("0"), std::string("-1"), std::string("1000")}) {
+    SCOPED_TRACE(value);
+    const std::string new_line = "  density_ratio: " + value;
+    const std::string text =
+        edit(steady, "  large_fraction: 0.5", "  large_fraction: 0.5\n" + new_line);
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "mixture.density_ratio", line_number(text, new_line),
+                 {"R = rho_L/rho_S = " + value, "must lie in [0.01, 100]"});
+  }
+  const LoadedCase heavy =
+      load_ok(edit(steady, "  large_fraction: 0.5", "  large_fraction: 0.5\n  density_ratio: 2.5"));
+  EXPECT_EQ(heavy.value.mixture.density_ratio, 2.5);
+  EXPECT_EQ(load_ok(kBase).value.mixture.density_ratio, 1.0);
+}
+
+TEST(CaseLoader, ADensityDifferenceRefusesTheClosedFormAndInertialMomentum) {
+  const std::string dense =
+      edit(kBase, "  large_fraction: 0.5", "  large_fraction: 0.5\n  density_ratio: 2");
+  {
+    const auto issues = issues_of(dense);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "solver.method", line_number(dense, "  method: closed_form"),
+                 {"closed_form (Eq. 7) assumes a pressure linear in depth", "density_ratio = 2"});
+  }
+  {
+    const std::string text =
+        edit(dense, "  method: closed_form", "  method: transient\n  momentum: inertial");
+    const auto issues = issues_of(text);
+    EXPECT_EQ(issues.size(), 1u) << describe(issues);
+    expect_issue(issues, "solver.momentum", line_number(text, "  momentum: inertial"),
+                 {"inertial momentum is not built for a density difference", "quasi_steady"});
+  }
+  const LoadedCase chosen = load_ok(edit(dense, "  method: closed_form", "  method: auto"));
+  EXPECT_EQ(chosen.value.solver.method, "steady");
+  EXPECT_TRUE(contains(chosen.value.solver.method_reason, "density_ratio = 2"))
+      << chosen.value.solver.method_reason;
+}
+
 TEST(CaseLoader, HeightMustBePositive) {
   for (const std::string& value : {std::string("0"), std::string("-25"), std::string("-1e-9")}) {
     SCOPED_TRACE(value);

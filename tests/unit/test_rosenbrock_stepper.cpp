@@ -23,12 +23,10 @@ struct Riccati {
     for (int i = 0; i < 2; ++i) f[i] = -y[i] * y[i] * y[i];
   };
   RosenbrockStepper::RateAndJacobian both =
-      [this](double t, const double* y, std::vector<double>& f, std::vector<double>& lo,
-             std::vector<double>& di, std::vector<double>& up) {
+      [this](double t, const double* y, std::vector<double>& f, segrheo::RateJacobian& j) {
         rate(t, y, f);
-        lo.assign(2, 0.0);
-        up.assign(2, 0.0);
-        di = {-3.0 * y[0] * y[0], -3.0 * y[1] * y[1]};
+        j.reset(2, false);
+        j.diagonal = {-3.0 * y[0] * y[0], -3.0 * y[1] * y[1]};
       };
 };
 
@@ -60,12 +58,10 @@ TEST(Rodas3, LStableOnAVeryStiffRelaxation) {
     f = {-k * (y[0] - 1.0)};
   };
   RosenbrockStepper::RateAndJacobian both = [&](double t, const double* y, std::vector<double>& f,
-                                                std::vector<double>& lo, std::vector<double>& di,
-                                                std::vector<double>& up) {
+                                                segrheo::RateJacobian& j) {
     rate(t, y, f);
-    lo = {0.0};
-    up = {0.0};
-    di = {-k};
+    j.reset(1, false);
+    j.diagonal = {-k};
   };
   RosenbrockSettings s;
   s.fixed_step = 1.0;
@@ -89,13 +85,13 @@ TEST(Rodas3, ErrorFollowsTheToleranceAndTheInvariantIsKept) {
     }
   };
   RosenbrockStepper::RateAndJacobian both = [&](double t, const double* y, std::vector<double>& f,
-                                                std::vector<double>& lo, std::vector<double>& di,
-                                                std::vector<double>& up) {
+                                                segrheo::RateJacobian& j) {
     heat(t, y, f);
-    lo.assign(static_cast<std::size_t>(n), 1.0 * n * n);
-    up.assign(static_cast<std::size_t>(n), 1.0 * n * n);
-    di.assign(static_cast<std::size_t>(n), -2.0 * n * n);
-    di.front() = di.back() = -1.0 * n * n;
+    j.reset(static_cast<std::size_t>(n), false);
+    j.lower.assign(static_cast<std::size_t>(n), 1.0 * n * n);
+    j.upper.assign(static_cast<std::size_t>(n), 1.0 * n * n);
+    j.diagonal.assign(static_cast<std::size_t>(n), -2.0 * n * n);
+    j.diagonal.front() = j.diagonal.back() = -1.0 * n * n;
   };
   // The first cosine mode of the discrete operator: eigenvalue -4 n^2 sin^2(pi / (2 n)).
   std::vector<double> y0(static_cast<std::size_t>(n));

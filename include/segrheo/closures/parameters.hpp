@@ -52,6 +52,7 @@ ParameterSpec choice_parameter(std::string key, std::vector<std::string> allowed
 struct CaseContext {
   double size_ratio = 1.0;       // r = d_L/d_S
   double inclination_rad = 0.0;  // theta
+  double density_ratio = 1.0;    // R = rho_L/rho_S, so that m_L = R r^3 m_S
 };
 
 struct ParameterProblem {

@@ -1,7 +1,8 @@
 // RosenbrockStepper: the L-stable, stiffly accurate Rosenbrock method RODAS3 (Sandu, Verwer, Blom,
 // Spee, Carmichael & Potra, Atmos. Environ. 31, 3459 (1997); 4 stages, order 3, embedded order 2)
-// for an ODE y' = F(t, y) with a tridiagonal Jacobian given exactly, as the quasi-steady
-// segregation problem has (docs/theory.md, "Transient problem", time stepping). In the form of
+// for an ODE y' = F(t, y) with a tridiagonal Jacobian (plus, with a density difference, a strictly
+// upper part of rank one: rate_jacobian.hpp) given exactly, as the quasi-steady segregation problem
+// has (docs/theory.md, "Transient problem", time stepping). In the form of
 // Hairer & Wanner (1996, IV.7), with M = I/(h gamma) - J factored once per step,
 //   M u_i = F(t, y + sum_j a_ij u_j) + sum_j (c_ij / h) u_j,   y_new = y + sum_i m_i u_i,
 // and the error estimate u_4. One pass over the faces per step gives F and J at the new state
@@ -14,6 +15,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "segrheo/dae/rate_jacobian.hpp"
 
 namespace segrheo {
 
@@ -38,11 +41,9 @@ struct RosenbrockStatistics {
 
 class RosenbrockStepper {
  public:
-  // F and its tridiagonal Jacobian (row i: lower[i] at i - 1, diagonal[i], upper[i] at i + 1),
-  // in one call; `rate` alone when the Jacobian is not wanted.
-  using RateAndJacobian = std::function<void(
-      double t, const double* y, std::vector<double>& rate, std::vector<double>& lower,
-      std::vector<double>& diagonal, std::vector<double>& upper)>;
+  // F and its Jacobian in one call; `rate` alone when the Jacobian is not wanted.
+  using RateAndJacobian = std::function<void(double t, const double* y, std::vector<double>& rate,
+                                             RateJacobian& jacobian)>;
   using Rate = std::function<void(double t, const double* y, std::vector<double>& rate)>;
 
   RosenbrockStepper(Rate rate, RateAndJacobian rate_and_jacobian, std::vector<double> y0,
@@ -69,11 +70,12 @@ class RosenbrockStepper {
   Rate rate_;
   RateAndJacobian rate_and_jacobian_;
   RosenbrockSettings settings_;
-  std::vector<double> y_, f_, lower_, diagonal_, upper_;  // state, F and J at t_
+  std::vector<double> y_, f_;  // state and F at t_
+  RateJacobian jacobian_;      // J at t_
   std::vector<double> y_previous_, f_previous_;
   struct Scratch {  // a step's stages, kept to spare the allocations
-    std::vector<double> u1, u2, u3, u4, stage, f_stage, y_next, f_next, lower_next, diagonal_next,
-        upper_next;
+    std::vector<double> u1, u2, u3, u4, stage, f_stage, y_next, f_next;
+    RateJacobian jacobian_next;
   } scratch_;
   double t_ = 0.0, t_previous_ = 0.0, h_ = 0.0;
   RosenbrockStatistics stats_;

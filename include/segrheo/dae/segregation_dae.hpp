@@ -17,6 +17,14 @@
 //                 and the static friction regularised at zero shear rate (Bercovier & Engelman
 //                 1980 form):  mu_r = mu_s gammadot / sqrt(gammadot^2 + gammadot_r^2)
 //                                     + (mu(|I|) - mu_s) sign(gammadot).
+// With a density ratio R = rho_L / rho_S != 1 (quasi-steady momentum), the particle density is the
+// local mean rho_p(f) = rho_S (1 + (R - 1) f), the pressure is summed from the surface down,
+//   P(y) = phi g cos(theta) int_y^h rho_p(f) dy',   tau = tan(theta) P,
+// exactly per cell (f is uniform in a cell, so P is linear across it), and gammadot_i =
+// I_steady sqrt(P_i / rho_p(f_i)) / d_I(f_i): the flux through a face then depends on every cell
+// above it, with the weight dP/df_j = phi g cos(theta) (R - 1) rho_S dy_j per cell, and the
+// Jacobian is tridiagonal plus a strictly upper part of rank one (rate_jacobian.hpp;
+// docs/design-composition.md, "Density differences").
 // The bulk density rho = phi rho_p uses phi = phi(I) at the steady I of mu(I) = tan(theta), uniform
 // in depth (in steady flow I, hence phi, is uniform), unless the case asks for dilatancy
 // (solver.dilatancy, inertial momentum only): then phi_i = phi(I_i) in every cell and the pressure
@@ -35,6 +43,7 @@
 #include <vector>
 
 #include "segrheo/closures/regularised_friction.hpp"
+#include "segrheo/dae/rate_jacobian.hpp"
 #include "segrheo/fv/face_flux.hpp"
 #include "segrheo/fv/grid.hpp"
 #include "segrheo/model/case.hpp"
@@ -67,10 +76,22 @@ class SegregationDae {
 
   // Quasi-steady momentum: the flux J_k through interior face k (between cells k - 1 and k) and
   // its derivatives in the two compositions, exact (closure and scheme derivatives chained).
+  // With a density difference J_k also depends on every cell j > k above the face:
+  // dJ_k/df_j = coupling * pressure_weight(j).
   struct FaceSensitivity {
     double flux = 0.0, below = 0.0, above = 0.0;  // J_k, dJ_k/df_{k-1}, dJ_k/df_k
+    double coupling = 0.0;
   };
-  [[nodiscard]] bool has_exact_jacobian() const { return momentum_ == Momentum::quasi_steady; }
+  // dP/df_j on every face and centre below cell j: phi g cos(theta) (R - 1) rho_S dy_j (0 for
+  // equal densities).
+  [[nodiscard]] double pressure_weight(int cell) const {
+    return variable_density_ ? pressure_weight_[static_cast<std::size_t>(cell)] : 0.0;
+  }
+  [[nodiscard]] bool variable_density() const { return variable_density_; }
+  // The tridiagonal Jacobian for IDA: quasi-steady momentum with equal densities.
+  [[nodiscard]] bool has_exact_jacobian() const {
+    return momentum_ == Momentum::quasi_steady && !variable_density_;
+  }
   // Inertial momentum, with or without dilatancy: dF/dy + cj dF/dy', exact, entry by entry
   // through add(row, column, value) (within the declared bands; an entry may come in parts).
   [[nodiscard]] bool has_exact_band_jacobian() const { return momentum_ == Momentum::inertial; }
@@ -88,11 +109,11 @@ class SegregationDae {
   // Quasi-steady: the segregation speed scaled by s (1 by default; 0 leaves pure diffusion, whose
   // steady state is well mixed), for continuation in the steady solver.
   void set_segregation_scale(double s) { segregation_scale_ = s; }
-  // Quasi-steady: df/dt = F(t, f) and its Jacobian dF/df by diagonals (as jacobian()) in one
-  // pass over the faces, for the one-step integrator (rosenbrock_stepper.hpp).
+  // Quasi-steady: df/dt = F(t, f) and its Jacobian dF/df (tridiagonal, plus the upper part with a
+  // density difference) in one pass over the faces, for the one-step integrator
+  // (rosenbrock_stepper.hpp).
   void rate_and_jacobian(double t, const double* f, std::vector<double>& rate,
-                         std::vector<double>& lower, std::vector<double>& diagonal,
-                         std::vector<double>& upper) const;
+                         RateJacobian& jacobian) const;
   // Quasi-steady momentum only: df/dt for compositions f (per cell). For explicit time stepping
   // and the consistent y'(0).
   [[nodiscard]] std::vector<double> composition_rate(double t, const std::vector<double>& f) const;
@@ -126,12 +147,30 @@ class SegregationDae {
     double viscosity;
     double stress;  // tau (signed, inertial)
   };
-  // gammadot_i = I_steady sqrt(P_i / rho_p) / d_I(f) and its derivative in f.
-  [[nodiscard]] ValueDerivative shear_rate_quasi_steady(int cell, double f) const;
+  // Quasi-steady stresses for a composition: P at faces and centres, tau = tan(theta) P on the
+  // faces, and I_steady sqrt(P_i / rho_p(f_i)) (gammadot_i d_I(f_i)) per cell. The precomputed
+  // field for equal densities; otherwise summed from the surface into the scratch field.
+  struct PressureField {
+    std::vector<double> face, centre, stress_face, shear_scale;
+  };
+  [[nodiscard]] const PressureField& pressure_field(const double* f) const;
+  // Quasi-steady shear rate gammadot_i = shear_scale_i / d_I(f_i) with its derivative in f_i (at
+  // the cell's own pressure, rho_p and diameter) and, in `pressure_slope`, d gammadot_i / dP_i.
+  [[nodiscard]] ValueDerivative shear_rate_quasi_steady(const PressureField& field, int cell,
+                                                        double f,
+                                                        double* pressure_slope = nullptr) const;
+  // The quasi-steady velocity rises across cell i by (2 C / 3 d_i) (z_below^{3/2} - z^{3/2}),
+  // C = I_steady sqrt(phi g cos(theta)), z = P / (phi g cos(theta) rho_p(f_i)) (the depth h - y for
+  // equal densities): z^{3/2} on the cell's lower face, centre and upper face.
+  struct CellDepths {
+    double below, centre, above;
+  };
+  [[nodiscard]] CellDepths velocity_depths(const PressureField& field, const double* f,
+                                           int cell) const;
   // Quasi-steady face k: the scheme's face state for compositions a (below) and b (above) with
   // centre shear rates ga, gb.
-  [[nodiscard]] FaceState quasi_steady_face(int face, double a, double b, double ga,
-                                            double gb) const;
+  [[nodiscard]] FaceState quasi_steady_face(const PressureField& field, int face, double a,
+                                            double b, double ga, double gb) const;
   // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d.
   [[nodiscard]] FaceFields regularised(double g, double p, double d) const;
   [[nodiscard]] FaceFields face_fields(const double* y, int face) const;
@@ -154,11 +193,13 @@ class SegregationDae {
   Momentum momentum_;
   bool dilatant_;
   int stride_;
-  double size_ratio_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
+  double size_ratio_, density_ratio_, cos_theta_, sin_theta_, tan_theta_, base_slip_;
+  bool variable_density_;
   RegularisedFriction friction_;
   double i_steady_, phi_, rho_;
-  std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;
-  std::vector<double> shear_scale_;  // I_steady sqrt(P_i / rho_p): gammadot_i d_I(f_i)
+  std::vector<double> p_centre_, tau_centre_, p_face_, tau_face_;  // equal densities
+  PressureField constant_field_;                                   // the same, quasi-steady
+  std::vector<double> pressure_weight_;  // variable density: dP/df_j (pressure_weight())
   std::vector<double> depth15_centre_, depth15_face_;  // (h - y)^{3/2}, for the velocity
   std::vector<double> inverse_width_;                  // 1 / dy_i
   std::function<double(double, int)> source_;
@@ -167,6 +208,7 @@ class SegregationDae {
   // step allocates nothing: an object serves one solver at a time, as the solvers use it.
   struct FaceChain {
     double dspeed_dg = 0.0, dd_dm = 0.0, dd_dg = 0.0;  // d speed / d gammadot, dD/df, dD/dgammadot
+    double dspeed_dtau = 0.0;                          // d speed / d tau at fixed gammadot
   };
   struct Scratch {
     std::vector<ValueDerivative> shear_rate;
@@ -175,6 +217,8 @@ class SegregationDae {
     std::vector<FluxSensitivity> sensitivity;
     std::vector<FaceSensitivity> faces;
     std::vector<double> flux;
+    std::vector<double> pressure_slope;  // d gammadot_i / dP_i
+    PressureField field;                 // variable density
   };
   mutable Scratch scratch_;
 };

@@ -18,6 +18,7 @@ namespace segrheo {
 struct Mixture {
   double size_ratio = 1.0;      // r = d_L / d_S
   double large_fraction = 0.5;  // f_T, depth-averaged large volume fraction
+  double density_ratio = 1.0;   // R = rho_L / rho_S (the large species' particle density)
 };
 
 struct Flow {
