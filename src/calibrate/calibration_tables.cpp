@@ -118,6 +118,7 @@ std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRec
        "base\n"
     << "conditions: {size_ratio: " << yaml_number(s.size_ratio)
     << ", large_fraction: " << yaml_number(s.large_fraction)
+    << (s.density_ratio != 1.0 ? ", density_ratio: " + yaml_number(s.density_ratio) : "")
     << ", inclination_deg: " << yaml_number(s.incline_degrees)
     << ", depth: " << yaml_number(s.depth) << ", start: " << mixture_start_name(s.mixture_start)
     << ", box: [" << yaml_number(s.lx) << ", " << yaml_number(s.lz) << "], seed: " << s.seed

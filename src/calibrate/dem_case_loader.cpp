@@ -155,7 +155,8 @@ class DemCaseParser {
     if (!s) return;
     long count = 4;
     whole(s, "intruders", "count", count, 1);
-    number(s, "intruders", "size_ratio", c.scene.intruder_ratio, {1.0, true, 5.0});
+    // r = 1 too: intruders of the bed grains' size that differ in mass, i.e. in density.
+    number(s, "intruders", "size_ratio", c.scene.intruder_ratio, {1.0, false, 5.0});
     if (s["masses"].IsDefined()) lines_["intruders.masses"] = line_of(s["masses"]);
     if (const auto m = rd_.reals(s, "intruders", "masses", true, line_of(s))) {
       bool ok = true;
@@ -244,8 +245,10 @@ class DemCaseParser {
     const YAML::Node s = rd_.section(root_, "mixture", true);
     if (!s) return;
     auto& sc = c.scene;
-    number(s, "mixture", "size_ratio", sc.size_ratio, {1.0, true, 5.0}, true);
+    // r = 1 too: a mixture that differs in density only.
+    number(s, "mixture", "size_ratio", sc.size_ratio, {1.0, false, 5.0}, true);
     number(s, "mixture", "large_fraction", sc.large_fraction, {0.0, true, 0.95}, true);
+    number(s, "mixture", "density_ratio", sc.density_ratio, {0.1, false, 10.0});
     number(s, "mixture", "inclination_deg", sc.incline_degrees, {0.0, true, 60.0}, true);
     number(s, "mixture", "start_time", c.mixture.start_time, {0.0, false});
     number(s, "mixture", "window_time", c.mixture.window_time, {0.0, true});
@@ -263,8 +266,8 @@ class DemCaseParser {
                                                        : MixtureStart::well_mixed;
     }
     rd_.unknown_keys(s, "mixture",
-                     {"size_ratio", "large_fraction", "inclination_deg", "start_time",
-                      "window_time", "windows", "start"});
+                     {"size_ratio", "large_fraction", "density_ratio", "inclination_deg",
+                      "start_time", "window_time", "windows", "start"});
     sc.intruder_heights.clear();
   }
 

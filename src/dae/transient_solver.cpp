@@ -471,7 +471,12 @@ SolverResult solve_transient(const Case& c, const Closures& closures,
   out.summary.insert(out.summary.end() - 1, counters.begin(), counters.end());
   const std::string stepping_note =
       std::string("time stepping: ") +
-      (rodas ? "RODAS3 (Rosenbrock, exact tridiagonal Jacobian)" : "IDA (BDF)");
+      (rodas
+           ? (dae.variable_density()
+                  ? "RODAS3 (Rosenbrock, exact Jacobian: tridiagonal plus the rank-one upper part "
+                    "of the summed pressure)"
+                  : "RODAS3 (Rosenbrock, exact tridiagonal Jacobian)")
+           : "IDA (BDF)");
   out.summary.insert(out.summary.end(), finish.begin(), finish.end());
   if (dae.momentum() == SegregationDae::Momentum::inertial) {
     // How far the velocity is from the quasi-steady mu(I) profile of the current composition.

@@ -36,6 +36,7 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
   out.profile.source = path;
   out.profile.size_ratio = run.dem_case.scene.size_ratio;
   out.profile.large_fraction = run.dem_case.scene.large_fraction;
+  out.profile.density_ratio = run.dem_case.scene.density_ratio;
   out.profile.inclination_deg = run.dem_case.scene.incline_degrees;
   out.notes = avg.notes;
   if (!run.complete) {
@@ -82,6 +83,11 @@ void check_same_scene(const Case& c, const ReferenceProfile& ref) {
     issues.push_back({ref.source, "mixture.large_fraction", 0,
                       "the DEM run has f_T = " + fmt_g(*ref.large_fraction) + ", the case " +
                           c.source + " f_T = " + fmt_g(c.mixture.large_fraction)});
+  }
+  if (ref.density_ratio && differs(*ref.density_ratio, c.mixture.density_ratio, 1e-9)) {
+    issues.push_back({ref.source, "mixture.density_ratio", 0,
+                      "the DEM run has R = rho_L/rho_S = " + fmt_g(*ref.density_ratio) +
+                          ", the case " + c.source + " R = " + fmt_g(c.mixture.density_ratio)});
   }
   if (ref.inclination_deg && differs(*ref.inclination_deg, c.flow.inclination_deg, 1e-9)) {
     issues.push_back({ref.source, "mixture.inclination_deg", 0,

@@ -60,6 +60,8 @@ void check_same_scene(const ReferenceProfile& a, const ReferenceProfile& b) {
     what = "size ratio " + fmt_g(*a.size_ratio) + " against " + fmt_g(*b.size_ratio);
   else if (differ(a.large_fraction, b.large_fraction))
     what = "f_T " + fmt_g(*a.large_fraction) + " against " + fmt_g(*b.large_fraction);
+  else if (differ(a.density_ratio, b.density_ratio))
+    what = "density ratio " + fmt_g(*a.density_ratio) + " against " + fmt_g(*b.density_ratio);
   else if (differ(a.inclination_deg, b.inclination_deg))
     what =
         "incline " + fmt_g(*a.inclination_deg) + " against " + fmt_g(*b.inclination_deg) + " deg";

@@ -100,6 +100,32 @@ TEST(ChuteScene, MixtureHasItsVolumeFractionAndIntrudersSitAtTheirHeights) {
   }
 }
 
+// A density difference: each large grain has the mass R r^3 (and I = (2/5) m (d/2)^2 with it), the
+// small grains and the base keep theirs, and the LAMMPS data file carries the density R 6/pi.
+TEST(ChuteScene, LargeGrainsCarryTheirDensity) {
+  ChuteSceneSettings s = small_scene();
+  s.lx = 8.0;
+  s.lz = 8.0;
+  s.large_fraction = 0.4;
+  s.size_ratio = 1.5;
+  s.density_ratio = 2.5;
+  const ChuteSceneResult scene = make_chute_scene(s);
+  const ParticleStore& p = scene.simulation.particles();
+  int large = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double d = 2.0 * p.radius()[i];
+    if (p.type()[i] == kLargeType) {
+      ++large;
+      EXPECT_DOUBLE_EQ(p.mass()[i], 2.5 * d * d * d);
+    } else if (p.type()[i] == kSmallType) {
+      EXPECT_DOUBLE_EQ(p.mass()[i], 1.0);
+    }
+  }
+  EXPECT_GT(large, 10);
+  s.density_ratio = 0.0;
+  EXPECT_THROW((void)make_chute_scene(s), std::invalid_argument);
+}
+
 // Centres of mass (volume-weighted heights) of the small and the large grains.
 std::pair<double, double> species_heights(const ParticleStore& p) {
   double vs = 0.0, ys = 0.0, vl = 0.0, yl = 0.0;

@@ -18,7 +18,7 @@ struct ReferenceProfile {
   std::vector<int> lines;  // line of each row in the source file (0 when derived)
 
   // A DEM mixture run's conditions, to check that a case describes the same scene.
-  std::optional<double> size_ratio, large_fraction, inclination_deg;
+  std::optional<double> size_ratio, large_fraction, inclination_deg, density_ratio;
   // The surface: where phi falls to half its bulk value (only when phi is given).
   std::optional<double> surface_height;
   std::string averaging;  // how the profile was averaged (a DEM run), for reports

@@ -26,7 +26,7 @@ void validate(const ChuteSceneSettings& s) {
       s.lattice_spacing < 1.0 || !std::isfinite(s.jitter) || s.jitter < 0.0 ||
       !std::isfinite(s.velocity_amplitude) || s.velocity_amplitude < 0.0 ||
       !std::isfinite(s.large_fraction) || s.large_fraction < 0.0 || s.large_fraction >= 1.0 ||
-      !std::isfinite(s.incline_degrees)) {
+      !std::isfinite(s.incline_degrees) || !positive(s.density_ratio)) {
     throw std::invalid_argument("ChuteScene: depth, fractions, ratios or spacing out of range");
   }
   // The jitter must not close the gap between lattice neighbours.
@@ -253,6 +253,8 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
                             : Vec3{s.jitter * (2.0 * u(rng) - 1.0), s.jitter * (2.0 * u(rng) - 1.0),
                                    s.jitter * (2.0 * u(rng) - 1.0)};
     const std::size_t i = particles.add_sphere(box.wrap(site.x + jitter), site.d, site.type);
+    if (site.type == kLargeType && s.density_ratio != 1.0)
+      particles.set_mass(i, s.density_ratio * site.d * site.d * site.d);
     particles.velocity()[i] = random_velocity();
   }
   std::vector<std::size_t> intruders;

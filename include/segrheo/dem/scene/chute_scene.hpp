@@ -45,6 +45,7 @@ struct ChuteSceneSettings {
   double rest_fraction = 0.6;     // phi at rest, to turn depth into grain counts
   double large_fraction = 0.0;    // f_L, volume fraction of large grains in the mixture
   double size_ratio = 2.0;        // r = d_L / d_S of the mixture
+  double density_ratio = 1.0;     // R = rho_L / rho_S: a large grain has mass R r^3 m_S
   MixtureStart mixture_start = MixtureStart::well_mixed;
   double insertion_fraction = 0.3;  // packing fraction of the loose column of the random starts
   std::vector<double> intruder_heights;  // centres, d_S above the top of the base
