@@ -16,9 +16,10 @@ RegularisedFriction::RegularisedFriction(const Rheology& rheology, double regula
     throw std::invalid_argument("RegularisedFriction: gammadot_r must be > 0");
 }
 
-StressViscosity RegularisedFriction::operator()(double g, double p, double d) const {
+StressViscosity RegularisedFriction::operator()(double g, double p, double d,
+                                                double particle_density) const {
   const double mu_s = rheology_.static_friction();
-  const double scale = d / std::sqrt(p / kParticleDensity);  // I = |gammadot| scale
+  const double scale = d / std::sqrt(p / particle_density);  // I = |gammadot| scale
   const double inertial = std::abs(g) * scale;
   // (mu(I) - mu_s) / I, with its limit mu'(0) as I -> 0.
   const double rate_part = inertial > 1e-10 ? (rheology_.friction(inertial).value - mu_s) / inertial
@@ -28,9 +29,10 @@ StressViscosity RegularisedFriction::operator()(double g, double p, double d) co
   return {viscosity * g, viscosity};
 }
 
-StressViscositySensitivity RegularisedFriction::sensitivity(double g, double p, double d) const {
+StressViscositySensitivity RegularisedFriction::sensitivity(double g, double p, double d,
+                                                            double particle_density) const {
   const double mu_s = rheology_.static_friction();
-  const double scale = d / std::sqrt(p / kParticleDensity);
+  const double scale = d / std::sqrt(p / particle_density);
   const double inertial = std::abs(g) * scale;
   // rate_part = (mu(I) - mu_s) / I and its derivative in I, with their I -> 0 limits mu'(0) and
   // mu''(0) / 2 (taken by a difference of mu' over the small I where the quotient cancels).

@@ -31,9 +31,6 @@ SegregationDae::SegregationDae(const Case& c, const Closures& closures, Grid gri
       base_slip_(c.flow.base_slip),
       variable_density_(c.mixture.density_ratio != 1.0),
       friction_(*closures.rheology, c.solver.regularization) {
-  if (variable_density_ && momentum != Momentum::quasi_steady)
-    throw std::invalid_argument(
-        "a density difference (mixture.density_ratio != 1) needs solver.momentum: quasi_steady");
   i_steady_ = closures_.rheology->inertial_number_at(tan_theta_);
   phi_ = closures_.rheology->packing_fraction(i_steady_).value;
   rho_ = phi_ * kParticleDensity;
@@ -107,6 +104,14 @@ SegregationDae::CellDepths SegregationDae::velocity_depths(const PressureField& 
           std::pow(field.face[u + 1] * scale, 1.5)};
 }
 
+void SegregationDae::prepare_inertial_pressure(const double* y) const {
+  if (!variable_density_ || momentum_ != Momentum::inertial || dilatant_) return;
+  std::vector<double>& f = scratch_.composition;
+  f.resize(static_cast<std::size_t>(grid_.cells()));
+  for (int i = 0; i < grid_.cells(); ++i) f[static_cast<std::size_t>(i)] = y[f_index(i)];
+  (void)pressure_field(f.data());
+}
+
 int SegregationDae::lower_bandwidth() const {
   if (momentum_ == Momentum::quasi_steady) return 1;
   return dilatant_ ? 5 : 3;
@@ -115,7 +120,10 @@ int SegregationDae::lower_bandwidth() const {
 int SegregationDae::upper_bandwidth() const {
   // A density difference couples each face to every cell above it.
   if (momentum_ == Momentum::quasi_steady) return variable_density_ ? grid_.cells() - 1 : 1;
-  return dilatant_ ? 6 : 3;
+  // The dilatant mode carries P as unknowns, which keeps it banded; otherwise each face's P sums
+  // the cells above.
+  if (dilatant_) return 6;
+  return variable_density_ ? size() - 2 : 3;  // row f_0 to column f_{n-1}
 }
 
 ValueDerivative SegregationDae::shear_rate_quasi_steady(const PressureField& field, int cell,
@@ -359,8 +367,9 @@ void SegregationDae::band_jacobian(
   }
 }
 
-SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d) const {
-  const StressViscosity sv = friction_(g, p, d);
+SegregationDae::FaceFields SegregationDae::regularised(double g, double p, double d,
+                                                       double rho_p) const {
+  const StressViscosity sv = friction_(g, p, d, rho_p);
   return {std::abs(g), sv.viscosity, sv.stress};
 }
 
@@ -372,12 +381,13 @@ double SegregationDae::face_shear_rate(const double* y, int face) const {
 }
 
 double SegregationDae::face_pressure(const double* y, int face) const {
-  if (!dilatant_) return p_face_[face];
+  if (!dilatant_)
+    return variable_density_ ? scratch_.field.face[static_cast<std::size_t>(face)] : p_face_[face];
   const int n = grid_.cells();
   if (face == n) return 0.0;
   if (face == 0)  // from the base cell's centre down to y = 0 with its packing fraction
-    return y[p_index(0)] +
-           kParticleDensity * cos_theta_ * cell_packing_fraction(y, 0) * grid_.centres()[0];
+    return y[p_index(0)] + particle_density(y[f_index(0)]) * cos_theta_ *
+                               cell_packing_fraction(y, 0) * grid_.centres()[0];
   const double w = (grid_.faces()[face] - grid_.centres()[face - 1]) / grid_.centre_spacing(face);
   return (1.0 - w) * y[p_index(face - 1)] + w * y[p_index(face)];
 }
@@ -390,13 +400,22 @@ double SegregationDae::face_diameter(const double* y, int face) const {
   return closures_.rheology->inertial_diameter(f, size_ratio_).value;
 }
 
+double SegregationDae::face_particle_density(const double* y, int face) const {
+  if (!variable_density_) return kParticleDensity;
+  const int n = grid_.cells();
+  const double f = face == 0   ? y[f_index(0)]
+                   : face == n ? y[f_index(n - 1)]
+                               : 0.5 * (y[f_index(face - 1)] + y[f_index(face)]);
+  return particle_density(f);
+}
+
 double SegregationDae::cell_packing_fraction(const double* y, int cell) const {
   // I on a face from its own shear rate, diameter and pressure; P at the base face is
   // extrapolated with this cell's phi, so the base face is left out for cell 0 (no recursion).
   const int n = grid_.cells();
   auto face_inertial = [&](int face, double p) {
     return std::abs(face_shear_rate(y, face)) * face_diameter(y, face) /
-           std::sqrt(std::max(p, 1e-300) / kParticleDensity);
+           std::sqrt(std::max(p, 1e-300) / face_particle_density(y, face));
   };
   double sum = 0.0;
   int count = 0;
@@ -414,7 +433,8 @@ double SegregationDae::cell_packing_fraction(const double* y, int cell) const {
 
 SegregationDae::FaceFields SegregationDae::face_fields(const double* y, int face) const {
   if (face == grid_.cells()) return {0.0, 0.0, 0.0};
-  return regularised(face_shear_rate(y, face), face_pressure(y, face), face_diameter(y, face));
+  return regularised(face_shear_rate(y, face), face_pressure(y, face), face_diameter(y, face),
+                     face_particle_density(y, face));
 }
 
 double SegregationDae::face_flux(const double* y, int face) const {
@@ -434,6 +454,7 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
   const int n = grid_.cells();
   const auto& dy = grid_.widths();
   const bool quasi_steady = momentum_ == Momentum::quasi_steady;
+  prepare_inertial_pressure(y);
   double flux_below = 0.0;  // J on the base face
   // The values alone (shear_rate_quasi_steady's derivative is for the Jacobian).
   const PressureField* field = quasi_steady ? &pressure_field(y) : nullptr;
@@ -472,7 +493,10 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
     double stress_below = face_fields(y, 0).stress;
     for (int i = 0; i < n; ++i) {
       const double stress_above = face_fields(y, i + 1).stress;
-      const double rho = dilatant_ ? kParticleDensity * cell_packing_fraction(y, i) : rho_;
+      const double phi = dilatant_ ? cell_packing_fraction(y, i) : phi_;
+      const double rho = variable_density_ ? phi * particle_density(y[f_index(i)])
+                         : dilatant_       ? kParticleDensity * phi
+                                           : rho_;
       r[s_index(i)] = yp[s_index(i)] - (stress_above - stress_below) / (rho * dy[i]) - sin_theta_;
       stress_below = stress_above;
     }
@@ -481,13 +505,19 @@ int SegregationDae::residual(double t, const double* y, const double* yp, double
       const double g_cos = kParticleDensity * cos_theta_;
       const auto& yc = grid_.centres();
       const auto& yf = grid_.faces();
+      // phi rho_p / rho_S per cell (rho_p = rho_S for equal densities).
+      auto bulk = [&](int cell) {
+        const double phi = cell_packing_fraction(y, cell);
+        return variable_density_ ? phi * particle_density(y[f_index(cell)]) / kParticleDensity
+                                 : phi;
+      };
       for (int i = 0; i < n; ++i) {
-        const double phi_i = cell_packing_fraction(y, i);
+        const double phi_i = bulk(i);
         double weight_above = 0.0;
         double p_above = 0.0;
         if (i + 1 < n) {
-          weight_above = g_cos * (phi_i * (yf[i + 1] - yc[i]) +
-                                  cell_packing_fraction(y, i + 1) * (yc[i + 1] - yf[i + 1]));
+          weight_above =
+              g_cos * (phi_i * (yf[i + 1] - yc[i]) + bulk(i + 1) * (yc[i + 1] - yf[i + 1]));
           p_above = y[p_index(i + 1)];
         } else {
           weight_above = g_cos * phi_i * (grid_.height() - yc[i]);
@@ -612,7 +642,9 @@ Profile SegregationDae::profile(const double* y) const {
   for (int i = 0; i < n; ++i) f[i] = y[f_index(i)];
   const bool quasi_steady = momentum_ == Momentum::quasi_steady;
   const std::vector<double> u_qs = quasi_steady ? quasi_steady_velocity(f) : std::vector<double>();
-  const PressureField& field = quasi_steady ? pressure_field(f.data()) : constant_field_;
+  // (Inertial with a density difference: also the field face_pressure reads.)
+  const PressureField& field =
+      quasi_steady || variable_density_ ? pressure_field(f.data()) : constant_field_;
   for (int i = 0; i < n; ++i) {
     p.y[i] = grid_.centres()[i];
     p.f_L[i] = f[i];
@@ -632,7 +664,7 @@ Profile SegregationDae::profile(const double* y) const {
       const FaceFields above = face_fields(y, i + 1);
       p.gammadot[i] = 0.5 * (face_shear_rate(y, i) + face_shear_rate(y, i + 1));
       p.tau[i] = 0.5 * (below.stress + above.stress);
-      p.eta[i] = regularised(p.gammadot[i], p.P[i], d).viscosity;
+      p.eta[i] = regularised(p.gammadot[i], p.P[i], d, rho_p).viscosity;
     }
     p.I[i] = std::abs(p.gammadot[i]) * scale;
     p.D[i] = closures_.diffusion->diffusivity(f[i], std::abs(p.gammadot[i])).value;

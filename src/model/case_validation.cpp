@@ -235,13 +235,8 @@ void check_solver(const Case& c, CaseValidation& out) {
         {"solver"});
   }
   if (c.mixture.density_ratio != 1.0) {
-    // The pressure is summed from the surface through a composition-dependent bulk density: the
-    // quasi-steady ODE carries it exactly, the inertial DAE and the closed forms do not.
-    if (s.momentum == "inertial")
-      add(out.errors, "solver.momentum",
-          "inertial momentum is not built for a density difference (mixture.density_ratio = " +
-              fmt_g(c.mixture.density_ratio) + "): use momentum: quasi_steady",
-          {"mixture"});
+    // The pressure is summed from the surface through a composition-dependent bulk density,
+    // which the closed forms do not carry.
     if (s.method == "closed_form")
       add(out.errors, "solver.method",
           "closed_form (Eq. 7) assumes a pressure linear in depth, i.e. equal densities; with "

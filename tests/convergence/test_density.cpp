@@ -22,6 +22,7 @@
 #include "segrheo/closures/registry.hpp"
 #include "segrheo/dae/rate_jacobian.hpp"
 #include "segrheo/dae/segregation_dae.hpp"
+#include "segrheo/dae/transient_solver.hpp"
 #include "segrheo/fv/face_flux.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/study/case_runner.hpp"
@@ -201,7 +202,7 @@ class ShootingReference {
   [[nodiscard]] double u(double y) const { return interpolate(u_, y); }
 
  private:
-  static constexpr int kSteps = 200000;
+  static constexpr int kSteps = 50000;
   static constexpr double kH = 25.0, kT = 0.5, kK = 1.5, kC = 3.0, kB = 0.042;
   [[nodiscard]] double interpolate(const std::vector<double>& v, double y) const {
     const double dy = kH / kSteps;
@@ -313,6 +314,64 @@ TEST(DensityTransient, ConservesMassAndReachesTheSteadyStateWithEitherIntegrator
   EXPECT_LT(snapshot, 1e-4);
   EXPECT_EQ(a.summary_value("steady"), 1.0);
   EXPECT_LT(to_steady, 1e-5);
+}
+
+// Inertial momentum with a density difference (IDA with difference quotients: each face's P sums
+// the cells above, or P is an unknown per cell with dilatancy): from rest on the steady
+// composition of R = 2, the flow relaxes to the quasi-steady velocity and pressure of the
+// composition it has at the end (which the transport has moved a little meanwhile). Without
+// dilatancy P is the same sum; with it, P comes from phi(I) cell by cell, whose I sees the density
+// jump across a cell at second order in the grid.
+struct InertialDeviation {
+  double u = 0.0, p = 0.0, mass = 0.0;
+};
+
+InertialDeviation inertial_against_quasi_steady(int cells, bool dilatant) {
+  const segrheo::Case steady_case =
+      scene(2.0, "solver: {method: steady, cells: " + std::to_string(cells) + "}\n");
+  const auto steady = segrheo::solve_case(steady_case);
+  segrheo::Case c = steady_case;
+  c.solver.method = "transient";
+  c.solver.momentum = "inertial";
+  c.solver.dilatancy = dilatant;
+  c.solver.rtol = 1e-8;
+  c.solver.atol = 1e-10;
+  c.solver.t_end = 2000.0;  // as for equal densities (tests/convergence/test_transient.cpp)
+  c.initial.composition = "from_file";
+  const auto closures = segrheo::build_closures(c);
+  const segrheo::InitialProfile from{steady.profile.y, steady.profile.f_L, {}};
+  const auto r = segrheo::solve_transient(c, closures, from);
+  const auto& p = r.profile;
+  const auto scheme = segrheo::make_face_flux_scheme(c.solver.scheme);
+  const segrheo::Grid grid(segrheo::Grid::parse(c.solver.grid), c.solver.cells, c.flow.height,
+                           c.solver.stretching);
+  const SegregationDae quasi(c, closures, grid, *scheme, SegregationDae::Momentum::quasi_steady);
+  const segrheo::Profile q = quasi.profile(p.f_L.data());
+  InertialDeviation d;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    d.u = std::max(d.u, std::abs(p.u[i] - q.u[i]) / q.u.back());
+    d.p = std::max(d.p, std::abs(p.P[i] - q.P[i]) / q.P[0]);
+  }
+  d.mass = r.summary_value("max_mass_error");
+  std::printf(
+      "  R = 2, inertial%s from rest, %d cells, t = %g: max |u - u_qs| / u_top %.1e, max "
+      "|P - P_qs| / P(0) %.1e; mass error %.1e\n",
+      dilatant ? " + dilatancy" : "", cells, r.summary_value("t_final"), d.u, d.p, d.mass);
+  return d;
+}
+
+TEST(DensityInertial, RelaxesFromRestToTheQuasiSteadyFlowOfItsComposition) {
+  const InertialDeviation plain = inertial_against_quasi_steady(100, false);
+  EXPECT_LT(plain.u, 1e-4);
+  EXPECT_LT(plain.p, 1e-14);
+  EXPECT_LT(plain.mass, 1e-12);
+  const InertialDeviation coarse = inertial_against_quasi_steady(100, true);
+  const InertialDeviation fine = inertial_against_quasi_steady(200, true);
+  EXPECT_GT(std::log2(coarse.p / fine.p), 1.8);
+  EXPECT_GT(std::log2(coarse.u / fine.u), 1.8);
+  EXPECT_LT(fine.p, 2e-5);
+  EXPECT_LT(fine.u, 3e-4);
+  EXPECT_LT(fine.mass, 1e-12);
 }
 
 TEST(DensityRatio, OneIsContinuousWithTheEqualDensityCode) {

@@ -538,7 +538,7 @@ TEST(CaseLoader, DensityRatioIsReadAndBounded) {
   EXPECT_EQ(load_ok(kBase).value.mixture.density_ratio, 1.0);
 }
 
-TEST(CaseLoader, ADensityDifferenceRefusesTheClosedFormAndInertialMomentum) {
+TEST(CaseLoader, ADensityDifferenceRefusesTheClosedForm) {
   const std::string dense =
       edit(kBase, "  large_fraction: 0.5", "  large_fraction: 0.5\n  density_ratio: 2");
   {
@@ -547,14 +547,7 @@ TEST(CaseLoader, ADensityDifferenceRefusesTheClosedFormAndInertialMomentum) {
     expect_issue(issues, "solver.method", line_number(dense, "  method: closed_form"),
                  {"closed_form (Eq. 7) assumes a pressure linear in depth", "density_ratio = 2"});
   }
-  {
-    const std::string text =
-        edit(dense, "  method: closed_form", "  method: transient\n  momentum: inertial");
-    const auto issues = issues_of(text);
-    EXPECT_EQ(issues.size(), 1u) << describe(issues);
-    expect_issue(issues, "solver.momentum", line_number(text, "  momentum: inertial"),
-                 {"inertial momentum is not built for a density difference", "quasi_steady"});
-  }
+  load_ok(edit(dense, "  method: closed_form", "  method: transient\n  momentum: inertial"));
   const LoadedCase chosen = load_ok(edit(dense, "  method: closed_form", "  method: auto"));
   EXPECT_EQ(chosen.value.solver.method, "steady");
   EXPECT_TRUE(contains(chosen.value.solver.method_reason, "density_ratio = 2"))

@@ -222,12 +222,20 @@ TEST(DeclaredBandwidth, EqualsTheBandTheResidualFills) {
     const char* name;
     SegregationDae::Momentum momentum;
     bool dilatancy;
+    double density_ratio = 1.0;
   };
-  for (const Mode mode : {Mode{"quasi_steady", SegregationDae::Momentum::quasi_steady, false},
-                          Mode{"inertial", SegregationDae::Momentum::inertial, false},
-                          Mode{"inertial + dilatancy", SegregationDae::Momentum::inertial, true}}) {
+  // With a density difference (R = 2) each face's pressure sums the cells above it, except with
+  // dilatancy, where P is an unknown per cell.
+  for (const Mode mode :
+       {Mode{"quasi_steady", SegregationDae::Momentum::quasi_steady, false},
+        Mode{"inertial", SegregationDae::Momentum::inertial, false},
+        Mode{"inertial + dilatancy", SegregationDae::Momentum::inertial, true},
+        Mode{"quasi_steady, R = 2", SegregationDae::Momentum::quasi_steady, false, 2.0},
+        Mode{"inertial, R = 2", SegregationDae::Momentum::inertial, false, 2.0},
+        Mode{"inertial + dilatancy, R = 2", SegregationDae::Momentum::inertial, true, 2.0}}) {
     segrheo::Case c = fig2a(12);
     c.solver.dilatancy = mode.dilatancy;
+    c.mixture.density_ratio = mode.density_ratio;
     const segrheo::Closures closures = segrheo::build_closures(c);
     const auto scheme = segrheo::make_face_flux_scheme("sg_logmean");
     const segrheo::Grid grid(segrheo::Grid::Kind::uniform, c.solver.cells, c.flow.height);

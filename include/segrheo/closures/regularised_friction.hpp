@@ -12,6 +12,7 @@
 #pragma once
 
 #include "segrheo/closures/rheology.hpp"
+#include "segrheo/units.hpp"
 
 namespace segrheo {
 
@@ -33,9 +34,12 @@ class RegularisedFriction {
   // gammadot_r > 0 in sqrt(g / d_S); the rheology must outlive this object.
   RegularisedFriction(const Rheology& rheology, double regularisation_shear_rate);
 
-  // At shear rate g (signed), pressure p > 0 and mixture diameter d.
-  [[nodiscard]] StressViscosity operator()(double g, double p, double d) const;
-  [[nodiscard]] StressViscositySensitivity sensitivity(double g, double p, double d) const;
+  // At shear rate g (signed), pressure p > 0, mixture diameter d and particle density rho_p (the
+  // local mean of a mixture of densities; rho_S = 6/pi by default).
+  [[nodiscard]] StressViscosity operator()(double g, double p, double d,
+                                           double particle_density = kParticleDensity) const;
+  [[nodiscard]] StressViscositySensitivity sensitivity(
+      double g, double p, double d, double particle_density = kParticleDensity) const;
 
  private:
   const Rheology& rheology_;

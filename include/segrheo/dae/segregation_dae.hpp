@@ -48,6 +48,7 @@
 #include "segrheo/fv/grid.hpp"
 #include "segrheo/model/case.hpp"
 #include "segrheo/model/profile.hpp"
+#include "segrheo/units.hpp"
 
 namespace segrheo {
 
@@ -94,7 +95,10 @@ class SegregationDae {
   }
   // Inertial momentum, with or without dilatancy: dF/dy + cj dF/dy', exact, entry by entry
   // through add(row, column, value) (within the declared bands; an entry may come in parts).
-  [[nodiscard]] bool has_exact_band_jacobian() const { return momentum_ == Momentum::inertial; }
+  // (With a density difference IDA takes difference quotients: the pressure couples far cells.)
+  [[nodiscard]] bool has_exact_band_jacobian() const {
+    return momentum_ == Momentum::inertial && !variable_density_;
+  }
   void band_jacobian(double cj, const double* y,
                      const std::function<void(int row, int column, double value)>& add) const;
   // Entries k = 1 .. cells - 1 of `out` (resized to cells; entry 0 unused).
@@ -171,8 +175,17 @@ class SegregationDae {
   // centre shear rates ga, gb.
   [[nodiscard]] FaceState quasi_steady_face(const PressureField& field, int face, double a,
                                             double b, double ga, double gb) const;
-  // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d.
-  [[nodiscard]] FaceFields regularised(double g, double p, double d) const;
+  // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d and
+  // particle density rho_p.
+  [[nodiscard]] FaceFields regularised(double g, double p, double d, double rho_p) const;
+  // rho_p(f) = rho_S (1 + (R - 1) f), and its value on face j (from the f of face_diameter).
+  [[nodiscard]] double particle_density(double f) const {
+    return kParticleDensity * (1.0 + (density_ratio_ - 1.0) * f);
+  }
+  [[nodiscard]] double face_particle_density(const double* y, int face) const;
+  // Inertial momentum without dilatancy, density difference: the pressure summed from the surface
+  // for y's composition, into the scratch field that face_pressure reads.
+  void prepare_inertial_pressure(const double* y) const;
   [[nodiscard]] FaceFields face_fields(const double* y, int face) const;
   // Inertial momentum: gammadot = du/dy on face j (0 on the surface face), the pressure there
   // and the mixture diameter of I there.
@@ -219,6 +232,7 @@ class SegregationDae {
     std::vector<double> flux;
     std::vector<double> pressure_slope;  // d gammadot_i / dP_i
     PressureField field;                 // variable density
+    std::vector<double> composition;     // inertial: f gathered from the interleaved state
   };
   mutable Scratch scratch_;
 };
