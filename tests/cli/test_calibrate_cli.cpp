@@ -172,6 +172,32 @@ TEST_F(CliTest, CalibrateMixtureRecordsTheSpeciesProfile) {
   EXPECT_TRUE(fs::exists(work() / "mix" / "mixture_profiles.csv"));
 }
 
+// A mixture of one size and two densities: every grain of species L has mass R (r = 1), the run
+// records R in its conditions, and compare refuses a continuum case of another density ratio,
+// naming the key.
+TEST_F(CliTest, CalibrateMixtureWithADensityRatio) {
+  const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
+  const Result r = segrheo("calibrate " + quote(tiny) +
+                           " --out dens --set mixture.size_ratio=1 --set mixture.density_ratio=3");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const YAML::Node summary = YAML::LoadFile((work() / "dens" / "summary.yaml").string());
+  EXPECT_EQ(summary["conditions"]["density_ratio"].as<double>(), 3.0);
+  EXPECT_EQ(summary["conditions"]["size_ratio"].as<double>(), 1.0);
+  const std::string continuum = (kCases / "fig2a_quadratic_literature.yaml").string();
+  const Result c = segrheo("compare " + quote(continuum) +
+                           " dens --block-time 0.5 --steady-from 1 --out cmp --no-plot");
+  EXPECT_NE(c.status, 0) << shown(c);
+  EXPECT_TRUE(contains(c.err, "'mixture.density_ratio'")) << shown(c);
+  EXPECT_TRUE(contains(c.err, "R = rho_L/rho_S = 3")) << shown(c);
+  EXPECT_FALSE(fs::exists(work() / "cmp"));
+  // Intruders of the bed grains' size, released with other masses (heavy or light intruders).
+  const Result same_size = segrheo("check " + quote(kTiny) + " --set intruders.size_ratio=1");
+  EXPECT_EQ(same_size.status, 0) << shown(same_size);
+  const Result smaller = segrheo("check " + quote(kTiny) + " --set intruders.size_ratio=0.9");
+  EXPECT_EQ(smaller.status, 1) << shown(smaller);
+  EXPECT_TRUE(contains(smaller.err, "'intruders.size_ratio'")) << shown(smaller);
+}
+
 TEST_F(CliTest, DemCaseMeasuresIntrudersOrRheologyNotBoth) {
   std::string text = read_text(kTiny);
   text += "rheology:\n  inclinations_deg: [30, 28, 26]\n";
