@@ -1,4 +1,4 @@
-# Density alone: grains of one size (r = 1), the large-labelled species L twice as dense, 50/50,
+# Density alone: grains of one size (r = 1), the species "heavy" (L) twice as dense, 50/50,
 # 25 deg, run from a well-mixed start to its steady state (docs/theory.md, "Density
 # differences"). For r = 1 the neutral mass is the bed grain's own, m_N = 1, so alpha0 = 1/R - 1
 # = -0.5: the heavy grains sink and fill the lower half; f_L falls from 0.68 at y = 11 to 1e-3 at
@@ -7,10 +7,11 @@
 # Units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g)); R = rho_L / rho_S.
 description: "r = 1, R = 2 (heavy species L), f_T = 0.5, theta = 25 deg, transient from well mixed"
 
-mixture:
-  size_ratio: 1          # one size
-  large_fraction: 0.5    # f_T of the heavy species
-  density_ratio: 2       # R = rho_L/rho_S [assumed]
+mixture:                 # the species form: names, diameters and densities in any units (the
+  species:               # smaller diameter is d_S; of equal ones the first listed is S)
+    - {name: light, diameter: 1, density: 1}
+    - {name: heavy, diameter: 1, density: 2}   # R = rho_L/rho_S = 2 [assumed]
+  fractions: [0.5, 0.5]  # depth-averaged volume fractions, summing to 1
 
 flow:
   inclination_deg: 25

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -57,6 +58,93 @@ bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
     if (!set.choices.contains(key) || set.choices.at(key) != value) return false;
   }
   return true;
+}
+
+// mixture.species: [{name, diameter, density}] with mixture.fractions, the species form of the
+// mixture (docs/case-format.md). Read into the binary mixture in units of its smaller species (of
+// equal diameters, the first listed), which is S: r = d_L/d_S, R = rho_L/rho_S, f_T = the
+// fraction of L. Diameters and densities may be in any units; only their ratios enter.
+void read_species(Reader& rd, const YAML::Node& sec, Mixture& m) {
+  const YAML::Node list = sec["species"];
+  const int line = line_of(list);
+  if (!list.IsSequence() || list.size() == 0) {
+    rd.issue("mixture.species", line,
+             "must be a list of species, e.g. [{name: glass, diameter: 1}, {name: steel, "
+             "diameter: 1, density: 3.1}]");
+    return;
+  }
+  const std::size_t issues_before = rd.issues().size();
+  struct Entry {
+    std::string name;
+    double diameter = 1.0, density = 1.0;
+  };
+  std::vector<Entry> species;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node item = list[k];
+    const std::string prefix = "mixture.species[" + std::to_string(k) + "]";
+    if (!item.IsMap()) {
+      rd.issue(prefix, line_of(item),
+               "must be a mapping with name, diameter and (optionally, default 1) density");
+      continue;
+    }
+    const auto name = rd.text(item, prefix, "name", true, line_of(item));
+    const auto d = rd.real(item, prefix, "diameter", true, line_of(item));
+    const auto rho = rd.real(item, prefix, "density", false, line_of(item));
+    rd.unknown_keys(item, prefix, {"name", "diameter", "density"});
+    Entry e;
+    if (name) {
+      // The name heads output columns and messages: letters, digits and underscores.
+      const bool word = !name->empty() && std::all_of(name->begin(), name->end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+      });
+      if (!word)
+        rd.issue(prefix + ".name", line_of(item["name"]),
+                 "'" + *name + "' must be a word of letters, digits and underscores");
+      for (const Entry& other : species)
+        if (other.name == *name)
+          rd.issue(prefix + ".name", line_of(item["name"]), "'" + *name + "' is named twice");
+      e.name = *name;
+    }
+    if (d && !(*d > 0.0))
+      rd.issue(prefix + ".diameter", line_of(item["diameter"]),
+               "diameter = " + fmt_g(*d) + " must be > 0");
+    if (rho && !(*rho > 0.0))
+      rd.issue(prefix + ".density", line_of(item["density"]),
+               "density = " + fmt_g(*rho) + " must be > 0");
+    if (d) e.diameter = *d;
+    if (rho) e.density = *rho;
+    species.push_back(e);
+  }
+  const auto fractions = rd.reals(sec, "mixture", "fractions", true, line_of(sec));
+  if (fractions) {
+    const int fraction_line = line_of(sec["fractions"]);
+    double sum = 0.0;
+    for (const double v : *fractions) sum += v;
+    if (fractions->size() != list.size()) {
+      rd.issue("mixture.fractions", fraction_line,
+               std::to_string(fractions->size()) + " fractions for " + std::to_string(list.size()) +
+                   " species: give one per species");
+    } else if (!std::all_of(fractions->begin(), fractions->end(),
+                            [](double v) { return v > 0.0 && v < 1.0; })) {
+      rd.issue("mixture.fractions", fraction_line,
+               "each fraction (a depth-averaged volume fraction) must lie strictly between 0 "
+               "and 1");
+    } else if (std::abs(sum - 1.0) > 1e-9) {
+      rd.issue("mixture.fractions", fraction_line,
+               "the fractions sum to " + fmt_g(sum) + "; they must sum to 1");
+    }
+  }
+  if (list.size() != 2)
+    rd.issue("mixture.species", line,
+             std::to_string(list.size()) +
+                 " species: the solvers take two species today (mixtures of N sizes are "
+                 "planned: docs/design-composition.md)");
+  if (rd.issues().size() != issues_before || !fractions || species.size() != 2) return;
+  const std::size_t small = species[1].diameter < species[0].diameter ? 1 : 0, large = 1 - small;
+  m.size_ratio = species[large].diameter / species[small].diameter;
+  m.density_ratio = species[large].density / species[small].density;
+  m.large_fraction = (*fractions)[large];
+  m.names = {species[small].name, species[large].name};
 }
 
 // What a calibration file written by `segrheo calibrate` (calibration.yaml) provides for one
@@ -326,7 +414,17 @@ LoadedCase parse(const std::string& text, const std::string& source,
 
   // mixture
   bool ratio_read = false;
-  if (const YAML::Node sec = rd.section(root, "mixture", true)) {
+  if (const YAML::Node sec = rd.section(root, "mixture", true); sec && sec["species"]) {
+    for (const char* key : {"size_ratio", "large_fraction", "density_ratio"})
+      if (sec[key])
+        rd.issue(std::string("mixture.") + key, line_of(sec[key]),
+                 "give the mixture either as species (mixture.species with mixture.fractions) "
+                 "or by the binary keys size_ratio, large_fraction, density_ratio, not both");
+    read_species(rd, sec, c.mixture);
+    ratio_read = true;
+    rd.unknown_keys(sec, "mixture",
+                    {"species", "fractions", "size_ratio", "large_fraction", "density_ratio"});
+  } else if (sec) {
     const int l = line_of(sec);
     auto r = rd.real(sec, "mixture", "size_ratio", true, l);
     auto ft = rd.real(sec, "mixture", "large_fraction", true, l);
@@ -593,10 +691,25 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "mixture" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "size_ratio" << YAML::Value << round_trip_text(c.mixture.size_ratio);
-  e << YAML::Key << "large_fraction" << YAML::Value << round_trip_text(c.mixture.large_fraction);
-  if (c.mixture.density_ratio != 1.0)  // the default, left out as the file did
-    e << YAML::Key << "density_ratio" << YAML::Value << round_trip_text(c.mixture.density_ratio);
+  if (!c.mixture.names.empty()) {
+    // The species form, in units of S.
+    e << YAML::Key << "species" << YAML::Value << YAML::BeginSeq;
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+      << c.mixture.small_name() << YAML::Key << "diameter" << YAML::Value << 1 << YAML::EndMap;
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+      << c.mixture.large_name() << YAML::Key << "diameter" << YAML::Value
+      << round_trip_text(c.mixture.size_ratio) << YAML::Key << "density" << YAML::Value
+      << round_trip_text(c.mixture.density_ratio) << YAML::EndMap;
+    e << YAML::EndSeq;
+    e << YAML::Key << "fractions" << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << round_trip_text(1.0 - c.mixture.large_fraction)
+      << round_trip_text(c.mixture.large_fraction) << YAML::EndSeq;
+  } else {
+    e << YAML::Key << "size_ratio" << YAML::Value << round_trip_text(c.mixture.size_ratio);
+    e << YAML::Key << "large_fraction" << YAML::Value << round_trip_text(c.mixture.large_fraction);
+    if (c.mixture.density_ratio != 1.0)  // the default, left out as the file did
+      e << YAML::Key << "density_ratio" << YAML::Value << round_trip_text(c.mixture.density_ratio);
+  }
   e << YAML::EndMap;
   e << YAML::Key << "flow" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "inclination_deg" << YAML::Value << round_trip_text(c.flow.inclination_deg);

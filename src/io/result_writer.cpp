@@ -36,6 +36,12 @@ std::string profile_csv(const Profile& profile, const Case& c) {
   out << "# written by " << provenance() << "\n";
   out << "# segrheo profile: case " << c.source << ", solver " << c.solver.method << "\n";
   out << "# units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g))\n";
+  if (!c.mixture.names.empty() || c.mixture.density_ratio != 1.0)
+    out << "# species: S = " << c.mixture.small_name()
+        << " (diameter d_S, density rho_S), L = " << c.mixture.large_name() << " (diameter "
+        << fmt_g(c.mixture.size_ratio) << " d_S, density " << fmt_g(c.mixture.density_ratio)
+        << " rho_S); f_L is the volume "
+        << "fraction of " << c.mixture.large_name() << "\n";
   for (const auto& col : cols)
     out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
   if (profile.size() > 0 && profile.y.back() == c.flow.height)

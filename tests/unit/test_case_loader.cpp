@@ -554,6 +554,77 @@ TEST(CaseLoader, ADensityDifferenceRefusesTheClosedForm) {
       << chosen.value.solver.method_reason;
 }
 
+// The species form of the mixture: named species with diameters and densities in any units (the
+// smaller diameter is d_S) and their fractions; the binary mixture it means, and every way it can
+// be wrong, each with its key and line.
+TEST(CaseLoader, SpeciesFormMeansTheBinaryMixtureInUnitsOfTheSmallerSpecies) {
+  const std::string binary = "  size_ratio: 1.5\n  large_fraction: 0.5";
+  const std::string species_lines =
+      "  species:\n"
+      "    - {name: steel, diameter: 3, density: 7.8}\n"
+      "    - {name: glass, diameter: 2, density: 2.5}\n"
+      "  fractions: [0.3, 0.7]";
+  std::string text = edit(kBase, "  size_ratio: 1.5", std::nullopt);
+  text = edit(text, "  large_fraction: 0.5", species_lines);
+  text = edit(text, "  method: closed_form", "  method: steady");
+  const LoadedCase loaded = load_ok(text);
+  const segrheo::Mixture& m = loaded.value.mixture;
+  EXPECT_DOUBLE_EQ(m.size_ratio, 1.5);
+  EXPECT_DOUBLE_EQ(m.density_ratio, 7.8 / 2.5);
+  EXPECT_DOUBLE_EQ(m.large_fraction, 0.3);
+  EXPECT_EQ(m.small_name(), "glass");
+  EXPECT_EQ(m.large_name(), "steel");
+  // The resolved case loads again to the same mixture.
+  const LoadedCase again = load_ok(resolved_case_yaml(loaded.value));
+  EXPECT_DOUBLE_EQ(again.value.mixture.size_ratio, 1.5);
+  EXPECT_DOUBLE_EQ(again.value.mixture.density_ratio, 7.8 / 2.5);
+  EXPECT_DOUBLE_EQ(again.value.mixture.large_fraction, 0.3);
+  EXPECT_EQ(again.value.mixture.large_name(), "steel");
+  EXPECT_EQ(load_ok(kBase).value.mixture.large_name(), "large");
+
+  struct Bad {
+    std::string line, replacement, key, part;
+  };
+  for (const Bad& bad : {
+           Bad{"    - {name: steel, diameter: 3, density: 7.8}",
+               "    - {name: steel, diameter: -3, density: 7.8}", "mixture.species[0].diameter",
+               "must be > 0"},
+           Bad{"    - {name: steel, diameter: 3, density: 7.8}",
+               "    - {name: glass, diameter: 3, density: 7.8}", "mixture.species[1].name",
+               "named twice"},
+           Bad{"    - {name: steel, diameter: 3, density: 7.8}",
+               "    - {name: st eel, diameter: 3, density: 7.8}", "mixture.species[0].name",
+               "letters, digits and underscores"},
+           Bad{"    - {name: steel, diameter: 3, density: 7.8}",
+               "    - {name: steel, diameter: 3, densty: 7.8}", "mixture.species[0].densty",
+               "unknown key"},
+           Bad{"  fractions: [0.3, 0.7]", "  fractions: [0.3, 0.6]", "mixture.fractions",
+               "sum to 0.9"},
+           Bad{"  fractions: [0.3, 0.7]", "  fractions: [1]", "mixture.fractions",
+               "1 fractions for 2 species"},
+           Bad{"  fractions: [0.3, 0.7]", "  fractions: [0.2, 0.3, 0.5]\n  size_ratio: 2",
+               "mixture.size_ratio", "not both"},
+           Bad{"    - {name: glass, diameter: 2, density: 2.5}",
+               "    - {name: glass, diameter: 2, density: 2.5}\n    - {name: lead, diameter: 1}",
+               "mixture.species", "3 species: the solvers take two species today"},
+       }) {
+    SCOPED_TRACE(bad.replacement);
+    const std::string wrong = edit(text, bad.line, bad.replacement);
+    const auto issues = issues_of(wrong);
+    const auto found = with_key(issues, bad.key);
+    ASSERT_EQ(found.size(), 1u) << describe(issues);
+    EXPECT_TRUE(contains(found[0]->message, bad.part)) << found[0]->to_string();
+    // The line of the entry or key at fault (a list's own issue: its first entry, where
+    // yaml-cpp marks the sequence).
+    const std::string first_new_line = bad.replacement.substr(0, bad.replacement.find('\n'));
+    std::string key_line = first_new_line;
+    if (bad.key == "mixture.species") key_line = "    - {name: steel, diameter: 3, density: 7.8}";
+    if (bad.key == "mixture.size_ratio") key_line = "  size_ratio: 2";
+    if (bad.part == "named twice") key_line = "    - {name: glass, diameter: 2, density: 2.5}";
+    EXPECT_EQ(found[0]->line, line_number(wrong, key_line)) << found[0]->to_string();
+  }
+}
+
 TEST(CaseLoader, HeightMustBePositive) {
   for (const std::string& value : {std::string("0"), std::string("-25"), std::string("-1e-9")}) {
     SCOPED_TRACE(value);

@@ -13,7 +13,8 @@ namespace {
 
 Case valid_case() {
   Case c;
-  c.mixture = {1.5, 0.5};
+  c.mixture.size_ratio = 1.5;
+  c.mixture.large_fraction = 0.5;
   c.flow = {25.0, 25.0, 0.0};
   c.segregation = {
       "force_based",

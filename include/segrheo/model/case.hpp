@@ -19,6 +19,11 @@ struct Mixture {
   double size_ratio = 1.0;      // r = d_L / d_S
   double large_fraction = 0.5;  // f_T, depth-averaged large volume fraction
   double density_ratio = 1.0;   // R = rho_L / rho_S (the large species' particle density)
+  // The names the case file gave the species (mixture.species), S then L; empty for the binary
+  // keys, which name them small and large.
+  std::vector<std::string> names;
+  [[nodiscard]] std::string small_name() const { return names.empty() ? "small" : names[0]; }
+  [[nodiscard]] std::string large_name() const { return names.empty() ? "large" : names[1]; }
 };
 
 struct Flow {
