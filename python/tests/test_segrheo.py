@@ -4,6 +4,8 @@
   with_values() changes a copy, validated as the CLI's --set (the same message for a misspelt
   key, as segrheo.ConfigError, a ValueError).
 - A case built from a dict gives the same profile as the same case read from a file.
+- A density difference (mixture.density_ratio, or named species with densities) from Python: the
+  heavy large grains sink.
 - compare() and fit() give the numbers `segrheo compare` and `segrheo fit` write.
 - A transient returns its time series; a solver failure raises segrheo.SolverError.
 - docs/python_example.py runs and draws its figure.
@@ -89,6 +91,31 @@ def test_a_case_from_a_dict_is_the_case_from_its_file():
 
 
 @pytest.mark.skipif(not os.path.isdir(DEM_FIG2A), reason="no DEM reference run")
+def test_a_density_difference_from_python_sinks_the_heavy_large_grains():
+    case = segrheo.load_case(CASE)
+    with pytest.raises(segrheo.ConfigError, match="assumes a pressure linear in depth"):
+        case.with_values({"mixture.density_ratio": 2})  # the case asks for the closed form
+    heavy = segrheo.solve(case.with_values({"mixture.density_ratio": 2,
+                                            "solver.method": "steady"}))
+    p = heavy["profile"]
+    assert np.all(np.diff(p["f_L"]) <= 1e-12)  # R r^3 = 6.75 > m_N = 4.85: they sink
+    assert heavy["summary"]["mean_f_L"] == pytest.approx(0.5, abs=1e-9)
+    # The species form of the same mixture, in other units, is the same case.
+    named = {
+        "mixture": {"species": [{"name": "glass", "diameter": 2.0, "density": 2.5},
+                                {"name": "steel", "diameter": 3.0, "density": 5.0}],
+                    "fractions": [0.5, 0.5]},
+        "flow": {"inclination_deg": 25, "height": 25},
+        "segregation": {"neutral_mass": 4.85, "k": 1.5, "drag_coefficient": 3},
+        "diffusion": {"b": 0.042},
+        "rheology": {"mu_s": 0.382, "mu_2": 0.643, "I_0": 0.279, "phi_max": 0.6,
+                     "phi_slope": 0.31},
+        "solver": {"method": "steady"},
+    }
+    same = segrheo.solve(segrheo.case_from_dict(named))
+    np.testing.assert_allclose(same["profile"]["f_L"], p["f_L"], rtol=0, atol=1e-12)
+
+
 def test_compare_and_fit_give_the_numbers_of_the_cli(tmp_path):
     case = segrheo.load_case(CALIBRATED)
     c = segrheo.compare(case, DEM_FIG2A)
