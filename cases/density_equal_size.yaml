@@ -1,8 +1,8 @@
 # Density alone: grains of one size (r = 1), the species "heavy" (L) twice as dense, 50/50,
 # 25 deg, run from a well-mixed start to its steady state (docs/theory.md, "Density
 # differences"). For r = 1 the neutral mass is the bed grain's own, m_N = 1, so alpha0 = 1/R - 1
-# = -0.5: the heavy grains sink and fill the lower half; f_L falls from 0.68 at y = 11 to 1e-3 at
-# y = 21, steeper where the pressure (and with it eta) is small.
+# = -0.5: the heavy grains sink and fill the lower part, the interface steeper where the pressure
+# (and with it eta) is small. The DEM reference of this scene: validation_data/dem_mixture_density_r1/.
 # Run:   segrheo run cases/density_equal_size.yaml      (writes out/density_equal_size/)
 # Units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g)); R = rho_L / rho_S.
 description: "r = 1, R = 2 (heavy species L), f_T = 0.5, theta = 25 deg, transient from well mixed"
@@ -21,22 +21,21 @@ flow:
 segregation:
   model: force_based
   neutral_mass: 1        # m_N for r = 1: an intruder like the bed grains is neutral [exact]
-  alpha: quadratic       # [assumed: the size-segregation form, k = 1.5 as for r = 1.5]
-  k: 1.5
-  drag_coefficient: 3    # c [assumed: Stokes]
+  alpha: linear          # alpha = alpha0 (1 - f): the net weight (m_L - m_mix) g of a grain in a bed
+                         # of the mixture's mean mass m_mix = f m_L + (1 - f) m_S [assumed]
+  drag_coefficient: 3.07 # c of the r = 1.5 intruder calibration (validation_data/
+                         # dem_intruders_r15/), carried over to r = 1 [assumed]
 
 diffusion:
   model: shear_scaled
-  b: 0.042               # [lit: Fan et al. 2015]
+  calibration: ../validation_data/dem_intruders_r15/run/calibration.yaml
+                         # b of the small grains [DEM]
 
 rheology:
   model: mu_I
   mean_diameter: volume
-  mu_s: 0.382            # [lit: Jop et al. 2006]
-  mu_2: 0.643
-  I_0: 0.279
-  phi_max: 0.6           # [assumed]
-  phi_slope: 0.31        # [assumed]
+  calibration: ../validation_data/dem_rheology_mono/run/calibration.yaml
+                         # mu(I), phi(I) of grains of one size [DEM]
 
 solver:
   method: transient      # RODAS3 with the exact Jacobian (tridiagonal plus a rank-one upper part)
