@@ -3,7 +3,9 @@
 # d_S periodic box; the reference of cases/density_equal_size.yaml (docs/theory.md, "Density
 # differences"). Starts well mixed (every grain at a random place in a loose column) and is recorded
 # from the start in windows of 20 time units (blocks of five windows give the steady profiles'
-# standard errors). About 2,900 grains: 1.5 h on two threads (2.9e7 particle-steps/s), 3 h on one.
+# standard errors). The continuum model (cases/density_equal_size.yaml) needs t = 6,500 for 98% of its
+# approach to steady, so the run is 8,010 time units: 2,865 grains x 8e7 steps = 2.3e11
+# particle-steps, about 2.2 h on two threads (2.9e7 particle-steps/s), 4.5 h on one.
 # Run:   scripts/dem_reference_runs.sh dem_mixture_density_r1   (resumes from run.incomplete/)
 # Units: length d_S, mass m_S, force m_S g (time sqrt(d_S/g)).
 description: "DEM reference, r = 1, R = 2, f_T = 0.5, 25 deg, 10 x 10 box, well mixed"
@@ -28,7 +30,7 @@ mixture:
   start: well_mixed
   start_time: 10
   window_time: 20
-  windows: 250           # 5,010 time units [assumed: as the size-segregation scenes]
+  windows: 400           # 8,010 time units [the continuum's 98% at t = 6,500, with margin]
 
 measure:
   profile_bin: 0.5
