@@ -15,12 +15,11 @@ import argparse
 import os
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 
-from side_by_side import ROOT, run
+from side_by_side import ROOT, machine_state, run, write_whole
 
 CASES = [
     ("transient RODAS3, Fig. 2(a) from well mixed, 100 cells",
@@ -58,10 +57,7 @@ def main():
     def med(rows, key):
         return statistics.median(x[key] for x in rows)
 
-    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
-                            capture_output=True, text=True).stdout.strip()
-    with open("/proc/loadavg") as fh:
-        load = " ".join(fh.read().split()[:3])
+    commit, load = machine_state()
     lines = [
         "# segrheo: equal densities against R = 2, alternating in each round (bench/density_cost.py)",
         f"# date: {time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())}; source: {commit}; "
@@ -81,11 +77,7 @@ def main():
               f"\n  R = 2: solve {1e3 * row['2'][0]:8.3f} ms, run {1e3 * row['2'][1]:8.3f} ms"
               f"\n  R = 2 / R = 1: solve {row['2'][0] / row['1'][0]:.2f}x, "
               f"run {row['2'][1] / row['1'][1]:.2f}x")
-    os.makedirs(os.path.dirname(args.out), exist_ok=True)
-    with open(args.out + ".tmp", "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-    os.replace(args.out + ".tmp", args.out)
-    print(f"wrote {args.out}")
+    write_whole(args.out, lines)
 
 
 if __name__ == "__main__":

@@ -68,6 +68,24 @@ def run(binary, case, sets, work, cpu):
             "error": v.get("max_error_vs_closed_form", float("nan"))}
 
 
+def machine_state():
+    """The checkout's commit and the load average, for a results file's header."""
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    with open("/proc/loadavg") as fh:
+        load = " ".join(fh.read().split()[:3])
+    return commit, load
+
+
+def write_whole(path, lines):
+    """The results file whole (written beside it, then renamed)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".tmp", "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+    os.replace(path + ".tmp", path)
+    print(f"wrote {path}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--old", required=True)
@@ -91,10 +109,7 @@ def main():
         vals = [x[key] for x in rows if x[key] == x[key]]
         return statistics.median(vals) if vals else float("nan")
 
-    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
-                            capture_output=True, text=True).stdout.strip()
-    with open("/proc/loadavg") as fh:
-        load = " ".join(fh.read().split()[:3])
+    commit, load = machine_state()
     def version(binary):
         return subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
     # The builds by their versions, not by where they lie on this machine.
@@ -125,11 +140,7 @@ def main():
               f"  new: solve {1e3 * row['new'][0]:8.3f} ms, run {1e3 * row['new'][1]:8.3f}"
               f" ms, process {1e3 * row['new'][2]:8.1f} ms, error {row['new'][3]:.3e}\n"
               f"  old/new: solve {ratio[0]:.2f}x, run {ratio[1]:.2f}x, process {ratio[2]:.2f}x")
-    os.makedirs(os.path.dirname(args.out), exist_ok=True)
-    with open(args.out + ".tmp", "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-    os.replace(args.out + ".tmp", args.out)
-    print(f"wrote {args.out}")
+    write_whole(args.out, lines)
 
 
 if __name__ == "__main__":
