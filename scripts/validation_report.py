@@ -177,6 +177,8 @@ OTHER_MODELS = [
 REFERENCE_CHECKS = [
     ("box_20x20", "the paper's 20 x 20 d_S box against the 10 x 10 box of the reference",
      "validation_data/dem_mixture_fig2a/run", "validation_data/dem_mixture_fig2a_box20/run"),
+    ("seed_2", "a second seed of the 10 x 10 box (the run-to-run scatter)",
+     "validation_data/dem_mixture_fig2a/run", "validation_data/dem_mixture_fig2a_seed2/run"),
     ("lammps", "LAMMPS on the same grains and schedule against the embedded engine",
      "validation_data/dem_mixture_fig2a/run", "validation_data/lammps_mixture_fig2a/run"),
 ]
