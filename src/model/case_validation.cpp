@@ -124,6 +124,19 @@ void check_equal_sizes(const Case& c, CaseValidation& out) {
       {"segregation"});
 }
 
+// The literature's size fluxes have no density in them: with a density difference only the
+// pressure, I and the velocity would see it, which a user comparing densities should know.
+void check_density_in_flux(const Case& c, CaseValidation& out) {
+  if (c.mixture.density_ratio == 1.0 || c.segregation.model == "force_based") return;
+  add(out.warnings, "mixture.density_ratio",
+      "density_ratio = " + fmt_g(c.mixture.density_ratio) + " with segregation.model " +
+          c.segregation.model +
+          ", whose segregation velocity does not depend on the densities: the density "
+          "difference enters the pressure, I and the velocity only (force_based carries it in "
+          "m_L = R r^3)",
+      {"segregation"});
+}
+
 // Steady flow down the incline needs mu_s < tan(theta) < mu_2 (the mu(I) law's range), and a
 // packing fraction in (0, 1] at the steady I.
 void check_incline(const Case& c, CaseValidation& out) {
@@ -289,6 +302,7 @@ CaseValidation validate_case(const Case& c) {
   check_closure(diffusivities(), "diffusion", c.diffusion, context, true, out);
   check_closure(rheologies(), "rheology", c.rheology, context, true, out);
   check_equal_sizes(c, out);
+  check_density_in_flux(c, out);
   check_incline(c, out);
   check_solver(c, out);
   check_initial_and_output(c, out);

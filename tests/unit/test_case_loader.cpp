@@ -548,6 +548,21 @@ TEST(CaseLoader, ADensityDifferenceRefusesTheClosedForm) {
                  {"closed_form (Eq. 7) assumes a pressure linear in depth", "density_ratio = 2"});
   }
   load_ok(edit(dense, "  method: closed_form", "  method: transient\n  momentum: inertial"));
+  // A size flux without densities in it: a warning at the density ratio's line.
+  std::string percolation = edit(dense, "  method: closed_form", "  method: steady");
+  percolation = edit(percolation, "  points: 51", std::nullopt);
+  percolation = edit(percolation, "  model: force_based", "  model: percolation");
+  for (const char* line :
+       {"  neutral_mass: 4.85", "  alpha: quadratic", "  k: 1.5", "  drag_coefficient: 3.0"})
+    percolation = edit(percolation, line, std::nullopt);
+  const LoadedCase size_only = load_ok(percolation);
+  ASSERT_EQ(size_only.warnings.size(), 1u);
+  EXPECT_TRUE(contains(size_only.warnings[0], "does not depend on the densities"))
+      << size_only.warnings[0];
+  EXPECT_EQ(size_only.warnings[0].rfind(
+                kSource + ":" + std::to_string(line_number(percolation, "  density_ratio: 2")), 0),
+            0u)
+      << size_only.warnings[0];
   const LoadedCase chosen = load_ok(edit(dense, "  method: closed_form", "  method: auto"));
   EXPECT_EQ(chosen.value.solver.method, "steady");
   EXPECT_TRUE(contains(chosen.value.solver.method_reason, "density_ratio = 2"))
