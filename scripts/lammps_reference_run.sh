@@ -72,6 +72,8 @@ stopped() {
   if [[ -n "$lmp_pid" ]]; then
     kill -TERM "$lmp_pid" 2>/dev/null || true
     wait "$lmp_pid" 2>/dev/null || true  # lmp ends by the signal: not an error here
+    # The window lmp was in is rerun from the restart on resuming: its partial dump goes.
+    rm -f "$work/grains.$(done_windows).dump"
   fi
   analyse
   echo "$(date -u +%FT%TZ) lammps: stopped after window $(done_windows) of $total" >&2
