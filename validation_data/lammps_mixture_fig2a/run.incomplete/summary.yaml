@@ -113,4 +113,24 @@ windows:
   - {window: 107, t_start: 2150, centre_large: 17.7548717, centre_small: 8.067858591, kinetic_energy: 0}
   - {window: 108, t_start: 2170, centre_large: 17.79053616, centre_small: 8.047352443, kinetic_energy: 0}
   - {window: 109, t_start: 2190, centre_large: 17.75979846, centre_small: 8.029409412, kinetic_energy: 0}
+  - {window: 110, t_start: 2210, centre_large: 17.81437317, centre_small: 8.030134062, kinetic_energy: 0}
+  - {window: 111, t_start: 2230, centre_large: 17.82982071, centre_small: 8.024942986, kinetic_energy: 0}
+  - {window: 112, t_start: 2250, centre_large: 17.81541774, centre_small: 7.989743174, kinetic_energy: 0}
+  - {window: 113, t_start: 2270, centre_large: 17.8478985, centre_small: 7.983411081, kinetic_energy: 0}
+  - {window: 114, t_start: 2290, centre_large: 17.83661466, centre_small: 7.984158955, kinetic_energy: 0}
+  - {window: 115, t_start: 2310, centre_large: 17.88411435, centre_small: 7.965380632, kinetic_energy: 0}
+  - {window: 116, t_start: 2330, centre_large: 17.89372533, centre_small: 7.967238448, kinetic_energy: 0}
+  - {window: 117, t_start: 2350, centre_large: 17.90009364, centre_small: 7.970909071, kinetic_energy: 0}
+  - {window: 118, t_start: 2370, centre_large: 17.87368856, centre_small: 7.961157068, kinetic_energy: 0}
+  - {window: 119, t_start: 2390, centre_large: 17.88190406, centre_small: 7.969968837, kinetic_energy: 0}
+  - {window: 120, t_start: 2410, centre_large: 17.84016176, centre_small: 7.948125555, kinetic_energy: 0}
+  - {window: 121, t_start: 2430, centre_large: 17.89159576, centre_small: 7.937058943, kinetic_energy: 0}
+  - {window: 122, t_start: 2450, centre_large: 17.90947787, centre_small: 7.950208435, kinetic_energy: 0}
+  - {window: 123, t_start: 2470, centre_large: 17.89791468, centre_small: 7.914651693, kinetic_energy: 0}
+  - {window: 124, t_start: 2490, centre_large: 17.93209026, centre_small: 7.90278144, kinetic_energy: 0}
+  - {window: 125, t_start: 2510, centre_large: 17.96558994, centre_small: 7.889244402, kinetic_energy: 0}
+  - {window: 126, t_start: 2530, centre_large: 17.96704306, centre_small: 7.878094215, kinetic_energy: 0}
+  - {window: 127, t_start: 2550, centre_large: 17.95684213, centre_small: 7.873302955, kinetic_energy: 0}
+  - {window: 128, t_start: 2570, centre_large: 17.97270367, centre_small: 7.857727933, kinetic_energy: 0}
+  - {window: 129, t_start: 2590, centre_large: 17.96480222, centre_small: 7.867645136, kinetic_energy: 0}
 wall_time_s: 0
