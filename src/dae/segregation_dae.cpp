@@ -85,7 +85,7 @@ const SegregationDae::PressureField& SegregationDae::pressure_field(const double
   p.stress_face[cells] = 0.0;
   for (int i = n - 1; i >= 0; --i) {
     const auto u = static_cast<std::size_t>(i);
-    const double rho = 1.0 + (density_ratio_ - 1.0) * f[i];  // rho_p(f_i) / rho_S
+    const double rho = relative_density(f[i]);
     p.centre[u] = p.face[u + 1] + weight * rho * (yf[i + 1] - yc[i]);
     p.face[u] = p.face[u + 1] + weight * rho * (yf[i + 1] - yf[i]);
     p.stress_face[u] = tan_theta_ * p.face[u];
@@ -99,7 +99,7 @@ SegregationDae::CellDepths SegregationDae::velocity_depths(const PressureField& 
   if (!variable_density_)
     return {depth15_face_[cell], depth15_centre_[cell], depth15_face_[cell + 1]};
   const auto u = static_cast<std::size_t>(cell);
-  const double scale = 1.0 / (rho_ * cos_theta_ * (1.0 + (density_ratio_ - 1.0) * f[cell]));
+  const double scale = 1.0 / (rho_ * cos_theta_ * relative_density(f[cell]));
   return {std::pow(field.face[u] * scale, 1.5), std::pow(field.centre[u] * scale, 1.5),
           std::pow(field.face[u + 1] * scale, 1.5)};
 }
@@ -139,8 +139,7 @@ ValueDerivative SegregationDae::shear_rate_quasi_steady(const PressureField& fie
     slope = 0.5 * g / field.centre[u];
     const double own = pressure_weight_[u] * (grid_.faces()[cell + 1] - grid_.centres()[cell]) /
                        grid_.widths()[cell];
-    derivative +=
-        slope * own - 0.5 * g * (density_ratio_ - 1.0) / (1.0 + (density_ratio_ - 1.0) * f);
+    derivative += slope * own - 0.5 * g * (density_ratio_ - 1.0) / relative_density(f);
   }
   if (pressure_slope != nullptr) *pressure_slope = slope;
   return {g, derivative};
@@ -651,7 +650,7 @@ Profile SegregationDae::profile(const double* y) const {
     p.P[i] = dilatant_ ? y[p_index(i)] : field.centre[static_cast<std::size_t>(i)];
     p.phi[i] = dilatant_ ? cell_packing_fraction(y, i) : phi_;
     const double d = closures_.rheology->inertial_diameter(f[i], size_ratio_).value;
-    const double rho_p = kParticleDensity * (1.0 + (density_ratio_ - 1.0) * f[i]);
+    const double rho_p = particle_density(f[i]);
     const double scale = d / std::sqrt(p.P[i] / rho_p);
     if (quasi_steady) {
       p.u[i] = u_qs[i];

@@ -178,9 +178,11 @@ class SegregationDae {
   // Stress and viscosity from the regularised rheology at shear rate g, pressure p, diameter d and
   // particle density rho_p.
   [[nodiscard]] FaceFields regularised(double g, double p, double d, double rho_p) const;
-  // rho_p(f) = rho_S (1 + (R - 1) f), and its value on face j (from the f of face_diameter).
+  // rho_p(f) = rho_S (1 + (R - 1) f) (relative_density: rho_p / rho_S), and its value on face j
+  // (from the f of face_diameter).
+  [[nodiscard]] double relative_density(double f) const { return 1.0 + (density_ratio_ - 1.0) * f; }
   [[nodiscard]] double particle_density(double f) const {
-    return kParticleDensity * (1.0 + (density_ratio_ - 1.0) * f);
+    return kParticleDensity * relative_density(f);
   }
   [[nodiscard]] double face_particle_density(const double* y, int face) const;
   // Inertial momentum without dilatancy, density difference: the pressure summed from the surface
