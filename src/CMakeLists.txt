@@ -13,6 +13,7 @@ add_library(segrheo_lib
   closures/parameters.cpp
   closures/alpha_profile.cpp
   closures/force_based_flux.cpp
+  closures/pairwise_force_based_flux.cpp
   closures/percolation_flux.cpp
   closures/gray_thornton_flux.cpp
   closures/two_term_flux.cpp
@@ -47,7 +48,10 @@ add_library(segrheo_lib
   io/text_file.cpp
   fv/grid.cpp
   fv/face_flux.cpp
+  fv/pair_exchange_flux.cpp
   dae/segregation_dae.cpp
+  dae/multicomponent_dae.cpp
+  dae/multicomponent_solver.cpp
   dae/dilatant_jacobian.cpp
   dae/ida_stepper.cpp
   dae/transient_solver.cpp

@@ -44,6 +44,7 @@ const std::vector<ClosedForm>& closed_forms() {
 const ClosedForm* find_closed_form(const Case& c) {
   // Every entry assumes equal densities: a pressure linear in depth.
   if (c.mixture.density_ratio != 1.0) return nullptr;
+  if (c.mixture.multicomponent()) return nullptr;  // every entry is binary
   for (const auto& f : closed_forms())
     if (f.segregation == c.segregation.model && f.diffusion == c.diffusion.model) return &f;
   return nullptr;

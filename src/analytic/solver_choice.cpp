@@ -16,6 +16,10 @@ SolverChoice choose_solver(const Case& c) {
                              " matters only in time (the steady state depends on the mass alone)"};
   if (c.solver.momentum == "inertial")
     return {"transient", "solver.momentum: inertial (a start from rest) is a question in time"};
+  if (c.mixture.multicomponent())
+    return {"steady", std::to_string(c.mixture.species.size()) +
+                          " species have no closed form: the steady finite-volume problem is "
+                          "solved (its Newton iteration started from the time stepping's state)"};
   if (const ClosedForm* form = find_closed_form(c))
     return {"closed_form", form->segregation + " + " + form->diffusion + " has a closed form (" +
                                form->equation + ")"};

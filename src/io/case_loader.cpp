@@ -134,17 +134,82 @@ void read_species(Reader& rd, const YAML::Node& sec, Mixture& m) {
                "the fractions sum to " + fmt_g(sum) + "; they must sum to 1");
     }
   }
-  if (list.size() != 2)
+  if (list.size() < 2 || list.size() > kMaxSpecies)
     rd.issue("mixture.species", line,
-             std::to_string(list.size()) +
-                 " species: the solvers take two species today (mixtures of N sizes are "
-                 "planned: docs/design-composition.md)");
-  if (rd.issues().size() != issues_before || !fractions || species.size() != 2) return;
-  const std::size_t small = species[1].diameter < species[0].diameter ? 1 : 0, large = 1 - small;
+             std::to_string(list.size()) + " species: a mixture has 2 to " +
+                 std::to_string(kMaxSpecies) + " species");
+  if (rd.issues().size() != issues_before || !fractions || species.size() != list.size() ||
+      species.size() < 2 || species.size() > kMaxSpecies)
+    return;
+  // S: the smallest (of equal diameters the first listed); L: the largest (the last listed of
+  // equal ones, so that two equal species are S then L).
+  std::size_t small = 0, large = 0;
+  for (std::size_t k = 1; k < species.size(); ++k) {
+    if (species[k].diameter < species[small].diameter) small = k;
+    if (species[k].diameter >= species[large].diameter) large = k;
+  }
+  if (large == small) large = small == 0 ? 1 : 0;
   m.size_ratio = species[large].diameter / species[small].diameter;
   m.density_ratio = species[large].density / species[small].density;
   m.large_fraction = (*fractions)[large];
   m.names = {species[small].name, species[large].name};
+  if (species.size() == 2) return;  // binary: the fields above say it all
+  m.species.clear();
+  for (std::size_t k = 0; k < species.size(); ++k)
+    m.species.push_back({species[k].name, species[k].diameter / species[small].diameter,
+                         species[k].density / species[small].density, (*fractions)[k]});
+}
+
+// segregation.pairs of a mixture of three or more species: one entry {intruder, bed,
+// neutral_mass, k, and optionally drag_coefficient} per pair of species, the intruder the larger
+// (or equal) one, its neutral mass measured in a bed of the other in units of the bed grain's mass
+// (docs/case-format.md). The names are resolved here; the values' rules (every pair once, ranges)
+// are validate_case's.
+void read_species_pairs(Reader& rd, const YAML::Node& sec, bool with_k, Mixture& m) {
+  const YAML::Node list = sec["pairs"];
+  if (!list.IsDefined() || list.IsNull()) {
+    rd.issue("segregation.pairs", line_of(sec),
+             "missing required key: a mixture of " + std::to_string(m.species.size()) +
+                 " species needs one entry per pair of species, e.g. pairs: [{intruder: "
+                 "large, bed: small, neutral_mass: 4.85, k: 1.5}, ...]");
+    return;
+  }
+  if (!list.IsSequence()) {
+    rd.issue("segregation.pairs", line_of(list), "must be a list of pairs of species");
+    return;
+  }
+  auto index_of = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < m.species.size(); ++i)
+      if (m.species[i].name == name) return i;
+    return std::nullopt;
+  };
+  std::vector<std::string> names;
+  for (const Species& sp : m.species) names.push_back(sp.name);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node item = list[k];
+    const std::string prefix = "segregation.pairs[" + std::to_string(k) + "]";
+    if (!item.IsMap()) {
+      rd.issue(prefix, line_of(item), "must be a mapping with intruder, bed, neutral_mass and k");
+      continue;
+    }
+    const int l = line_of(item);
+    const auto intruder = rd.choice(item, prefix, "intruder", names, true, l);
+    const auto bed = rd.choice(item, prefix, "bed", names, true, l);
+    const auto neutral = rd.real(item, prefix, "neutral_mass", true, l);
+    const auto kk = rd.real(item, prefix, "k", with_k, l);
+    const auto drag = rd.real(item, prefix, "drag_coefficient", false, l);
+    std::vector<std::string> known{"intruder", "bed", "neutral_mass", "drag_coefficient"};
+    if (with_k) known.push_back("k");
+    rd.unknown_keys(item, prefix, known);
+    if (!intruder || !bed || !neutral || (with_k && !kk)) continue;
+    if (drag && !(*drag > 0.0)) {
+      rd.issue(prefix + ".drag_coefficient", line_of(item["drag_coefficient"]),
+               "drag_coefficient = " + fmt_g(*drag) + " must be > 0");
+      continue;
+    }
+    m.pairs.push_back(
+        {*index_of(*intruder), *index_of(*bed), *neutral, kk.value_or(0.0), drag.value_or(0.0)});
+  }
 }
 
 // What a calibration file written by `segrheo calibrate` (calibration.yaml) provides for one
@@ -202,18 +267,23 @@ std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& 
   return out;
 }
 
+// What another reader takes from a closure section: the closure's parameters given per species
+// pair instead (segregation.pairs) and the section's keys that hold them.
+struct ReadElsewhere {
+  std::set<std::string> parameters;
+  std::vector<std::string> section_keys;
+};
+
 // Reads a closure section: `model` (a registry name) and the chosen closure's parameters; with
 // `calibration: FILE`, parameters the section does not give come from FILE (read_calibration),
 // and `calibrated_size_ratio` is set to the size ratio FILE was measured at.
 template <class Interface>
-std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
-                                          const std::string& name,
-                                          const ClosureRegistry<Interface>& registry,
-                                          const std::string& default_model,
-                                          std::vector<std::string>& warnings,
-                                          std::map<std::string, std::string>& calibrated_from,
-                                          const std::set<std::string>& overridden,
-                                          std::optional<double>* calibrated_size_ratio = nullptr) {
+std::optional<ClosureChoice> read_closure(
+    Reader& rd, const YAML::Node& root, const std::string& name,
+    const ClosureRegistry<Interface>& registry, const std::string& default_model,
+    std::vector<std::string>& warnings, std::map<std::string, std::string>& calibrated_from,
+    const std::set<std::string>& overridden, std::optional<double>* calibrated_size_ratio = nullptr,
+    const ReadElsewhere& elsewhere = {}) {
   const YAML::Node sec = rd.section(root, name, true);
   if (!sec) return std::nullopt;
   const int sec_line = line_of(sec);
@@ -242,7 +312,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
       ok = false;
   }
   for (const auto& p : entry->spec.parameters) {
-    if (p.kind != ParameterSpec::Kind::real) continue;
+    if (p.kind != ParameterSpec::Kind::real || elsewhere.parameters.contains(p.key)) continue;
     const bool used = condition_holds(p, choice.parameters);
     const bool given = sec[p.key].IsDefined() && !sec[p.key].IsNull();
     if (!used) {
@@ -274,6 +344,7 @@ std::optional<ClosureChoice> read_closure(Reader& rd, const YAML::Node& root,
     choice.parameters.reals[p.key] = *v;  // its range: validate_case
   }
   known.push_back("calibration");
+  known.insert(known.end(), elsewhere.section_keys.begin(), elsewhere.section_keys.end());
   rd.unknown_keys(sec, name, known);
   if (!ok) return std::nullopt;
   return choice;
@@ -450,9 +521,18 @@ LoadedCase parse(const std::string& text, const std::string& source,
 
   std::optional<double> calibrated_ratio;
   std::map<std::string, std::string> calibrated_from;  // dotted key -> calibration file
+  // Three or more species: the neutral mass and k are given per pair of species.
+  const bool multicomponent = c.mixture.multicomponent();
+  const ReadElsewhere per_pair =
+      multicomponent ? ReadElsewhere{{"neutral_mass", "k"}, {"pairs"}} : ReadElsewhere{};
   auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
-                          out.warnings, calibrated_from, overridden, &calibrated_ratio);
-  if (seg && calibrated_ratio && ratio_read &&
+                          out.warnings, calibrated_from, overridden, &calibrated_ratio, per_pair);
+  if (seg && multicomponent) {
+    const auto& alpha = seg->parameters.choices;
+    read_species_pairs(rd, root["segregation"],
+                       alpha.contains("alpha") && alpha.at("alpha") == "quadratic", c.mixture);
+  }
+  if (seg && calibrated_ratio && ratio_read && !multicomponent &&
       std::abs(*calibrated_ratio - c.mixture.size_ratio) > 1e-9 * c.mixture.size_ratio) {
     rd.issue("segregation.calibration", line_of(root["segregation"]["calibration"]),
              "the calibration file was measured at size ratio " + fmt_g(*calibrated_ratio) +
@@ -660,12 +740,30 @@ LoadedCase parse(const std::string& text, const std::string& source,
   return out;
 }
 
-void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice& choice) {
+// With a mixture of three or more species, the segregation section holds its pairs too.
+void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice& choice,
+                  const Mixture* pairs_of = nullptr) {
   e << YAML::Key << name << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "model" << YAML::Value << choice.model;
   for (const auto& [k, v] : choice.parameters.choices) e << YAML::Key << k << YAML::Value << v;
   for (const auto& [k, v] : choice.parameters.reals)
     e << YAML::Key << k << YAML::Value << round_trip_text(v);
+  if (pairs_of != nullptr && pairs_of->multicomponent()) {
+    const bool with_k = choice.parameters.choices.contains("alpha") &&
+                        choice.parameters.choices.at("alpha") == "quadratic";
+    e << YAML::Key << "pairs" << YAML::Value << YAML::BeginSeq;
+    for (const SpeciesPair& p : pairs_of->pairs) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "intruder" << YAML::Value
+        << pairs_of->species[p.larger].name << YAML::Key << "bed" << YAML::Value
+        << pairs_of->species[p.smaller].name << YAML::Key << "neutral_mass" << YAML::Value
+        << round_trip_text(p.neutral_mass);
+      if (with_k) e << YAML::Key << "k" << YAML::Value << round_trip_text(p.k);
+      if (p.drag_coefficient > 0.0)
+        e << YAML::Key << "drag_coefficient" << YAML::Value << round_trip_text(p.drag_coefficient);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
   e << YAML::EndMap;
 }
 
@@ -691,7 +789,17 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "mixture" << YAML::Value << YAML::BeginMap;
-  if (!c.mixture.names.empty()) {
+  if (c.mixture.multicomponent()) {
+    e << YAML::Key << "species" << YAML::Value << YAML::BeginSeq;
+    for (const Species& sp : c.mixture.species)
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sp.name
+        << YAML::Key << "diameter" << YAML::Value << round_trip_text(sp.diameter) << YAML::Key
+        << "density" << YAML::Value << round_trip_text(sp.density) << YAML::EndMap;
+    e << YAML::EndSeq;
+    e << YAML::Key << "fractions" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const Species& sp : c.mixture.species) e << round_trip_text(sp.fraction);
+    e << YAML::EndSeq;
+  } else if (!c.mixture.names.empty()) {
     // The species form, in units of S.
     e << YAML::Key << "species" << YAML::Value << YAML::BeginSeq;
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
@@ -716,7 +824,7 @@ std::string resolved_case_yaml(const Case& c, const std::optional<std::string>& 
   e << YAML::Key << "height" << YAML::Value << round_trip_text(c.flow.height);
   e << YAML::Key << "base_slip" << YAML::Value << round_trip_text(c.flow.base_slip);
   e << YAML::EndMap;
-  emit_closure(e, "segregation", c.segregation);
+  emit_closure(e, "segregation", c.segregation, &c.mixture);
   emit_closure(e, "diffusion", c.diffusion);
   emit_closure(e, "rheology", c.rheology);
   e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;

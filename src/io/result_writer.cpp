@@ -36,7 +36,12 @@ std::string profile_csv(const Profile& profile, const Case& c) {
   out << "# written by " << provenance() << "\n";
   out << "# segrheo profile: case " << c.source << ", solver " << c.solver.method << "\n";
   out << "# units: length d_S, mass m_S, force m_S g (g = 1, time sqrt(d_S/g))\n";
-  if (!c.mixture.names.empty() || c.mixture.density_ratio != 1.0)
+  if (c.mixture.multicomponent()) {
+    out << "# species (diameter in d_S, density in rho_S):";
+    for (const Species& sp : c.mixture.species)
+      out << " " << sp.name << " (" << fmt_g(sp.diameter) << ", " << fmt_g(sp.density) << ")";
+    out << "; f_L and v_L are those of the largest, " << c.mixture.large_name() << "\n";
+  } else if (!c.mixture.names.empty() || c.mixture.density_ratio != 1.0)
     out << "# species: S = " << c.mixture.small_name()
         << " (diameter d_S, density rho_S), L = " << c.mixture.large_name() << " (diameter "
         << fmt_g(c.mixture.size_ratio) << " d_S, density " << fmt_g(c.mixture.density_ratio)
@@ -44,6 +49,8 @@ std::string profile_csv(const Profile& profile, const Case& c) {
         << "fraction of " << c.mixture.large_name() << "\n";
   for (const auto& col : cols)
     out << "# " << col.name << " [" << col.unit << "]: " << col.meaning << "\n";
+  for (const auto& sp : profile.species)
+    out << "# f_" << sp.name << " [1]: volume fraction of " << sp.name << "\n";
   if (profile.size() > 0 && profile.y.back() == c.flow.height)
     out << "# the last row is the free surface y = h: P, tau, gammadot, eta and D vanish there "
            "and\n"
@@ -51,12 +58,17 @@ std::string profile_csv(const Profile& profile, const Case& c) {
   else
     out << "# rows are the finite-volume cell centres (cell averages of f_L)\n";
   for (std::size_t j = 0; j < cols.size(); ++j) out << (j ? "," : "") << cols[j].name;
+  for (const auto& sp : profile.species) out << ",f_" << sp.name;
   out << "\n";
   std::string rows;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     for (std::size_t j = 0; j < cols.size(); ++j) {
       if (j > 0) rows += ',';
       append_number(rows, profile.column(j)[i]);
+    }
+    for (const auto& sp : profile.species) {
+      rows += ',';
+      append_number(rows, sp.values[i]);
     }
     rows += '\n';
   }

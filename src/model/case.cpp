@@ -25,7 +25,9 @@ std::unique_ptr<Interface> make(const ClosureRegistry<Interface>& registry,
 
 Closures build_closures(const Case& c) {
   const CaseContext context = c.context();
-  return {make(segregation_fluxes(), c.segregation, context),
+  // Three or more species: the segregation is pairwise (PairwiseForceBasedFlux, built by the
+  // multicomponent solver from the pairs), not a binary closure.
+  return {c.mixture.multicomponent() ? nullptr : make(segregation_fluxes(), c.segregation, context),
           make(diffusivities(), c.diffusion, context), make(rheologies(), c.rheology, context)};
 }
 

@@ -1,5 +1,6 @@
 #include "segrheo/model/case_validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -266,6 +267,108 @@ void check_solver(const Case& c, CaseValidation& out) {
   }
 }
 
+// A mixture of three or more species runs the multicomponent solver (docs/theory.md, "Mixtures of
+// N species"): the pairwise force-based flux, quasi-steady momentum, a well-mixed start; every
+// pair of species given once, the intruder the larger one.
+void check_multicomponent(const Case& c, CaseValidation& out) {
+  const Mixture& m = c.mixture;
+  if (!m.multicomponent()) return;
+  const std::string n = std::to_string(m.species.size()) + " species";
+  if (c.segregation.model != "force_based")
+    add(out.errors, "segregation.model",
+        "a mixture of " + n + " takes segregation.model: force_based (pairwise); '" +
+            c.segregation.model + "' is a binary model",
+        {"mixture"});
+  if (c.rheology.parameters.choices.contains("mean_diameter") &&
+      c.rheology.parameters.choice("mean_diameter") != "volume")
+    add(out.errors, "rheology.mean_diameter",
+        "a mixture of " + n + " takes the volume-averaged mean diameter in I", {"mixture"});
+  const SolverSettings& s = c.solver;
+  if (s.method == "closed_form")
+    add(out.errors, "solver.method",
+        "the closed forms are binary; a mixture of " + n + " takes steady, transient or auto",
+        {"mixture"});
+  if (s.method == "steady" && s.extrapolation != "none")
+    add(out.errors, "solver.extrapolation",
+        "richardson is binary only; a mixture of " + n + " takes extrapolation: none", {"mixture"});
+  if (s.momentum != "quasi_steady")
+    add(out.errors, "solver.momentum",
+        "a mixture of " + n + " takes momentum: quasi_steady (inertial momentum is binary only)",
+        {"mixture"});
+  if (s.integrator == "rodas3")
+    add(out.errors, "solver.integrator",
+        "a mixture of " + n + " is integrated by ida (or auto); rodas3 is binary only",
+        {"mixture"});
+  if (c.initial.composition != "well_mixed")
+    add(out.errors, "initial.composition",
+        "a mixture of " + n + " starts well_mixed ('" + c.initial.composition + "' is binary only)",
+        {"mixture"});
+  if (s.scheme != "sg_logmean")
+    add(out.warnings, "solver.scheme",
+        "ignored: a mixture of " + n +
+            " takes the pairwise exponential-fitting scheme (docs/theory.md, \"Mixtures of N "
+            "species\")",
+        {"mixture"});
+  if (!c.output.times.empty())
+    add(out.errors, "output.times",
+        "snapshots are binary only; a mixture of " + n + " writes its final profile", {"mixture"});
+
+  const std::size_t count = m.species.size();
+  std::vector<int> seen(count * count, -1);
+  const bool quadratic = c.segregation.parameters.choices.contains("alpha") &&
+                         c.segregation.parameters.choice("alpha") == "quadratic";
+  for (std::size_t k = 0; k < m.pairs.size(); ++k) {
+    const SpeciesPair& p = m.pairs[k];
+    const int item = static_cast<int>(k);
+    const Species& a = m.species[p.larger];
+    const Species& b = m.species[p.smaller];
+    const std::string what = "pair " + a.name + " in " + b.name;
+    if (p.larger == p.smaller) {
+      add(out.errors, "segregation.pairs", what + ": the intruder and the bed must differ", {}, "",
+          item);
+      continue;
+    }
+    int& first = seen[std::min(p.larger, p.smaller) * count + std::max(p.larger, p.smaller)];
+    if (first >= 0) {
+      add(out.errors, "segregation.pairs",
+          what + " is given twice (also as item " + std::to_string(first + 1) + ")", {}, "", item);
+      continue;
+    }
+    first = item;
+    if (a.diameter < b.diameter)
+      add(out.errors, "segregation.pairs",
+          what + ": the intruder must be the larger species (diameter " + fmt_g(a.diameter) +
+              " < " + fmt_g(b.diameter) + " d_S); give it as intruder: " + b.name +
+              ", bed: " + a.name,
+          {"mixture"}, "", item);
+    if (!(p.neutral_mass > 0.0)) {
+      add(out.errors, "segregation.pairs",
+          what + ": neutral_mass = " + fmt_g(p.neutral_mass) + " must be > 0", {}, "", item);
+    } else if (a.density == b.density && a.diameter > b.diameter) {
+      // As for two species: of one density the larger must rise, alpha0 = m_N m_b / m_a - 1 > 0.
+      const double ratio = a.diameter / b.diameter;
+      const double alpha0 = p.neutral_mass / (ratio * ratio * ratio) - 1.0;
+      if (!(alpha0 > 0.0))
+        add(out.errors, "segregation.pairs",
+            what + ": neutral_mass = " + fmt_g(p.neutral_mass) +
+                " gives alpha0 = m_N / r^3 - 1 = " + fmt_g(alpha0) + " with r = " + fmt_g(ratio) +
+                ": the larger grains would not rise",
+            {"mixture"}, "", item);
+    }
+    if (quadratic && !(p.k >= -1.0))
+      add(out.errors, "segregation.pairs",
+          what + ": k = " + fmt_g(p.k) + " must be >= -1 (alpha(f) >= 0 on [0, 1])", {}, "", item);
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = i + 1; j < count; ++j)
+      if (seen[i * count + j] < 0)
+        add(out.errors, "segregation.pairs",
+            "no entry for the pair of " + m.species[i].name + " and " + m.species[j].name +
+                ": a mixture of " + n + " needs all " + std::to_string(count * (count - 1) / 2) +
+                " pairs",
+            {"mixture"});
+}
+
 void check_initial_and_output(const Case& c, CaseValidation& out) {
   if (c.solver.method == "transient") {
     if ((c.initial.composition == "from_file" || c.initial.velocity == "from_file") &&
@@ -306,6 +409,7 @@ CaseValidation validate_case(const Case& c) {
   check_incline(c, out);
   check_solver(c, out);
   check_initial_and_output(c, out);
+  check_multicomponent(c, out);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "segrheo/analytic/closed_form_solver.hpp"
 #include "segrheo/analytic/closed_forms.hpp"
 #include "segrheo/analytic/solver_choice.hpp"
+#include "segrheo/dae/multicomponent_solver.hpp"
 #include "segrheo/dae/steady_solver.hpp"
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
@@ -96,6 +97,13 @@ ProfileGuess closed_form_guess(const Case& c, const Closures& closures) {
 
 SolverResult solve_method(const Case& c, const ProgressFn& progress) {
   const Closures closures = build_closures(c);
+  if (c.mixture.multicomponent()) {
+    try {
+      return solve_multicomponent(c, closures, progress);
+    } catch (const std::invalid_argument& e) {
+      throw SolverError(e.what());
+    }
+  }
   if (c.solver.method == "closed_form") return solve_closed_form(c, closures);
   if (c.solver.method == "steady") {
     SolverResult r;
@@ -195,7 +203,11 @@ RunReport run_case(const Case& c, const RunOptions& options) {
   out.write("profile.csv", profile_csv(report.result.profile, resolved));
   out.write("case.resolved.yaml", resolved_case_yaml(resolved));
   out.write("summary.yaml", summary_yaml(report.result, resolved, report.run_seconds));
-  const bool transient = resolved.solver.method == "transient";
+  // A mixture of three or more species has the time series but neither map nor snapshots, and
+  // the profile plots (f_L, u) of the largest species.
+  const bool multicomponent = resolved.mixture.multicomponent();
+  const bool transient = resolved.solver.method == "transient" && !multicomponent;
+  if (multicomponent) out.write("timeseries.csv", time_series_csv(report.result.series, resolved));
   if (transient) {
     out.write("timeseries.csv", time_series_csv(report.result.series, resolved));
     if (resolved.output.spacetime)

@@ -2,6 +2,7 @@
 // Units are the paper's: length d_S, mass m_S, force m_S g (so g = 1, time sqrt(d_S/g)).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,29 @@
 
 namespace segrheo {
 
+// One species of the species form of a mixture (mixture.species), in units of the smallest
+// species S: diameter in d_S, particle density in rho_S.
+struct Species {
+  std::string name;
+  double diameter = 1.0;
+  double density = 1.0;
+  double fraction = 0.0;  // depth-averaged volume fraction
+};
+
+// The force-based exchange of a pair of species in a mixture of three or more (segregation.pairs):
+// the larger species rises through the smaller as an intruder of that size ratio would, with the
+// neutral mass m_N measured in a bed of the smaller species (in units of its grain mass) and the
+// pair's k (docs/theory.md, "Mixtures of N species").
+struct SpeciesPair {
+  std::size_t larger = 0, smaller = 0;  // indices into Mixture::species
+  double neutral_mass = 0.0;
+  double k = 0.0;
+  double drag_coefficient = 0.0;  // c of this pair; 0: the segregation section's
+};
+
+// The most species a mixture may have.
+inline constexpr std::size_t kMaxSpecies = 8;
+
 struct Mixture {
   double size_ratio = 1.0;      // r = d_L / d_S
   double large_fraction = 0.5;  // f_T, depth-averaged large volume fraction
@@ -24,6 +48,12 @@ struct Mixture {
   std::vector<std::string> names;
   [[nodiscard]] std::string small_name() const { return names.empty() ? "small" : names[0]; }
   [[nodiscard]] std::string large_name() const { return names.empty() ? "large" : names[1]; }
+  // The species form as read (any number of species, in the order listed); empty for the binary
+  // keys. With three or more species the binary fields above describe the smallest (S) and the
+  // largest (L) species, and `pairs` holds every pair's exchange.
+  std::vector<Species> species;
+  std::vector<SpeciesPair> pairs;
+  [[nodiscard]] bool multicomponent() const { return species.size() > 2; }
 };
 
 struct Flow {
@@ -95,7 +125,8 @@ struct Case {
   [[nodiscard]] CaseContext context() const;
 };
 
-// The closure objects a case names, built through the registry.
+// The closure objects a case names, built through the registry (no segregation closure for a
+// mixture of three or more species: its pairs are the multicomponent solver's).
 struct Closures {
   std::unique_ptr<SegregationFlux> segregation;
   std::unique_ptr<Diffusivity> diffusion;

@@ -16,8 +16,16 @@ struct ProfileColumn {
 // The columns of profile.csv, in order; every solver fills all of them.
 const std::vector<ProfileColumn>& profile_columns();
 
+// A column of one species' volume fraction, for mixtures of three or more species (profile.csv's
+// f_<name> columns after the fixed ones).
+struct SpeciesColumn {
+  std::string name;
+  std::vector<double> values;
+};
+
 struct Profile {
   std::vector<double> y, f_L, u, gammadot, P, tau, eta, phi, I, D, v_L;
+  std::vector<SpeciesColumn> species;  // empty for two species
 
   [[nodiscard]] std::size_t size() const { return y.size(); }
   void resize(std::size_t n);
