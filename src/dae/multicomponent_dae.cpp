@@ -22,7 +22,8 @@ MulticomponentDae::MulticomponentDae(const Case& c, const Closures& closures, Gr
       base_slip_(c.flow.base_slip) {
   if (species_ < 2) throw std::invalid_argument("MulticomponentDae: needs mixture.species");
   for (int n = 0; n < species_; ++n) {
-    if (list_[n].diameter > list_[largest_].diameter) largest_ = n;
+    // L: the largest, of equal ones the last listed (as the case loader names S and L).
+    if (list_[n].diameter >= list_[largest_].diameter) largest_ = n;
     if (list_[n].density != list_[0].density) variable_density_ = true;
   }
   i_steady_ = closures_.rheology->inertial_number_at(tan_theta_);

@@ -93,17 +93,16 @@ MulticomponentNewton multicomponent_steady_state(const MulticomponentDae& dae,
     }
     const Eigen::Map<const Eigen::VectorXd> rhs(r.data(), static_cast<Eigen::Index>(r.size()));
     const Eigen::VectorXd dx = lu.solve(rhs);
-    // Fractions stay positive: at most 90% of the way to zero along the step, then halving until
-    // the residual falls (Armijo on the max norm).
+    // Fractions stay positive: a component the step would take below a tenth of its value is
+    // set to that tenth (in the layers where a species is all but absent, 1e-30 and less, the
+    // linearisation overshoots; elsewhere the full step is taken), then halving until the
+    // residual falls (Armijo on the max norm).
     double lambda = 1.0;
-    for (std::size_t k = 0; k < y.size(); ++k)
-      if (dx[static_cast<Eigen::Index>(k)] > 0.0 && y[k] > 0.0)
-        lambda = std::min(lambda, 0.9 * y[k] / dx[static_cast<Eigen::Index>(k)]);
     bool accepted = false;
     for (int half = 0; half < 30; ++half, lambda *= 0.5) {
       trial = y;
       for (std::size_t k = 0; k < y.size(); ++k)
-        trial[k] -= lambda * dx[static_cast<Eigen::Index>(k)];
+        trial[k] = std::max(y[k] - lambda * dx[static_cast<Eigen::Index>(k)], 0.1 * y[k]);
       if (eq.residual(trial, r_trial) && max_abs(r_trial) < (1.0 - 1e-4 * lambda) * norm) {
         accepted = true;
         break;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "segrheo/fv/pair_exchange_flux.hpp"
+
 namespace segrheo {
 
 double bernoulli(double x) {
@@ -210,6 +212,35 @@ class ScharfetterGummel final : public FaceFluxScheme {
   double softening_;
 };
 
+// The pair exchange flux of two species (pair_exchange_flux.hpp) with q = 1 - f and the face
+// speed v = speed donor((a + b)/2): the mixtures-of-N-species scheme for N = 2, for closures whose
+// acceptor is 1 - f.
+class PairExchange final : public FaceFluxScheme {
+ public:
+  [[nodiscard]] std::string name() const override { return "sg_pair"; }
+  [[nodiscard]] double flux(double a, double b, const FaceState& face,
+                            const SegregationFlux& segregation) const override {
+    const double v = face.speed * segregation.mobility(0.5 * (a + b)).donor.value;
+    return pair_exchange_flux(a, 1.0 - a, b, 1.0 - b, v, face);
+  }
+  [[nodiscard]] FluxSensitivity flux_sensitivity(
+      double a, double b, const FaceState& face,
+      const SegregationFlux& segregation) const override {
+    const ValueDerivative donor = segregation.mobility(0.5 * (a + b)).donor;
+    const double v = face.speed * donor.value;
+    const PairFluxSensitivity g = pair_exchange_flux_sensitivity(a, 1.0 - a, b, 1.0 - b, v, face);
+    const double dv = 0.5 * face.speed * donor.derivative;  // dv/da = dv/db
+    FluxSensitivity s;
+    s.flux = g.flux;
+    s.a = g.p_a - g.q_a + g.speed * dv;
+    s.b = g.p_b - g.q_b + g.speed * dv;
+    s.speed = g.speed * donor.value;
+    // G = (D/dy) Phi(v dy / D): dG/dD = (G - v dG/dv) / D.
+    s.diffusivity = face.diffusivity > 0.0 ? (g.flux - v * g.speed) / face.diffusivity : 0.0;
+    return s;
+  }
+};
+
 class DonorAcceptorUpwind final : public FaceFluxScheme {
  public:
   [[nodiscard]] std::string name() const override { return "upwind"; }
@@ -277,7 +308,8 @@ class Central final : public FaceFluxScheme {
 }  // namespace
 
 const std::vector<std::string>& face_flux_scheme_names() {
-  static const std::vector<std::string> names{"sg_logmean", "sg_harmonic", "upwind", "central"};
+  static const std::vector<std::string> names{"sg_logmean", "sg_harmonic", "sg_pair", "upwind",
+                                              "central"};
   return names;
 }
 
@@ -289,6 +321,7 @@ std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(const std::string& name,
   if (name == "sg_harmonic")
     return std::make_unique<ScharfetterGummel<harmonic_mean, harmonic_mean_sensitivity>>(
         name, acceptor_softening);
+  if (name == "sg_pair") return std::make_unique<PairExchange>();
   if (name == "upwind") return std::make_unique<DonorAcceptorUpwind>();
   if (name == "central") return std::make_unique<Central>();
   throw std::invalid_argument("unknown face-flux scheme '" + name + "'");

@@ -556,6 +556,10 @@ LoadedCase parse(const std::string& text, const std::string& source,
     unsigned methods;
   };
   std::vector<GivenKey> given_solver_keys;
+  // A species all but absent from a layer (fractions of 1e-30 near the surface) is kept >= 0 by
+  // the scheme in exact time, and by BDF to its absolute tolerance: for three or more species
+  // that tolerance defaults to round-off (docs/theory.md, "Mixtures of N species").
+  if (multicomponent) c.solver.atol = kMulticomponentAbsoluteTolerance;
   if (const YAML::Node sec = rd.section(root, "solver", false)) {
     const int l = line_of(sec);
     if (auto m = rd.choice(sec, "solver", "method", {"auto", "closed_form", "steady", "transient"},
@@ -621,10 +625,12 @@ LoadedCase parse(const std::string& text, const std::string& source,
     if (auto v = choice("integrator", {"auto", "rodas3", "ida"}, kTransient))
       c.solver.integrator = *v;
     if (auto v = real("stretching", kFiniteVolume)) c.solver.stretching = *v;
-    if (auto v = real("rtol", kTransient)) c.solver.rtol = *v;
-    if (auto v = real("atol", kTransient)) c.solver.atol = *v;
-    if (auto v = real("t_end", kTransient)) c.solver.t_end = *v;
-    if (auto v = real("steady_tolerance", kTransient)) c.solver.steady_tolerance = *v;
+    // Three or more species reach the steady state by time stepping under either method.
+    const unsigned time_stepping = multicomponent ? kFiniteVolume : kTransient;
+    if (auto v = real("rtol", time_stepping)) c.solver.rtol = *v;
+    if (auto v = real("atol", time_stepping)) c.solver.atol = *v;
+    if (auto v = real("t_end", time_stepping)) c.solver.t_end = *v;
+    if (auto v = real("steady_tolerance", time_stepping)) c.solver.steady_tolerance = *v;
     if (auto v = real("regularization", kTransient)) c.solver.regularization = *v;
     if (auto v = boolean("dilatancy", kTransient)) c.solver.dilatancy = *v;
     if (auto v = boolean("newton_finish", kTransient)) c.solver.newton_finish = *v;

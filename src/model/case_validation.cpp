@@ -237,6 +237,27 @@ void check_solver(const Case& c, CaseValidation& out) {
     positive("steady_tolerance", s.steady_tolerance);
     positive("regularization", s.regularization);
   }
+  if ((transient || steady) && s.scheme == "sg_pair" && !c.mixture.multicomponent()) {
+    // The pair flux carries the small species' fraction 1 - f as the acceptor itself.
+    const auto* entry = segregation_fluxes().find(c.segregation.model);
+    bool acceptor_is_small_fraction = entry != nullptr;
+    if (entry != nullptr) {
+      try {
+        const auto flux = entry->make(c.segregation.parameters, c.context());
+        for (const double f : {0.0, 0.25, 0.5, 0.75, 1.0})
+          if (std::abs(flux->mobility(f).acceptor.value - (1.0 - f)) > 1e-14)
+            acceptor_is_small_fraction = false;
+      } catch (const std::exception&) {
+        acceptor_is_small_fraction = true;  // the closure's own problems are reported elsewhere
+      }
+    }
+    if (!acceptor_is_small_fraction)
+      add(out.errors, "solver.scheme",
+          "sg_pair needs a segregation flux whose acceptor factor is 1 - f (force_based with "
+          "alpha: linear or quadratic); segregation.model " +
+              c.segregation.model + " has another",
+          {"segregation"});
+  }
   if ((transient || steady) && c.segregation.model == "force_based" &&
       c.segregation.parameters.choices.contains("alpha") &&
       c.segregation.parameters.choice("alpha") == "constant") {

@@ -355,6 +355,32 @@ TEST_F(CliTest, TransientRunWritesSeriesSnapshotsAndMap) {
             summary_number(dir / "summary.yaml", "t_final"));
 }
 
+// A mixture of three species: a column per species after the fixed ones, every species' centre of
+// mass in the time series, the masses kept; the resolved case runs again to the same profile.
+TEST_F(CliTest, ThreeSpeciesRunWritesAColumnPerSpecies) {
+  const std::string ternary = std::string(kCases) + "/ternary_equal_volumes.yaml";
+  const Result r = segrheo("run " + quote(ternary) + " --out tern --no-plot");
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const fs::path dir = work() / "tern";
+  const auto profile = lines_of(read_text(dir / "profile.csv"));
+  EXPECT_NE(std::find(profile.begin(), profile.end(),
+                      "y,f_L,u,gammadot,P,tau,eta,phi,I,D,v_L,f_small,f_medium,f_large"),
+            profile.end());
+  const auto series = lines_of(read_text(dir / "timeseries.csv"));
+  EXPECT_NE(std::find(series.begin(), series.end(),
+                      "t,y_cm_small,y_cm_medium,y_cm_large,mass_error,sum_error,rate,steps"),
+            series.end());
+  EXPECT_LE(summary_number(dir / "summary.yaml", "max_mass_error"), 1e-13);
+  EXPECT_LE(summary_number(dir / "summary.yaml", "steady_residual"), 1e-14);
+  EXPECT_FALSE(fs::exists(dir / "spacetime.csv"));
+  const Result again = segrheo("run tern/case.resolved.yaml --out tern2 --no-plot");
+  ASSERT_EQ(again.status, 0) << shown(again);
+  // (The comment lines name the case file, which differs.)
+  const std::string first = read_text(dir / "profile.csv");
+  const std::string second = read_text(work() / "tern2" / "profile.csv");
+  EXPECT_EQ(second.substr(second.find("y,f_L")), first.substr(first.find("y,f_L")));
+}
+
 // output.spacetime: false spares the map: no spacetime.csv, no spacetime plot in the plot
 // script, the other files as they are with it.
 TEST_F(CliTest, TransientWithoutTheMapWritesTheRestUnchanged) {

@@ -9,7 +9,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <map>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -148,6 +151,243 @@ TEST(MulticomponentDae, JacobianMatchesDifferencesAndKeepsBothInvariants) {
     }
     EXPECT_LT(worst, 1e-5 * scale) << "density " << density;
   }
+}
+
+// Every shipped binary case of the force-based flux (any density ratio), solved as a mixture of two
+// species by the multicomponent solver and by the binary steady solver with the same scheme
+// (sg_pair): the same discrete problem, so the same profile to round-off.
+TEST(Multicomponent, TwoSpeciesReproduceTheBinarySolverOverTheShippedCases) {
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SEGRHEO_SOURCE_DIR "/cases")) {
+    if (entry.path().extension() != ".yaml") continue;
+    segrheo::Case c = segrheo::load_case_file(entry.path().string()).value;
+    if (c.mixture.multicomponent() || c.segregation.model != "force_based" ||
+        c.segregation.parameters.choice("alpha") == "constant")
+      continue;
+    c.solver.method = "steady";
+    c.solver.auto_method.clear();
+    c.solver.scheme = "sg_pair";
+    c.solver.extrapolation = "none";
+    c.solver.momentum = "quasi_steady";
+    c.solver.grid = "uniform";
+    c.solver.cells = 100;
+    c.solver.t_end = segrheo::SolverSettings{}.t_end;
+    c.initial = {};
+    c.output.times.clear();
+    const segrheo::SolverResult binary = segrheo::solve_case(c);
+
+    segrheo::Case two = c;
+    const double ft = c.mixture.large_fraction;
+    two.mixture.species = {{"small", 1.0, 1.0, 1.0 - ft},
+                           {"large", c.mixture.size_ratio, c.mixture.density_ratio, ft}};
+    const auto& p = c.segregation.parameters;
+    two.mixture.pairs = {
+        {1, 0, p.real("neutral_mass"), p.choice("alpha") == "quadratic" ? p.real("k") : 0.0}};
+    const segrheo::Closures closures = segrheo::build_closures(two);
+    const segrheo::SolverResult pairwise = segrheo::solve_multicomponent(two, closures);
+
+    double df = 0.0, du = 0.0;
+    for (std::size_t i = 0; i < binary.profile.size(); ++i) {
+      df = std::max(df, std::abs(binary.profile.f_L[i] - pairwise.profile.f_L[i]));
+      du = std::max(du, std::abs(binary.profile.u[i] - pairwise.profile.u[i]));
+    }
+    const double u_top = binary.profile.u.back();
+    EXPECT_LT(df, 1e-11) << entry.path();
+    EXPECT_LT(du, 1e-11 * u_top) << entry.path();
+    EXPECT_NEAR(pairwise.profile.species[1].values.front(), binary.profile.f_L.front(), 1e-11);
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);  // the figure cases, literature and calibrated, and the density cases
+}
+
+TEST(Multicomponent, TernaryKeepsEveryMassAndTheSumToRoundOffInTimeAndAtSteadyState) {
+  for (const double density : {1.0, 3.0}) {
+    const segrheo::SolverResult transient =
+        segrheo::solve_case(ternary(density, "solver: {method: transient}\n"));
+    const segrheo::SolverResult steady =
+        segrheo::solve_case(ternary(density, "solver: {method: steady}\n"));
+    for (const auto* r : {&transient, &steady}) {
+      EXPECT_EQ(r->summary_value("steady"), 1.0);
+      EXPECT_LT(r->summary_value("max_mass_error"), 1e-13) << density;
+      EXPECT_LT(r->summary_value("max_sum_error"), 1e-13) << density;
+      // In [0, 1] to round-off at every recorded time (BDF keeps f >= 0 to its absolute
+      // tolerance, 1e-16 by default here), exactly in the final profile.
+      EXPECT_GT(r->summary_value("f_min"), -1e-16);
+      EXPECT_LT(r->summary_value("f_max"), 1.0 + 1e-15);
+      for (const auto& column : r->profile.species)
+        for (const double f : column.values) {
+          EXPECT_GE(f, 0.0);
+          EXPECT_LE(f, 1.0);
+        }
+      EXPECT_LT(r->summary_value("steady_residual"), 1e-14);
+      // Each species' mass is its fraction of the layer, f h (d_S), in the final profile.
+      for (std::size_t n = 0; n < 3; ++n) {
+        double mass = 0.0;
+        for (double f : r->profile.species[n].values) mass += f * 25.0 / 100.0;
+        EXPECT_NEAR(mass, (n == 2 ? 0.333333333333334 : 0.333333333333333) * 25.0, 1e-12);
+      }
+    }
+    // Both end on the same discrete steady state (the transient's Newton finish).
+    for (std::size_t n = 0; n < 3; ++n)
+      for (std::size_t i = 0; i < steady.profile.size(); ++i)
+        EXPECT_NEAR(transient.profile.species[n].values[i], steady.profile.species[n].values[i],
+                    1e-10);
+    // The time series: every species' centre of mass from h/2 at the start.
+    ASSERT_GE(transient.series.rows.size(), 10U);
+    EXPECT_NEAR(transient.series.rows.front()[1], 12.5, 1e-12);
+    if (density == 1.0) {  // of one density, the species stack by size
+      EXPECT_LT(steady.summary_value("centre_of_mass_small"),
+                steady.summary_value("centre_of_mass_medium"));
+      EXPECT_LT(steady.summary_value("centre_of_mass_medium"),
+                steady.summary_value("centre_of_mass_large"));
+    } else {  // three times as dense, the largest grains sink below the medium ones
+      EXPECT_LT(steady.summary_value("centre_of_mass_large"),
+                steady.summary_value("centre_of_mass_medium"));
+    }
+  }
+}
+
+// The steady balance J_n = 0 of every species reads f_n' = f_n V_n / D, V_n the species' net drift;
+// with s_p ~ gammadot / (tan(theta) P) and D = b d_mix^2 gammadot the shear rate cancels, and in
+// sigma = -ln(1 - y/h) (P ~ h - y for one density) the system is autonomous and regular up to the
+// surface: d ln f_n / d sigma = W_n(f) = sum_p +-alpha0_p m_i (1 + k_p f_i) f_other /
+// (c_p pi d_i tan(theta) phi rho_S b d_mix^2). Shot from the base on the two free base fractions
+// so that the masses int f_n dy = h int f_n e^-sigma dsigma come out right (RK4).
+struct Shooting {
+  struct Pair {
+    int i, j;
+    double a, k;  // a = alpha0 m_i / (c pi d_i)
+  };
+  std::vector<double> d;
+  std::vector<Pair> pairs;
+  double denominator = 1.0;  // tan(theta) phi rho_S b
+  double h = 25.0;
+
+  [[nodiscard]] std::vector<double> rhs(const std::vector<double>& f) const {
+    double dmix = 0.0, sum = 0.0;
+    for (std::size_t n = 0; n < f.size(); ++n) {
+      dmix += f[n] * d[n];
+      sum += f[n];
+    }
+    dmix /= sum;
+    std::vector<double> w(f.size(), 0.0);
+    for (const Pair& p : pairs) {
+      const double s = p.a * (1.0 + p.k * f[p.i]) / (denominator * dmix * dmix);
+      w[p.i] += s * f[p.j];
+      w[p.j] -= s * f[p.i];
+    }
+    for (std::size_t n = 0; n < f.size(); ++n) w[n] *= f[n];
+    return w;
+  }
+  // f at the heights `ys` (increasing) and the masses, from base fractions f0.
+  void integrate(std::vector<double> f, const std::vector<double>& ys,
+                 std::vector<std::vector<double>>* at, std::vector<double>& masses) const {
+    const double ds = 0.002, s_end = 40.0;
+    masses.assign(f.size(), 0.0);
+    std::size_t next = 0;
+    auto step = [&](std::vector<double>& x, double dt) {
+      auto add = [](std::vector<double> a, const std::vector<double>& b, double c) {
+        for (std::size_t n = 0; n < a.size(); ++n) a[n] += c * b[n];
+        return a;
+      };
+      const auto k1 = rhs(x), k2 = rhs(add(x, k1, dt / 2)), k3 = rhs(add(x, k2, dt / 2)),
+                 k4 = rhs(add(x, k3, dt));
+      for (std::size_t n = 0; n < x.size(); ++n)
+        x[n] += dt / 6.0 * (k1[n] + 2.0 * k2[n] + 2.0 * k3[n] + k4[n]);
+    };
+    for (double s = 0.0; s < s_end - 1e-12; s += ds) {
+      // Sample points inside this step: a partial step from s.
+      while (at != nullptr && next < ys.size() && -std::log(1.0 - ys[next] / h) < s + ds) {
+        std::vector<double> x = f;
+        const double to = -std::log(1.0 - ys[next] / h);
+        if (to > s) step(x, to - s);
+        at->push_back(x);
+        ++next;
+      }
+      std::vector<double> x = f;
+      step(x, ds);
+      // Mass by Simpson on [s, s + ds] with the midpoint from a half step.
+      std::vector<double> mid = f;
+      step(mid, ds / 2);
+      for (std::size_t n = 0; n < f.size(); ++n)
+        masses[n] +=
+            h * ds / 6.0 *
+            (f[n] * std::exp(-s) + 4.0 * mid[n] * std::exp(-s - ds / 2) + x[n] * std::exp(-s - ds));
+      f = x;
+    }
+  }
+};
+
+TEST(Multicomponent, SteadyTernaryConvergesAtSecondOrderToTheShootingSolution) {
+  const segrheo::Case base = ternary(1.0, "solver: {method: steady}\n");
+  const segrheo::Closures closures = segrheo::build_closures(base);
+  const double theta = base.flow.inclination_rad();
+  const double i_steady = closures.rheology->inertial_number_at(std::tan(theta));
+  const double phi = closures.rheology->packing_fraction(i_steady).value;
+  Shooting shot;
+  shot.d = {1.0, 1.5, 2.0};
+  shot.denominator = std::tan(theta) * phi * segrheo::kParticleDensity * 0.0466;
+  // (intruder, bed, m_N in units of the bed grain's mass, k, c)
+  const std::array<std::array<double, 5>, 3> pairs{
+      {{1, 0, 4.454, 1.5, 3.074}, {2, 0, 10.88, 2.0, 2.765}, {2, 1, 2.876, 1.5, 3.074}}};
+  for (const auto& p : pairs) {
+    const double di = shot.d[static_cast<std::size_t>(p[0])];
+    const double dj = shot.d[static_cast<std::size_t>(p[1])];
+    const double mi = di * di * di, mj = dj * dj * dj;
+    shot.pairs.push_back({static_cast<int>(p[0]), static_cast<int>(p[1]),
+                          (p[2] * mj / mi - 1.0) * mi / (p[4] * std::numbers::pi * di), p[3]});
+  }
+  const double target = 25.0 / 3.0;
+  // Newton on (ln f_small(0), ln f_medium(0)) for the two masses (the third follows).
+  std::array<double, 2> z{std::log(0.8), std::log(0.18)};
+  auto masses_of = [&](const std::array<double, 2>& x) {
+    std::vector<double> f0{std::exp(x[0]), std::exp(x[1]), 1.0 - std::exp(x[0]) - std::exp(x[1])};
+    std::vector<double> m;
+    shot.integrate(f0, {}, nullptr, m);
+    return std::array<double, 2>{m[0] - target, m[1] - target};
+  };
+  for (int it = 0; it < 20; ++it) {
+    const auto r = masses_of(z);
+    if (std::max(std::abs(r[0]), std::abs(r[1])) < 1e-11) break;
+    double jac[2][2];
+    for (int c = 0; c < 2; ++c) {
+      auto zz = z;
+      zz[static_cast<std::size_t>(c)] += 1e-7;
+      const auto r1 = masses_of(zz);
+      jac[0][c] = (r1[0] - r[0]) / 1e-7;
+      jac[1][c] = (r1[1] - r[1]) / 1e-7;
+    }
+    const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+    z[0] -= (jac[1][1] * r[0] - jac[0][1] * r[1]) / det;
+    z[1] -= (-jac[1][0] * r[0] + jac[0][0] * r[1]) / det;
+  }
+  const auto residual = masses_of(z);
+  ASSERT_LT(std::max(std::abs(residual[0]), std::abs(residual[1])), 1e-9);
+
+  std::vector<double> errors;
+  for (const int cells : {50, 100, 200, 400}) {
+    segrheo::Case c = base;
+    c.solver.cells = cells;
+    const segrheo::SolverResult r = segrheo::solve_case(c);
+    std::vector<std::vector<double>> reference;
+    std::vector<double> masses;
+    shot.integrate({std::exp(z[0]), std::exp(z[1]), 1.0 - std::exp(z[0]) - std::exp(z[1])},
+                   r.profile.y, &reference, masses);
+    ASSERT_EQ(reference.size(), r.profile.size());
+    double e = 0.0;
+    for (std::size_t i = 0; i < r.profile.size(); ++i)
+      for (std::size_t n = 0; n < 3; ++n)
+        e = std::max(e, std::abs(r.profile.species[n].values[i] - reference[i][n]));
+    errors.push_back(e);
+  }
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    const double order = std::log2(errors[k - 1] / errors[k]);
+    EXPECT_GT(order, 1.8) << "cells " << (50 << k) << " error " << errors[k];
+    EXPECT_LT(order, 2.3) << "cells " << (50 << k) << " error " << errors[k];
+  }
+  EXPECT_LT(errors.back(), 1e-4);
+  std::printf("ternary steady vs shooting, max |df| at 50..400 cells: %.3g %.3g %.3g %.3g\n",
+              errors[0], errors[1], errors[2], errors[3]);
 }
 
 }  // namespace

@@ -619,9 +619,8 @@ TEST(CaseLoader, SpeciesFormMeansTheBinaryMixtureInUnitsOfTheSmallerSpecies) {
                "1 fractions for 2 species"},
            Bad{"  fractions: [0.3, 0.7]", "  fractions: [0.2, 0.3, 0.5]\n  size_ratio: 2",
                "mixture.size_ratio", "not both"},
-           Bad{"    - {name: glass, diameter: 2, density: 2.5}",
-               "    - {name: glass, diameter: 2, density: 2.5}\n    - {name: lead, diameter: 1}",
-               "mixture.species", "3 species: the solvers take two species today"},
+           Bad{"    - {name: glass, diameter: 2, density: 2.5}", "", "mixture.species",
+               "1 species: a mixture has 2 to 8 species"},
        }) {
     SCOPED_TRACE(bad.replacement);
     const std::string wrong = edit(text, bad.line, bad.replacement);
@@ -638,6 +637,104 @@ TEST(CaseLoader, SpeciesFormMeansTheBinaryMixtureInUnitsOfTheSmallerSpecies) {
     if (bad.part == "named twice") key_line = "    - {name: glass, diameter: 2, density: 2.5}";
     EXPECT_EQ(found[0]->line, line_number(wrong, key_line)) << found[0]->to_string();
   }
+}
+
+// Three or more species: the species list in units of the smallest, every pair's exchange under
+// segregation.pairs (resolved by name), the resolved case loading again to the same; each wrong
+// pair entry reported at its line.
+TEST(CaseLoader, ThreeSpeciesTakeTheirPairsBySpeciesName) {
+  const std::string text = R"(mixture:
+  species:
+    - {name: fine, diameter: 2}
+    - {name: coarse, diameter: 4}
+    - {name: middle, diameter: 3, density: 2}
+  fractions: [0.5, 0.3, 0.2]
+flow: {inclination_deg: 25, height: 25}
+segregation:
+  model: force_based
+  alpha: quadratic
+  drag_coefficient: 3
+  pairs:
+    - {intruder: middle, bed: fine, neutral_mass: 4.85, k: 1.5}
+    - {intruder: coarse, bed: fine, neutral_mass: 11.57, k: 2, drag_coefficient: 2.8}
+    - {intruder: coarse, bed: middle, neutral_mass: 3.2, k: 1}
+diffusion: {b: 0.042}
+rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
+)";
+  const LoadedCase loaded = load_ok(text);
+  const segrheo::Mixture& m = loaded.value.mixture;
+  ASSERT_TRUE(m.multicomponent());
+  ASSERT_EQ(m.species.size(), 3u);
+  EXPECT_DOUBLE_EQ(m.species[1].diameter, 2.0);  // in units of the smallest, fine
+  EXPECT_DOUBLE_EQ(m.species[2].diameter, 1.5);
+  EXPECT_DOUBLE_EQ(m.species[2].density, 2.0);
+  EXPECT_DOUBLE_EQ(m.species[1].fraction, 0.3);
+  EXPECT_EQ(m.small_name(), "fine");
+  EXPECT_EQ(m.large_name(), "coarse");
+  EXPECT_DOUBLE_EQ(m.size_ratio, 2.0);
+  ASSERT_EQ(m.pairs.size(), 3u);
+  EXPECT_EQ(m.pairs[1].larger, 1u);
+  EXPECT_EQ(m.pairs[1].smaller, 0u);
+  EXPECT_DOUBLE_EQ(m.pairs[1].drag_coefficient, 2.8);
+  EXPECT_DOUBLE_EQ(m.pairs[2].k, 1.0);
+  EXPECT_EQ(loaded.value.solver.method, "steady");  // auto: no closed form for three species
+  EXPECT_DOUBLE_EQ(loaded.value.solver.atol, segrheo::kMulticomponentAbsoluteTolerance);
+  const LoadedCase again = load_ok(resolved_case_yaml(loaded.value));
+  ASSERT_EQ(again.value.mixture.pairs.size(), 3u);
+  EXPECT_DOUBLE_EQ(again.value.mixture.pairs[2].neutral_mass, 3.2);
+  EXPECT_DOUBLE_EQ(again.value.mixture.species[2].diameter, 1.5);
+  EXPECT_EQ(again.value.mixture.species[2].name, "middle");
+
+  struct Bad {
+    std::string line, replacement, key, part;
+  };
+  const std::string pair2 = "    - {intruder: coarse, bed: middle, neutral_mass: 3.2, k: 1}";
+  for (const Bad& bad : {
+           Bad{pair2, "    - {intruder: coarse, bed: midle, neutral_mass: 3.2, k: 1}",
+               "segregation.pairs[2].bed", "did you mean 'middle'"},
+           Bad{pair2, "    - {intruder: coarse, bed: fine, neutral_mass: 3.2, k: 1}",
+               "segregation.pairs", "given twice"},
+           Bad{pair2, "    - {intruder: middle, bed: coarse, neutral_mass: 3.2, k: 1}",
+               "segregation.pairs", "must be the larger species"},
+           Bad{"    - {intruder: coarse, bed: fine, neutral_mass: 11.57, k: 2, drag_coefficient: "
+               "2.8}",
+               "    - {intruder: coarse, bed: fine, neutral_mass: 7, k: 2}", "segregation.pairs",
+               "would not rise"},
+           Bad{pair2, "    - {intruder: coarse, bed: middle, neutral_mass: 3.2}",
+               "segregation.pairs[2].k", "missing required key"},
+           Bad{pair2, "    - {intruder: coarse, bed: middle, neutral_mass: 3.2, k: 1, c: 2}",
+               "segregation.pairs[2].c", "unknown key"},
+           Bad{pair2,
+               "    - {intruder: coarse, bed: middle, neutral_mass: 3.2, k: 1, drag_coefficient: "
+               "0}",
+               "segregation.pairs[2].drag_coefficient", "must be > 0"},
+           Bad{"  model: force_based", "  model: percolation", "segregation.model",
+               "takes segregation.model: force_based"},
+           Bad{"flow: {inclination_deg: 25, height: 25}",
+               "flow: {inclination_deg: 25, height: 25}\nsolver: {method: closed_form}",
+               "solver.method", "the closed forms are binary"},
+       }) {
+    SCOPED_TRACE(bad.replacement);
+    const std::string wrong = edit(text, bad.line, bad.replacement);
+    const auto issues = issues_of(wrong);
+    const auto found = with_key(issues, bad.key);
+    // (A pair given twice leaves another pair out: that is reported too.)
+    ASSERT_EQ(found.size(), bad.part == "given twice" ? 2u : 1u) << describe(issues);
+    EXPECT_TRUE(contains(found[0]->message, bad.part)) << found[0]->to_string();
+    const std::string first_new_line = bad.replacement.substr(bad.replacement.rfind('\n') + 1);
+    if (bad.key.rfind("segregation.pairs", 0) == 0)
+      EXPECT_EQ(found[0]->line, line_number(wrong, first_new_line)) << found[0]->to_string();
+  }
+  // A pair left out is named, at the pairs list.
+  const std::string missing = edit(text, pair2, std::nullopt);
+  const auto missing_issues = issues_of(missing);
+  const auto found = with_key(missing_issues, "segregation.pairs");
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(contains(found[0]->message, "no entry for the pair of coarse and middle"))
+      << found[0]->to_string();
+  // Two species take no pairs.
+  const auto binary = issues_of(edit(kBase, "  k: 1.5", "  k: 1.5\n  pairs: []"));
+  EXPECT_EQ(with_key(binary, "segregation.pairs").size(), 1u) << describe(binary);
 }
 
 TEST(CaseLoader, HeightMustBePositive) {

@@ -12,6 +12,11 @@
 //                so no flux enters a full cell and 0 <= f <= 1 is kept.
 //                At steady state J = 0 reads ln(b/a) = Pe: the midpoint rule for d(ln f)/dy.
 //   sg_harmonic  the same with the harmonic mean of the acceptors (about 4x the error of L).
+//   sg_pair      the exchange flux of the pair L, S (pair_exchange_flux.hpp), the scheme of
+//   mixtures
+//                of N species for N = 2: J = (D/dy) [B(-Pe) a (1 - b) - B(Pe) b (1 - a)],
+//                Pe = speed donor((a+b)/2) dy / D; for closures whose acceptor is 1 - f.
+//                Second order; at steady state the midpoint rule for d ln(f/(1 - f))/dy.
 //   upwind       monotone first-order two-point (donor-acceptor) flux,
 //                  J = speed donor(f_d) f_d acceptor(f_r) - D (b - a)/dy,
 //                f_d the cell the grains leave (a if speed > 0), f_r the one they enter.
@@ -74,7 +79,8 @@ ValueDerivative bernoulli_with_derivative(double x);
 // the steady solver, which keeps 0 < f < 1 itself, uses 0 (docs/theory.md, "Steady problem").
 inline constexpr double kAcceptorSoftening = 1e-6;
 
-// By name: "sg_logmean", "sg_harmonic", "upwind", "central". Throws std::invalid_argument.
+// By name: "sg_logmean", "sg_harmonic", "sg_pair", "upwind", "central". Throws
+// std::invalid_argument.
 std::unique_ptr<FaceFluxScheme> make_face_flux_scheme(
     const std::string& name, double acceptor_softening = kAcceptorSoftening);
 const std::vector<std::string>& face_flux_scheme_names();

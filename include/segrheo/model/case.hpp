@@ -38,6 +38,8 @@ struct SpeciesPair {
 
 // The most species a mixture may have.
 inline constexpr std::size_t kMaxSpecies = 8;
+// solver.atol's default for three or more species (the binary default is SolverSettings::atol).
+inline constexpr double kMulticomponentAbsoluteTolerance = 1e-16;
 
 struct Mixture {
   double size_ratio = 1.0;      // r = d_L / d_S
