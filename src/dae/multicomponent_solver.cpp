@@ -255,7 +255,9 @@ SolverResult solve_multicomponent(const Case& c, const Closures& closures,
     throw SolverError("no steady state by t_end = " + fmt_g(s.t_end) +
                       ": raise solver.t_end or loosen solver.steady_tolerance");
   }
-  record(ida.time(), final_state, std::vector<double>(final_state.size(), 0.0), steps);
+  std::vector<double> final_rate(final_state.size());
+  (void)dae.rate(final_state.data(), final_rate.data());
+  record(ida.time(), final_state, final_rate, steps);  // after the Newton finish
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
