@@ -109,9 +109,10 @@ std::vector<double> random_state(const MulticomponentDae& dae, unsigned seed) {
 
 TEST(MulticomponentDae, JacobianMatchesDifferencesAndKeepsBothInvariants) {
   for (const double density : {1.0, 2.5}) {
-    const segrheo::Case c = ternary(density, "solver: {cells: 12}\n");
-    const segrheo::Closures closures = segrheo::build_closures(c);
-    const MulticomponentDae dae(c, closures, segrheo::Grid(segrheo::Grid::Kind::uniform, 12, 25.0));
+    const segrheo::Case scene = ternary(density, "solver: {cells: 12}\n");
+    const segrheo::Closures closures = segrheo::build_closures(scene);
+    const MulticomponentDae dae(scene, closures,
+                                segrheo::Grid(segrheo::Grid::Kind::uniform, 12, 25.0));
     const std::vector<double> y = random_state(dae, 3);
     const int size = dae.size();
     std::vector<double> j(static_cast<std::size_t>(size * size), 0.0);
