@@ -722,8 +722,9 @@ rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
     ASSERT_EQ(found.size(), bad.part == "given twice" ? 2u : 1u) << describe(issues);
     EXPECT_TRUE(contains(found[0]->message, bad.part)) << found[0]->to_string();
     const std::string first_new_line = bad.replacement.substr(bad.replacement.rfind('\n') + 1);
-    if (bad.key.rfind("segregation.pairs", 0) == 0)
+    if (bad.key.rfind("segregation.pairs", 0) == 0) {
       EXPECT_EQ(found[0]->line, line_number(wrong, first_new_line)) << found[0]->to_string();
+    }
   }
   // A pair left out is named, at the pairs list.
   const std::string missing = edit(text, pair2, std::nullopt);
