@@ -90,6 +90,8 @@ py::dict profile_dict(const segrheo::Profile& p) {
   const auto& columns = segrheo::profile_columns();
   for (std::size_t k = 0; k < columns.size(); ++k)
     out[py::str(columns[k].name)] = array(p.column(k));
+  for (const auto& species : p.species)  // three or more species: f_<name> per species
+    out[py::str("f_" + species.name)] = array(species.values);
   return out;
 }
 
@@ -98,6 +100,7 @@ py::dict result_dict(const segrheo::SolverResult& r) {
   out["profile"] = profile_dict(r.profile);
   py::dict units;
   for (const auto& c : segrheo::profile_columns()) units[py::str(c.name)] = c.unit;
+  for (const auto& species : r.profile.species) units[py::str("f_" + species.name)] = "1";
   out["units"] = units;
   py::dict summary, summary_units;
   for (const auto& item : r.summary) {

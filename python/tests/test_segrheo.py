@@ -6,6 +6,8 @@
 - A case built from a dict gives the same profile as the same case read from a file.
 - A density difference (mixture.density_ratio, or named species with densities) from Python: the
   heavy large grains sink.
+- Three species from a dict: a column f_<name> per species, summing to 1, each species' mass
+  kept, the species stacked by size.
 - compare() and fit() give the numbers `segrheo compare` and `segrheo fit` write.
 - A transient returns its time series; a solver failure raises segrheo.SolverError.
 - docs/python_example.py runs and draws its figure.
@@ -114,6 +116,35 @@ def test_a_density_difference_from_python_sinks_the_heavy_large_grains():
     }
     same = segrheo.solve(segrheo.case_from_dict(named))
     np.testing.assert_allclose(same["profile"]["f_L"], p["f_L"], rtol=0, atol=1e-12)
+
+
+def test_three_species_from_a_dict_stack_by_size_and_keep_their_sum():
+    ternary = {
+        "mixture": {"species": [{"name": "fine", "diameter": 1}, {"name": "mid", "diameter": 1.5},
+                                {"name": "coarse", "diameter": 2}],
+                    "fractions": [0.5, 0.3, 0.2]},
+        "flow": {"inclination_deg": 25, "height": 25},
+        "segregation": {"alpha": "quadratic", "drag_coefficient": 3,
+                        "pairs": [{"intruder": "mid", "bed": "fine", "neutral_mass": 4.85, "k": 1.5},
+                                  {"intruder": "coarse", "bed": "fine", "neutral_mass": 11.57,
+                                   "k": 2},
+                                  {"intruder": "coarse", "bed": "mid", "neutral_mass": 3.4,
+                                   "k": 1.5}]},
+        "diffusion": {"b": 0.042},
+        "rheology": {"mu_s": 0.382, "mu_2": 0.643, "I_0": 0.279, "phi_max": 0.6,
+                     "phi_slope": 0.31},
+    }
+    r = segrheo.solve(segrheo.case_from_dict(ternary))
+    p = r["profile"]
+    total = p["f_fine"] + p["f_mid"] + p["f_coarse"]
+    np.testing.assert_allclose(total, 1.0, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(p["f_L"], p["f_coarse"])
+    assert r["units"]["f_mid"] == "1"
+    dy = 25.0 / len(p["y"])
+    for name, fraction in (("fine", 0.5), ("mid", 0.3), ("coarse", 0.2)):
+        assert np.sum(p["f_" + name]) * dy == pytest.approx(fraction * 25.0, abs=1e-11)
+    cm = {n: r["summary"]["centre_of_mass_" + n] for n in ("fine", "mid", "coarse")}
+    assert cm["fine"] < cm["mid"] < cm["coarse"]
 
 
 def test_compare_and_fit_give_the_numbers_of_the_cli(tmp_path):
