@@ -47,8 +47,7 @@ class MulticomponentDae {
   }
   [[nodiscard]] bool variable_density() const { return variable_density_; }
 
-  // df/dt for the state y (size()), into rate (size()). Returns false (rate untouched where not
-  // finite) when a value is not finite.
+  // df/dt for the state y (size()), into rate (size()); false when a value is not finite.
   bool rate(const double* y, double* rate) const;
   // d(rate)/dy entry by entry through add(row, column, value) (an entry may come in parts),
   // inside the declared bands.
