@@ -92,7 +92,7 @@ void MulticomponentDae::pair_fluxes(const double* y, std::vector<double>& g) con
     for (std::size_t p = 0; p < pairs; ++p) {
       const auto& pair = flux_.pairs()[p];
       const auto i = pair.intruder, j = pair.bed;
-      const double speed = flux_.speed(p, 0.5 * (a[i] + b[i]), flow).value;
+      const double speed = flux_.speed(p, 0.5 * (a[i] + b[i]), flow);
       g[static_cast<std::size_t>(k) * pairs + p] =
           pair_exchange_flux(a[i], a[j], b[i], b[j], speed, face);
     }
@@ -193,7 +193,7 @@ double MulticomponentDae::drift_velocity(const double* y, const Fields& fields, 
   for (std::size_t p = 0; p < flux_.pairs().size(); ++p) {
     const auto& pair = flux_.pairs()[p];
     const int i = static_cast<int>(pair.intruder), j = static_cast<int>(pair.bed);
-    const double s = flux_.speed(p, f[i], flow).value;
+    const double s = flux_.speed(p, f[i], flow);
     if (i == n) v += s * f[j];
     if (j == n) v -= s * f[i];
   }

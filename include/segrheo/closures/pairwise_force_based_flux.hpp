@@ -33,12 +33,11 @@ class PairwiseForceBasedFlux {
   PairwiseForceBasedFlux(const Mixture& mixture, const ParameterSet& segregation);
 
   [[nodiscard]] const std::vector<Pair>& pairs() const { return pairs_; }
-  // s_ij of pair p at the intruder's fraction f_i, in sqrt(g d_S) (upwards), and ds/df_i.
-  [[nodiscard]] ValueDerivative speed(std::size_t pair, double f_intruder,
-                                      const FlowConditions& flow) const {
+  // s_ij of pair p at the intruder's fraction f_i, in sqrt(g d_S) (upwards).
+  [[nodiscard]] double speed(std::size_t pair, double f_intruder,
+                             const FlowConditions& flow) const {
     const Pair& p = pairs_[pair];
-    const double base = p.scale * flow.cos_theta / flow.viscosity;
-    return {base * (1.0 + p.k * f_intruder), base * p.k};
+    return p.scale * flow.cos_theta / flow.viscosity * (1.0 + p.k * f_intruder);
   }
 
  private:
