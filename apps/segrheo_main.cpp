@@ -209,7 +209,8 @@ int calibrate(const CalibrateArgs& args) {
 
 // Options shared by compare and fit.
 struct StudyArgs {
-  std::string case_path, reference, out_dir, height_from = "case", free, on = "f_L";
+  std::string case_path, out_dir, height_from = "case", free, on = "f_L";
+  std::vector<std::string> references;  // several: independent runs of one scene, combined
   std::optional<double> y_min, y_max, steady_from;
   double block_time = 100.0;
   bool no_plot = false;
@@ -217,10 +218,17 @@ struct StudyArgs {
   int band_samples = 200;
 };
 
+std::string joined(const std::vector<std::string>& paths) {
+  std::string s;
+  for (const auto& p : paths) s += (s.empty() ? "" : " ") + p;
+  return s;
+}
+
 void add_study_options(CLI::App* cmd, StudyArgs& a) {
-  cmd->add_option("reference", a.reference,
+  cmd->add_option("reference", a.references,
                   "DEM mixture run directory, or CSV with columns y, f_L [, u, phi, f_L_se, "
-                  "u_se, phi_se]")
+                  "u_se, phi_se]; several: independent runs of one scene, taken together as "
+                  "their mean with errors from their scatter")
       ->required();
   cmd->add_option("--out", a.out_dir, "output directory");
   cmd->add_option("--y-min", a.y_min, "lowest reference bin to use, d_S above the base (0)");
@@ -254,9 +262,9 @@ segrheo::LoadedReference study_reference(const StudyArgs& a) {
   segrheo::SteadyAverageOptions steady;
   steady.block_time = a.block_time;
   steady.steady_from = a.steady_from;
-  auto ref = segrheo::load_reference(a.reference, steady);
+  auto ref = segrheo::load_references(a.references, steady);
   if (!ref.shown_steady) {
-    std::cerr << "warning: " << a.reference
+    std::cerr << "warning: " << ref.profile.source
               << ": the DEM run is not shown steady (comparison.yaml: steady_shown)\n";
   }
   return ref;
@@ -305,11 +313,11 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
 // Two DEM runs of one scene (or a DEM run and a reference CSV) against each other.
 int compare_references(const StudyArgs& a, const segrheo::LoadedReference& ref) {
   if (!a.set.empty() || !a.vary.empty() || a.height_from != "case")
-    throw CLI::ValidationError("--set/--vary/--height-from", "apply to a case; " + a.case_path +
-                                                                 " is a DEM run, compared with " +
-                                                                 a.reference + " as it is");
+    throw CLI::ValidationError("--set/--vary/--height-from",
+                               "apply to a case; " + a.case_path + " is a DEM run, compared with " +
+                                   joined(a.references) + " as it is");
   StudyArgs first = a;
-  first.reference = a.case_path;
+  first.references = {a.case_path};
   const auto other = study_reference(first);
   segrheo::ComparisonOptions range;
   range.y_min = a.y_min;
@@ -321,7 +329,7 @@ int compare_references(const StudyArgs& a, const segrheo::LoadedReference& ref) 
   const std::string out = a.out_dir.empty() ? default_out(a.case_path, "_compare") : a.out_dir;
   const auto notices =
       segrheo::write_agreement(out, agreement, other.profile, ref.profile, context, !a.no_plot);
-  std::cout << "segrheo compare " << a.case_path << " " << a.reference
+  std::cout << "segrheo compare " << a.case_path << " " << joined(a.references)
             << " (two references: b - a)\n  " << agreement.bins.size() << " common bins in ["
             << agreement.y_min << ", " << agreement.y_max << "] d_S\n";
   auto print = [](const char* name, const segrheo::AgreementStats& s) {
@@ -360,7 +368,7 @@ int compare(const StudyArgs& a) {
     if (out.empty()) out = default_out(loaded.value.output.directory, "_compare");
   }
   const auto notices = segrheo::write_comparison(out, c, ref.profile, !a.no_plot);
-  std::cout << "segrheo compare " << a.case_path << " " << a.reference << "\n";
+  std::cout << "segrheo compare " << a.case_path << " " << joined(a.references) << "\n";
   print_comparison(c.comparison, ref, a.height_from);
   for (const auto& n : c.context.notes) std::cout << "note: " << n << "\n";
   for (const auto& n : notices) std::cout << "notice: " << n << "\n";
@@ -399,7 +407,7 @@ int fit(const StudyArgs& a) {
   const std::string out =
       a.out_dir.empty() ? default_out(loaded.value.output.directory, "_fit") : a.out_dir;
   const auto notices = segrheo::write_fit(out, result, fitted, ref.profile, !a.no_plot);
-  std::cout << "segrheo fit " << a.case_path << " " << a.reference << "\n";
+  std::cout << "segrheo fit " << a.case_path << " " << joined(a.references) << "\n";
   for (const auto& p : result.parameters) {
     std::cout << "  " << p.key << " = " << p.value << "  [" << p.ci_low << ", " << p.ci_high
               << "] (95%), from " << p.start << "\n";

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "segrheo/errors.hpp"
@@ -122,8 +123,13 @@ py::dict result_dict(const segrheo::SolverResult& r) {
   return out;
 }
 
-segrheo::LoadedReference reference_of(const std::string& path) {
-  return segrheo::load_reference(path);
+// A reference path, or a list of paths of independent runs of one scene taken together
+// (docs/theory.md, RE1-RE3).
+using References = std::variant<std::string, std::vector<std::string>>;
+
+segrheo::LoadedReference reference_of(const References& paths) {
+  if (const auto* one = std::get_if<std::string>(&paths)) return segrheo::load_reference(*one);
+  return segrheo::load_references(std::get<std::vector<std::string>>(paths));
 }
 
 py::dict stats_dict(const segrheo::SeriesStats& s) {
@@ -279,7 +285,7 @@ PYBIND11_MODULE(segrheo, m) {
       "Solves and writes the output directory (out, or the case's output.directory) whole");
   m.def(
       "compare",
-      [](const PyCase& c, const std::string& reference, std::optional<double> y_min,
+      [](const PyCase& c, const References& reference, std::optional<double> y_min,
          std::optional<double> y_max, const std::string& height_from) {
         if (height_from != "case" && height_from != "reference")
           throw py::value_error("height_from must be 'case' or 'reference'");
@@ -295,11 +301,12 @@ PYBIND11_MODULE(segrheo, m) {
       },
       py::arg("case"), py::arg("reference"), py::arg("y_min") = py::none(),
       py::arg("y_max") = py::none(), py::arg("height_from") = "case",
-      "Measures the case against reference data (a DEM mixture run directory or a CSV), as "
-      "`segrheo compare`: {'f_L': {'rms', 'max_abs', 'chi2_per_point'}, 'u', 'bins', ...}");
+      "Measures the case against reference data (a DEM mixture run directory or a CSV, or a list "
+      "of independent runs of one scene taken together), as `segrheo compare`: {'f_L': {'rms', "
+      "'max_abs', 'chi2_per_point'}, 'u', 'bins', ...}");
   m.def(
       "compare_references",
-      [](const std::string& a, const std::string& b, std::optional<double> y_min,
+      [](const References& a, const References& b, std::optional<double> y_min,
          std::optional<double> y_max) {
         const auto ra = reference_of(a), rb = reference_of(b);
         const auto r = segrheo::compare_references(ra.profile, rb.profile, range_of(y_min, y_max));
@@ -336,7 +343,7 @@ PYBIND11_MODULE(segrheo, m) {
       "error; {'f_L': {'rms', 'chi2_per_point', 'within_95', ...}, 'u', 'phi', 'bins', ...}");
   m.def(
       "fit",
-      [](const PyCase& c, const std::string& reference, const std::vector<std::string>& free,
+      [](const PyCase& c, const References& reference, const std::vector<std::string>& free,
          const std::string& on, std::optional<double> y_min, std::optional<double> y_max) {
         if (on != "f_L" && on != "f_L,u") throw py::value_error("on must be 'f_L' or 'f_L,u'");
         const auto ref = reference_of(reference);

@@ -194,6 +194,27 @@ def test_two_references_are_compared_as_the_cli_compares_them(tmp_path):
     assert moved["f_L"]["within_95"] == pytest.approx(still)
 
 
+def test_a_list_of_runs_is_taken_together_as_the_cli_takes_them(tmp_path):
+    seeds = [DEM_FIG2A, os.path.join(ROOT, "validation_data", "dem_mixture_fig2a_seed2", "run")]
+    lammps = os.path.join(ROOT, "validation_data", "lammps_mixture_fig2a", "run")
+    r = segrheo.compare_references(lammps, seeds)
+    out = tmp_path / "ens"
+    subprocess.run([CLI, "compare", lammps] + seeds + ["--out", str(out), "--no-plot"],
+                   check=True, capture_output=True)
+    cli = flat_yaml(out / "agreement.yaml")
+    assert float(cli["f_L_chi2_per_point"]) == pytest.approx(r["f_L"]["chi2_per_point"], rel=1e-6)
+    # The ensemble's errors carry the runs' scatter: the single run's error is its own block
+    # error times the same factor kappa >= 1 in every bin.
+    one = segrheo.compare_references(lammps, seeds[0])
+    own = dict(zip(one["bins"]["y"], one["bins"]["f_L_a_se"]))
+    ratio = np.array([se / own[y] for y, se in zip(r["bins"]["y"], r["bins"]["f_L_a_se"])
+                      if y in own and own[y] > 0.0])
+    assert len(ratio) > 40
+    assert ratio.min() >= 1.0 and ratio.max() == pytest.approx(ratio.min(), rel=1e-9)
+    c = segrheo.compare(segrheo.load_case(CALIBRATED), seeds)
+    assert 0.0 < c["f_L"]["rms"] < 0.05
+
+
 def test_a_transient_returns_its_series_and_a_failure_raises():
     case = segrheo.load_case(os.path.join(ROOT, "cases", "transient_fig2a_well_mixed.yaml"))
     quick = case.with_values({"solver.t_end": 50, "solver.cells": 40})

@@ -12,6 +12,7 @@ add_library(segrheo_study
   profile_fit.cpp
   comparison_files.cpp
   reference_agreement.cpp
+  run_ensemble.cpp
   compare_case.cpp
   uncertainty_band.cpp
   sweep_files.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "segrheo/calibrate/mixture_run_reader.hpp"
 #include "segrheo/errors.hpp"
@@ -12,6 +13,7 @@
 #include "segrheo/io/reference_reader.hpp"
 #include "segrheo/io/staged_output.hpp"
 #include "segrheo/study/case_runner.hpp"
+#include "segrheo/study/run_ensemble.hpp"
 
 namespace segrheo {
 namespace fs = std::filesystem;
@@ -68,6 +70,39 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
              "}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about "
              "mid-height (docs/theory.md, SA3)"});
   }
+  return out;
+}
+
+LoadedReference load_references(const std::vector<std::string>& paths,
+                                const SteadyAverageOptions& steady) {
+  if (paths.empty()) throw std::invalid_argument("load_references: no reference");
+  if (paths.size() == 1) return load_reference(paths.front(), steady);
+  std::vector<ReferenceProfile> runs;
+  LoadedReference out;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    LoadedReference r = load_reference(paths[i], steady);
+    const std::string tag = "run" + std::to_string(i + 1) + "_";
+    out.steadiness.emplace_back(tag + "source", yaml_quoted(paths[i]));
+    for (const auto& [key, value] : r.steadiness) out.steadiness.emplace_back(tag + key, value);
+    for (const auto& n : r.notes) out.notes.push_back(paths[i] + ": " + n);
+    out.shown_steady = out.shown_steady && r.shown_steady;
+    runs.push_back(std::move(r.profile));
+  }
+  RunEnsemble ensemble = combine_runs(runs);
+  out.profile = std::move(ensemble.profile);
+  // RE2 per quantity: kappa^2 after the floor and the ratio before it.
+  const auto kappa2 = [](const std::string& name, const RunScatter& s) {
+    if (!s.pooled) return ", " + name + "_kappa2: per_bin";
+    return ", " + name + "_kappa2: " + fmt_g(s.kappa2, 4) + ", " + name +
+           "_ratio: " + fmt_g(s.ratio, 4);
+  };
+  std::string scatter = "{runs: " + std::to_string(paths.size()) +
+                        ", bins: " + std::to_string(ensemble.f_L.bins) +
+                        kappa2("f_L", ensemble.f_L);
+  if (out.profile.has_u()) scatter += kappa2("u", ensemble.u);
+  if (!out.profile.phi.empty()) scatter += kappa2("phi", ensemble.phi);
+  out.steadiness.emplace_back("run_scatter", scatter + "}   # docs/theory.md, RE2");
+  for (auto& n : ensemble.notes) out.notes.push_back(std::move(n));
   return out;
 }
 

@@ -51,26 +51,6 @@ AgreementStats stats(const std::vector<double>& d, const std::vector<double>& s)
 
 double combined(double se_a, double se_b) { return std::sqrt(se_a * se_a + se_b * se_b); }
 
-void check_same_scene(const ReferenceProfile& a, const ReferenceProfile& b) {
-  auto differ = [](const std::optional<double>& x, const std::optional<double>& y) {
-    return x && y && std::abs(*x - *y) > 1e-9 * std::max(1.0, std::abs(*x));
-  };
-  std::string what;
-  if (differ(a.size_ratio, b.size_ratio))
-    what = "size ratio " + fmt_g(*a.size_ratio) + " against " + fmt_g(*b.size_ratio);
-  else if (differ(a.large_fraction, b.large_fraction))
-    what = "f_T " + fmt_g(*a.large_fraction) + " against " + fmt_g(*b.large_fraction);
-  else if (differ(a.density_ratio, b.density_ratio))
-    what = "density ratio " + fmt_g(*a.density_ratio) + " against " + fmt_g(*b.density_ratio);
-  else if (differ(a.inclination_deg, b.inclination_deg))
-    what =
-        "incline " + fmt_g(*a.inclination_deg) + " against " + fmt_g(*b.inclination_deg) + " deg";
-  if (!what.empty())
-    throw ConfigError({{b.source, "", 0,
-                        "a run of another scene than " + a.source + " (" + what +
-                            "): two references are compared only for the same mixture"}});
-}
-
 void stats_yaml(std::ostringstream& o, const std::string& name, const AgreementStats& s) {
   o << name << "_rms: " << yaml_number(s.rms, 8) << "\n"
     << name << "_max_abs: " << yaml_number(s.max_abs, 8) << "\n";
@@ -140,6 +120,26 @@ std::string agreement_plot(const ReferenceAgreement& r, const std::string& a_sou
 
 }  // namespace
 
+void check_same_scene(const ReferenceProfile& a, const ReferenceProfile& b) {
+  auto differ = [](const std::optional<double>& x, const std::optional<double>& y) {
+    return x && y && std::abs(*x - *y) > 1e-9 * std::max(1.0, std::abs(*x));
+  };
+  std::string what;
+  if (differ(a.size_ratio, b.size_ratio))
+    what = "size ratio " + fmt_g(*a.size_ratio) + " against " + fmt_g(*b.size_ratio);
+  else if (differ(a.large_fraction, b.large_fraction))
+    what = "f_T " + fmt_g(*a.large_fraction) + " against " + fmt_g(*b.large_fraction);
+  else if (differ(a.density_ratio, b.density_ratio))
+    what = "density ratio " + fmt_g(*a.density_ratio) + " against " + fmt_g(*b.density_ratio);
+  else if (differ(a.inclination_deg, b.inclination_deg))
+    what =
+        "incline " + fmt_g(*a.inclination_deg) + " against " + fmt_g(*b.inclination_deg) + " deg";
+  if (!what.empty())
+    throw ConfigError({{b.source, "", 0,
+                        "a run of another scene than " + a.source + " (" + what +
+                            "): two references are compared only for the same mixture"}});
+}
+
 ReferenceAgreement compare_references(const ReferenceProfile& a, const ReferenceProfile& b,
                                       const ComparisonOptions& options) {
   check_same_scene(a, b);
@@ -167,6 +167,15 @@ ReferenceAgreement compare_references(const ReferenceProfile& a, const Reference
     throw ConfigError({{b.source, "y", 0,
                         "no bin at the height of any bin of " + a.source +
                             ": two references are compared bin by bin, on the same bins"}});
+  // A single run set against an ensemble carries the run-to-run scatter the ensemble measured
+  // (RE3): its block error times kappa, or the ensemble's per-bin scatter of one run.
+  const bool a_single = a.runs == 1 && b.runs > 1, b_single = b.runs == 1 && a.runs > 1;
+  const auto error = [](bool single, const std::vector<double>& se, std::size_t row, double scatter,
+                        const std::vector<double>& run_sd, std::size_t other_row) {
+    const double e = value_or_nan(se, row);
+    if (!single) return e;
+    return scatter > 0.0 && std::isfinite(e) ? scatter * e : value_or_nan(run_sd, other_row);
+  };
   std::vector<double> fd, fs, fd_above, fs_above, ud, us, pd, ps;
   const bool with_u = a.has_u() && b.has_u();
   const bool with_phi = !a.phi.empty() && !b.phi.empty();
@@ -180,17 +189,17 @@ ReferenceAgreement compare_references(const ReferenceProfile& a, const Reference
     AgreementBin bin;
     bin.y = a.y[i];
     bin.f_a = a.f_L[i];
-    bin.f_a_se = value_or_nan(a.f_L_se, i);
+    bin.f_a_se = error(a_single, a.f_L_se, i, b.f_L_scatter, b.f_L_run_sd, j);
     bin.f_b = b.f_L[j];
-    bin.f_b_se = value_or_nan(b.f_L_se, j);
+    bin.f_b_se = error(b_single, b.f_L_se, j, a.f_L_scatter, a.f_L_run_sd, i);
     bin.u_a = value_or_nan(a.u, i);
-    bin.u_a_se = value_or_nan(a.u_se, i);
+    bin.u_a_se = error(a_single, a.u_se, i, b.u_scatter, b.u_run_sd, j);
     bin.u_b = value_or_nan(b.u, j);
-    bin.u_b_se = value_or_nan(b.u_se, j);
+    bin.u_b_se = error(b_single, b.u_se, j, a.u_scatter, a.u_run_sd, i);
     bin.phi_a = value_or_nan(a.phi, i);
-    bin.phi_a_se = value_or_nan(a.phi_se, i);
+    bin.phi_a_se = error(a_single, a.phi_se, i, b.phi_scatter, b.phi_run_sd, j);
     bin.phi_b = value_or_nan(b.phi, j);
-    bin.phi_b_se = value_or_nan(b.phi_se, j);
+    bin.phi_b_se = error(b_single, b.phi_se, j, a.phi_scatter, a.phi_run_sd, i);
     out.bins.push_back(bin);
     fd.push_back(bin.f_b - bin.f_a);
     fs.push_back(combined(bin.f_a_se, bin.f_b_se));
@@ -238,6 +247,19 @@ std::vector<std::string> write_agreement(
   if (!a.averaging.empty()) o << "a_averaging: " << yaml_quoted(a.averaging) << "\n";
   o << "b: " << yaml_quoted(b.source) << "\n";
   if (!b.averaging.empty()) o << "b_averaging: " << yaml_quoted(b.averaging) << "\n";
+  for (const auto& [tag, x] : {std::pair{"a", &a}, std::pair{"b", &b}})
+    if (x->runs > 1)
+      o << tag << "_runs: " << x->runs
+        << "   # an ensemble: the runs' mean, its errors from their scatter (RE1-RE3)\n";
+  if ((a.runs > 1) != (b.runs > 1)) {
+    const ReferenceProfile& e = a.runs > 1 ? a : b;
+    const auto factor = [](double k) {
+      return k > 0.0 ? yaml_number(k, 4) : std::string("per bin");
+    };
+    o << "single_run_error: {f_L: " << factor(e.f_L_scatter) << ", u: " << factor(e.u_scatter)
+      << ", phi: " << factor(e.phi_scatter)
+      << "}   # the single run's block error times the ensemble's kappa (RE3)\n";
+  }
   o << "y_range: [" << yaml_number(r.y_min, 8) << ", " << yaml_number(r.y_max, 8)
     << "]   # d_S above the base\n"
     << "points: " << r.bins.size() << "\n"

@@ -7,7 +7,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_fixture.hpp"
 
@@ -159,6 +162,66 @@ TEST_F(CliTest, TwoDemRunsOfOneSceneAreComparedWithEachOther) {
   EXPECT_FALSE(fs::exists(work() / "bad"));
   // Options that belong to a case are refused for two runs.
   EXPECT_NE(segrheo("compare tiny_a tiny_b --set flow.height=20" + steady).status, 0);
+}
+
+// Several runs of one scene taken together (docs/theory.md, RE1-RE3): a run against the
+// ensemble of two others carries the ensemble's kappa on its block errors (the same factor in
+// every bin, at least 1); the ensemble's own errors are those of its mean; a case is compared with
+// the ensemble as with one run; a run of another scene among them is refused.
+TEST_F(CliTest, SeveralRunsOfOneSceneAreTakenTogether) {
+  const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
+  for (const auto& [dir, seed] : {std::pair{"tiny_a", 3}, {"tiny_b", 7}, {"tiny_c", 9}})
+    ASSERT_EQ(segrheo("calibrate " + quote(tiny) + " --out " + dir +
+                      " --set dem.seed=" + std::to_string(seed))
+                  .status,
+              0);
+  const std::string steady = " --block-time 0.5 --steady-from 1 --no-plot";
+  ASSERT_EQ(segrheo("compare tiny_a tiny_b --out pair" + steady).status, 0);
+  const Result r = segrheo("compare tiny_a tiny_b tiny_c --out ens" + steady);
+  ASSERT_EQ(r.status, 0) << shown(r);
+  const YAML::Node y = YAML::LoadFile((work() / "ens" / "agreement.yaml").string());
+  EXPECT_EQ(y["b_runs"].as<int>(), 2);
+  EXPECT_FALSE(y["a_runs"]);
+  EXPECT_EQ(y["b_run_scatter"]["runs"].as<int>(), 2);
+  const double kappa = y["single_run_error"]["f_L"].as<double>();
+  EXPECT_GE(kappa, 1.0);
+  EXPECT_NEAR(kappa * kappa, y["b_run_scatter"]["f_L_kappa2"].as<double>(), 1e-3 * kappa * kappa);
+  EXPECT_TRUE(y["b_run1_steady_shown"] && y["b_run2_steady_shown"]);
+  // Column 3 of agreement.csv is a's error: its block error in the pair, times kappa here.
+  const auto column = [&](const fs::path& csv, int k) {
+    std::vector<double> out;
+    for (const auto& line : lines_of(read_text(csv))) {
+      if (line.empty() || line[0] == '#' || line[0] == 'y') continue;
+      std::stringstream ss(line);
+      std::string c;
+      for (int i = 0; i < k; ++i) std::getline(ss, c, ',');
+      out.push_back(std::stod(c));
+    }
+    return out;
+  };
+  const auto pair_se = column(work() / "pair" / "agreement.csv", 3);
+  const auto ens_se = column(work() / "ens" / "agreement.csv", 3);
+  ASSERT_EQ(pair_se.size(), ens_se.size());
+  for (std::size_t k = 0; k < pair_se.size(); ++k)
+    EXPECT_NEAR(ens_se[k], kappa * pair_se[k], 1e-4 * (ens_se[k] + 1e-12)) << "bin " << k;
+  // A case against the ensemble.
+  std::string text = read_text(kCases / "transient_fig2a_well_mixed.yaml");
+  text.replace(text.find("inclination_deg: 25"), 19, "inclination_deg: 27");
+  text.replace(text.find("height: 25 "), 11, "height: 8  ");
+  write_text(work() / "case27.yaml", text);
+  const Result c = segrheo("compare case27.yaml tiny_b tiny_c --out cmp" + steady);
+  ASSERT_EQ(c.status, 0) << shown(c);
+  const YAML::Node yc = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
+  EXPECT_TRUE(yc["run_scatter"]) << read_text(work() / "cmp" / "comparison.yaml");
+  EXPECT_TRUE(contains(read_text(work() / "cmp" / "comparison.yaml"), "tiny_b + tiny_c"));
+  // A run of another incline among them: refused, nothing written.
+  ASSERT_EQ(segrheo("calibrate " + quote(tiny) + " --out tiny_26 --set mixture.inclination_deg=26")
+                .status,
+            0);
+  const Result bad = segrheo("compare tiny_a tiny_b tiny_26 --out bad" + steady);
+  EXPECT_EQ(bad.status, 1) << shown(bad);
+  EXPECT_TRUE(contains(bad.err, "tiny_26") && contains(bad.err, "incline")) << shown(bad);
+  EXPECT_FALSE(fs::exists(work() / "bad"));
 }
 
 TEST_F(CliTest, ATransientCaseIsComparedInTimeWithADemRunFromItsStart) {

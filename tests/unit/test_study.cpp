@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
@@ -18,6 +19,7 @@
 #include "segrheo/study/profile_comparison.hpp"
 #include "segrheo/study/profile_fit.hpp"
 #include "segrheo/study/reference_agreement.hpp"
+#include "segrheo/study/run_ensemble.hpp"
 #include "segrheo/study/steady_average.hpp"
 #include "segrheo/study/uncertainty_band.hpp"
 #include "test_files.hpp"
@@ -480,6 +482,126 @@ TEST(ReferenceAgreement, BinsRangeAndSceneAreChecked) {
   ReferenceProfile shifted = synthetic_run(rng, 1.0);
   for (double& y : shifted.y) y += 0.2;
   EXPECT_THROW((void)compare_references(a, shifted), ConfigError);
+}
+
+// RE1-RE3 on three runs of two bins, by hand: bin 1 has f = 0.1, 0.2, 0.3 (m = 0.2, v = 0.01)
+// with se 0.01 (w = 1e-4); bin 2 has 0.5, 0.5, 0.8 (m = 0.6, v = 0.03) with se 0.02 (w = 4e-4):
+// kappa^2 = 0.04 / 5e-4 = 80.
+TEST(RunEnsemble, MeanScatterAndKappaAreThoseComputedByHand) {
+  std::vector<ReferenceProfile> runs(3);
+  const double f[3][2] = {{0.1, 0.5}, {0.2, 0.5}, {0.3, 0.8}};
+  for (int i = 0; i < 3; ++i) {
+    runs[i].source = "run " + std::to_string(i + 1);
+    runs[i].large_fraction = 0.5;
+    runs[i].y = {0.25, 0.75};
+    runs[i].f_L = {f[i][0], f[i][1]};
+    runs[i].f_L_se = {0.01, 0.02};
+  }
+  // A bin only the first run has is left out, and said so.
+  runs[0].y.push_back(1.25);
+  runs[0].f_L.push_back(0.9);
+  runs[0].f_L_se.push_back(0.01);
+  const RunEnsemble e = combine_runs(runs);
+  const ReferenceProfile& p = e.profile;
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p.runs, 3);
+  EXPECT_NEAR(p.f_L[0], 0.2, 1e-15);
+  EXPECT_NEAR(p.f_L[1], 0.6, 1e-15);
+  EXPECT_TRUE(e.f_L.pooled);
+  EXPECT_NEAR(e.f_L.ratio, 80.0, 1e-9);
+  EXPECT_NEAR(e.f_L.kappa2, 80.0, 1e-9);
+  EXPECT_NEAR(p.f_L_scatter, std::sqrt(80.0), 1e-9);
+  EXPECT_NEAR(p.f_L_se[0], std::sqrt(80.0 * 1e-4 / 3.0), 1e-12);
+  EXPECT_NEAR(p.f_L_se[1], std::sqrt(80.0 * 4e-4 / 3.0), 1e-12);
+  EXPECT_NEAR(p.f_L_run_sd[1], std::sqrt(80.0 * 4e-4), 1e-12);
+  EXPECT_TRUE(p.u.empty());
+  EXPECT_EQ(p.source, "run 1 + run 2 + run 3");
+  ASSERT_FALSE(e.notes.empty());
+  EXPECT_NE(e.notes.front().find("1 bin(s)"), std::string::npos) << e.notes.front();
+
+  // Runs alike keep their block errors (the floor of RE2).
+  const std::vector<ReferenceProfile> alike{runs[1], runs[1]};
+  const RunEnsemble same = combine_runs(alike);
+  EXPECT_EQ(same.f_L.ratio, 0.0);
+  EXPECT_EQ(same.f_L.kappa2, 1.0);
+  EXPECT_NEAR(same.profile.f_L_se[1], 0.02 / std::sqrt(2.0), 1e-15);
+
+  // Without block errors each bin's own scatter is used.
+  for (auto& r : runs) r.f_L_se.clear();
+  const RunEnsemble bare = combine_runs(runs);
+  EXPECT_FALSE(bare.f_L.pooled);
+  EXPECT_EQ(bare.profile.f_L_scatter, 0.0);
+  EXPECT_NEAR(bare.profile.f_L_se[1], std::sqrt(0.03 / 3.0), 1e-12);
+}
+
+// Runs of one scene that scatter about it by more than their block errors (a slow mode of
+// standard deviation 2 e per bin besides the time average's e: true kappa^2 = 5). Each run's
+// block errors alone fail the agreement of two runs (chi2 near 5); the ensemble of three covers
+// the scene's profile 95% of the time, and a fourth run agrees with it within RE3's errors 95% of
+// the time, in f_L and u.
+TEST(RunEnsemble, ErrorsCoverTheSceneProfileAndANewRun95PercentOfTheTime) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double slow = 2.0;
+  const ReferenceProfile truth = synthetic_run(rng, 0.0);
+  const auto run = [&](const std::string& name) {
+    ReferenceProfile r = synthetic_run(rng, 1.0);
+    r.source = name;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      r.f_L[k] += slow * r.f_L_se[k] * unit(rng);
+      r.u[k] += slow * r.u_se[k] * unit(rng);
+    }
+    return r;
+  };
+  const int trials = 400;
+  double covered = 0.0, u_covered = 0.0, within = 0.0, chi2 = 0.0, u_within = 0.0, kappa2 = 0.0,
+         pair_chi2 = 0.0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const std::vector<ReferenceProfile> runs{run("a"), run("b"), run("c")};
+    const RunEnsemble e = combine_runs(runs);
+    const ReferenceProfile& m = e.profile;
+    kappa2 += e.f_L.kappa2;
+    int in = 0, u_in = 0;
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      if (std::abs(m.f_L[k] - truth.f_L[k]) <= 1.96 * m.f_L_se[k]) ++in;
+      if (std::abs(m.u[k] - truth.u[k]) <= 1.96 * m.u_se[k]) ++u_in;
+    }
+    covered += static_cast<double>(in) / static_cast<double>(m.size());
+    u_covered += static_cast<double>(u_in) / static_cast<double>(m.size());
+    const ReferenceAgreement fourth = compare_references(run("d"), m);
+    within += *fourth.f_L.within_95;
+    chi2 += *fourth.f_L.chi2_per_point;
+    u_within += *fourth.u->within_95;
+    pair_chi2 += *compare_references(runs[0], runs[1]).f_L.chi2_per_point;
+  }
+  EXPECT_NEAR(pair_chi2 / trials, 1.0 + slow * slow, 0.3);
+  EXPECT_NEAR(kappa2 / trials, 1.0 + slow * slow, 0.15);
+  // 20,000 bins in all, kappa estimated from 100 values per trial: within about 0.01.
+  EXPECT_NEAR(covered / trials, 0.95, 0.01);
+  EXPECT_NEAR(u_covered / trials, 0.95, 0.01);
+  EXPECT_NEAR(within / trials, 0.95, 0.01);
+  EXPECT_NEAR(u_within / trials, 0.95, 0.01);
+  EXPECT_NEAR(chi2 / trials, 1.0, 0.06);
+  // The same fourth run against one run with block errors alone fails.
+  const ReferenceAgreement naive = compare_references(run("d"), run("e"));
+  EXPECT_GT(*naive.f_L.chi2_per_point, 2.5);
+}
+
+TEST(RunEnsemble, RunsOfAnotherSceneOrWithoutCommonBinsAreRefused) {
+  std::mt19937 rng(23);
+  const ReferenceProfile a = synthetic_run(rng, 1.0);
+  EXPECT_THROW((void)combine_runs(std::vector<ReferenceProfile>{a}), std::invalid_argument);
+  ReferenceProfile other = synthetic_run(rng, 1.0, 0.2);
+  other.source = "the f_T = 0.2 run";
+  try {
+    (void)combine_runs(std::vector<ReferenceProfile>{a, a, other});
+    ADD_FAILURE() << "a run of another scene was combined";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(issue_text(e).find("the f_T = 0.2 run"), std::string::npos) << issue_text(e);
+  }
+  ReferenceProfile shifted = synthetic_run(rng, 1.0);
+  for (double& y : shifted.y) y += 0.2;
+  EXPECT_THROW((void)combine_runs(std::vector<ReferenceProfile>{a, shifted}), ConfigError);
 }
 
 // A model that refuses x > 1 (as the case rules refuse a parameter beyond its bound) whose data

@@ -26,6 +26,15 @@ struct ReferenceProfile {
   // The species' centres of mass above the base against time (a DEM run from its start).
   std::vector<double> t, centre_large, centre_small;
 
+  // An ensemble of independent runs of the scene (study/run_ensemble.hpp): how many runs, per
+  // quantity the factor kappa by which one run's block standard errors understate its scatter
+  // about the scene's profile (RE2; 1 for a single run, 0 when the runs gave no block errors),
+  // and per bin that scatter (RE3; empty for a single run). The *_se of an ensemble are those of
+  // its mean.
+  int runs = 1;
+  double f_L_scatter = 1.0, u_scatter = 1.0, phi_scatter = 1.0;
+  std::vector<double> f_L_run_sd, u_run_sd, phi_run_sd;
+
   [[nodiscard]] std::size_t size() const { return y.size(); }
   [[nodiscard]] bool has_u() const { return !u.empty(); }
 };

@@ -29,6 +29,12 @@ struct LoadedReference {
 // (io/reference_reader.hpp). Throws ConfigError for bad files.
 LoadedReference load_reference(const std::string& path, const SteadyAverageOptions& steady = {});
 
+// One reference, or several independent runs of one scene combined into one
+// (study/run_ensemble.hpp): each loaded as load_reference does, their steadiness entries kept per
+// run (run1_steady_shown, ...). Throws ConfigError for bad files or runs of different scenes.
+LoadedReference load_references(const std::vector<std::string>& paths,
+                                const SteadyAverageOptions& steady = {});
+
 // Errors (ConfigError, naming the reference) when the reference is a DEM run of another size
 // ratio, f_T or incline than the case.
 void check_same_scene(const Case& c, const ReferenceProfile& ref);

@@ -42,10 +42,19 @@ struct ReferenceAgreement {
   std::vector<std::string> notes;
 };
 
+// When one side is a single run and the other an ensemble of runs (study/run_ensemble.hpp), the
+// single run's error is its block error times the ensemble's kappa (or the ensemble's per-bin
+// scatter of one run, RE3): under agreement it is one more run of the scene, so
+// s = sqrt(sd_run^2 + se_m^2).
+//
 // Throws ConfigError naming both sources when they are runs of different scenes (size ratio,
 // f_T, incline), when they share no bin, or when the range holds none.
 ReferenceAgreement compare_references(const ReferenceProfile& a, const ReferenceProfile& b,
                                       const ComparisonOptions& options = {});
+
+// Throws ConfigError naming b when a and b are runs of different scenes (size ratio, f_T, density
+// ratio, incline).
+void check_same_scene(const ReferenceProfile& a, const ReferenceProfile& b);
 
 // agreement.yaml (the statistics, the sources and their averaging), agreement.csv (per bin) and,
 // when gnuplot is there and `plot`, f_L.png and u.png of both with their 95% error bars; written
