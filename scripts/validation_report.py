@@ -171,6 +171,11 @@ OTHER_MODELS = [
 ]
 
 
+# The Fig. 2(a) scene's runs of the embedded engine that differ only in the seed.
+FIG2A_SEEDS = ["validation_data/dem_mixture_fig2a/run", "validation_data/dem_mixture_fig2a_seed2/run",
+               "validation_data/dem_mixture_fig2a_seed3/run"]
+
+
 # Checks of the DEM reference itself: a second run of a scene that must agree with the first within
 # the error bars (name, what differs, the first run, the second run). Each is compared by `segrheo
 # compare RUN_A RUN_B` once the second run is finished (docs/validation/checks/<name>/).
@@ -181,6 +186,12 @@ REFERENCE_CHECKS = [
      "validation_data/dem_mixture_fig2a/run", "validation_data/dem_mixture_fig2a_seed2/run"),
     ("lammps", "LAMMPS on the same grains and schedule against the embedded engine",
      "validation_data/dem_mixture_fig2a/run", "validation_data/lammps_mixture_fig2a/run"),
+    # The second side a list: the engine's seeds taken together, errors with their run-to-run
+    # scatter (docs/theory.md, RE1-RE3); the first run then carries that scatter too.
+    ("lammps_vs_seeds", "LAMMPS against the embedded engine's seeds 1-3 taken together (errors "
+     "with the run-to-run scatter)", "validation_data/lammps_mixture_fig2a/run", FIG2A_SEEDS),
+    ("box_20x20_vs_seeds", "the 20 x 20 box against the 10 x 10 box's seeds 1-3 taken together",
+     "validation_data/dem_mixture_fig2a_box20/run", FIG2A_SEEDS),
 ]
 
 
@@ -220,22 +231,36 @@ def density_scenes(segrheo, figures, include_unfinished, extra):
     return out
 
 
+def finished(path, include_unfinished):
+    """The run directory to read (path, or path.incomplete when allowed) and whether it is
+    unfinished; (None, False) when there is none."""
+    if os.path.isdir(os.path.join(ROOT, path)):
+        return path, False
+    if include_unfinished and os.path.isdir(os.path.join(ROOT, path + ".incomplete")):
+        return path + ".incomplete", True
+    return None, False
+
+
 def reference_checks(segrheo, figures, include_unfinished, extra):
-    """Each of REFERENCE_CHECKS whose second run is there: [(name, what, a, b, agreement or
-    None, unfinished)]."""
+    """Each of REFERENCE_CHECKS whose runs are there: [(name, what, a, b, agreement or None,
+    unfinished)]; b is one run or a list of runs taken together."""
     out = []
     for name, what, a, b in REFERENCE_CHECKS:
         folder = os.path.join(figures, "checks", name)
         shutil.rmtree(os.path.join(ROOT, folder), ignore_errors=True)
-        second = b if os.path.isdir(os.path.join(ROOT, b)) else None
-        unfinished = False
-        if second is None and include_unfinished and os.path.isdir(os.path.join(ROOT, b + ".incomplete")):
-            second, unfinished = b + ".incomplete", True
-        if second is None or not os.path.isdir(os.path.join(ROOT, a)):
-            out.append((name, what, a, b, None, False))
+        runs = b if isinstance(b, list) else [b]
+        second, unfinished = [], False
+        for run_dir in runs:
+            path, late = finished(run_dir, include_unfinished)
+            second.append(path)
+            unfinished = unfinished or late
+        missing = [r for r, path in zip(runs, second) if path is None]
+        if missing or not os.path.isdir(os.path.join(ROOT, a)):
+            out.append((name, what, a, " ".join(missing or [a]), None, False))
             continue
-        run([segrheo, "compare", a, second, "--out", folder] + extra)
-        out.append((name, what, a, second, flat_yaml(os.path.join(folder, "agreement.yaml")),
+        shown = " ".join(second)
+        run([segrheo, "compare", a] + second + ["--out", folder] + extra)
+        out.append((name, what, a, shown, flat_yaml(os.path.join(folder, "agreement.yaml")),
                     unfinished))
     return out
 

@@ -36,6 +36,7 @@ add_library(segrheo_lib
   analytic/solver_choice.cpp
   io/yaml_reader.cpp
   io/case_loader.cpp
+  io/species_reader.cpp
   io/case_overrides.cpp
   io/case_paths.cpp
   io/output_lock.cpp

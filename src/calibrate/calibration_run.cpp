@@ -428,8 +428,8 @@ CalibrationReport run_calibration(const DemCase& c, const std::string& case_text
   if (mixture_mode) {
     report.windows = records;
     report.wall_seconds = earlier_wall + elapsed();
-    out.write("mixture_profiles.csv", mixture_profiles_csv(records));
-    out.write("profile.csv", mixture_last_profile_csv(records.back()));
+    out.write("mixture_profiles.csv", mixture_profiles_csv(records, c.species_names));
+    out.write("profile.csv", mixture_last_profile_csv(records.back(), c.species_names));
     out.write("summary.yaml", mixture_summary_yaml(c, records, report.wall_seconds, report.grains,
                                                    "segrheo calibrate " + c.source));
     out.commit();

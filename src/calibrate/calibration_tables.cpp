@@ -76,32 +76,65 @@ std::string profile_csv(const dem::FlowProfile& p) {
   return out.str();
 }
 
-std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows) {
+namespace {
+
+// The f_<name> column names of a window with every species' share, or none.
+std::vector<std::string> species_columns(const dem::CycleRecord& w,
+                                         const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  const std::size_t n = w.profile.species_fractions.size();
+  for (std::size_t k = 0; k < n; ++k)
+    out.push_back("f_" + (k < names.size() ? names[k] : "species" + std::to_string(k + 1)));
+  return out;
+}
+
+}  // namespace
+
+std::string mixture_profiles_csv(std::span<const dem::CycleRecord> windows,
+                                 const std::vector<std::string>& names) {
   std::ostringstream out;
+  const auto columns =
+      windows.empty() ? std::vector<std::string>{} : species_columns(windows.front(), names);
   out << "# written by " << provenance() << "\n";
   out << "# mixture depth profiles, one block per window. t_start: sqrt(d_S/g); y: d_S above "
-         "the base; phi, f_L (large share of the solid volume): 1; u: sqrt(g d_S)\n"
-      << "window,t_start,y,phi,f_L,u\n";
+         "the base; phi, f_L (large share of the solid volume"
+      << (columns.empty() ? "" : "; the largest species'")
+      << (columns.empty() ? "" : ", f_<name> each species'") << "): 1; u: sqrt(g d_S)\n"
+      << "window,t_start,y,phi,f_L,u";
+  for (const auto& c : columns) out << ',' << c;
+  out << '\n';
   for (const auto& w : windows) {
     for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
       out << w.cycle << ',' << yaml_number(w.start_time) << ',' << yaml_number(w.profile.y[b])
           << ',' << yaml_number(w.profile.phi[b]) << ',' << yaml_number(w.profile.large_fraction[b])
-          << ',' << yaml_number(w.profile.u[b]) << '\n';
+          << ',' << yaml_number(w.profile.u[b]);
+      for (std::size_t k = 0; k < columns.size(); ++k)
+        out << ',' << yaml_number(w.profile.species_fractions.at(k).at(b));
+      out << '\n';
     }
   }
   return out.str();
 }
 
-std::string mixture_last_profile_csv(const dem::CycleRecord& w) {
+std::string mixture_last_profile_csv(const dem::CycleRecord& w,
+                                     const std::vector<std::string>& names) {
   std::ostringstream out;
+  const auto columns = species_columns(w, names);
   out << "# written by " << provenance() << "\n";
   out << "# the last window's profile, columns named as in segrheo run's profile.csv. y: d_S "
-         "above the base; f_L, phi: 1; u: sqrt(g d_S); P: m_S g / d_S^2\n"
-      << "y,f_L,phi,u,P\n";
+         "above the base; f_L"
+      << (columns.empty() ? "" : " (the largest species), f_<name>")
+      << ", phi: 1; u: sqrt(g d_S); P: m_S g / d_S^2\n"
+      << "y,f_L,phi,u,P";
+  for (const auto& c : columns) out << ',' << c;
+  out << '\n';
   for (std::size_t b = 0; b < w.profile.y.size(); ++b) {
     out << yaml_number(w.profile.y[b]) << ',' << yaml_number(w.profile.large_fraction[b]) << ','
         << yaml_number(w.profile.phi[b]) << ',' << yaml_number(w.profile.u[b]) << ','
-        << yaml_number(w.profile.stress_yy[b]) << '\n';
+        << yaml_number(w.profile.stress_yy[b]);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      out << ',' << yaml_number(w.profile.species_fractions.at(k).at(b));
+    out << '\n';
   }
   return out.str();
 }
@@ -113,13 +146,25 @@ std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRec
   std::ostringstream o;
   o << "written_by: \"" << provenance() << "\"\n";
   o << "# " << produced_by
-    << ": a bidisperse mixture in the DEM chute. Units d_S, m_S, g.\n"
+    << ": a granular mixture in the DEM chute. Units d_S, m_S, g.\n"
        "# centre_large, centre_small: centres of mass of the two species' volume above the "
-       "base\n"
+       "base (of three or more species: the largest's and the smallest's; centre_<name>: each "
+       "species')\n"
     << "conditions: {size_ratio: " << yaml_number(s.size_ratio)
     << ", large_fraction: " << yaml_number(s.large_fraction)
-    << (s.density_ratio != 1.0 ? ", density_ratio: " + yaml_number(s.density_ratio) : "")
-    << ", inclination_deg: " << yaml_number(s.incline_degrees)
+    << (s.density_ratio != 1.0 ? ", density_ratio: " + yaml_number(s.density_ratio) : "");
+  if (!s.species.empty()) {
+    // Three or more species: each one's diameter (d_S), density (rho_S) and volume share.
+    o << ", species: [";
+    for (std::size_t k = 0; k < s.species.size(); ++k)
+      o << (k > 0 ? ", " : "") << "{name: "
+        << (k < c.species_names.size() ? c.species_names[k] : "species" + std::to_string(k + 1))
+        << ", diameter: " << yaml_number(s.species[k].diameter)
+        << ", density: " << yaml_number(s.species[k].density)
+        << ", fraction: " << yaml_number(s.species[k].fraction) << "}";
+    o << "]";
+  }
+  o << ", inclination_deg: " << yaml_number(s.incline_degrees)
     << ", depth: " << yaml_number(s.depth) << ", start: " << mixture_start_name(s.mixture_start)
     << ", box: [" << yaml_number(s.lx) << ", " << yaml_number(s.lz) << "], seed: " << s.seed
     << ", grains: " << grains << "}\n"
@@ -128,8 +173,13 @@ std::string mixture_summary_yaml(const DemCase& c, std::span<const dem::CycleRec
     const auto centres = dem::species_centres(w.profile);
     o << "  - {window: " << w.cycle << ", t_start: " << yaml_number(w.start_time)
       << ", centre_large: " << yaml_number(centres.large)
-      << ", centre_small: " << yaml_number(centres.small)
-      << ", kinetic_energy: " << yaml_number(w.kinetic_energy) << "}\n";
+      << ", centre_small: " << yaml_number(centres.small);
+    const auto each = dem::each_species_centre(w.profile);
+    for (std::size_t k = 0; k < each.size(); ++k)
+      o << ", centre_"
+        << (k < c.species_names.size() ? c.species_names[k] : "species" + std::to_string(k + 1))
+        << ": " << yaml_number(each[k]);
+    o << ", kinetic_energy: " << yaml_number(w.kinetic_energy) << "}\n";
   }
   o << "wall_time_s: " << yaml_number(wall_seconds) << "\n";
   return o.str();

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "segrheo/dem/scene/chute_scene.hpp"
 #include "segrheo/format.hpp"
 
 namespace segrheo {
@@ -51,7 +52,10 @@ class Tokens {
 
 std::string cycle_record_text(const dem::CycleRecord& r) {
   std::ostringstream out;
-  out << "segrheo-cycle 3\n";
+  // Version 4 only where a mixture of N >= 3 species adds every species' share per bin; binary
+  // records stay as they were.
+  const auto& sf = r.profile.species_fractions;
+  out << "segrheo-cycle " << (sf.empty() ? 3 : 4) << "\n";
   out << "cycle " << r.cycle << " start_time " << exact(r.start_time) << " hold_duration "
       << exact(r.hold_duration) << " kinetic_energy " << exact(r.kinetic_energy)
       << " msd_diffusion " << exact(r.msd_diffusion) << " msd_tracked " << r.msd_tracked << "\n"
@@ -74,11 +78,19 @@ std::string cycle_record_text(const dem::CycleRecord& r) {
     out << "\n";
   }
   const auto& p = r.profile;
-  out << "profile " << p.y.size() << "\n";
+  out << "profile " << p.y.size();
+  if (!sf.empty()) out << " species " << sf.size();
+  out << "\n";
+  for (const auto& f : sf) {
+    if (f.size() != p.y.size())
+      throw std::invalid_argument("cycle_record_text: a species' fractions on other bins");
+  }
   for (std::size_t b = 0; b < p.y.size(); ++b) {
     out << exact(p.y[b]) << ' ' << exact(p.phi[b]) << ' ' << exact(p.u[b]) << ' '
         << exact(p.stress_xy[b]) << ' ' << exact(p.stress_yy[b]) << ' '
-        << exact(p.large_fraction.empty() ? -1.0 : p.large_fraction[b]) << "\n";
+        << exact(p.large_fraction.empty() ? -1.0 : p.large_fraction[b]);
+    for (const auto& f : sf) out << ' ' << exact(f[b]);
+    out << "\n";
   }
   out << "end\n";
   return out.str();
@@ -89,7 +101,7 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
   dem::CycleRecord r;
   in.expect("segrheo-cycle");
   const std::size_t version = in.count();
-  if (version < 1 || version > 3) in.fail("unknown version");
+  if (version < 1 || version > 4) in.fail("unknown version");
   in.expect("cycle");
   r.cycle = static_cast<int>(in.count());
   in.expect("start_time");
@@ -133,6 +145,13 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
   }
   in.expect("profile");
   const std::size_t bins = in.count();
+  std::size_t species = 0;
+  if (version >= 4) {
+    in.expect("species");
+    species = in.count();
+    if (species < 3 || species > dem::kMaxSceneSpecies) in.fail("species");
+  }
+  r.profile.species_fractions.resize(species);
   for (std::size_t b = 0; b < bins; ++b) {
     r.profile.y.push_back(in.real());
     r.profile.phi.push_back(in.real());
@@ -140,6 +159,7 @@ dem::CycleRecord parse_cycle_record(const std::string& text, const std::string& 
     r.profile.stress_xy.push_back(in.real());
     r.profile.stress_yy.push_back(in.real());
     if (version >= 2) r.profile.large_fraction.push_back(in.real());
+    for (auto& f : r.profile.species_fractions) f.push_back(in.real());
   }
   // -1 marks a profile without a measured f_L.
   if (std::all_of(r.profile.large_fraction.begin(), r.profile.large_fraction.end(),

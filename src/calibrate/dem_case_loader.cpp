@@ -8,6 +8,7 @@
 #include "segrheo/dem/engine/spring_dashpot.hpp"
 #include "segrheo/format.hpp"
 #include "segrheo/io/case_paths.hpp"
+#include "segrheo/io/species_reader.hpp"
 #include "segrheo/io/text_file.hpp"
 #include "segrheo/io/yaml_reader.hpp"
 
@@ -245,10 +246,14 @@ class DemCaseParser {
     const YAML::Node s = rd_.section(root_, "mixture", true);
     if (!s) return;
     auto& sc = c.scene;
-    // r = 1 too: a mixture that differs in density only.
-    number(s, "mixture", "size_ratio", sc.size_ratio, {1.0, false, 5.0}, true);
-    number(s, "mixture", "large_fraction", sc.large_fraction, {0.0, true, 0.95}, true);
-    number(s, "mixture", "density_ratio", sc.density_ratio, {0.1, false, 10.0});
+    if (s["species"]) {
+      read_scene_species(s, c);
+    } else {
+      // r = 1 too: a mixture that differs in density only.
+      number(s, "mixture", "size_ratio", sc.size_ratio, {1.0, false, 5.0}, true);
+      number(s, "mixture", "large_fraction", sc.large_fraction, {0.0, true, 0.95}, true);
+      number(s, "mixture", "density_ratio", sc.density_ratio, {0.1, false, 10.0});
+    }
     number(s, "mixture", "inclination_deg", sc.incline_degrees, {0.0, true, 60.0}, true);
     number(s, "mixture", "start_time", c.mixture.start_time, {0.0, false});
     number(s, "mixture", "window_time", c.mixture.window_time, {0.0, true});
@@ -265,10 +270,68 @@ class DemCaseParser {
                          : *start == "lattice_layers"  ? MixtureStart::lattice_layers
                                                        : MixtureStart::well_mixed;
     }
+    if (!sc.species.empty() && sc.mixture_start != dem::MixtureStart::well_mixed)
+      rd_.issue("mixture.start", line_of(s["start"]),
+                "a mixture of three or more species starts well_mixed (the layered starts are "
+                "for two)");
     rd_.unknown_keys(s, "mixture",
-                     {"size_ratio", "large_fraction", "density_ratio", "inclination_deg",
-                      "start_time", "window_time", "windows", "start"});
+                     {"size_ratio", "large_fraction", "density_ratio", "species", "fractions",
+                      "inclination_deg", "start_time", "window_time", "windows", "start"});
     sc.intruder_heights.clear();
+  }
+
+  // The species form (io/species_reader.hpp, as continuum cases give it): two species are the
+  // binary scene's r, f_T and R; three or more the scene's species list, smallest first (of equal
+  // diameters in the order listed), with their names for the output's columns.
+  void read_scene_species(const YAML::Node& s, DemCase& c) {
+    for (const char* key : {"size_ratio", "large_fraction", "density_ratio"})
+      if (s[key])
+        rd_.issue(std::string("mixture.") + key, line_of(s[key]),
+                  "give the mixture either as species (mixture.species with mixture.fractions) "
+                  "or by the binary keys size_ratio, large_fraction, density_ratio, not both");
+    const std::size_t before = rd_.issues().size();
+    Mixture m;
+    read_species(rd_, s, m);
+    if (rd_.issues().size() != before) return;
+    auto& sc = c.scene;
+    const auto in_range = [&](const std::string& key, double v, double lo, double hi,
+                              const std::string& what) {
+      if (!(v >= lo && v <= hi))
+        rd_.issue(key, line_of(s["species"]),
+                  what + " = " + fmt_g(v) + " is outside [" + fmt_g(lo) + ", " + fmt_g(hi) +
+                      "] for the DEM scene");
+    };
+    if (!m.multicomponent()) {
+      sc.size_ratio = m.size_ratio;
+      sc.large_fraction = m.large_fraction;
+      sc.density_ratio = m.density_ratio;
+      in_range("mixture.species", sc.size_ratio, 1.0, 5.0, "the size ratio");
+      in_range("mixture.species", sc.density_ratio, 0.1, 10.0, "the density ratio");
+      in_range("mixture.fractions", sc.large_fraction, 0.0, 0.95, "the larger species' fraction");
+      c.species_names = m.names;
+      return;
+    }
+    std::vector<std::size_t> order(m.species.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return m.species[a].diameter < m.species[b].diameter;
+    });
+    sc.species.clear();
+    c.species_names.clear();
+    for (const std::size_t k : order) {
+      const Species& x = m.species[k];
+      in_range("mixture.species[" + std::to_string(k) + "].diameter", x.diameter, 1.0, 5.0,
+               "the diameter (in units of the smallest)");
+      in_range("mixture.species[" + std::to_string(k) + "].density", x.density, 0.1, 10.0,
+               "the density (in units of the smallest species')");
+      sc.species.push_back({x.diameter, x.density, x.fraction});
+      c.species_names.push_back(x.name);
+    }
+    // The binary fields say the smallest and the largest species (for messages and checks).
+    sc.size_ratio = sc.species.back().diameter;
+    sc.large_fraction = sc.species.back().fraction;
+    sc.density_ratio = sc.species.back().density;
+    c.mixture.species = sc.species.size();
   }
 
   void read_measure(DemCase& c) {

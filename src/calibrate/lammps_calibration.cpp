@@ -60,12 +60,14 @@ void check_grid(std::span<const dem::LammpsDumpFrame> frames, std::int64_t every
 }
 
 // The time-averaged profile of one track, (DP1), (DP2) and (L1) of the header.
-// `tracked_type` (LAMMPS's type, or 0 for none): the type whose share of each bin's solid volume
-// is the profile's large_fraction, as DepthProfiles tracks it. `margin_bins` above the highest
+// `tracked_types` (LAMMPS's types): the types whose shares of each bin's solid volume are the
+// profile's large_fraction (one type) or species_fractions (several, large_fraction the last's),
+// as DepthProfiles and cycle_profile track them. `margin_bins` above the highest
 // grain top: a mixture window keeps one for the layer's dilation, as MixtureRun does.
 dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
                                 const LammpsCycleContext& context, const std::string& source,
-                                int tracked_type = 0, std::size_t margin_bins = 0) {
+                                const std::vector<int>& tracked_types = {},
+                                std::size_t margin_bins = 0) {
   const dem::LammpsDumpFrame& first = frames.front();
   if (first.boundary[0] != "pp" || first.boundary[2] != "pp") {
     fail(source, "x and z must be periodic (the chute's cell)");
@@ -89,15 +91,21 @@ dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
       margin_bins;
   const double y_max = y_min + static_cast<double>(bins) * dy;
 
-  std::vector<double> volume(bins), volume_tracked(bins), volume_vx(bins), mass(bins),
-      mass_vx(bins), mass_vy(bins), mass_vxvy(bins), mass_vyvy(bins), virial_xy(bins),
-      virial_yy(bins);
+  std::vector<double> volume(bins), volume_vx(bins), mass(bins), mass_vx(bins), mass_vy(bins),
+      mass_vxvy(bins), mass_vyvy(bins), virial_xy(bins), virial_yy(bins);
+  std::vector<std::vector<double>> volume_tracked(tracked_types.size(),
+                                                  std::vector<double>(bins, 0.0));
   for (const dem::LammpsDumpFrame& frame : frames) {
     if (frame.columns != first.columns) fail(source, "the frames' columns differ");
     for (std::size_t i = 0; i < frame.atoms(); ++i) {
       const double c = frame.coordinate(i, 1), r = frame.value(i, c_radius);
       const double vx = frame.value(i, c_vx), vy = frame.value(i, c_vy);
-      const bool tracked = std::lround(frame.value(i, c_type)) == tracked_type;
+      const auto type = static_cast<int>(std::lround(frame.value(i, c_type)));
+      const auto slot = std::find(tracked_types.begin(), tracked_types.end(), type);
+      std::vector<double>* tracked =
+          slot == tracked_types.end()
+              ? nullptr
+              : &volume_tracked[static_cast<std::size_t>(slot - tracked_types.begin())];
       if (c + r > y_min && c - r < y_max) {
         const auto b0 = static_cast<std::size_t>(std::max(0.0, (c - r - y_min) / dy));
         for (std::size_t b = b0; b < bins; ++b) {
@@ -105,7 +113,7 @@ dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
           if (a >= c + r) break;
           const double cut = dem::DepthProfiles::sphere_slab_volume(c, r, a, a + dy);
           volume[b] += cut;
-          if (tracked) volume_tracked[b] += cut;
+          if (tracked != nullptr) (*tracked)[b] += cut;
           volume_vx[b] += cut * vx;
         }
       }
@@ -136,9 +144,17 @@ dem::CycleProfile grain_profile(std::span<const dem::LammpsDumpFrame> frames,
     profile.u.push_back(volume[b] > 0.0 ? volume_vx[b] / volume[b] : 0.0);
     profile.stress_xy.push_back((kxy - virial_xy[b]) / total_volume);  // (L1)
     profile.stress_yy.push_back((kyy - virial_yy[b]) / total_volume);
-    if (tracked_type != 0) {
-      profile.large_fraction.push_back(volume[b] > 0.0 ? volume_tracked[b] / volume[b] : 0.0);
+    if (!tracked_types.empty()) {
+      profile.large_fraction.push_back(volume[b] > 0.0 ? volume_tracked.back()[b] / volume[b]
+                                                       : 0.0);
     }
+  }
+  if (tracked_types.size() > 1) {
+    profile.species_fractions.resize(tracked_types.size());
+    for (std::size_t k = 0; k < tracked_types.size(); ++k)
+      for (std::size_t b = 0; b < bins; ++b)
+        profile.species_fractions[k].push_back(volume[b] > 0.0 ? volume_tracked[k][b] / volume[b]
+                                                               : 0.0);
   }
   return profile;
 }
@@ -308,7 +324,13 @@ dem::CycleRecord lammps_window_record(int window, std::span<const dem::LammpsDum
   record.cycle = window;
   record.start_time = static_cast<double>(grains.front().timestep) * context.dt;
   record.hold_duration = mixture.window_time;
-  record.profile = grain_profile(grains, bins, source, dem::kLargeType + 1, 1);
+  // LAMMPS type = segrheo type + 1: the large grains, or every species of three or more.
+  std::vector<int> tracked{dem::kLargeType + 1};
+  if (mixture.species > 2) {
+    tracked.clear();
+    for (std::size_t k = 0; k < mixture.species; ++k) tracked.push_back(dem::species_type(k) + 1);
+  }
+  record.profile = grain_profile(grains, bins, source, tracked, 1);
   return record;
 }
 
@@ -401,8 +423,8 @@ LammpsAnalysisReport analyse_lammps_run(const DemCase& c, const std::string& run
         report.grains = std::stoul(text.substr(at + std::string(", grains: ").size()));
     }
     out.write("case.yaml", read_text_file(c.source));
-    out.write("mixture_profiles.csv", mixture_profiles_csv(records));
-    out.write("profile.csv", mixture_last_profile_csv(records.back()));
+    out.write("mixture_profiles.csv", mixture_profiles_csv(records, c.species_names));
+    out.write("profile.csv", mixture_last_profile_csv(records.back(), c.species_names));
     out.write("summary.yaml",
               mixture_summary_yaml(c, records, report.lammps_wall_seconds, report.grains,
                                    "segrheo dem analyse-lammps " + c.source + ' ' + run_directory));

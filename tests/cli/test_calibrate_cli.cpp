@@ -172,6 +172,83 @@ TEST_F(CliTest, CalibrateMixtureRecordsTheSpeciesProfile) {
   EXPECT_TRUE(fs::exists(work() / "mix" / "mixture_profiles.csv"));
 }
 
+// The species form of a DEM mixture case (as continuum cases give it): two species run exactly
+// the scene of the binary keys; three record every species' share per bin (summing to 1 where
+// there are grains, each species' share of the layer its fraction up to the rounding of the
+// grain counts), the columns named f_<name>, and each species' centre of mass per window.
+TEST_F(CliTest, CalibrateMixtureOfSpeciesByName) {
+  const std::string text = read_text(kCases / "dem" / "mixture_tiny.yaml");
+  const auto with_mixture = [&](const std::string& mixture) {
+    std::string s = text;
+    const auto at = s.find("  size_ratio: 1.5\n  large_fraction: 0.5\n");
+    EXPECT_NE(at, std::string::npos);
+    s.replace(at, std::string("  size_ratio: 1.5\n  large_fraction: 0.5\n").size(), mixture);
+    return s;
+  };
+  // Any units, any order: 3 and 2 mm grains are r = 1.5, the smaller one S.
+  write_text(work() / "two.yaml",
+             with_mixture("  species: [{name: big, diameter: 3}, {name: glass, diameter: 2}]\n"
+                          "  fractions: [0.5, 0.5]\n"));
+  ASSERT_EQ(segrheo("calibrate two.yaml --out two").status, 0);
+  ASSERT_EQ(segrheo("calibrate " + quote((kCases / "dem" / "mixture_tiny.yaml").string()) +
+                    " --out binary")
+                .status,
+            0);
+  const auto body = [&](const fs::path& csv) {  // without the provenance line
+    const std::string all = read_text(csv);
+    return all.substr(all.find('\n'));
+  };
+  EXPECT_EQ(body(work() / "two" / "mixture_profiles.csv"),
+            body(work() / "binary" / "mixture_profiles.csv"));
+
+  write_text(work() / "three.yaml", with_mixture("  species:\n    - {name: fine, diameter: 1}\n"
+                                                 "    - {name: mid, diameter: 1.5}\n"
+                                                 "    - {name: coarse, diameter: 2, density: 2}\n"
+                                                 "  fractions: [0.4, 0.3, 0.3]\n"));
+  const Result three = segrheo("calibrate three.yaml --out three");
+  ASSERT_EQ(three.status, 0) << shown(three);
+  std::istringstream csv(read_text(work() / "three" / "profile.csv"));
+  std::string line;
+  while (std::getline(csv, line) && line.starts_with('#')) {
+  }
+  ASSERT_EQ(line, "y,f_L,phi,u,P,f_fine,f_mid,f_coarse");
+  double volume[3] = {0.0, 0.0, 0.0}, all = 0.0;
+  while (std::getline(csv, line)) {
+    double y, f_l, phi, u, pressure, f[3];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &y, &f_l, &phi, &u,
+                          &pressure, &f[0], &f[1], &f[2]),
+              8)
+        << line;
+    EXPECT_EQ(f_l, f[2]);
+    if (phi > 0.0) {
+      EXPECT_NEAR(f[0] + f[1] + f[2], 1.0, 1e-9) << line;
+    }
+    for (int k = 0; k < 3; ++k) volume[k] += f[k] * phi;
+    all += phi;
+  }
+  EXPECT_NEAR(volume[0] / all, 0.4, 0.03);
+  EXPECT_NEAR(volume[1] / all, 0.3, 0.03);
+  EXPECT_NEAR(volume[2] / all, 0.3, 0.03);
+  const YAML::Node summary = YAML::LoadFile((work() / "three" / "summary.yaml").string());
+  ASSERT_EQ(summary["conditions"]["species"].size(), 3u);
+  EXPECT_EQ(summary["conditions"]["species"][2]["density"].as<double>(), 2.0);
+  const YAML::Node w = summary["windows"][2];
+  EXPECT_EQ(w["centre_large"].as<double>(), w["centre_coarse"].as<double>());
+  EXPECT_EQ(w["centre_small"].as<double>(), w["centre_fine"].as<double>());
+  EXPECT_TRUE(w["centre_mid"]);
+
+  // Layered starts are for two species; the species form and the binary keys not both.
+  write_text(work() / "bad.yaml",
+             with_mixture("  species: [{name: a, diameter: 1}, {name: b, diameter: 1.5}, {name: "
+                          "c, diameter: 2}]\n  fractions: [0.4, 0.3, 0.3]\n  start: "
+                          "small_near_base\n  size_ratio: 2\n"));
+  const Result bad = segrheo("calibrate bad.yaml --out bad");
+  EXPECT_EQ(bad.status, 1) << shown(bad);
+  EXPECT_TRUE(contains(bad.err, "'mixture.start'") && contains(bad.err, "'mixture.size_ratio'"))
+      << shown(bad);
+  EXPECT_FALSE(fs::exists(work() / "bad"));
+}
+
 // A mixture of one size and two densities: every grain of species L has mass R (r = 1), the run
 // records R in its conditions, and compare refuses a continuum case of another density ratio,
 // naming the key.

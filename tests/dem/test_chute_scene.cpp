@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "segrheo/dem/scene/chute_scene.hpp"
 
@@ -190,6 +191,55 @@ TEST(ChuteScene, WellMixedStartMixesGrainByGrainAndLayeredStartsStack) {
   EXPECT_EQ(count_type(p, kLargeType),
             static_cast<int>(
                 std::lround(0.6 * 0.5 * 6 * 6 * 8 / (std::numbers::pi / 6.0) / (1.5 * 1.5 * 1.5))));
+}
+
+// Three species 1 : 1.5 : 2 d_S in equal volumes, the largest three times as dense: each species'
+// grain count from its share of the volume at rest, its type species_type(k), its mass density
+// d^3; no overlap; well mixed (the three centres within a few tenths of a diameter). Species out
+// of order, fractions that do not sum to 1 and layered starts are refused.
+TEST(ChuteScene, ThreeSpeciesHaveTheirCountsTypesAndMassesAndStartMixed) {
+  ChuteSceneSettings s;
+  s.lx = 10.0;
+  s.lz = 10.0;
+  s.depth = 25.0;
+  s.seed = 4;
+  s.species = {{1.0, 1.0, 1.0 / 3.0}, {1.5, 1.0, 1.0 / 3.0}, {2.0, 3.0, 1.0 / 3.0}};
+  ChuteSceneResult scene = make_chute_scene(s);
+  const ParticleStore& p = scene.simulation.particles();
+  EXPECT_EQ(species_type(0), kSmallType);
+  EXPECT_EQ(species_type(1), kLargeType);
+  EXPECT_EQ(species_type(2), 4);
+  double y_sum[3] = {0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double d = s.species[k].diameter;
+    const double expected =
+        0.6 * s.lx * s.lz * s.depth / 3.0 / (std::numbers::pi / 6.0 * d * d * d);
+    EXPECT_EQ(count_type(p, species_type(k)), static_cast<int>(std::lround(expected))) << k;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.type()[i] != species_type(k)) continue;
+      EXPECT_DOUBLE_EQ(p.radius()[i], 0.5 * d);
+      EXPECT_NEAR(p.mass()[i], s.species[k].density * d * d * d, 1e-12 * d * d * d);
+      y_sum[k] += p.position()[i].y;
+    }
+    y_sum[k] /= count_type(p, species_type(k));
+  }
+  EXPECT_EQ(count_type(p, kIntruderType), 0);
+  EXPECT_GT(smallest_gap(scene.simulation), 0.0);
+  EXPECT_LT(std::abs(y_sum[2] - y_sum[0]), 0.5) << y_sum[0] << " " << y_sum[2];
+  EXPECT_LT(std::abs(y_sum[1] - y_sum[0]), 0.5) << y_sum[0] << " " << y_sum[1];
+
+  ChuteSceneSettings bad = s;
+  std::swap(bad.species[1], bad.species[2]);
+  EXPECT_THROW(make_chute_scene(bad), std::invalid_argument);
+  bad = s;
+  bad.species[2].fraction = 0.5;
+  EXPECT_THROW(make_chute_scene(bad), std::invalid_argument);
+  bad = s;
+  bad.mixture_start = MixtureStart::small_near_base;
+  EXPECT_THROW(make_chute_scene(bad), std::invalid_argument);
+  bad = s;
+  bad.species[0].density = 2.0;
+  EXPECT_THROW(make_chute_scene(bad), std::invalid_argument);
 }
 
 TEST(ChuteScene, CollapsesOntoTheBaseAndFlowsAt25Degrees) {

@@ -190,7 +190,7 @@ TEST(CycleRecordIo, RoundTripIsExact) {
     }
     r.trajectories.push_back(tr);
   }
-  r.profile = {{0.5, 1.5}, {0.55, 0.58}, {0.1, 0.7}, {-3.0, -2.0}, {9.0, 8.0}, {0.25, 0.75}};
+  r.profile = {{0.5, 1.5}, {0.55, 0.58}, {0.1, 0.7}, {-3.0, -2.0}, {9.0, 8.0}, {0.25, 0.75}, {}};
   const dem::CycleRecord back = parse_cycle_record(cycle_record_text(r), "mem");
   EXPECT_EQ(back.cycle, r.cycle);
   EXPECT_EQ(back.start_time, r.start_time);
@@ -219,6 +219,18 @@ TEST(CycleRecordIo, RoundTripIsExact) {
   std::string cut = cycle_record_text(r);
   cut.resize(cut.size() - 10);
   EXPECT_THROW(parse_cycle_record(cut, "cut"), std::runtime_error);
+  // Three species: every species' share per bin, exactly; a binary record keeps version 3.
+  EXPECT_EQ(cycle_record_text(r).rfind("segrheo-cycle 3\n", 0), 0u);
+  r.profile.large_fraction = {0.1 / 3.0, 0.9};
+  r.profile.species_fractions = {{0.6, 0.05}, {1.0 / 3.0 + 0.0333, 0.05}, {0.1 / 3.0, 0.9}};
+  const std::string v4 = cycle_record_text(r);
+  EXPECT_EQ(v4.rfind("segrheo-cycle 4\n", 0), 0u);
+  const dem::CycleRecord three = parse_cycle_record(v4, "v4");
+  EXPECT_EQ(three.profile.species_fractions, r.profile.species_fractions);
+  EXPECT_EQ(three.profile.large_fraction, r.profile.large_fraction);
+  std::string two = v4;
+  two.replace(two.find("species 3"), 9, "species 2");
+  EXPECT_THROW(parse_cycle_record(two, "two"), std::runtime_error);
 }
 
 }  // namespace

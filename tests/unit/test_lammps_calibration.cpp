@@ -291,6 +291,55 @@ TEST(LammpsMixture, ExportRunAndAnalysisGiveTheEnginesProfiles) {
   fs::remove_all(dir);
 }
 
+// Three species (the tiny scene with sizes 1, 1.5 and 2, the largest twice as dense): one LAMMPS
+// type per species, and the analysis gives every species' share per bin as the engine does, to
+// round-off in the first window.
+TEST(LammpsMixture, ThreeSpeciesExportAndAnalysisGiveTheEnginesShares) {
+  if (!have_lmp()) GTEST_SKIP() << "lmp is not on PATH";
+  const fs::path dir =
+      fs::temp_directory_path() / ("segrheo_test_lammps_ternary_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text =
+      read_text(fs::path(SEGRHEO_SOURCE_DIR) / "cases" / "dem" / "mixture_tiny.yaml");
+  const std::string binary = "  size_ratio: 1.5\n  large_fraction: 0.5\n";
+  ASSERT_NE(text.find(binary), std::string::npos);
+  text.replace(text.find(binary), binary.size(),
+               "  species: [{name: a, diameter: 1}, {name: b, diameter: 1.5}, {name: c, diameter: "
+               "2, density: 2}]\n  fractions: [0.4, 0.3, 0.3]\n");
+  { std::ofstream(dir / "three.yaml") << text; }
+  const DemCase c = load_dem_case_file((dir / "three.yaml").string());
+  ASSERT_EQ(c.scene.species.size(), 3U);
+  export_lammps_case(c, (dir / "run").string());
+  const std::string command = "cd '" + (dir / "run").string() +
+                              "' && OMP_NUM_THREADS=1 lmp -in in.segrheo -log log.lammps "
+                              "-screen none > lmp.out 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "run" / "lmp.out");
+  const LammpsAnalysisReport lammps =
+      analyse_lammps_run(c, (dir / "run").string(), (dir / "analysis").string());
+  CalibrationRunOptions options;
+  options.output_directory = (dir / "engine").string();
+  const CalibrationReport engine = run_calibration(c, text, options);
+  ASSERT_EQ(lammps.windows.size(), 3U);
+  EXPECT_EQ(lammps.grains, engine.grains);
+  const auto& a = lammps.windows[0].profile;
+  const auto& b = engine.windows[0].profile;
+  ASSERT_EQ(a.species_fractions.size(), 3U);
+  ASSERT_EQ(b.species_fractions.size(), 3U);
+  ASSERT_EQ(a.y.size(), b.y.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 3; ++k)
+    for (std::size_t bin = 0; bin < a.y.size(); ++bin)
+      worst = std::max(worst, std::abs(a.species_fractions[k][bin] - b.species_fractions[k][bin]));
+  std::printf("LAMMPS against the engine, three species, window 0: max |d f_n| %.2e\n", worst);
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_EQ(a.large_fraction, a.species_fractions[2]);
+  EXPECT_EQ(
+      read_mixture_run((dir / "analysis").string()).windows[2].profile.species_fractions.size(),
+      3U);
+  fs::remove_all(dir);
+}
+
 // Without lmp: a directory without the dumps, and dumps cut short, are refused by name.
 TEST(LammpsCalibrationReader, RefusesMissingAndShortDumps) {
   const fs::path dir = fs::temp_directory_path() /

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "segrheo/dem/protocol/intruder_protocol.hpp"
 #include "segrheo/dem/protocol/mixture_run.hpp"
@@ -30,7 +31,9 @@ struct DemCase {
   dem::IntruderProtocolSettings protocol;  // kind == intruders
   dem::RheologySweepSettings rheology;     // kind == rheology
   dem::MixtureRunSettings mixture;         // kind == mixture (r, f_T and theta are in scene)
-  int cycles = 1;                          // intruder cycles, or the number of inclines
+  // The mixture's species names (mixture.species), smallest first; empty for the binary keys.
+  std::vector<std::string> species_names;
+  int cycles = 1;  // intruder cycles, or the number of inclines
   DemOutputSettings output;
 };
 

@@ -65,7 +65,8 @@ dem::CycleRecord lammps_cycle_record(int cycle, std::span<const dem::LammpsDumpF
                                      const LammpsCycleContext& context, const std::string& source);
 
 // The record of mixture window `window` from its grain dump (lammps_export.hpp): the profile with
-// f_L, the share of the large grains' (LAMMPS type kLargeType + 1) volume in each bin (DP1);
+// f_L, the share of the large grains' (LAMMPS type kLargeType + 1) volume in each bin (DP1), or
+// with mixture.species >= 3 every species' share (types species_type(k) + 1), f_L the largest's;
 // start_time the first frame's; kinetic_energy 0 (not dumped). std::runtime_error as above.
 dem::CycleRecord lammps_window_record(int window, std::span<const dem::LammpsDumpFrame> grains,
                                       const LammpsCycleContext& context,

@@ -4,27 +4,40 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "segrheo/dem/engine/units.hpp"
 
 namespace segrheo::dem {
 
 DepthProfiles::DepthProfiles(double y_min, double bin_width, std::size_t bins, double lx, double lz,
-                             int tracked_type)
-    : y_min_(y_min), dy_(bin_width), bins_(bins), area_(lx * lz), tracked_type_(tracked_type) {
+                             std::vector<int> tracked_types)
+    : y_min_(y_min),
+      dy_(bin_width),
+      bins_(bins),
+      area_(lx * lz),
+      tracked_types_(std::move(tracked_types)) {
   if (!std::isfinite(y_min) || !std::isfinite(bin_width) || bin_width <= 0.0 || bins == 0 ||
       !std::isfinite(area_) || !(lx > 0.0) || !(lz > 0.0)) {
     throw std::invalid_argument("DepthProfiles: need finite y_min, dy > 0, bins > 0, lx, lz > 0");
+  }
+  for (std::size_t k = 0; k < tracked_types_.size(); ++k) {
+    const int type = tracked_types_[k];
+    if (type < 0) throw std::invalid_argument("DepthProfiles: a tracked type must be >= 0");
+    if (slot_of_type_.size() <= static_cast<std::size_t>(type))
+      slot_of_type_.resize(static_cast<std::size_t>(type) + 1, -1);
+    slot_of_type_[static_cast<std::size_t>(type)] = static_cast<int>(k);
   }
   reset();
 }
 
 void DepthProfiles::reset() {
   samples_ = 0;
-  for (std::vector<double>* v : {&volume_, &volume_vx_, &volume_tracked_, &mass_, &mass_vx_,
-                                 &mass_vy_, &mass_vxvy_, &mass_vyvy_, &contact_xy_, &contact_yy_}) {
+  for (std::vector<double>* v : {&volume_, &volume_vx_, &mass_, &mass_vx_, &mass_vy_, &mass_vxvy_,
+                                 &mass_vyvy_, &contact_xy_, &contact_yy_}) {
     v->assign(bins_, 0.0);
   }
+  volume_tracked_.assign(tracked_types_.size(), std::vector<double>(bins_, 0.0));
 }
 
 double DepthProfiles::bin_centre(std::size_t b) const {
@@ -78,6 +91,11 @@ void DepthProfiles::sample(const Simulation& simulation) {
 
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double c = x[i].y, r = radius[i];
+    const auto type = static_cast<std::size_t>(p.type()[i]);
+    std::vector<double>* tracked =
+        type < slot_of_type_.size() && slot_of_type_[type] >= 0
+            ? &volume_tracked_[static_cast<std::size_t>(slot_of_type_[type])]
+            : nullptr;
     // Volumes cut by the bins the sphere spans (DP1, DP2).
     if (c + r > y_min_ && c - r < top) {
       const auto first = static_cast<std::size_t>(std::max(0.0, (c - r - y_min_) / dy_));
@@ -87,7 +105,7 @@ void DepthProfiles::sample(const Simulation& simulation) {
         const double cut = sphere_slab_volume(c, r, a, a + dy_);
         volume_[b] += cut;
         volume_vx_[b] += cut * v[i].x;
-        if (p.type()[i] == tracked_type_) volume_tracked_[b] += cut;
+        if (tracked != nullptr) (*tracked)[b] += cut;
       }
     }
     // Kinetic stress by centre (DP4); frozen grains do not move and are left out.
@@ -141,8 +159,8 @@ double DepthProfiles::velocity(std::size_t b) const {
   return volume_.at(b) > 0.0 ? volume_vx_[b] / volume_[b] : 0.0;
 }
 
-double DepthProfiles::type_fraction(std::size_t b) const {
-  return volume_.at(b) > 0.0 ? volume_tracked_[b] / volume_[b] : 0.0;
+double DepthProfiles::type_fraction(std::size_t b, std::size_t k) const {
+  return volume_.at(b) > 0.0 ? volume_tracked_.at(k)[b] / volume_[b] : 0.0;
 }
 
 double DepthProfiles::shear_rate(std::size_t b) const {

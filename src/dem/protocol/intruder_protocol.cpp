@@ -51,7 +51,14 @@ CycleProfile cycle_profile(const DepthProfiles& profiles, double base_top) {
     out.u.push_back(profiles.velocity(b));
     out.stress_xy.push_back(profiles.stress_xy(b));
     out.stress_yy.push_back(profiles.stress_yy(b));
-    if (profiles.tracked_type() >= 0) out.large_fraction.push_back(profiles.type_fraction(b));
+    if (!profiles.tracked_types().empty())
+      out.large_fraction.push_back(profiles.type_fraction(b, profiles.tracked_types().size() - 1));
+  }
+  if (profiles.tracked_types().size() > 1) {
+    out.species_fractions.resize(profiles.tracked_types().size());
+    for (std::size_t k = 0; k < out.species_fractions.size(); ++k)
+      for (std::size_t b = 0; b < profiles.bins(); ++b)
+        out.species_fractions[k].push_back(profiles.type_fraction(b, k));
   }
   return out;
 }

@@ -27,6 +27,9 @@ MixtureRun::MixtureRun(Simulation& simulation, double base_top, const MixtureRun
   if (settings_.msd_time > settings_.window_time) {
     throw std::invalid_argument("MixtureRun: msd_time longer than window_time");
   }
+  if (settings_.species < 2 || settings_.species > kMaxSceneSpecies) {
+    throw std::invalid_argument("MixtureRun: a mixture has 2 to 8 species");
+  }
 }
 
 CycleRecord MixtureRun::run_window(int k, const ProtocolMonitor& monitor) {
@@ -43,11 +46,13 @@ CycleRecord MixtureRun::run_window(int k, const ProtocolMonitor& monitor) {
   // Each species' grains in the band about mid-height, every k-th by id so that they are spread
   // over the box and the choice does not depend on memory order.
   const double mid = 0.5 * (base_top_ + top);
+  const int large_type = species_type(s.species - 1);
   std::vector<std::size_t> band[2];
   for (std::size_t id = 0; id < p.size(); ++id) {
     const std::size_t i = p.index_of(id);
     if (p.frozen()[i] != 0 || std::abs(p.position()[i].y - mid) >= s.msd_band) continue;
-    band[p.type()[i] == kLargeType ? 1 : 0].push_back(id);
+    const int type = p.type()[i];
+    if (type == large_type || type == kSmallType) band[type == large_type ? 1 : 0].push_back(id);
   }
   std::vector<TrajectoryRecorder> msd;
   for (auto& ids : band) {
@@ -67,8 +72,13 @@ CycleRecord MixtureRun::run_window(int k, const ProtocolMonitor& monitor) {
   // One bin of margin above the present surface: the layer dilates as it flows.
   const auto bins =
       static_cast<std::size_t>(std::ceil((top - base_top_) / s.profile_bin_width)) + 1;
+  std::vector<int> tracked{kLargeType};
+  if (s.species > 2) {
+    tracked.clear();
+    for (std::size_t n = 0; n < s.species; ++n) tracked.push_back(species_type(n));
+  }
   DepthProfiles profiles(base_top_, s.profile_bin_width, bins, simulation_.box().length(0),
-                         simulation_.box().length(2), kLargeType);
+                         simulation_.box().length(2), tracked);
   const std::int64_t total = whole_steps(simulation_, s.window_time);
   const std::int64_t every = whole_steps(simulation_, s.profile_interval);
   const std::int64_t every_msd = whole_steps(simulation_, s.msd_interval);
@@ -110,6 +120,10 @@ CycleRecord MixtureRun::run_window(int k, const ProtocolMonitor& monitor) {
 }
 
 SpeciesCentres species_centres(const CycleProfile& p) {
+  if (!p.species_fractions.empty()) {
+    const auto each = each_species_centre(p);
+    return {each.back(), each.front()};
+  }
   if (p.large_fraction.size() != p.y.size()) {
     throw std::invalid_argument("species_centres: the profile has no f_L");
   }
@@ -122,6 +136,21 @@ SpeciesCentres species_centres(const CycleProfile& p) {
     ys += small * p.y[b];
   }
   return {vl > 0.0 ? yl / vl : 0.0, vs > 0.0 ? ys / vs : 0.0};
+}
+
+std::vector<double> each_species_centre(const CycleProfile& p) {
+  std::vector<double> out;
+  for (const auto& f : p.species_fractions) {
+    if (f.size() != p.y.size())
+      throw std::invalid_argument("each_species_centre: a species' fractions on other bins");
+    double v = 0.0, vy = 0.0;
+    for (std::size_t b = 0; b < p.y.size(); ++b) {
+      v += p.phi[b] * f[b];
+      vy += p.phi[b] * f[b] * p.y[b];
+    }
+    out.push_back(v > 0.0 ? vy / v : 0.0);
+  }
+  return out;
 }
 
 }  // namespace segrheo::dem

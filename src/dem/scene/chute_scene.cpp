@@ -17,9 +17,42 @@ struct Site {
   Vec3 x;
   double d;
   int type;
+  double density;  // rho / rho_S
 };
 
+// A species to place: diameter, number of grains, type and density.
+struct Placed {
+  double d;
+  long n;
+  int type;
+  double density;
+};
+
+void validate_species(const ChuteSceneSettings& s) {
+  const auto& sp = s.species;
+  if (sp.size() < 2 || sp.size() > kMaxSceneSpecies)
+    throw std::invalid_argument("ChuteScene: a mixture has 2 to 8 species");
+  double sum = 0.0;
+  for (std::size_t k = 0; k < sp.size(); ++k) {
+    const auto& x = sp[k];
+    if (!std::isfinite(x.diameter) || !std::isfinite(x.density) || !std::isfinite(x.fraction) ||
+        x.density <= 0.0 || x.fraction <= 0.0 || x.fraction >= 1.0 ||
+        x.diameter < (k == 0 ? 1.0 : sp[k - 1].diameter))
+      throw std::invalid_argument(
+          "ChuteScene: species need fractions in (0, 1), densities > 0 and diameters in "
+          "ascending order");
+    sum += x.fraction;
+  }
+  if (sp.front().diameter != 1.0 || sp.front().density != 1.0)
+    throw std::invalid_argument("ChuteScene: the first species is the unit of size and density");
+  if (std::abs(sum - 1.0) > 1e-9)
+    throw std::invalid_argument("ChuteScene: the species' fractions must sum to 1");
+  if (s.mixture_start != MixtureStart::well_mixed)
+    throw std::invalid_argument("ChuteScene: a mixture of species starts well mixed");
+}
+
 void validate(const ChuteSceneSettings& s) {
+  if (!s.species.empty()) validate_species(s);
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(s.depth) || !positive(s.rest_fraction) || s.rest_fraction >= 0.74 ||
       !positive(s.size_ratio) || !positive(s.intruder_ratio) || !positive(s.lattice_spacing) ||
@@ -33,8 +66,11 @@ void validate(const ChuteSceneSettings& s) {
   if (2.0 * s.jitter >= (s.lattice_spacing - 1.0) * std::min(1.0, s.size_ratio)) {
     throw std::invalid_argument("ChuteScene: jitter would let lattice neighbours overlap");
   }
-  const double d_max = std::max({1.0, s.large_fraction > 0.0 ? s.size_ratio : 1.0,
-                                 s.intruder_heights.empty() ? 1.0 : s.intruder_ratio});
+  const double d_mixture = !s.species.empty()       ? s.species.back().diameter
+                           : s.large_fraction > 0.0 ? s.size_ratio
+                                                    : 1.0;
+  const double d_max =
+      std::max({1.0, d_mixture, s.intruder_heights.empty() ? 1.0 : s.intruder_ratio});
   if (s.lx < 2.5 * d_max * s.lattice_spacing || s.lz < 2.5 * d_max * s.lattice_spacing) {
     throw std::invalid_argument("ChuteScene: box too small for the largest grains");
   }
@@ -52,15 +88,16 @@ int sites_per_row(double length, double d, double spacing) {
 
 // Random sequential insertion of the mixture's grains into a loose column above y0: each grain at a
 // uniformly random place that keeps a gap to every grain placed before (no jitter is added to
-// these), large grains first because they are the harder to fit. well_mixed spreads both species
-// over the whole column, each in proportion over strata of about two large diameters, so that
-// the species' centres of mass start together (unstratified, ~400 large grains in a 50 d_S column
-// put their centre ~0.7 d_S off by chance); a layered start gives the species at the base the
-// lower part of the column, in proportion to its volume. At the default packing fraction of 0.3,
-// well below random sequential insertion's jamming limit (about 0.38), few tries fail.
+// these), the species in the order given (largest first, because they are the harder to fit).
+// well_mixed spreads every species over the whole column, each in proportion over strata of about
+// two largest diameters, so that the species' centres of mass start together (unstratified, ~400
+// large grains in a 50 d_S column put their centre ~0.7 d_S off by chance); a layered start (two
+// species) gives the species at the base the lower part of the column, in proportion to its
+// volume. At the default packing fraction of 0.3, well below random sequential insertion's
+// jamming limit (about 0.38), few tries fail.
 template <class Forbidden>
 std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, double y0,
-                                 long n_small, long n_large, const Forbidden& forbidden,
+                                 const std::vector<Placed>& species, const Forbidden& forbidden,
                                  std::mt19937_64& rng) {
   if (!(s.insertion_fraction > 0.0) || s.insertion_fraction > 0.35) {
     throw std::invalid_argument("ChuteScene: insertion_fraction must be in (0, 0.35]");
@@ -69,15 +106,24 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
   // The gap counts as part of a grain's volume, so insertion_fraction is the fraction the
   // insertion has to reach.
   const double gap = 0.02;
-  const double r = s.size_ratio, sphere = std::numbers::pi / 6.0, area = s.lx * s.lz;
-  const double v_small = sphere * std::pow(1.0 + gap, 3) * static_cast<double>(n_small);
-  const double v_large = sphere * std::pow(r + gap, 3) * static_cast<double>(n_large);
-  const double height = (v_small + v_large) / (s.insertion_fraction * area);
+  const double sphere = std::numbers::pi / 6.0, area = s.lx * s.lz;
+  std::vector<double> volume;
+  double total = 0.0, d_max = 0.0;
+  for (const Placed& p : species) {
+    volume.push_back(sphere * std::pow(p.d + gap, 3) * static_cast<double>(p.n));
+    total += volume.back();
+    d_max = std::max(d_max, p.d);
+  }
+  const double height = total / (s.insertion_fraction * area);
+  // A layered start of two species (placed large first): the share of the column below the split.
   const double split =
-      height * (s.mixture_start == MixtureStart::small_near_base ? v_small / (v_small + v_large)
-                                                                 : v_large / (v_small + v_large));
+      species.size() == 2
+          ? height *
+                ((s.mixture_start == MixtureStart::small_near_base ? volume[1] : volume[0]) / total)
+          : height;
   // The y range of each species' centres: [low, high] before the grain's radius is taken off.
-  const auto range = [&](bool large) -> std::pair<double, double> {
+  const auto range = [&](std::size_t k) -> std::pair<double, double> {
+    const bool large = k == 0;
     switch (s.mixture_start) {
       case MixtureStart::small_near_base:
         return large ? std::pair{split, height} : std::pair{0.0, split};
@@ -88,11 +134,11 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
     }
   };
   const int strata = s.mixture_start == MixtureStart::well_mixed
-                         ? std::max(1, static_cast<int>(height / (2.0 * r)))
+                         ? std::max(1, static_cast<int>(height / (2.0 * species.front().d)))
                          : 1;
   // Placed grains binned in cells at least a largest diameter plus the gap wide: a grain's
   // neighbours lie in the 27 cells around its own (periodic in x and z).
-  const double reach_max = std::max(1.0, r) + gap;
+  const double reach_max = d_max + gap;
   const int cx = std::max(1, static_cast<int>(s.lx / reach_max));
   const int cz = std::max(1, static_cast<int>(s.lz / reach_max));
   const int cy = std::max(1, static_cast<int>(height / reach_max) + 2);
@@ -107,7 +153,9 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
     return static_cast<std::size_t>((iy * cz + iz) * cx + ix);
   };
   std::vector<Site> sites;
-  sites.reserve(static_cast<std::size_t>(n_small + n_large));
+  long n_total = 0;
+  for (const Placed& p : species) n_total += p.n;
+  sites.reserve(static_cast<std::size_t>(n_total));
   const auto clear = [&](const Vec3& x, double d) {
     const auto [ix, iy, iz] = cell_of(x);
     for (int dy = -1; dy <= 1; ++dy) {
@@ -125,10 +173,10 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
     }
     return true;
   };
-  for (const bool large : {true, false}) {
-    const double d = large ? r : 1.0;
-    const auto [low, high] = range(large);
-    const long n = large ? n_large : n_small;
+  for (std::size_t k = 0; k < species.size(); ++k) {
+    const double d = species[k].d;
+    const auto [low, high] = range(k);
+    const long n = species[k].n;
     const long max_tries = 10000 + 2000 * n;
     long tries = 0;
     for (long placed = 0; placed < n;) {
@@ -147,7 +195,7 @@ std::vector<Site> inserted_sites(const ChuteSceneSettings& s, const Box& box, do
       if (forbidden(x, d) || !clear(x, d)) continue;
       const auto [ix, iy, iz] = cell_of(x);
       cells[index(ix, iy, iz)].push_back(sites.size());
-      sites.push_back({x, d, large ? kLargeType : kSmallType});
+      sites.push_back({x, d, species[k].type, species[k].density});
       ++placed;
     }
   }
@@ -205,9 +253,23 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
   };
 
   std::vector<Site> sites;
-  const bool inserted = s.large_fraction > 0.0 && s.mixture_start != MixtureStart::lattice_layers;
+  const bool inserted = !s.species.empty() ||
+                        (s.large_fraction > 0.0 && s.mixture_start != MixtureStart::lattice_layers);
   if (inserted) {
-    sites = inserted_sites(s, box, base_top + 0.1, small_left, large_left, touches_intruder, rng);
+    // Largest first; a binary mixture's counts as above, N species' each from its volume share.
+    std::vector<Placed> placed;
+    if (s.species.empty()) {
+      placed = {{r, large_left, kLargeType, s.density_ratio}, {1.0, small_left, kSmallType, 1.0}};
+    } else {
+      for (std::size_t k = s.species.size(); k-- > 0;) {
+        const SceneSpecies& x = s.species[k];
+        const double d3 = x.diameter * x.diameter * x.diameter;
+        placed.push_back({x.diameter,
+                          static_cast<long>(std::lround(solid * x.fraction / (sphere * d3))),
+                          species_type(k), x.density});
+      }
+    }
+    sites = inserted_sites(s, box, base_top + 0.1, placed, touches_intruder, rng);
   } else {
     // Layers, bottom up. A layer is all small or all large; large with probability equal to the
     // large grains' share of the volume still to place, so the mixture is well mixed on average.
@@ -234,7 +296,8 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
       std::shuffle(layer_sites.begin(), layer_sites.end(), rng);
       const auto take = static_cast<std::size_t>(std::min<long>(left, std::ssize(layer_sites)));
       for (std::size_t k = 0; k < take; ++k) {
-        sites.push_back({layer_sites[k], d, large ? kLargeType : kSmallType});
+        sites.push_back(
+            {layer_sites[k], d, large ? kLargeType : kSmallType, large ? s.density_ratio : 1.0});
       }
       left -= static_cast<long>(take);
       y_cursor += spacing;
@@ -253,8 +316,7 @@ ChuteSceneResult make_chute_scene(const ChuteSceneSettings& s) {
                             : Vec3{s.jitter * (2.0 * u(rng) - 1.0), s.jitter * (2.0 * u(rng) - 1.0),
                                    s.jitter * (2.0 * u(rng) - 1.0)};
     const std::size_t i = particles.add_sphere(box.wrap(site.x + jitter), site.d, site.type);
-    if (site.type == kLargeType && s.density_ratio != 1.0)
-      particles.set_mass(i, s.density_ratio * site.d * site.d * site.d);
+    if (site.density != 1.0) particles.set_mass(i, site.density * site.d * site.d * site.d);
     particles.velocity()[i] = random_velocity();
   }
   std::vector<std::size_t> intruders;

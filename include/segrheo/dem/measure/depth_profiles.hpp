@@ -39,10 +39,10 @@ class DepthProfiles {
  public:
   // Bins [y_min + b dy, y_min + (b + 1) dy) for b < bins; throws std::invalid_argument unless
   // dy > 0, bins > 0 and lx, lz > 0.
-  // With tracked_type >= 0 the volume of the grains of that type is also binned, for the
-  // species' share of the solid volume (a bidisperse mixture's f_L).
+  // The volume of the grains of each type in `tracked_types` is also binned, for the species'
+  // shares of the solid volume (a bidisperse mixture's f_L, or every species of N).
   DepthProfiles(double y_min, double bin_width, std::size_t bins, double lx, double lz,
-                int tracked_type = -1);
+                std::vector<int> tracked_types = {});
 
   void sample(const Simulation& simulation);
   void reset();
@@ -54,10 +54,9 @@ class DepthProfiles {
 
   [[nodiscard]] double packing_fraction(std::size_t b) const;  // (DP1)
   [[nodiscard]] double velocity(std::size_t b) const;          // (DP2), 0 for an empty bin
-  // Volume of the tracked type / volume of all grains in bin b (0 for an empty bin or none
-  // tracked).
-  [[nodiscard]] double type_fraction(std::size_t b) const;
-  [[nodiscard]] int tracked_type() const { return tracked_type_; }
+  // Volume of the k-th tracked type / volume of all grains in bin b (0 for an empty bin).
+  [[nodiscard]] double type_fraction(std::size_t b, std::size_t k = 0) const;
+  [[nodiscard]] const std::vector<int>& tracked_types() const { return tracked_types_; }
   [[nodiscard]] double shear_rate(std::size_t b) const;  // (DP3)
   [[nodiscard]] double stress_xy(std::size_t b) const;   // (DP4)
   [[nodiscard]] double stress_yy(std::size_t b) const;
@@ -81,9 +80,11 @@ class DepthProfiles {
   double area_;
   std::size_t samples_ = 0;
   // Per bin sums over snapshots.
-  int tracked_type_;
-  std::vector<double> volume_, volume_vx_, volume_tracked_;  // (DP1), (DP2), type_fraction
-  std::vector<double> mass_, mass_vx_, mass_vy_;             // kinetic part, by centre
+  std::vector<int> tracked_types_;
+  std::vector<int> slot_of_type_;                    // type -> index into tracked_types_, or -1
+  std::vector<double> volume_, volume_vx_;           // (DP1), (DP2)
+  std::vector<std::vector<double>> volume_tracked_;  // per tracked type, for type_fraction
+  std::vector<double> mass_, mass_vx_, mass_vy_;     // kinetic part, by centre
   std::vector<double> mass_vxvy_, mass_vyvy_;
   std::vector<double> contact_xy_, contact_yy_;
 };

@@ -67,10 +67,15 @@ struct IntruderTrajectory {
 struct CycleProfile {
   std::vector<double> y, phi, u, stress_xy, stress_yy;
   std::vector<double> large_fraction;  // f_L per bin in a bidisperse mixture; empty otherwise
+  // A mixture of three or more species: each species' share of the solid volume per bin,
+  // smallest first (large_fraction is then the largest species'); empty otherwise.
+  std::vector<std::vector<double>> species_fractions;
 };
 
 class DepthProfiles;
-// The profile of `profiles` with y measured from base_top (f_L when it tracks a grain type).
+// The profile of `profiles` with y measured from base_top: f_L when it tracks one grain type (a
+// binary mixture's large grains), every species' share when it tracks several (the species of a
+// mixture of N, smallest first).
 CycleProfile cycle_profile(const DepthProfiles& profiles, double base_top);
 
 struct CycleRecord {

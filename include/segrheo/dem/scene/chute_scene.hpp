@@ -10,6 +10,9 @@
 //       large_near_base  large grains above (or the inverse), each part of its species' volume;
 //       lattice_layers   whole lattice layers of one species, stacked in random order (the start of
 //                        earlier versions; mixed only on the scale of several layers);
+//   - or a mixture of N = 2 to 8 species (`species`: diameter, density and share of the grains'
+//     volume each, smallest first), started well mixed as above, species k of type
+//     species_type(k) (the binary's kSmallType and kLargeType for k = 0, 1);
 //   - optionally intruders of diameter `intruder_ratio` (type kIntruderType) centred at the given
 //     heights above the base, spread in x and z, with the small lattice sites they would overlap
 //     removed (the paper's intruders start between two lattices of small grains).
@@ -22,6 +25,7 @@
 // component. All random numbers come from one std::mt19937_64 seeded with `seed`.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -37,6 +41,22 @@ inline constexpr int kIntruderType = 3;
 
 enum class MixtureStart { well_mixed, small_near_base, large_near_base, lattice_layers };
 
+inline constexpr std::size_t kMaxSceneSpecies = 8;
+
+// The grain type of species k of a mixture (smallest first): 0 and 2 as in a binary mixture, then
+// 4, 5, ... (3 is the intruders').
+constexpr int species_type(std::size_t k) {
+  return k == 0 ? kSmallType : k == 1 ? kLargeType : kIntruderType + static_cast<int>(k) - 1;
+}
+
+// One species of a mixture: diameter and density in units of the smallest species' (d_S and
+// rho_S, so its grains have mass m_S), and its share of the grains' volume.
+struct SceneSpecies {
+  double diameter = 1.0;
+  double density = 1.0;
+  double fraction = 0.0;
+};
+
 struct ChuteSceneSettings {
   double lx = 20.0;  // periodic lengths, d_S [paper]
   double lz = 20.0;
@@ -46,6 +66,9 @@ struct ChuteSceneSettings {
   double large_fraction = 0.0;    // f_L, volume fraction of large grains in the mixture
   double size_ratio = 2.0;        // r = d_L / d_S of the mixture
   double density_ratio = 1.0;     // R = rho_L / rho_S: a large grain has mass R r^3 m_S
+  // Instead of size_ratio, large_fraction and density_ratio: 2 to kMaxSceneSpecies species,
+  // smallest first (the first of diameter and density 1), fractions summing to 1; well_mixed only.
+  std::vector<SceneSpecies> species;
   MixtureStart mixture_start = MixtureStart::well_mixed;
   double insertion_fraction = 0.3;  // packing fraction of the loose column of the random starts
   std::vector<double> intruder_heights;  // centres, d_S above the top of the base
