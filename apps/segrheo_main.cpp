@@ -304,6 +304,16 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
     if (c.u->chi2_per_point) std::cout << ", chi2/point " << *c.u->chi2_per_point;
     std::cout << "\n";
   }
+  for (const auto& [name, s] : c.species) {
+    std::cout << "  f_" << name << ": rms " << s.rms << ", max |diff| " << s.max_abs;
+    if (s.chi2_per_point) std::cout << ", chi2/point " << *s.chi2_per_point;
+    std::cout << "\n";
+  }
+  if (!c.unmatched_species.empty()) {
+    std::cout << "  species named by one side only (not compared):";
+    for (const auto& n : c.unmatched_species) std::cout << " " << n;
+    std::cout << "\n";
+  }
   if (c.separation_rms) {
     std::cout << "  separation y_L - y_S: rms " << *c.separation_rms << " d_S over " << c.t.size()
               << " times\n";
@@ -341,6 +351,7 @@ int compare_references(const StudyArgs& a, const segrheo::LoadedReference& ref) 
   print("f_L", agreement.f_L);
   if (agreement.u) print("u", *agreement.u);
   if (agreement.phi) print("phi", *agreement.phi);
+  for (const auto& [name, s] : agreement.species) print(("f_" + name).c_str(), s);
   for (const auto& n : other.notes) std::cout << "note (a): " << n << "\n";
   for (const auto& n : ref.notes) std::cout << "note (b): " << n << "\n";
   for (const auto& n : agreement.notes) std::cout << "note: " << n << "\n";

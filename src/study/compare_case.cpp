@@ -31,11 +31,13 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
   }
   const MixtureRunRecords run = read_mixture_run(path);
   SteadyAverageOptions options = steady;
-  options.size_ratio = run.dem_case.scene.size_ratio;
+  // SA3's b_mix is the binary mixture's; with three or more species no b is reported.
+  options.size_ratio = run.dem_case.scene.species.empty() ? run.dem_case.scene.size_ratio : 0.0;
   options.msd_band = run.dem_case.mixture.msd_band;
   const SteadyAverage avg = steady_average(run.windows, run.dem_case.mixture.window_time, options);
   out.profile = avg.profile;
   out.profile.source = path;
+  if (!out.profile.species_f.empty()) out.profile.species_names = run.dem_case.species_names;
   out.profile.size_ratio = run.dem_case.scene.size_ratio;
   out.profile.large_fraction = run.dem_case.scene.large_fraction;
   out.profile.density_ratio = run.dem_case.scene.density_ratio;

@@ -48,6 +48,13 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   }
   if (c.u) stats_yaml(o, "u", *c.u);
   if (c.phi) stats_yaml(o, "phi", *c.phi);
+  for (const auto& [name, s] : c.species) stats_yaml(o, "f_" + name, s);  // three or more species
+  if (!c.unmatched_species.empty()) {
+    o << "species_not_compared: [";
+    for (std::size_t k = 0; k < c.unmatched_species.size(); ++k)
+      o << (k > 0 ? ", " : "") << yaml_quoted(c.unmatched_species[k]);
+    o << "]   # named by only one of prediction and reference\n";
+  }
   if (c.skipped > 0) {
     o << "# " << c.skipped << " reference bin(s) outside y_range left out (above the layer: the "
       << "reference's dilated surface, or --height-from reference)\n";

@@ -63,6 +63,7 @@ Prediction prediction_of(const SolverResult& result, double height) {
   p.f_L = result.profile.f_L;
   p.u = result.profile.u;
   p.phi = result.profile.phi;
+  p.species = result.profile.species;
   p.height = height;
   const auto& map = result.map;
   for (std::size_t k = 0; k < map.times.size(); ++k) {
@@ -157,6 +158,29 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
     const auto n = static_cast<double>(out.bins.size());
     out.f_in_band_share = f_in / n;
     if (has_u && pred.u_low.size() == pred.y.size()) out.u_in_band_share = u_in / n;
+  }
+  // Each species both name: its share over the bins compared above.
+  for (const auto& column : pred.species) {
+    const auto at = std::find(ref.species_names.begin(), ref.species_names.end(), column.name);
+    if (at == ref.species_names.end()) {
+      out.unmatched_species.push_back(column.name);
+      continue;
+    }
+    const auto n = static_cast<std::size_t>(at - ref.species_names.begin());
+    if (n >= ref.species_f.size()) continue;
+    std::vector<double> d, se;
+    const bool with_se = n < ref.species_f_se.size() && ref.species_f_se[n].size() == ref.size();
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      if (ref.y[k] < out.y_min || ref.y[k] > out.y_max) continue;
+      d.push_back(interpolate(pred.y, column.values, ref.y[k]) - ref.species_f[n][k]);
+      se.push_back(with_se ? ref.species_f_se[n][k] : kNaN);
+    }
+    out.species.emplace_back(column.name, stats(d, with_se ? se : std::vector<double>{}));
+  }
+  for (const auto& name : ref.species_names) {
+    const bool named = std::any_of(pred.species.begin(), pred.species.end(),
+                                   [&](const SpeciesColumn& c) { return c.name == name; });
+    if (!named) out.unmatched_species.push_back(name);
   }
   if (!ref.t.empty() && !pred.t.empty()) {
     double sum2 = 0.0;

@@ -177,6 +177,7 @@ ReferenceAgreement compare_references(const ReferenceProfile& a, const Reference
     return scatter > 0.0 && std::isfinite(e) ? scatter * e : value_or_nan(run_sd, other_row);
   };
   std::vector<double> fd, fs, fd_above, fs_above, ud, us, pd, ps;
+  std::vector<std::pair<std::size_t, std::size_t>> rows;  // (a's, b's) of each bin compared
   const bool with_u = a.has_u() && b.has_u();
   const bool with_phi = !a.phi.empty() && !b.phi.empty();
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -201,6 +202,7 @@ ReferenceAgreement compare_references(const ReferenceProfile& a, const Reference
     bin.phi_b = value_or_nan(b.phi, j);
     bin.phi_b_se = error(b_single, b.phi_se, j, a.phi_scatter, a.phi_run_sd, i);
     out.bins.push_back(bin);
+    rows.emplace_back(i, j);
     fd.push_back(bin.f_b - bin.f_a);
     fs.push_back(combined(bin.f_a_se, bin.f_b_se));
     if (bin.y >= options.base_layer) {
@@ -224,6 +226,20 @@ ReferenceAgreement compare_references(const ReferenceProfile& a, const Reference
   out.f_L_above_base = stats(fd_above, fs_above);
   if (with_u) out.u = stats(ud, us);
   if (with_phi) out.phi = stats(pd, ps);
+  for (std::size_t n = 0; n < a.species_names.size() && n < a.species_f.size(); ++n) {
+    const auto at = std::find(b.species_names.begin(), b.species_names.end(), a.species_names[n]);
+    const auto m = static_cast<std::size_t>(at - b.species_names.begin());
+    if (at == b.species_names.end() || m >= b.species_f.size()) continue;
+    std::vector<double> d, s;
+    for (const auto& [i, j] : rows) {
+      d.push_back(b.species_f[m].at(j) - a.species_f[n].at(i));
+      const auto se = [](const ReferenceProfile& r, std::size_t k, std::size_t row) {
+        return k < r.species_f_se.size() ? value_or_nan(r.species_f_se[k], row) : kNan;
+      };
+      s.push_back(combined(se(a, n, i), se(b, m, j)));
+    }
+    out.species.emplace_back(a.species_names[n], stats(d, s));
+  }
   if (out.unmatched > 0)
     out.notes.push_back(std::to_string(out.unmatched) +
                         " bin(s) of one reference have no partner at the same height in the other "
@@ -269,6 +285,7 @@ std::vector<std::string> write_agreement(
   stats_yaml(o, "f_L_above_base_layer", r.f_L_above_base);
   if (r.u) stats_yaml(o, "u", *r.u);
   if (r.phi) stats_yaml(o, "phi", *r.phi);
+  for (const auto& [name, s] : r.species) stats_yaml(o, "f_" + name, s);
   for (const auto& [key, value] : context) o << key << ": " << value << "\n";
   if (!r.notes.empty()) {
     o << "notes:\n";

@@ -178,6 +178,10 @@ RunEnsemble combine_runs(std::span<const ReferenceProfile> runs) {
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (!runs[i].averaging.empty())
       p.averaging += "; run " + std::to_string(i + 1) + ": " + runs[i].averaging;
+  if (!first.species_f.empty())
+    out.notes.push_back(
+        "the runs' shares of each of three or more species are not combined "
+        "(f_L, the largest species', is)");
   const std::size_t dropped = first.size() - bins;
   if (dropped > 0)
     out.notes.push_back(std::to_string(dropped) + " bin(s) of " + first.source +

@@ -162,11 +162,19 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
       grid = &w->profile.y;
     }
   }
-  // Per block and bin: mean phi, phi-weighted f_L and u.
+  // Every species' share too where every window has them (three or more species).
+  const std::size_t n_species = used.front()->profile.species_fractions.size();
+  for (const auto* w : used) {
+    if (w->profile.species_fractions.size() != n_species)
+      throw std::invalid_argument("steady_average: windows with different numbers of species");
+  }
+  // Per block and bin: mean phi, phi-weighted f_L, u and species shares.
   std::vector<std::vector<double>> phi(blocks, std::vector<double>(bins, 0.0));
   auto f = phi, u = phi;
+  std::vector<std::vector<std::vector<double>>> f_n(n_species, phi);
   for (std::size_t k = 0; k < blocks; ++k) {
     std::vector<double> volume(bins, 0.0), large(bins, 0.0), flow(bins, 0.0);
+    std::vector<std::vector<double>> share(n_species, std::vector<double>(bins, 0.0));
     for (std::size_t j = 0; j < per_block; ++j) {
       const auto& p = used[k * per_block + j]->profile;
       if (p.large_fraction.size() != p.y.size()) {
@@ -176,14 +184,20 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
         volume[b] += p.phi[b];
         large[b] += p.phi[b] * p.large_fraction[b];
         flow[b] += p.phi[b] * p.u[b];
+        for (std::size_t n = 0; n < n_species; ++n)
+          share[n][b] += p.phi[b] * p.species_fractions[n].at(b);
       }
     }
     for (std::size_t b = 0; b < bins; ++b) {
       phi[k][b] = volume[b] / static_cast<double>(per_block);
       f[k][b] = volume[b] > 0.0 ? large[b] / volume[b] : std::nan("");
       u[k][b] = volume[b] > 0.0 ? flow[b] / volume[b] : std::nan("");
+      for (std::size_t n = 0; n < n_species; ++n)
+        f_n[n][k][b] = volume[b] > 0.0 ? share[n][b] / volume[b] : std::nan("");
     }
   }
+  ref.species_f.assign(n_species, {});
+  ref.species_f_se.assign(n_species, {});
   const auto mean_se = [&](const std::vector<std::vector<double>>& x, std::size_t b) {
     double sum = 0.0, sum2 = 0.0;
     int n = 0;
@@ -213,6 +227,11 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
     ref.u.push_back(ux);
     ref.u_se.push_back(ux_se);
     ref.lines.push_back(0);
+    for (std::size_t n = 0; n < n_species; ++n) {
+      const auto [fn, fn_se] = mean_se(f_n[n], b);
+      ref.species_f[n].push_back(fn);
+      ref.species_f_se[n].push_back(fn_se);
+    }
   }
   ref.surface_height = half_bulk_height(ref.y, ref.phi);
   if (options.size_ratio >= 1.0) out.diffusivity = mixture_diffusivity(used, options);

@@ -224,6 +224,45 @@ TEST_F(CliTest, SeveralRunsOfOneSceneAreTakenTogether) {
   EXPECT_FALSE(fs::exists(work() / "bad"));
 }
 
+// A mixture of three species, DEM (the tiny scene with sizes 1, 1.5, 2 in equal volumes) against
+// the continuum's ternary case on the same scene: every species both name is compared on its
+// share, the largest's being f_L; two such runs agree species by species.
+TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
+  std::string dem = read_text(kCases / "dem" / "mixture_tiny.yaml");
+  const std::string binary = "  size_ratio: 1.5\n  large_fraction: 0.5\n";
+  ASSERT_NE(dem.find(binary), std::string::npos);
+  dem.replace(dem.find(binary), binary.size(),
+              "  species: [{name: small, diameter: 1}, {name: medium, diameter: 1.5}, {name: "
+              "large, diameter: 2}]\n  fractions: [0.333333333333333, 0.333333333333333, "
+              "0.333333333333334]\n");
+  dem.replace(dem.find("windows: 3"), 10, "windows: 6");
+  write_text(work() / "dem3.yaml", dem);
+  ASSERT_EQ(segrheo("calibrate dem3.yaml --out dem3").status, 0);
+  ASSERT_EQ(segrheo("calibrate dem3.yaml --out dem3b --set dem.seed=8").status, 0);
+  std::string c = read_text(kCases / "ternary_equal_volumes.yaml");
+  c.replace(c.find("inclination_deg: 25"), 19, "inclination_deg: 27");
+  c.replace(c.find("height: 25"), 10, "height: 8");
+  for (std::size_t at; (at = c.find("../validation_data")) != std::string::npos;)
+    c.replace(at, 18, (kCases.parent_path() / "validation_data").string());
+  write_text(work() / "ternary27.yaml", c);
+  const std::string steady = " --block-time 1 --steady-from 1.5 --no-plot";
+  const Result r = segrheo("compare ternary27.yaml dem3 --out cmp" + steady);
+  ASSERT_EQ(r.status, 0) << shown(r);
+  EXPECT_TRUE(contains(r.out, "f_medium: rms")) << r.out;
+  const YAML::Node y = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
+  for (const char* name : {"f_small_rms", "f_medium_rms", "f_large_rms"}) {
+    ASSERT_TRUE(y[name]) << name;
+    EXPECT_GT(y[name].as<double>(), 0.0);
+  }
+  EXPECT_EQ(y["f_large_rms"].as<double>(), y["f_L_rms"].as<double>());
+  EXPECT_FALSE(y["species_not_compared"]);
+  const Result two = segrheo("compare dem3 dem3b --out agree" + steady);
+  ASSERT_EQ(two.status, 0) << shown(two);
+  const YAML::Node a = YAML::LoadFile((work() / "agree" / "agreement.yaml").string());
+  EXPECT_EQ(a["f_large_rms"].as<double>(), a["f_L_rms"].as<double>());
+  EXPECT_TRUE(a["f_small_chi2_per_point"] && a["f_medium_within_95"]);
+}
+
 TEST_F(CliTest, ATransientCaseIsComparedInTimeWithADemRunFromItsStart) {
   const std::string tiny = (kCases / "dem" / "mixture_tiny.yaml").string();
   ASSERT_EQ(segrheo("calibrate " + quote(tiny) + " --out tiny").status, 0);

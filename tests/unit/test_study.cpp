@@ -158,6 +158,47 @@ TEST(SteadyAverage, AveragesOnlyWholeBlocksAfterTheSteadyTime) {
   EXPECT_THROW((void)steady_average(windows, 20.0, o), std::invalid_argument);
 }
 
+// Three species: each species' share is averaged as f_L is (f_L the largest's, exactly), the
+// shares sum to 1 in every bin, and two runs are compared species by species by name.
+TEST(SteadyAverage, EverySpeciesOfThreeIsAveragedAndComparedByName) {
+  std::mt19937_64 rng(13);
+  auto windows = synthetic_windows(40, 20.0, 0.02, rng);
+  for (auto& w : windows) {
+    auto& p = w.profile;
+    p.species_fractions.assign(3, {});
+    for (std::size_t b = 0; b < p.y.size(); ++b) {
+      const double large = p.large_fraction[b], medium = 0.5 * (1.0 - large);
+      p.species_fractions[0].push_back(1.0 - large - medium);
+      p.species_fractions[1].push_back(medium);
+      p.species_fractions[2].push_back(large);
+    }
+  }
+  SteadyAverageOptions o;
+  o.steady_from = 0.0;
+  const SteadyAverage a = steady_average(windows, 20.0, o);
+  const ReferenceProfile& r = a.profile;
+  ASSERT_EQ(r.species_f.size(), 3U);
+  ASSERT_EQ(r.species_f_se.size(), 3U);
+  for (std::size_t b = 0; b < r.size(); ++b) {
+    EXPECT_NEAR(r.species_f[2][b], r.f_L[b], 1e-15);
+    EXPECT_NEAR(r.species_f_se[2][b], r.f_L_se[b], 1e-15);
+    EXPECT_NEAR(r.species_f[0][b] + r.species_f[1][b] + r.species_f[2][b], 1.0, 1e-14);
+    EXPECT_NEAR(r.species_f_se[1][b], 0.5 * r.f_L_se[b], 1e-14);
+  }
+  ReferenceProfile named = r, other = r;
+  named.species_names = {"fine", "mid", "coarse"};
+  other.species_names = {"fine", "coarse", "odd"};  // mid is missing; coarse at another place
+  std::swap(other.species_f[1], other.species_f[2]);
+  std::swap(other.species_f_se[1], other.species_f_se[2]);
+  for (auto& f : other.species_f[1]) f += 0.1;  // coarse moved by 0.1
+  const ReferenceAgreement g = compare_references(named, other);
+  ASSERT_EQ(g.species.size(), 2U);
+  EXPECT_EQ(g.species[0].first, "fine");
+  EXPECT_EQ(g.species[0].second.rms, 0.0);
+  EXPECT_EQ(g.species[1].first, "coarse");
+  EXPECT_NEAR(g.species[1].second.rms, 0.1, 1e-12);
+}
+
 TEST(SteadyAverage, DiffusivityOfTheMixtureFromEachSpeciesDisplacement) {
   // u = y (gammadot 1), f_L = y / 10 (0.5 at the band's centre y = 5), D_S = 0.05 and
   // D_L = 0.1125 = 0.05 r^2 for r = 1.5: b_S = b_L = 0.05, b_mix = (0.5 D_L + 0.5 D_S) / 1.25^2.

@@ -23,6 +23,11 @@ struct ReferenceProfile {
   std::optional<double> surface_height;
   std::string averaging;  // how the profile was averaged (a DEM run), for reports
 
+  // A mixture of three or more species: every species' share per bin (smallest first; f_L is the
+  // largest's), with standard errors, and the species' names (empty where the source gave none).
+  std::vector<std::string> species_names;
+  std::vector<std::vector<double>> species_f, species_f_se;
+
   // The species' centres of mass above the base against time (a DEM run from its start).
   std::vector<double> t, centre_large, centre_small;
 

@@ -5,11 +5,13 @@
 // The rms is given also without the bins below `base_layer` (1 d_S): DEM layers the grains against
 // a bumpy base, which a continuum does not describe (docs/validation.md). When both give the
 // species' centres of mass against time, their separation s = y_L - y_S is compared the same way
-// at the reference's times within the prediction's.
+// at the reference's times within the prediction's. With three or more species, each species that
+// both sides name is compared on its share f_n(y) too.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "segrheo/model/profile.hpp"
@@ -25,6 +27,8 @@ struct Prediction {
   std::vector<double> t, separation;
   // Optional band (study/uncertainty_band): lower and upper f_L and u on y.
   std::vector<double> f_L_low, f_L_high, u_low, u_high;
+  // Three or more species: each species' volume fraction on y, by name.
+  std::vector<SpeciesColumn> species;
 };
 
 Prediction prediction_of(const SolverResult& result, double height);
@@ -59,6 +63,10 @@ struct ProfileComparison {
   // Transient: the separation at the reference's times.
   std::vector<double> t, s_ref, s_pred;
   std::optional<double> separation_rms;
+  // Three or more species: each species both name, over the same bins (PC1 on its share), and
+  // the names only one side has.
+  std::vector<std::pair<std::string, SeriesStats>> species;
+  std::vector<std::string> unmatched_species;
 };
 
 // Throws ConfigError naming the reference for an empty range or a range beyond the layer.

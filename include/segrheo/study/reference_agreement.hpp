@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "segrheo/model/reference_profile.hpp"
@@ -39,6 +40,8 @@ struct ReferenceAgreement {
   int skipped = 0;    // matched bins outside [y_min, y_max]
   AgreementStats f_L, f_L_above_base;
   std::optional<AgreementStats> u, phi;
+  // Three or more species: each species both name, on its share (RA1 with the block errors).
+  std::vector<std::pair<std::string, AgreementStats>> species;
   std::vector<std::string> notes;
 };
 

@@ -8,7 +8,9 @@
 // independent at 25 deg, docs/validation.md):
 //   x_bin = mean over blocks of X_block,   se = sd over blocks / sqrt(blocks)            (SA2)
 // with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
-// the slab are. A bin enters only if at least half the blocks have grains in it.
+// the slab are. A bin enters only if at least half the blocks have grains in it. A mixture of
+// three or more species has every species' share averaged the same way, and s is the separation
+// of the largest and the smallest species.
 // Where the windows carry each species' mean-square displacement in a band about mid-height
 // (mixture_run.hpp), the diffusivity constant of the mixture's own flow follows per window,
 //   b_S = D_S / (d_S^2 gammadot),  b_L = D_L / (d_L^2 gammadot),
