@@ -127,9 +127,16 @@ py::dict result_dict(const segrheo::SolverResult& r) {
 // (docs/theory.md, RE1-RE3).
 using References = std::variant<std::string, std::vector<std::string>>;
 
-segrheo::LoadedReference reference_of(const References& paths) {
-  if (const auto* one = std::get_if<std::string>(&paths)) return segrheo::load_reference(*one);
-  return segrheo::load_references(std::get<std::vector<std::string>>(paths));
+// A DEM run's steady average as `--block-time` and `--steady-from` set it.
+segrheo::LoadedReference reference_of(const References& paths, double block_time,
+                                      std::optional<double> steady_from) {
+  if (!(block_time > 0.0)) throw py::value_error("block_time must be > 0");
+  segrheo::SteadyAverageOptions steady;
+  steady.block_time = block_time;
+  steady.steady_from = steady_from;
+  if (const auto* one = std::get_if<std::string>(&paths))
+    return segrheo::load_reference(*one, steady);
+  return segrheo::load_references(std::get<std::vector<std::string>>(paths), steady);
 }
 
 py::dict stats_dict(const segrheo::SeriesStats& s) {
@@ -145,6 +152,10 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
   out["f_L"] = stats_dict(c.f_L);
   out["f_L_above_base"] = stats_dict(c.f_L_above_base);
   if (c.u) out["u"] = stats_dict(*c.u);
+  // Three or more species: each species both sides name, by name.
+  py::dict species;
+  for (const auto& [name, s] : c.species) species[py::str(name)] = stats_dict(s);
+  if (!c.species.empty()) out["species"] = species;
   out["height"] = c.height;
   out["y_min"] = c.y_min;
   out["y_max"] = c.y_max;
@@ -286,10 +297,11 @@ PYBIND11_MODULE(segrheo, m) {
   m.def(
       "compare",
       [](const PyCase& c, const References& reference, std::optional<double> y_min,
-         std::optional<double> y_max, const std::string& height_from) {
+         std::optional<double> y_max, const std::string& height_from, double block_time,
+         std::optional<double> steady_from) {
         if (height_from != "case" && height_from != "reference")
           throw py::value_error("height_from must be 'case' or 'reference'");
-        const auto ref = reference_of(reference);
+        const auto ref = reference_of(reference, block_time, steady_from);
         segrheo::CompareOptions o;
         o.range = range_of(y_min, y_max);
         o.height_from_reference = height_from == "reference";
@@ -300,21 +312,26 @@ PYBIND11_MODULE(segrheo, m) {
         return d;
       },
       py::arg("case"), py::arg("reference"), py::arg("y_min") = py::none(),
-      py::arg("y_max") = py::none(), py::arg("height_from") = "case",
+      py::arg("y_max") = py::none(), py::arg("height_from") = "case", py::arg("block_time") = 100.0,
+      py::arg("steady_from") = py::none(),
       "Measures the case against reference data (a DEM mixture run directory or a CSV, or a list "
       "of independent runs of one scene taken together), as `segrheo compare`: {'f_L': {'rms', "
       "'max_abs', 'chi2_per_point'}, 'u', 'bins', ...}");
   m.def(
       "compare_references",
       [](const References& a, const References& b, std::optional<double> y_min,
-         std::optional<double> y_max) {
-        const auto ra = reference_of(a), rb = reference_of(b);
+         std::optional<double> y_max, double block_time, std::optional<double> steady_from) {
+        const auto ra = reference_of(a, block_time, steady_from),
+                   rb = reference_of(b, block_time, steady_from);
         const auto r = segrheo::compare_references(ra.profile, rb.profile, range_of(y_min, y_max));
         py::dict d;
         d["f_L"] = agreement_stats_dict(r.f_L);
         d["f_L_above_base"] = agreement_stats_dict(r.f_L_above_base);
         if (r.u) d["u"] = agreement_stats_dict(*r.u);
         if (r.phi) d["phi"] = agreement_stats_dict(*r.phi);
+        py::dict species;
+        for (const auto& [name, s] : r.species) species[py::str(name)] = agreement_stats_dict(s);
+        if (!r.species.empty()) d["species"] = species;
         d["y_min"] = r.y_min;
         d["y_max"] = r.y_max;
         d["unmatched"] = r.unmatched;
@@ -338,15 +355,17 @@ PYBIND11_MODULE(segrheo, m) {
         return d;
       },
       py::arg("a"), py::arg("b"), py::arg("y_min") = py::none(), py::arg("y_max") = py::none(),
+      py::arg("block_time") = 100.0, py::arg("steady_from") = py::none(),
       "Two references of one scene (two DEM mixture runs, or a run and a CSV) against each other, "
       "as `segrheo compare DEM_RUN REFERENCE`: b - a per common bin with the combined standard "
       "error; {'f_L': {'rms', 'chi2_per_point', 'within_95', ...}, 'u', 'phi', 'bins', ...}");
   m.def(
       "fit",
       [](const PyCase& c, const References& reference, const std::vector<std::string>& free,
-         const std::string& on, std::optional<double> y_min, std::optional<double> y_max) {
+         const std::string& on, std::optional<double> y_min, std::optional<double> y_max,
+         double block_time, std::optional<double> steady_from) {
         if (on != "f_L" && on != "f_L,u") throw py::value_error("on must be 'f_L' or 'f_L,u'");
-        const auto ref = reference_of(reference);
+        const auto ref = reference_of(reference, block_time, steady_from);
         segrheo::check_same_scene(c.loaded.value, ref.profile);
         segrheo::FitOptions f;
         f.free = free;
@@ -383,6 +402,7 @@ PYBIND11_MODULE(segrheo, m) {
         return d;
       },
       py::arg("case"), py::arg("reference"), py::arg("free"), py::arg("on") = "f_L",
-      py::arg("y_min") = py::none(), py::arg("y_max") = py::none(),
+      py::arg("y_min") = py::none(), py::arg("y_max") = py::none(), py::arg("block_time") = 100.0,
+      py::arg("steady_from") = py::none(),
       "Fits the free keys to the reference by least squares, as `segrheo fit`");
 }

@@ -232,3 +232,34 @@ def test_the_example_draws_its_figure(tmp_path):
     subprocess.run([sys.executable, os.path.join(ROOT, "docs", "python_example.py"), "--out",
                     str(png)], check=True, capture_output=True, env=dict(os.environ))
     assert png.stat().st_size > 10000
+
+
+def test_three_species_are_compared_by_name(tmp_path):
+    """A ternary DEM run (the tiny scene with sizes 1, 1.5, 2) against the ternary case on its
+    scene: every species both name, the largest's statistics those of f_L."""
+    with open(os.path.join(ROOT, "cases", "dem", "mixture_tiny.yaml")) as fh:
+        dem = fh.read()
+    dem = dem.replace("  size_ratio: 1.5\n  large_fraction: 0.5\n",
+                      "  species: [{name: small, diameter: 1}, {name: medium, diameter: 1.5}, "
+                      "{name: large, diameter: 2}]\n  fractions: [0.333333333333333, "
+                      "0.333333333333333, 0.333333333333334]\n").replace("windows: 3", "windows: 6")
+    (tmp_path / "dem3.yaml").write_text(dem)
+    subprocess.run([CLI, "calibrate", str(tmp_path / "dem3.yaml"), "--out", str(tmp_path / "dem3")],
+                   check=True, capture_output=True)
+    with open(os.path.join(ROOT, "cases", "ternary_equal_volumes.yaml")) as fh:
+        case = fh.read()
+    case = case.replace("inclination_deg: 25", "inclination_deg: 27").replace("height: 25", "height: 8")
+    case = case.replace("../validation_data", os.path.join(ROOT, "validation_data"))
+    (tmp_path / "ternary27.yaml").write_text(case)
+    c = segrheo.compare(segrheo.load_case(str(tmp_path / "ternary27.yaml")), str(tmp_path / "dem3"),
+                        block_time=1.0, steady_from=1.5)
+    assert set(c["species"]) == {"small", "medium", "large"}
+    assert c["species"]["large"]["rms"] == c["f_L"]["rms"]
+    assert all(s["rms"] > 0.0 for s in c["species"].values())
+    same = segrheo.compare_references(str(tmp_path / "dem3"), str(tmp_path / "dem3"),
+                                      block_time=1.0, steady_from=1.5)
+    assert set(same["species"]) == {"small", "medium", "large"}
+    assert all(s["rms"] == 0.0 and s["within_95"] == 1.0 for s in same["species"].values())
+    with pytest.raises(ValueError):
+        segrheo.compare_references(str(tmp_path / "dem3"), str(tmp_path / "dem3"), block_time=0.0)
+
