@@ -42,6 +42,8 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
   out.profile.large_fraction = run.dem_case.scene.large_fraction;
   out.profile.density_ratio = run.dem_case.scene.density_ratio;
   out.profile.inclination_deg = run.dem_case.scene.incline_degrees;
+  out.profile.species_count =
+      run.dem_case.scene.species.empty() ? 2 : run.dem_case.scene.species.size();
   out.notes = avg.notes;
   if (!run.complete) {
     out.notes.push_back("the DEM run is not finished: " + std::to_string(run.windows.size()) +
@@ -111,6 +113,12 @@ LoadedReference load_references(const std::vector<std::string>& paths,
 void check_same_scene(const Case& c, const ReferenceProfile& ref) {
   const auto differs = [](double a, double b, double tol) { return std::abs(a - b) > tol; };
   std::vector<ConfigIssue> issues;
+  const std::size_t species = c.mixture.multicomponent() ? c.mixture.species.size() : 2;
+  if (ref.species_count && *ref.species_count != species) {
+    issues.push_back({ref.source, "mixture.species", 0,
+                      "the DEM run has " + std::to_string(*ref.species_count) +
+                          " species, the case " + c.source + " " + std::to_string(species)});
+  }
   if (ref.size_ratio && differs(*ref.size_ratio, c.mixture.size_ratio, 1e-9)) {
     issues.push_back({ref.source, "mixture.size_ratio", 0,
                       "the DEM run has r = " + fmt_g(*ref.size_ratio) + ", the case " + c.source +

@@ -125,7 +125,10 @@ void check_same_scene(const ReferenceProfile& a, const ReferenceProfile& b) {
     return x && y && std::abs(*x - *y) > 1e-9 * std::max(1.0, std::abs(*x));
   };
   std::string what;
-  if (differ(a.size_ratio, b.size_ratio))
+  if (a.species_count && b.species_count && *a.species_count != *b.species_count)
+    what =
+        std::to_string(*a.species_count) + " species against " + std::to_string(*b.species_count);
+  else if (differ(a.size_ratio, b.size_ratio))
     what = "size ratio " + fmt_g(*a.size_ratio) + " against " + fmt_g(*b.size_ratio);
   else if (differ(a.large_fraction, b.large_fraction))
     what = "f_T " + fmt_g(*a.large_fraction) + " against " + fmt_g(*b.large_fraction);

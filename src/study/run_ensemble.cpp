@@ -139,6 +139,7 @@ RunEnsemble combine_runs(std::span<const ReferenceProfile> runs) {
   p.large_fraction = first.large_fraction;
   p.density_ratio = first.density_ratio;
   p.inclination_deg = first.inclination_deg;
+  p.species_count = first.species_count;
   for (std::size_t k = 0; k < bins; ++k) p.y.push_back(first.y[index[0][k]]);
   for (std::size_t i = 0; i < runs.size(); ++i) p.source += (i > 0 ? " + " : "") + runs[i].source;
 

@@ -256,6 +256,16 @@ TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
   }
   EXPECT_EQ(y["f_large_rms"].as<double>(), y["f_L_rms"].as<double>());
   EXPECT_FALSE(y["species_not_compared"]);
+  // A binary case of the same largest size ratio, f_T and incline: another scene, refused.
+  const Result binary_case =
+      segrheo("compare " + quote(kQuadratic) +
+              " dem3 --out bad --set mixture.size_ratio=2 --set segregation.neutral_mass=10.88 "
+              "--set mixture.large_fraction=0.333333333333334 "
+              "--set flow.inclination_deg=27 --set flow.height=8" +
+              steady);
+  EXPECT_EQ(binary_case.status, 1) << shown(binary_case);
+  EXPECT_TRUE(contains(binary_case.err, "3 species")) << shown(binary_case);
+  EXPECT_FALSE(fs::exists(work() / "bad"));
   const Result two = segrheo("compare dem3 dem3b --out agree" + steady);
   ASSERT_EQ(two.status, 0) << shown(two);
   const YAML::Node a = YAML::LoadFile((work() / "agree" / "agreement.yaml").string());

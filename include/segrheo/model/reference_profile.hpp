@@ -5,6 +5,7 @@
 // sqrt(g d_S); y is measured from the base.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct ReferenceProfile {
 
   // A DEM mixture run's conditions, to check that a case describes the same scene.
   std::optional<double> size_ratio, large_fraction, inclination_deg, density_ratio;
+  std::optional<std::size_t> species_count;  // 2 for a binary run
   // The surface: where phi falls to half its bulk value (only when phi is given).
   std::optional<double> surface_height;
   std::string averaging;  // how the profile was averaged (a DEM run), for reports
