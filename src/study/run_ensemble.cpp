@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "segrheo/errors.hpp"
@@ -17,8 +18,7 @@ bool same_height(double a, double b) {
 
 // Where one quantity's values and standard errors sit in a profile.
 struct Columns {
-  const std::vector<double>& (*value)(const ReferenceProfile&);
-  const std::vector<double>& (*error)(const ReferenceProfile&);
+  std::function<const std::vector<double>&(const ReferenceProfile&)> value, error;
 };
 
 // RE1-RE3 for one quantity over the common bins (index[i][k]: run i's row of common bin k):
@@ -179,10 +179,31 @@ RunEnsemble combine_runs(std::span<const ReferenceProfile> runs) {
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (!runs[i].averaging.empty())
       p.averaging += "; run " + std::to_string(i + 1) + ": " + runs[i].averaging;
-  if (!first.species_f.empty())
-    out.notes.push_back(
-        "the runs' shares of each of three or more species are not combined "
-        "(f_L, the largest species', is)");
+  // Three or more species: each one's share as f_L (the runs are of one scene, so the same
+  // species in the same order; their names must agree too).
+  const bool same_species = std::all_of(runs.begin(), runs.end(), [&](const ReferenceProfile& r) {
+    return r.species_f.size() == first.species_f.size() &&
+           r.species_f_se.size() == first.species_f.size() &&
+           r.species_names == first.species_names;
+  });
+  if (!first.species_f.empty() && same_species) {
+    p.species_names = first.species_names;
+    const std::size_t n_species = first.species_f.size();
+    p.species_f.resize(n_species);
+    p.species_f_se.resize(n_species);
+    std::vector<double> sd;
+    for (std::size_t n = 0; n < n_species; ++n) {
+      const auto value = [n](const ReferenceProfile& r) -> const std::vector<double>& {
+        return r.species_f[n];
+      };
+      const auto error = [n](const ReferenceProfile& r) -> const std::vector<double>& {
+        return r.species_f_se[n];
+      };
+      (void)combine(runs, index, {value, error}, p.species_f[n], p.species_f_se[n], sd);
+    }
+  } else if (!first.species_f.empty()) {
+    out.notes.push_back("the runs name other species: their shares are not combined");
+  }
   const std::size_t dropped = first.size() - bins;
   if (dropped > 0)
     out.notes.push_back(std::to_string(dropped) + " bin(s) of " + first.source +

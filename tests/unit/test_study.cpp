@@ -628,6 +628,39 @@ TEST(RunEnsemble, ErrorsCoverTheSceneProfileAndANewRun95PercentOfTheTime) {
   EXPECT_GT(*naive.f_L.chi2_per_point, 2.5);
 }
 
+// Runs of three species: each species' share is combined as f_L is (the largest's share is f_L,
+// so the two agree exactly), and runs that name other species keep theirs apart.
+TEST(RunEnsemble, EachSpeciesShareIsCombinedAsFLIs) {
+  std::mt19937 rng(29);
+  std::vector<ReferenceProfile> runs;
+  for (int i = 0; i < 3; ++i) {
+    ReferenceProfile r = synthetic_run(rng, 1.0);
+    r.species_names = {"fine", "mid", "coarse"};
+    r.species_f = {{}, {}, r.f_L};
+    r.species_f_se = {{}, {}, r.f_L_se};
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      r.species_f[1].push_back(0.5 * (1.0 - r.f_L[k]));
+      r.species_f[0].push_back(1.0 - r.f_L[k] - r.species_f[1][k]);
+      r.species_f_se[0].push_back(0.5 * r.f_L_se[k]);
+      r.species_f_se[1].push_back(0.5 * r.f_L_se[k]);
+    }
+    runs.push_back(r);
+  }
+  const RunEnsemble e = combine_runs(runs);
+  ASSERT_EQ(e.profile.species_f.size(), 3U);
+  EXPECT_EQ(e.profile.species_names, runs[0].species_names);
+  for (std::size_t k = 0; k < e.profile.size(); ++k) {
+    EXPECT_NEAR(e.profile.species_f[2][k], e.profile.f_L[k], 1e-15);
+    EXPECT_NEAR(e.profile.species_f_se[2][k], e.profile.f_L_se[k], 1e-15);
+    EXPECT_NEAR(e.profile.species_f[0][k] + e.profile.species_f[1][k] + e.profile.species_f[2][k],
+                1.0, 1e-14);
+  }
+  runs[2].species_names[1] = "other";
+  const RunEnsemble apart = combine_runs(runs);
+  EXPECT_TRUE(apart.profile.species_f.empty());
+  EXPECT_FALSE(apart.notes.empty());
+}
+
 TEST(RunEnsemble, RunsOfAnotherSceneOrWithoutCommonBinsAreRefused) {
   std::mt19937 rng(23);
   const ReferenceProfile a = synthetic_run(rng, 1.0);

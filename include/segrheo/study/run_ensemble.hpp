@@ -17,6 +17,7 @@
 // has about (n - 1) x bins degrees of freedom, fewer where neighbouring bins move together. When a
 // run gives no standard errors, v alone is used per bin (se_m = sqrt(v / n)), and said so.
 // kappa^2 is floored at 1: runs that agree better than their block errors keep those errors.
+// Runs of three or more species have each species' share combined the same way.
 #pragma once
 
 #include <span>
