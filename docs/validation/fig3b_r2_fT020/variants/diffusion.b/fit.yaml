@@ -1,0 +1,16 @@
+# segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
+# ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
+# Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
+written_by: "segrheo 0.1.0 (commit 7fd13b9a4ba3-dirty)"
+case: "cases/fig3b_fT020.yaml"
+reference: "validation_data/dem_mixture_fig3b_r2_f02/run"
+points: 50
+converged: true   # ftol
+condition: 1   # of the scaled J^T J
+parameters:
+  diffusion.b: {value: 0.11595255, ci95: [0.1047574, 0.12714771], se: 0.0055709061, start: 0.046300194, determined: true, at_limit: false}
+A: {value: 0.71527562, ci95: [0.64621615, 0.78433508]}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.10346642, u: 0.24533228}
+rms_after: {f_L: 0.043690241, u: 0.40489145}
+notes:
+  - "the reference's surface (25.98 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"
