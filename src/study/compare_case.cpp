@@ -173,6 +173,13 @@ CaseComparison compare_case(const Case& c, const LoadedReference& ref,
   }
   out.result = solve_case(out.solved);
   out.prediction = prediction_of(out.result, out.solved.flow.height);
+  if (out.solved.mixture.multicomponent() && out.prediction.t.empty()) {
+    // Three or more species: the separation of the largest and the smallest species' centres
+    // from the time series, as a DEM run of N species measures it.
+    separation_from_series(out.prediction, out.result.series,
+                           "y_cm_" + out.solved.mixture.large_name(),
+                           "y_cm_" + out.solved.mixture.small_name());
+  }
   std::string band_method;
   if (!options.band.vary.empty()) {
     const UncertaintyBand band = uncertainty_band(out.solved, out.prediction.y, options.band);

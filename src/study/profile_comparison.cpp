@@ -79,6 +79,26 @@ Prediction prediction_of(const SolverResult& result, double height) {
   return p;
 }
 
+void separation_from_series(Prediction& p, const TimeSeries& series,
+                            const std::string& large_column, const std::string& small_column) {
+  std::size_t t = series.columns.size(), large = t, small = t;
+  for (std::size_t k = 0; k < series.columns.size(); ++k) {
+    const std::string& name = series.columns[k].name;
+    if (name == "t") t = k;
+    if (name == large_column) large = k;
+    if (name == small_column) small = k;
+  }
+  if (t == series.columns.size() || large == series.columns.size() ||
+      small == series.columns.size())
+    return;
+  p.t.clear();
+  p.separation.clear();
+  for (const auto& row : series.rows) {
+    p.t.push_back(row.at(t));
+    p.separation.push_back(row.at(large) - row.at(small));
+  }
+}
+
 ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfile& ref,
                                    const ComparisonOptions& options) {
   ProfileComparison out;

@@ -226,7 +226,8 @@ TEST_F(CliTest, SeveralRunsOfOneSceneAreTakenTogether) {
 
 // A mixture of three species, DEM (the tiny scene with sizes 1, 1.5, 2 in equal volumes) against
 // the continuum's ternary case on the same scene: every species both name is compared on its
-// share, the largest's being f_L; two such runs agree species by species.
+// share, the largest's being f_L, and the separation of the largest and the smallest species in
+// time; two such runs agree species by species.
 TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
   std::string dem = read_text(kCases / "dem" / "mixture_tiny.yaml");
   const std::string binary = "  size_ratio: 1.5\n  large_fraction: 0.5\n";
@@ -256,6 +257,9 @@ TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
   }
   EXPECT_EQ(y["f_large_rms"].as<double>(), y["f_L_rms"].as<double>());
   EXPECT_FALSE(y["species_not_compared"]);
+  // In time too: the separation of the largest and the smallest species' centres.
+  ASSERT_TRUE(y["separation_rms"]) << read_text(work() / "cmp" / "comparison.yaml");
+  EXPECT_GT(y["separation_rms"].as<double>(), 0.0);
   // A binary case of the same largest size ratio, f_T and incline: another scene, refused.
   const Result binary_case =
       segrheo("compare " + quote(kQuadratic) +

@@ -33,6 +33,12 @@ struct Prediction {
 
 Prediction prediction_of(const SolverResult& result, double height);
 
+// The separation s(t) = y_large(t) - y_small(t) from two columns of a time series (a mixture of
+// three or more species: the largest's and the smallest's centres of mass); nothing when either
+// column is missing.
+void separation_from_series(Prediction& prediction, const TimeSeries& series,
+                            const std::string& large_column, const std::string& small_column);
+
 struct ComparisonOptions {
   std::optional<double> y_min, y_max;
   double base_layer = 1.0;  // d_S; the rms is given also for y >= base_layer
