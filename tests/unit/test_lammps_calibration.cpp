@@ -195,6 +195,29 @@ TEST_F(LammpsCalibrationTest, AnalysisWritesTheCalibrationFiles) {
             std::string::npos);
 }
 
+// A mixture case exported and run by lmp in dir/run, its dumps analysed into dir/analysis, and
+// the same case run by the engine into dir/engine. Throws std::runtime_error (with lmp's output)
+// when lmp fails.
+struct LammpsAndEngine {
+  LammpsAnalysisReport lammps;
+  CalibrationReport engine;
+};
+LammpsAndEngine lammps_and_engine(const DemCase& c, const std::string& case_text,
+                                  const fs::path& dir) {
+  export_lammps_case(c, (dir / "run").string());
+  const std::string command = "cd '" + (dir / "run").string() +
+                              "' && OMP_NUM_THREADS=1 lmp -in in.segrheo -log log.lammps "
+                              "-screen none > lmp.out 2>&1";
+  if (std::system(command.c_str()) != 0)
+    throw std::runtime_error("lmp failed: " + read_text(dir / "run" / "lmp.out"));
+  LammpsAndEngine out;
+  out.lammps = analyse_lammps_run(c, (dir / "run").string(), (dir / "analysis").string());
+  CalibrationRunOptions options;
+  options.output_directory = (dir / "engine").string();
+  out.engine = run_calibration(c, case_text, options);
+  return out;
+}
+
 // A mixture (cases/dem/mixture_tiny.yaml, 214 grains, three windows of 0.5 after a fall of 1)
 // exported, run by lmp (about a second) and read back: the same scene from the same start, so
 // over these 2.5 time units LAMMPS and the engine give the same phi(y) and f_L(y) to round-off
@@ -207,16 +230,7 @@ TEST(LammpsMixture, ExportRunAndAnalysisGiveTheEnginesProfiles) {
   fs::remove_all(dir);
   const fs::path path = fs::path(SEGRHEO_SOURCE_DIR) / "cases" / "dem" / "mixture_tiny.yaml";
   const DemCase c = load_dem_case_file(path.string());
-  export_lammps_case(c, (dir / "run").string());
-  const std::string command = "cd '" + (dir / "run").string() +
-                              "' && OMP_NUM_THREADS=1 lmp -in in.segrheo -log log.lammps "
-                              "-screen none > lmp.out 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "run" / "lmp.out");
-  const LammpsAnalysisReport lammps =
-      analyse_lammps_run(c, (dir / "run").string(), (dir / "analysis").string());
-  CalibrationRunOptions options;
-  options.output_directory = (dir / "engine").string();
-  const CalibrationReport engine = run_calibration(c, read_text(path), options);
+  const auto [lammps, engine] = lammps_and_engine(c, read_text(path), dir);
   ASSERT_EQ(lammps.windows.size(), 3U);
   ASSERT_EQ(engine.windows.size(), 3U);
   EXPECT_EQ(lammps.grains, engine.grains);
@@ -310,16 +324,7 @@ TEST(LammpsMixture, ThreeSpeciesExportAndAnalysisGiveTheEnginesShares) {
   { std::ofstream(dir / "three.yaml") << text; }
   const DemCase c = load_dem_case_file((dir / "three.yaml").string());
   ASSERT_EQ(c.scene.species.size(), 3U);
-  export_lammps_case(c, (dir / "run").string());
-  const std::string command = "cd '" + (dir / "run").string() +
-                              "' && OMP_NUM_THREADS=1 lmp -in in.segrheo -log log.lammps "
-                              "-screen none > lmp.out 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "run" / "lmp.out");
-  const LammpsAnalysisReport lammps =
-      analyse_lammps_run(c, (dir / "run").string(), (dir / "analysis").string());
-  CalibrationRunOptions options;
-  options.output_directory = (dir / "engine").string();
-  const CalibrationReport engine = run_calibration(c, text, options);
+  const auto [lammps, engine] = lammps_and_engine(c, text, dir);
   ASSERT_EQ(lammps.windows.size(), 3U);
   EXPECT_EQ(lammps.grains, engine.grains);
   const auto& a = lammps.windows[0].profile;
