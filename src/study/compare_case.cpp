@@ -258,8 +258,14 @@ std::vector<std::string> write_overlays(StagedOutput& out, const CaseComparison&
 std::vector<std::string> write_comparison(const std::string& directory, const CaseComparison& c,
                                           const ReferenceProfile& ref, bool plot) {
   StagedOutput out(directory);
+  // An ensemble's source names every run ("A + B + C"): the title names the first and the count.
+  const fs::path first = ref.source.substr(0, ref.source.find(" + "));
+  const std::string against =
+      ref.runs > 1 ? "the mean of " + std::to_string(ref.runs) + " runs (" +
+                         (first.parent_path().filename() / first.filename()).string() + ", ...)"
+                   : ref.source;
   auto notices = write_overlays(
-      out, c, fs::path(c.context.case_source).filename().string() + " against " + ref.source, plot);
+      out, c, fs::path(c.context.case_source).filename().string() + " against " + against, plot);
   out.write("comparison.yaml", comparison_yaml(c.comparison, ref, c.context));
   out.commit();
   return notices;

@@ -81,8 +81,14 @@ std::string agreement_csv(const ReferenceAgreement& r) {
 }
 
 // The last two components of a path ("dem_mixture_fig2a/run"): enough to tell runs apart in a
-// legend.
+// legend. An ensemble's source "A + B + C" (study/run_ensemble.hpp) is named by its first run.
 std::string short_name(const std::string& path) {
+  if (const auto plus = path.find(" + "); plus != std::string::npos) {
+    std::size_t others = 0;
+    for (auto at = plus; at != std::string::npos; at = path.find(" + ", at + 3)) ++others;
+    return "mean of " + short_name(path.substr(0, plus)) + " and " + std::to_string(others) +
+           " other run" + (others > 1 ? "s" : "");
+  }
   const std::filesystem::path p(path);
   const std::filesystem::path parent = p.parent_path().filename();
   return parent.empty() ? p.filename().string() : (parent / p.filename()).string();
