@@ -1,0 +1,31 @@
+# Resolved from docs/validation/fig3b_r2_fT080/gray_thornton/case.yaml: every default filled in.
+mixture:
+  size_ratio: 2
+  large_fraction: 0.8
+flow:
+  inclination_deg: 25
+  height: 25
+  base_slip: 0
+segregation:
+  model: gray_thornton
+  segregation_speed: 0.016511714557690366
+diffusion:
+  model: constant
+  diffusivity: 0.05
+rheology:
+  model: mu_I
+  mean_diameter: volume
+  I_0: 0.8465561593
+  mu_2: 0.9214125821
+  mu_s: 0.3714751977
+  phi_max: 0.5888872132
+  phi_slope: 0.1555928739
+solver:
+  method: steady
+  cells: 100
+  grid: uniform
+  scheme: sg_logmean
+  extrapolation: none
+output:
+  directory: "../../../../../out"
+  plot: true

@@ -1,0 +1,31 @@
+# Resolved from cases/fig3b_fT080.yaml: every default filled in.
+mixture:
+  size_ratio: 2
+  large_fraction: 0.8
+flow:
+  inclination_deg: 25
+  height: 25
+  base_slip: 0
+segregation:
+  model: force_based
+  alpha: quadratic
+  drag_coefficient: 2.76490543
+  k: 2
+  neutral_mass: 10.88171818
+diffusion:
+  model: shear_scaled
+  b: 0.04636300265056072
+rheology:
+  model: mu_I
+  mean_diameter: volume
+  I_0: 0.8465561593
+  mu_2: 0.9214125821
+  mu_s: 0.3714751977
+  phi_max: 0.5888872132
+  phi_slope: 0.1555928739
+solver:
+  method: closed_form
+  points: 201
+output:
+  directory: "../../../../../out/fig3b_fT080"
+  plot: true
