@@ -194,7 +194,7 @@ TEST(ChuteScene, WellMixedStartMixesGrainByGrainAndLayeredStartsStack) {
 }
 
 // Three species 1 : 1.5 : 2 d_S in equal volumes, the largest three times as dense: each species'
-// grain count from its share of the volume at rest, its type species_type(k), its mass density
+// grain count from its share of the volume at rest, its type species_type(k), its mass rho
 // d^3; no overlap; well mixed (the three centres within a few tenths of a diameter). Species out
 // of order, fractions that do not sum to 1 and layered starts are refused.
 TEST(ChuteScene, ThreeSpeciesHaveTheirCountsTypesAndMassesAndStartMixed) {
