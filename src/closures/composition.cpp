@@ -1,5 +1,7 @@
 #include "segrheo/closures/composition.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace segrheo {
@@ -23,6 +25,15 @@ Composition Composition::binary(double size_ratio, double large_fraction, double
       {{1.0, 1.0, 1.0 - large_fraction}, {size_ratio, density_ratio, large_fraction}});
 }
 
+// A closure built for N species and called with another number of fractions (the binary forms on
+// a ternary, say) would read past them: refused, whichever call it came through.
+void Composition::check_sizes(std::span<const double> f, std::span<double> gradient) const {
+  if (f.size() != species_.size() || (!gradient.empty() && gradient.size() != species_.size()))
+    throw std::invalid_argument("a mixture of " + std::to_string(species_.size()) +
+                                " species called with " + std::to_string(f.size()) +
+                                " fractions (the binary forms take two species only)");
+}
+
 double Composition::size_ratio() const {
   return species_[large_].diameter / species_[small_].diameter;
 }
@@ -40,6 +51,7 @@ double Composition::mass(std::size_t n) const {
 // sum to 1), so that a binary mixture gives 1 + (r - 1) f_L to the bit.
 double Composition::volume_mean_diameter(std::span<const double> f,
                                          std::span<double> gradient) const {
+  check_sizes(f, gradient);
   const double d0 = species_[0].diameter;
   double d = d0;
   for (std::size_t n = 1; n < species_.size(); ++n) d += (species_[n].diameter - d0) * f[n];
@@ -52,6 +64,7 @@ double Composition::volume_mean_diameter(std::span<const double> f,
 
 double Composition::sauter_mean_diameter(std::span<const double> f,
                                          std::span<double> gradient) const {
+  check_sizes(f, gradient);
   double inverse = 0.0;  // 1 / d_mix
   for (std::size_t n = 0; n < species_.size(); ++n) inverse += f[n] / species_[n].diameter;
   if (!gradient.empty()) {
@@ -62,6 +75,7 @@ double Composition::sauter_mean_diameter(std::span<const double> f,
 }
 
 double Composition::particle_density(std::span<const double> f) const {
+  check_sizes(f, {});
   double rho = 0.0;
   for (std::size_t n = 0; n < species_.size(); ++n) rho += f[n] * species_[n].density;
   return rho;

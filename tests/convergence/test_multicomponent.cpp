@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../unit/ternary_case_text.hpp"
 #include "segrheo/dae/multicomponent_dae.hpp"
 #include "segrheo/dae/multicomponent_solver.hpp"
 #include "segrheo/fv/pair_exchange_flux.hpp"
@@ -28,29 +29,10 @@ namespace {
 
 using segrheo::MulticomponentDae;
 
-// The ternary of cases/ternary_equal_volumes.yaml with the calibration's values written out; the
-// large species' density (relative to the small's) and extra text replaceable.
+// The ternary of cases/ternary_equal_volumes.yaml; the large species' density (relative to the
+// small's) and extra text replaceable.
 std::string ternary_text(double large_density = 1.0, const std::string& solver = "") {
-  return R"(
-mixture:
-  species:
-    - {name: small, diameter: 1}
-    - {name: medium, diameter: 1.5}
-    - {name: large, diameter: 2, density: )" +
-         std::to_string(large_density) + R"(}
-  fractions: [0.333333333333333, 0.333333333333333, 0.333333333333334]
-flow: {inclination_deg: 25, height: 25}
-segregation:
-  model: force_based
-  alpha: quadratic
-  drag_coefficient: 3.074
-  pairs:
-    - {intruder: medium, bed: small, neutral_mass: 4.454, k: 1.5}
-    - {intruder: large, bed: small, neutral_mass: 10.88, k: 2, drag_coefficient: 2.765}
-    - {intruder: large, bed: medium, neutral_mass: 2.876, k: 1.5}
-diffusion: {b: 0.0466}
-rheology: {mu_s: 0.3715, mu_2: 0.9214, I_0: 0.8466, phi_max: 0.5889, phi_slope: 0.1556}
-)" + solver;
+  return segrheo::testing::ternary_case_text(10.88, 2.876, large_density, solver);
 }
 
 segrheo::Case ternary(double large_density = 1.0, const std::string& solver = "") {

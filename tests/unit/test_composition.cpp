@@ -5,9 +5,12 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "segrheo/closures/composition.hpp"
+#include "segrheo/closures/parameters.hpp"
+#include "segrheo/closures/shear_scaled_diffusivity.hpp"
 
 namespace {
 
@@ -67,6 +70,23 @@ TEST(Composition, ThreeSpeciesMeansAndTheirGradientsOnTheSimplex) {
       EXPECT_NEAR(gv[i] - gv[j], dv, 1e-8) << i << j;
       EXPECT_NEAR(gs[i] - gs[j], ds, 1e-8) << i << j;
     }
+}
+
+TEST(Composition, RefusesAnotherNumberOfFractionsThanItsSpecies) {
+  const Composition c({{1.0, 1.0, 0.4}, {1.5, 1.0, 0.3}, {2.0, 1.0, 0.3}});
+  const segrheo::BinaryFractions two(0.5);
+  std::vector<double> three{0.3, 0.3, 0.4}, gradient(2);
+  EXPECT_THROW((void)c.volume_mean_diameter(two.view()), std::invalid_argument);
+  EXPECT_THROW((void)c.sauter_mean_diameter(two.view()), std::invalid_argument);
+  EXPECT_THROW((void)c.particle_density(two.view()), std::invalid_argument);
+  EXPECT_THROW((void)c.volume_mean_diameter(three, gradient), std::invalid_argument);
+  EXPECT_NO_THROW((void)c.volume_mean_diameter(three));
+  // The binary form of a closure built for three species is refused, not read past its end.
+  segrheo::ParameterSet p;
+  p.reals["b"] = 0.04;
+  const segrheo::ShearScaledDiffusivity d(p, segrheo::CaseContext{.composition = c});
+  EXPECT_THROW((void)d.sensitivity(0.5, 1.0), std::invalid_argument);
+  EXPECT_NEAR(d.diffusivity(three, 1.0), 0.04 * 1.55 * 1.55, 1e-15);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "segrheo/study/run_ensemble.hpp"
 #include "segrheo/study/steady_average.hpp"
 #include "segrheo/study/uncertainty_band.hpp"
+#include "ternary_case_text.hpp"
 #include "test_files.hpp"
 
 namespace segrheo {
@@ -443,27 +444,7 @@ TEST(ProfileFit, RecoversKnownParametersAndItsIntervalsCoverThem) {
 // noise (sd 0.01 in each share, which then sum to 1 only on average) the truth lies inside the
 // 95% intervals.
 std::string ternary_text(double m_large_small, double m_large_medium) {
-  return R"(
-mixture:
-  species:
-    - {name: small, diameter: 1}
-    - {name: medium, diameter: 1.5}
-    - {name: large, diameter: 2}
-  fractions: [0.333333333333333, 0.333333333333333, 0.333333333333334]
-flow: {inclination_deg: 25, height: 25}
-segregation:
-  model: force_based
-  alpha: quadratic
-  drag_coefficient: 3.074
-  pairs:
-    - {intruder: medium, bed: small, neutral_mass: 4.454, k: 1.5}
-    - {intruder: large, bed: small, neutral_mass: )" +
-         std::to_string(m_large_small) + R"(, k: 2, drag_coefficient: 2.765}
-    - {intruder: large, bed: medium, neutral_mass: )" +
-         std::to_string(m_large_medium) + R"(, k: 1.5}
-diffusion: {b: 0.0466}
-rheology: {mu_s: 0.3715, mu_2: 0.9214, I_0: 0.8466, phi_max: 0.5889, phi_slope: 0.1556}
-)";
+  return segrheo::testing::ternary_case_text(m_large_small, m_large_medium);
 }
 
 ReferenceProfile ternary_reference(const Case& truth, double noise, std::mt19937_64& rng) {

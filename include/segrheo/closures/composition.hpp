@@ -43,7 +43,8 @@ class Composition {
 
   // Mixture quantities at the local volume fractions f (one per species, summing to 1). Each
   // writes its partial derivatives d/df_n into `gradient` when that is not empty (same size as
-  // f); only their differences along sum df_n = 0 matter.
+  // f); only their differences along sum df_n = 0 matter. Other sizes than the composition's
+  // throw std::invalid_argument.
   //   volume-averaged diameter d_mix = sum f_n d_n (the diffusivity's length, Fan et al. 2015)
   [[nodiscard]] double volume_mean_diameter(std::span<const double> f,
                                             std::span<double> gradient = {}) const;
@@ -54,6 +55,8 @@ class Composition {
   [[nodiscard]] double particle_density(std::span<const double> f) const;
 
  private:
+  void check_sizes(std::span<const double> f, std::span<double> gradient) const;
+
   std::vector<Constituent> species_;
   std::size_t small_ = 0, large_ = 1;
 };
