@@ -1,0 +1,16 @@
+# segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
+# ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
+# Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
+written_by: "segrheo 0.1.0 (commit 453e4367504f-dirty)"
+case: "cases/fig2b_theta23.yaml"
+reference: "validation_data/dem_mixture_fig2b_23deg/run"
+points: 50
+converged: true   # ftol
+condition: 1   # of the scaled J^T J
+parameters:
+  diffusion.b: {value: 0.038715211, ci95: [0.0370973, 0.040333122], se: 0.00080510114, start: 0.046643112, determined: true, at_limit: false}
+A: {value: 1.835051, ci95: [1.758364, 1.911738]}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.036366496, u: 0.16020896}
+rms_after: {f_L: 0.021399531, u: 0.18097529}
+notes:
+  - "2 window(s) at the end left out (not a whole block)"

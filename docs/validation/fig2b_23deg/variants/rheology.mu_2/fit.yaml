@@ -1,0 +1,16 @@
+# segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
+# ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
+# Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
+written_by: "segrheo 0.1.0 (commit 453e4367504f-dirty)"
+case: "cases/fig2b_theta23.yaml"
+reference: "validation_data/dem_mixture_fig2b_23deg/run"
+points: 50
+converged: true   # ftol
+condition: 1   # of the scaled J^T J
+parameters:
+  rheology.mu_2: {value: 0.94467353, ci95: [0.93864785, 0.95069921], se: 0.0030368029, start: 0.92141258, determined: true, at_limit: false}
+A: {value: 1.5214859, ci95: [1.5210749, 1.5218969]}   # Eq. 7's segregation number at the fit
+rms_before: {f_L: 0.036366496, u: 0.16020896}
+rms_after: {f_L: 0.036508448, u: 0.066959637}
+notes:
+  - "2 window(s) at the end left out (not a whole block)"
