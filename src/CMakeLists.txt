@@ -15,6 +15,7 @@ add_library(segrheo_lib
   closures/alpha_profile.cpp
   closures/force_based_flux.cpp
   closures/pairwise_force_based_flux.cpp
+  closures/pairwise_gray_thornton_flux.cpp
   closures/percolation_flux.cpp
   closures/gray_thornton_flux.cpp
   closures/two_term_flux.cpp

@@ -5,6 +5,7 @@
 #include "segrheo/closures/gray_thornton_flux.hpp"
 #include "segrheo/closures/mixture_mu_i.hpp"
 #include "segrheo/closures/pairwise_force_based_flux.hpp"
+#include "segrheo/closures/pairwise_gray_thornton_flux.hpp"
 #include "segrheo/closures/percolation_flux.hpp"
 #include "segrheo/closures/shear_scaled_diffusivity.hpp"
 #include "segrheo/closures/two_term_flux.hpp"
@@ -25,6 +26,7 @@ const ClosureRegistry<SegregationFlux>& segregation_fluxes() {
 const ClosureRegistry<PairSegregation>& pair_segregation_fluxes() {
   static const ClosureRegistry<PairSegregation> registry({
       closure_entry<PairSegregation, PairwiseForceBasedFlux>(),
+      closure_entry<PairSegregation, PairwiseGrayThorntonFlux>(),
   });
   return registry;
 }

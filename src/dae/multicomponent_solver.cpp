@@ -315,9 +315,8 @@ SolverResult solve_multicomponent(const Case& c, const Closures& closures,
         "large_near_base is Rayleigh-Taylor unstable in DEM (the large layers overturn); a 1D "
         "model can only show its slow 1D rearrangement");
   out.notes.push_back(
-      "mixture of " + std::to_string(n_species) +
-      " species: the pairwise force-based flux (docs/theory.md, \"Mixtures of N species\"), "
-      "time stepping by IDA (BDF)" +
+      "mixture of " + std::to_string(n_species) + " species: the pairwise " + c.segregation.model +
+      " flux (docs/theory.md, \"Mixtures of N species\"), time stepping by IDA (BDF)" +
       (steady_method ? ", then Newton on the steady equations" : ""));
   return out;
 }

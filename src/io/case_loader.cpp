@@ -62,18 +62,26 @@ bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
   return true;
 }
 
-// segregation.pairs of a mixture of three or more species: one entry {intruder, bed,
-// neutral_mass, k, and optionally drag_coefficient} per pair of species, the intruder the larger
-// (or equal) one, its neutral mass measured in a bed of the other in units of the bed grain's mass
-// (docs/case-format.md). The names are resolved here; the values' rules (every pair once, ranges)
-// are validate_case's.
-void read_species_pairs(Reader& rd, const YAML::Node& sec, bool with_k, Mixture& m) {
+// segregation.pairs of a mixture of three or more species: one entry {intruder, bed, and the pair
+// model's pair_parameters} per pair of species, the intruder the larger (or equal) one
+// (docs/case-format.md). The names are resolved here and each parameter read by its spec
+// (required, default, only_with the section's choices); the values' rules (every pair once,
+// ranges, the model's check) are validate_case's.
+void read_species_pairs(Reader& rd, const YAML::Node& sec, const ClosureSpec& spec,
+                        const ParameterSet& section, Mixture& m) {
+  std::vector<const ParameterSpec*> used;
+  std::string keys = "intruder, bed";
+  for (const ParameterSpec& p : spec.pair_parameters)
+    if (p.kind == ParameterSpec::Kind::real && condition_holds(p, section)) {
+      used.push_back(&p);
+      keys += ", " + p.key;
+    }
   const YAML::Node list = sec["pairs"];
   if (!list.IsDefined() || list.IsNull()) {
     rd.issue("segregation.pairs", line_of(sec),
              "missing required key: a mixture of " + std::to_string(m.species.size()) +
-                 " species needs one entry per pair of species, e.g. pairs: [{intruder: "
-                 "large, bed: small, neutral_mass: 4.85, k: 1.5}, ...]");
+                 " species needs one entry per pair of species with " + keys +
+                 " (segregation.model " + spec.name + ")");
     return;
   }
   if (!list.IsSequence()) {
@@ -91,26 +99,33 @@ void read_species_pairs(Reader& rd, const YAML::Node& sec, bool with_k, Mixture&
     const YAML::Node item = list[k];
     const std::string prefix = "segregation.pairs[" + std::to_string(k) + "]";
     if (!item.IsMap()) {
-      rd.issue(prefix, line_of(item), "must be a mapping with intruder, bed, neutral_mass and k");
+      rd.issue(prefix, line_of(item), "must be a mapping with " + keys);
       continue;
     }
     const int l = line_of(item);
     const auto intruder = rd.choice(item, prefix, "intruder", names, true, l);
     const auto bed = rd.choice(item, prefix, "bed", names, true, l);
-    const auto neutral = rd.real(item, prefix, "neutral_mass", true, l);
-    const auto kk = rd.real(item, prefix, "k", with_k, l);
-    const auto drag = rd.real(item, prefix, "drag_coefficient", false, l);
-    std::vector<std::string> known{"intruder", "bed", "neutral_mass", "drag_coefficient"};
-    if (with_k) known.push_back("k");
-    rd.unknown_keys(item, prefix, known);
-    if (!intruder || !bed || !neutral || (with_k && !kk)) continue;
-    if (drag && !(*drag > 0.0)) {
-      rd.issue(prefix + ".drag_coefficient", line_of(item["drag_coefficient"]),
-               "drag_coefficient = " + fmt_g(*drag) + " must be > 0");
-      continue;
+    SpeciesPair pair;
+    bool ok = intruder && bed;
+    std::vector<std::string> known{"intruder", "bed"};
+    for (const ParameterSpec* p : used) {
+      known.push_back(p->key);
+      const bool optional = !p->required || p->default_real;
+      const auto v = rd.real(item, prefix, p->key, !optional, l);
+      if (v)
+        pair.values[p->key] = *v;
+      else if (item[p->key].IsDefined() && !item[p->key].IsNull())
+        ok = false;  // reported
+      else if (p->default_real)
+        pair.values[p->key] = *p->default_real;
+      else if (p->required)
+        ok = false;  // reported
     }
-    m.pairs.push_back(
-        {*index_of(*intruder), *index_of(*bed), *neutral, kk.value_or(0.0), drag.value_or(0.0)});
+    rd.unknown_keys(item, prefix, known);
+    if (!ok) continue;
+    pair.larger = *index_of(*intruder);
+    pair.smaller = *index_of(*bed);
+    m.pairs.push_back(std::move(pair));
   }
 }
 
@@ -172,8 +187,9 @@ std::optional<CalibrationValues> read_calibration(Reader& rd, const YAML::Node& 
 // What another reader takes from a closure section: the closure's parameters given per species
 // pair instead (segregation.pairs) and the section's keys that hold them.
 struct ReadElsewhere {
-  std::set<std::string> parameters;
+  std::set<std::string> parameters;  // the section's parameters read elsewhere
   std::vector<std::string> section_keys;
+  std::string where;  // where they are read, for the message when the section gives one
 };
 
 // Reads a closure section: `model` (a registry name) and the chosen closure's parameters; with
@@ -214,9 +230,16 @@ std::optional<ClosureChoice> read_closure(
       ok = false;
   }
   for (const auto& p : entry->spec.parameters) {
-    if (p.kind != ParameterSpec::Kind::real || elsewhere.parameters.contains(p.key)) continue;
+    if (p.kind != ParameterSpec::Kind::real) continue;
     const bool used = condition_holds(p, choice.parameters);
     const bool given = sec[p.key].IsDefined() && !sec[p.key].IsNull();
+    if (elsewhere.parameters.contains(p.key)) {
+      if (given) {
+        rd.issue(name + "." + p.key, line_of(sec[p.key]), "is given " + elsewhere.where);
+        ok = false;
+      }
+      continue;
+    }
     if (!used) {
       if (given)
         warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec[p.key])) + ": '" + name +
@@ -431,17 +454,30 @@ LoadedCase parse(const std::string& text, const std::string& source,
 
   std::optional<double> calibrated_ratio;
   std::map<std::string, std::string> calibrated_from;  // dotted key -> calibration file
-  // Three or more species: the neutral mass and k are given per pair of species.
+  // Three or more species: the pair model of segregation.model (the binary model's section keys)
+  // takes some parameters per pair; those it requires are read there, not in the section.
   const bool multicomponent = c.mixture.multicomponent();
-  const ReadElsewhere per_pair =
-      multicomponent ? ReadElsewhere{{"neutral_mass", "k"}, {"pairs"}} : ReadElsewhere{};
+  const ClosureEntry<PairSegregation>* pair_model = nullptr;
+  ReadElsewhere per_pair;
+  if (multicomponent) {
+    std::string name = "force_based";
+    const YAML::Node sec = root["segregation"];
+    if (sec.IsDefined() && sec.IsMap()) {
+      const YAML::Node model = sec["model"];
+      if (model.IsDefined() && model.IsScalar()) name = model.Scalar();
+    }
+    pair_model = pair_segregation_fluxes().find(name);
+    per_pair.section_keys = {"pairs"};
+    per_pair.where = "per pair of species in segregation.pairs with " +
+                     std::to_string(c.mixture.species.size()) + " species";
+    if (pair_model != nullptr)
+      for (const ParameterSpec& p : pair_model->spec.pair_parameters)
+        if (p.required || p.default_real) per_pair.parameters.insert(p.key);
+  }
   auto seg = read_closure(rd, root, "segregation", segregation_fluxes(), "force_based",
                           out.warnings, calibrated_from, overridden, &calibrated_ratio, per_pair);
-  if (seg && multicomponent) {
-    const auto& alpha = seg->parameters.choices;
-    read_species_pairs(rd, root["segregation"],
-                       alpha.contains("alpha") && alpha.at("alpha") == "quadratic", c.mixture);
-  }
+  if (seg && pair_model != nullptr)
+    read_species_pairs(rd, root["segregation"], pair_model->spec, seg->parameters, c.mixture);
   if (seg && calibrated_ratio && ratio_read && !multicomponent &&
       std::abs(*calibrated_ratio - c.mixture.size_ratio) > 1e-9 * c.mixture.size_ratio) {
     rd.issue("segregation.calibration", line_of(root["segregation"]["calibration"]),
@@ -665,17 +701,12 @@ void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice
   for (const auto& [k, v] : choice.parameters.reals)
     e << YAML::Key << k << YAML::Value << round_trip_text(v);
   if (pairs_of != nullptr && pairs_of->multicomponent()) {
-    const bool with_k = choice.parameters.choices.contains("alpha") &&
-                        choice.parameters.choices.at("alpha") == "quadratic";
     e << YAML::Key << "pairs" << YAML::Value << YAML::BeginSeq;
     for (const SpeciesPair& p : pairs_of->pairs) {
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "intruder" << YAML::Value
         << pairs_of->species[p.larger].name << YAML::Key << "bed" << YAML::Value
-        << pairs_of->species[p.smaller].name << YAML::Key << "neutral_mass" << YAML::Value
-        << round_trip_text(p.neutral_mass);
-      if (with_k) e << YAML::Key << "k" << YAML::Value << round_trip_text(p.k);
-      if (p.drag_coefficient > 0.0)
-        e << YAML::Key << "drag_coefficient" << YAML::Value << round_trip_text(p.drag_coefficient);
+        << pairs_of->species[p.smaller].name;
+      for (const auto& [k, v] : p.values) e << YAML::Key << k << YAML::Value << round_trip_text(v);
       e << YAML::EndMap;
     }
     e << YAML::EndSeq;

@@ -331,8 +331,7 @@ void check_multicomponent(const Case& c, CaseValidation& out) {
 
   const std::size_t count = m.species.size();
   std::vector<int> seen(count * count, -1);
-  const bool quadratic = c.segregation.parameters.choices.contains("alpha") &&
-                         c.segregation.parameters.choice("alpha") == "quadratic";
+  const auto* model = pair_segregation_fluxes().find(c.segregation.model);
   for (std::size_t k = 0; k < m.pairs.size(); ++k) {
     const SpeciesPair& p = m.pairs[k];
     const int item = static_cast<int>(k);
@@ -357,29 +356,27 @@ void check_multicomponent(const Case& c, CaseValidation& out) {
               " < " + fmt_g(b.diameter) + " d_S); give it as intruder: " + b.name +
               ", bed: " + a.name,
           {"mixture"}, "", item);
-    // (A pair's own drag coefficient is > 0 as read; 0 stands for the section's c. A fit or a
-    // sweep that sets it may not take it below.)
-    if (!(p.drag_coefficient >= 0.0))
-      add(out.errors, "segregation.pairs",
-          what + ": drag_coefficient = " + fmt_g(p.drag_coefficient) + " must be > 0", {}, "",
-          item);
-    if (!(p.neutral_mass > 0.0)) {
-      add(out.errors, "segregation.pairs",
-          what + ": neutral_mass = " + fmt_g(p.neutral_mass) + " must be > 0", {}, "", item);
-    } else if (a.density == b.density && a.diameter > b.diameter) {
-      // As for two species: of one density the larger must rise, alpha0 = m_N m_b / m_a - 1 > 0.
-      const double ratio = a.diameter / b.diameter;
-      const double alpha0 = p.neutral_mass / (ratio * ratio * ratio) - 1.0;
-      if (!(alpha0 > 0.0))
-        add(out.errors, "segregation.pairs",
-            what + ": neutral_mass = " + fmt_g(p.neutral_mass) +
-                " gives alpha0 = m_N / r^3 - 1 = " + fmt_g(alpha0) + " with r = " + fmt_g(ratio) +
-                ": the larger grains would not rise",
-            {"mixture"}, "", item);
+    if (model == nullptr) continue;  // reported above
+    // The pair's parameters in their ranges (a fit or a sweep may set them), then the binary
+    // model's own check on the pair seen as a binary mixture: its bed as S, its intruder as L.
+    bool in_range = true;
+    for (const ParameterSpec& spec : model->spec.pair_parameters) {
+      const auto it = p.values.find(spec.key);
+      if (it == p.values.end() || within(it->second, spec)) continue;
+      in_range = false;
+      add(out.errors, "segregation.pairs[" + std::to_string(k) + "]." + spec.key,
+          what + ": " + spec.key + " = " + fmt_g(it->second) + " is not allowed; need " +
+              bound_text(spec),
+          {}, "segregation.pairs", item);
     }
-    if (quadratic && !(p.k >= -1.0))
-      add(out.errors, "segregation.pairs",
-          what + ": k = " + fmt_g(p.k) + " must be >= -1 (alpha(f) >= 0 on [0, 1])", {}, "", item);
+    if (!in_range || !model->spec.check) continue;
+    ParameterSet merged = c.segregation.parameters;
+    for (const auto& [key, value] : p.values) merged.reals[key] = value;
+    const CaseContext pair_context{
+        Composition::binary(a.diameter / b.diameter, 0.5, a.density / b.density),
+        c.flow.inclination_rad()};
+    for (const ParameterProblem& problem : model->spec.check(merged, pair_context))
+      add(out.errors, "segregation.pairs", what + ": " + problem.message, {"mixture"}, "", item);
   }
   for (std::size_t i = 0; i < count; ++i)
     for (std::size_t j = i + 1; j < count; ++j)

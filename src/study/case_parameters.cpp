@@ -8,17 +8,10 @@
 namespace segrheo {
 namespace {
 
-// C is Case or const Case; the pointer is as const as the case.
-// The pairs' k enters only with alpha: quadratic (linear alpha takes k = 0).
-bool quadratic_alpha(const Case& c) {
-  const auto& choices = c.segregation.parameters.choices;
-  const auto it = choices.find("alpha");
-  return it != choices.end() && it->second == "quadratic";
-}
-
-// A pair's parameter of three or more species, "segregation.pairs[i].k" (the loader's names):
-// neutral_mass, k (quadratic alpha) or drag_coefficient (0 there stands for the section's c, so
-// it is not a key).
+// A pair's parameter of three or more species, "segregation.pairs[i].neutral_mass" (the loader's
+// names): the keys the pair holds (its model's pair parameters that apply: k only with quadratic
+// alpha, drag_coefficient where the pair gives its own). C is Case or const Case; the pointer is
+// as const as the case.
 template <class C>
 auto pair_field(C& c, const std::string& key) -> decltype(&c.flow.height) {
   const std::string prefix = "segregation.pairs[";
@@ -32,11 +25,8 @@ auto pair_field(C& c, const std::string& key) -> decltype(&c.flow.height) {
   const auto i = static_cast<std::size_t>(std::stoi(index));
   if (i >= c.mixture.pairs.size()) return nullptr;
   auto& pair = c.mixture.pairs[i];
-  const std::string name = key.substr(close + 2);
-  if (name == "neutral_mass") return &pair.neutral_mass;
-  if (name == "k" && quadratic_alpha(c)) return &pair.k;
-  if (name == "drag_coefficient" && pair.drag_coefficient > 0.0) return &pair.drag_coefficient;
-  return nullptr;
+  const auto it = pair.values.find(key.substr(close + 2));
+  return it == pair.values.end() ? nullptr : &it->second;
 }
 
 template <class C>
@@ -90,9 +80,7 @@ std::vector<std::string> case_parameter_keys(const Case& c) {
   }
   for (std::size_t i = 0; i < c.mixture.pairs.size(); ++i) {
     const std::string pair = "segregation.pairs[" + std::to_string(i) + "].";
-    keys.push_back(pair + "neutral_mass");
-    if (quadratic_alpha(c)) keys.push_back(pair + "k");
-    if (c.mixture.pairs[i].drag_coefficient > 0.0) keys.push_back(pair + "drag_coefficient");
+    for (const auto& [name, value] : c.mixture.pairs[i].values) keys.push_back(pair + name);
   }
   return keys;
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "../unit/ternary_case_text.hpp"
+#include "segrheo/closures/registry.hpp"
 #include "segrheo/dae/multicomponent_dae.hpp"
 #include "segrheo/dae/multicomponent_solver.hpp"
 #include "segrheo/fv/pair_exchange_flux.hpp"
@@ -136,16 +137,42 @@ TEST(MulticomponentDae, JacobianMatchesDifferencesAndKeepsBothInvariants) {
   }
 }
 
-// Every shipped binary case of the force-based flux (any density ratio), solved as a mixture of two
-// species by the multicomponent solver and by the binary steady solver with the same scheme
-// (sg_pair): the same discrete problem, so the same profile to round-off.
+// The pair (L in S) of a binary case: its segregation section's values of the pair model's keys
+// that apply (k only with quadratic alpha).
+segrheo::SpeciesPair binary_pair(const segrheo::Case& c) {
+  const auto* model = segrheo::pair_segregation_fluxes().find(c.segregation.model);
+  segrheo::SpeciesPair pair{1, 0, {}};
+  const auto& p = c.segregation.parameters;
+  for (const auto& spec : model->spec.pair_parameters) {
+    const bool used = spec.only_with.empty() || (p.choices.contains("alpha") &&
+                                                 "alpha=" + p.choice("alpha") == spec.only_with[0]);
+    if (used && p.reals.contains(spec.key)) pair.values[spec.key] = p.real(spec.key);
+  }
+  return pair;
+}
+
+// Every shipped binary case of a flux with a pairwise form (any density ratio), and Fig. 2(a)'s
+// scene with the Gray & Thornton flux and a constant D, solved as a mixture of two species by the
+// multicomponent solver and by the binary steady solver with the same scheme (sg_pair): the same
+// discrete problem, so the same profile to round-off.
 TEST(Multicomponent, TwoSpeciesReproduceTheBinarySolverOverTheShippedCases) {
   int compared = 0;
+  bool gray_thornton_compared = false;
+  std::vector<segrheo::Case> cases;
   for (const auto& entry : std::filesystem::directory_iterator(SEGRHEO_SOURCE_DIR "/cases")) {
     if (entry.path().extension() != ".yaml") continue;
-    segrheo::Case c = segrheo::load_case_file(entry.path().string()).value;
-    if (c.mixture.multicomponent() || c.segregation.model != "force_based" ||
-        c.segregation.parameters.choice("alpha") == "constant")
+    cases.push_back(segrheo::load_case_file(entry.path().string()).value);
+  }
+  segrheo::Case gray_thornton =
+      segrheo::load_case_file(SEGRHEO_SOURCE_DIR "/cases/fig2a_quadratic.yaml").value;
+  gray_thornton.segregation = {"gray_thornton", {{{"segregation_speed", 0.02}}, {}}};
+  gray_thornton.diffusion = {"constant", {{{"diffusivity", 0.05}}, {}}};
+  cases.push_back(gray_thornton);
+  for (segrheo::Case& c : cases) {
+    if (c.mixture.multicomponent() ||
+        segrheo::pair_segregation_fluxes().find(c.segregation.model) == nullptr ||
+        (c.segregation.parameters.choices.contains("alpha") &&
+         c.segregation.parameters.choice("alpha") == "constant"))
       continue;
     c.solver.method = "steady";
     c.solver.auto_method.clear();
@@ -163,9 +190,7 @@ TEST(Multicomponent, TwoSpeciesReproduceTheBinarySolverOverTheShippedCases) {
     const double ft = c.mixture.large_fraction;
     two.mixture.species = {{"small", 1.0, 1.0, 1.0 - ft},
                            {"large", c.mixture.size_ratio, c.mixture.density_ratio, ft}};
-    const auto& p = c.segregation.parameters;
-    two.mixture.pairs = {
-        {1, 0, p.real("neutral_mass"), p.choice("alpha") == "quadratic" ? p.real("k") : 0.0}};
+    two.mixture.pairs = {binary_pair(c)};
     const segrheo::Closures closures = segrheo::build_closures(two);
     const segrheo::SolverResult pairwise = segrheo::solve_multicomponent(two, closures);
 
@@ -175,12 +200,14 @@ TEST(Multicomponent, TwoSpeciesReproduceTheBinarySolverOverTheShippedCases) {
       du = std::max(du, std::abs(binary.profile.u[i] - pairwise.profile.u[i]));
     }
     const double u_top = binary.profile.u.back();
-    EXPECT_LT(df, 1e-11) << entry.path();
-    EXPECT_LT(du, 1e-11 * u_top) << entry.path();
+    EXPECT_LT(df, 1e-11) << "case " << compared << ", " << c.segregation.model;
+    EXPECT_LT(du, 1e-11 * u_top) << "case " << compared << ", " << c.segregation.model;
+    if (c.segregation.model == "gray_thornton") gray_thornton_compared = true;
     EXPECT_NEAR(pairwise.profile.species[1].values.front(), binary.profile.f_L.front(), 1e-11);
     ++compared;
   }
-  EXPECT_GE(compared, 20);  // the figure cases, literature and calibrated, and the density cases
+  EXPECT_GE(compared, 21);  // the figure cases, literature and calibrated, the density cases
+  EXPECT_TRUE(gray_thornton_compared);
 }
 
 // The rheology's own mean diameter in I, also for three or more species: with mean_diameter
@@ -226,8 +253,7 @@ TEST(Multicomponent, TheSauterMeanEntersIForThreeSpeciesAndTwo) {
   segrheo::Case two = c;
   const double ft = c.mixture.large_fraction;
   two.mixture.species = {{"small", 1.0, 1.0, 1.0 - ft}, {"large", c.mixture.size_ratio, 1.0, ft}};
-  const auto& p = c.segregation.parameters;
-  two.mixture.pairs = {{1, 0, p.real("neutral_mass"), p.real("k")}};
+  two.mixture.pairs = {binary_pair(c)};
   const segrheo::Closures closures = segrheo::build_closures(two);
   const segrheo::SolverResult pairwise = segrheo::solve_multicomponent(two, closures);
   for (std::size_t i = 0; i < binary.profile.size(); ++i) {
@@ -398,6 +424,48 @@ TEST(Multicomponent, LayeredTernaryStartsReachTheWellMixedStartsSteadyState) {
   }
 }
 
+// Newton's method on two unknowns with a forward-difference Jacobian: the base fractions of a
+// shooting solution that give two species their masses.
+template <class F>
+std::array<double, 2> newton_2d(const F& residual_of, std::array<double, 2> z) {
+  for (int it = 0; it < 30; ++it) {
+    const auto r = residual_of(z);
+    if (std::max(std::abs(r[0]), std::abs(r[1])) < 1e-11) break;
+    double jac[2][2];
+    for (int c = 0; c < 2; ++c) {
+      auto zz = z;
+      zz[static_cast<std::size_t>(c)] += 1e-7;
+      const auto r1 = residual_of(zz);
+      jac[0][c] = (r1[0] - r[0]) / 1e-7;
+      jac[1][c] = (r1[1] - r[1]) / 1e-7;
+    }
+    const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+    z[0] -= (jac[1][1] * r[0] - jac[0][1] * r[1]) / det;
+    z[1] -= (-jac[1][0] * r[0] + jac[0][0] * r[1]) / det;
+  }
+  return z;
+}
+
+// The largest |f_n - reference_n| over the cells and the three species.
+template <class Row>
+double max_species_error(const segrheo::SolverResult& r, const std::vector<Row>& reference) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < r.profile.size(); ++i)
+    for (std::size_t n = 0; n < 3; ++n)
+      e = std::max(e, std::abs(r.profile.species[n].values[i] - reference[i][n]));
+  return e;
+}
+
+// Errors at 50, 100, 200, 400 cells falling at second order, the finest below 1e-4.
+void expect_second_order(const std::vector<double>& errors) {
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    const double order = std::log2(errors[k - 1] / errors[k]);
+    EXPECT_GT(order, 1.8) << "cells " << (50 << k) << " error " << errors[k];
+    EXPECT_LT(order, 2.3) << "cells " << (50 << k) << " error " << errors[k];
+  }
+  EXPECT_LT(errors.back(), 1e-4);
+}
+
 TEST(Multicomponent, SteadyTernaryConvergesAtSecondOrderToTheShootingSolution) {
   const segrheo::Case base = ternary(1.0, "solver: {method: steady}\n");
   const segrheo::Closures closures = segrheo::build_closures(base);
@@ -419,28 +487,13 @@ TEST(Multicomponent, SteadyTernaryConvergesAtSecondOrderToTheShootingSolution) {
   }
   const double target = 25.0 / 3.0;
   // Newton on (ln f_small(0), ln f_medium(0)) for the two masses (the third follows).
-  std::array<double, 2> z{std::log(0.8), std::log(0.18)};
   auto masses_of = [&](const std::array<double, 2>& x) {
     std::vector<double> f0{std::exp(x[0]), std::exp(x[1]), 1.0 - std::exp(x[0]) - std::exp(x[1])};
     std::vector<double> m;
     shot.integrate(f0, {}, nullptr, m);
     return std::array<double, 2>{m[0] - target, m[1] - target};
   };
-  for (int it = 0; it < 20; ++it) {
-    const auto r = masses_of(z);
-    if (std::max(std::abs(r[0]), std::abs(r[1])) < 1e-11) break;
-    double jac[2][2];
-    for (int c = 0; c < 2; ++c) {
-      auto zz = z;
-      zz[static_cast<std::size_t>(c)] += 1e-7;
-      const auto r1 = masses_of(zz);
-      jac[0][c] = (r1[0] - r[0]) / 1e-7;
-      jac[1][c] = (r1[1] - r[1]) / 1e-7;
-    }
-    const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
-    z[0] -= (jac[1][1] * r[0] - jac[0][1] * r[1]) / det;
-    z[1] -= (-jac[1][0] * r[0] + jac[0][0] * r[1]) / det;
-  }
+  const std::array<double, 2> z = newton_2d(masses_of, {std::log(0.8), std::log(0.18)});
   const auto residual = masses_of(z);
   ASSERT_LT(std::max(std::abs(residual[0]), std::abs(residual[1])), 1e-9);
 
@@ -454,20 +507,87 @@ TEST(Multicomponent, SteadyTernaryConvergesAtSecondOrderToTheShootingSolution) {
     shot.integrate({std::exp(z[0]), std::exp(z[1]), 1.0 - std::exp(z[0]) - std::exp(z[1])},
                    r.profile.y, &reference, masses);
     ASSERT_EQ(reference.size(), r.profile.size());
-    double e = 0.0;
-    for (std::size_t i = 0; i < r.profile.size(); ++i)
-      for (std::size_t n = 0; n < 3; ++n)
-        e = std::max(e, std::abs(r.profile.species[n].values[i] - reference[i][n]));
-    errors.push_back(e);
+    errors.push_back(max_species_error(r, reference));
   }
-  for (std::size_t k = 1; k < errors.size(); ++k) {
-    const double order = std::log2(errors[k - 1] / errors[k]);
-    EXPECT_GT(order, 1.8) << "cells " << (50 << k) << " error " << errors[k];
-    EXPECT_LT(order, 2.3) << "cells " << (50 << k) << " error " << errors[k];
-  }
-  EXPECT_LT(errors.back(), 1e-4);
+  expect_second_order(errors);
   std::printf("ternary steady vs shooting, max |df| at 50..400 cells: %.3g %.3g %.3g %.3g\n",
               errors[0], errors[1], errors[2], errors[3]);
+}
+
+// The multi-component Gray & Thornton flux (Gray & Ancey 2011) with one constant D: the steady
+// state has every species' flux zero, f_i' = f_i sum_j S_ij f_j / D (S_ji = -S_ij), integrated here
+// by RK4 in y with the base fractions that give each species its mass; the FV steady solution
+// converges to it at second order.
+TEST(Multicomponent, GrayThorntonTernaryConvergesAtSecondOrderToItsShootingSolution) {
+  const std::string text =
+      std::string(segrheo::testing::kGrayThorntonTernaryCaseText) + "solver: {method: steady}\n";
+  const segrheo::Case base = segrheo::load_case_text(text, "<gray-thornton ternary>").value;
+  const double h = 25.0, d = 0.05;
+  const double s01 = 0.01, s02 = 0.025, s12 = 0.012;  // S_ij, i the larger
+  auto rhs = [&](const std::array<double, 3>& f) {
+    return std::array<double, 3>{f[0] * (-s01 * f[1] - s02 * f[2]) / d,
+                                 f[1] * (s01 * f[0] - s12 * f[2]) / d,
+                                 f[2] * (s02 * f[0] + s12 * f[1]) / d};
+  };
+  // RK4 from the base; f at the heights ys and each species' integral over the layer.
+  auto integrate = [&](std::array<double, 3> f, const std::vector<double>& ys,
+                       std::vector<std::array<double, 3>>* at) {
+    const int steps = 20000;
+    const double dy = h / steps;
+    std::array<double, 3> mass{};
+    std::size_t next = 0;
+    auto step = [&](std::array<double, 3> x, double dt) {
+      auto add = [](std::array<double, 3> a, const std::array<double, 3>& b, double c) {
+        for (std::size_t n = 0; n < 3; ++n) a[n] += c * b[n];
+        return a;
+      };
+      const auto k1 = rhs(x), k2 = rhs(add(x, k1, dt / 2)), k3 = rhs(add(x, k2, dt / 2)),
+                 k4 = rhs(add(x, k3, dt));
+      for (std::size_t n = 0; n < 3; ++n)
+        x[n] += dt / 6.0 * (k1[n] + 2 * k2[n] + 2 * k3[n] + k4[n]);
+      return x;
+    };
+    for (int k = 0; k < steps; ++k) {
+      const double y = k * dy;
+      while (at != nullptr && next < ys.size() && ys[next] < y + dy)
+        at->push_back(step(f, ys[next] - y)), ++next;
+      const auto mid = step(f, dy / 2), end = step(f, dy);
+      for (std::size_t n = 0; n < 3; ++n) mass[n] += dy / 6.0 * (f[n] + 4 * mid[n] + end[n]);
+      f = end;
+    }
+    while (at != nullptr && next < ys.size()) at->push_back(f), ++next;
+    return mass;
+  };
+  // Newton on (ln f_medium(0), ln f_large(0)), both small at the base, for their masses.
+  const double target = h / 3.0;
+  auto base_of = [](const std::array<double, 2>& x) {
+    return std::array<double, 3>{1.0 - std::exp(x[0]) - std::exp(x[1]), std::exp(x[0]),
+                                 std::exp(x[1])};
+  };
+  auto masses_of = [&](const std::array<double, 2>& x) {
+    const auto m = integrate(base_of(x), {}, nullptr);
+    return std::array<double, 2>{m[1] - target, m[2] - target};
+  };
+  const std::array<double, 2> z = newton_2d(masses_of, {std::log(0.05), std::log(0.001)});
+  const auto residual = masses_of(z);
+  ASSERT_LT(std::max(std::abs(residual[0]), std::abs(residual[1])), 1e-9);
+  const std::array<double, 3> f0 = base_of(z);
+
+  std::vector<double> errors;
+  for (const int cells : {50, 100, 200, 400}) {
+    segrheo::Case c = base;
+    c.solver.cells = cells;
+    const segrheo::SolverResult r = segrheo::solve_case(c);
+    std::vector<std::array<double, 3>> reference;
+    integrate(f0, r.profile.y, &reference);
+    ASSERT_EQ(reference.size(), r.profile.size());
+    errors.push_back(max_species_error(r, reference));
+  }
+  expect_second_order(errors);
+  std::printf(
+      "Gray-Thornton ternary steady vs shooting, max |df| at 50..400 cells: %.3g %.3g %.3g "
+      "%.3g\n",
+      errors[0], errors[1], errors[2], errors[3]);
 }
 
 }  // namespace

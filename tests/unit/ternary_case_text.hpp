@@ -34,4 +34,24 @@ rheology: {mu_s: 0.3715, mu_2: 0.9214, I_0: 0.8466, phi_max: 0.5889, phi_slope: 
 )" + extra;
 }
 
+// The same mixture with the multi-component Gray & Thornton flux (Gray & Ancey 2011): one speed
+// per pair (S_ij in sqrt(g d_S)) and a constant D = 0.05 d_S sqrt(g d_S); no solver section.
+inline constexpr const char* kGrayThorntonTernaryCaseText = R"(
+mixture:
+  species:
+    - {name: small, diameter: 1}
+    - {name: medium, diameter: 1.5}
+    - {name: large, diameter: 2}
+  fractions: [0.333333333333333, 0.333333333333333, 0.333333333333334]
+flow: {inclination_deg: 25, height: 25}
+segregation:
+  model: gray_thornton
+  pairs:
+    - {intruder: medium, bed: small, segregation_speed: 0.01}
+    - {intruder: large, bed: small, segregation_speed: 0.025}
+    - {intruder: large, bed: medium, segregation_speed: 0.012}
+diffusion: {model: constant, diffusivity: 0.05}
+rheology: {mu_s: 0.3715, mu_2: 0.9214, I_0: 0.8466, phi_max: 0.5889, phi_slope: 0.1556}
+)";
+
 }  // namespace segrheo::testing

@@ -25,6 +25,7 @@
 
 #include "segrheo/errors.hpp"
 #include "segrheo/io/case_loader.hpp"
+#include "ternary_case_text.hpp"
 
 namespace fs = std::filesystem;
 using segrheo::Case;
@@ -697,13 +698,15 @@ rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
   ASSERT_EQ(m.pairs.size(), 3u);
   EXPECT_EQ(m.pairs[1].larger, 1u);
   EXPECT_EQ(m.pairs[1].smaller, 0u);
-  EXPECT_DOUBLE_EQ(m.pairs[1].drag_coefficient, 2.8);
-  EXPECT_DOUBLE_EQ(m.pairs[2].k, 1.0);
+  EXPECT_DOUBLE_EQ(m.pairs[1].values.at("drag_coefficient"), 2.8);
+  EXPECT_DOUBLE_EQ(m.pairs[2].values.at("k"), 1.0);
+  EXPECT_FALSE(m.pairs[2].values.contains("drag_coefficient"));  // the section's c
   EXPECT_EQ(loaded.value.solver.method, "steady");  // auto: no closed form for three species
   EXPECT_DOUBLE_EQ(loaded.value.solver.atol, segrheo::kMulticomponentAbsoluteTolerance);
   const LoadedCase again = load_ok(resolved_case_yaml(loaded.value));
   ASSERT_EQ(again.value.mixture.pairs.size(), 3u);
-  EXPECT_DOUBLE_EQ(again.value.mixture.pairs[2].neutral_mass, 3.2);
+  EXPECT_DOUBLE_EQ(again.value.mixture.pairs[2].values.at("neutral_mass"), 3.2);
+  EXPECT_EQ(again.value.mixture.pairs[1].values, m.pairs[1].values);
   EXPECT_DOUBLE_EQ(again.value.mixture.species[2].diameter, 1.5);
   EXPECT_EQ(again.value.mixture.species[2].name, "middle");
 
@@ -729,9 +732,11 @@ rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
            Bad{pair2,
                "    - {intruder: coarse, bed: middle, neutral_mass: 3.2, k: 1, drag_coefficient: "
                "0}",
-               "segregation.pairs[2].drag_coefficient", "must be > 0"},
+               "segregation.pairs[2].drag_coefficient", "is not allowed; need > 0"},
            Bad{"  model: force_based", "  model: percolation", "segregation.model",
-               "with a pairwise form (segregation.model: force_based)"},
+               "with a pairwise form (segregation.model: force_based or gray_thornton)"},
+           Bad{"  drag_coefficient: 3", "  drag_coefficient: 3\n  k: 1.5", "segregation.k",
+               "is given per pair of species in segregation.pairs"},
            Bad{"flow: {inclination_deg: 25, height: 25}",
                "flow: {inclination_deg: 25, height: 25}\nsolver: {method: closed_form}",
                "solver.method", "the closed forms are binary"},
@@ -762,6 +767,41 @@ rheology: {mu_s: 0.382, mu_2: 0.643, I_0: 0.279, phi_max: 0.6, phi_slope: 0.31}
   // Two species take no pairs.
   const auto binary = issues_of(edit(kBase, "  k: 1.5", "  k: 1.5\n  pairs: []"));
   EXPECT_EQ(with_key(binary, "segregation.pairs").size(), 1u) << describe(binary);
+}
+
+// The multi-component Gray & Thornton flux (Gray & Ancey 2011): each pair's segregation_speed,
+// the section's none; the pair's key by its spec (a bound refused at the item's line), written
+// back and read again to the same.
+TEST(CaseLoader, ThreeSpeciesGrayThorntonTakesASpeedPerPair) {
+  const std::string text = segrheo::testing::kGrayThorntonTernaryCaseText;
+  const LoadedCase loaded = load_ok(text);
+  const auto& pairs = loaded.value.mixture.pairs;
+  ASSERT_EQ(pairs.size(), 3u);
+  EXPECT_DOUBLE_EQ(pairs[2].values.at("segregation_speed"), 0.012);
+  EXPECT_TRUE(loaded.value.segregation.parameters.reals.empty());
+  const LoadedCase again = load_ok(resolved_case_yaml(loaded.value));
+  ASSERT_EQ(again.value.mixture.pairs.size(), 3u);
+  EXPECT_EQ(again.value.mixture.pairs[1].values, pairs[1].values);
+  const std::string line = "    - {intruder: large, bed: medium, segregation_speed: 0.012}";
+  const std::string wrong =
+      edit(text, line, "    - {intruder: large, bed: medium, segregation_speed: -0.012}");
+  const auto found = with_key(issues_of(wrong), "segregation.pairs[2].segregation_speed");
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(contains(found[0]->message, "is not allowed; need > 0")) << found[0]->to_string();
+  EXPECT_EQ(found[0]->line,
+            line_number(wrong, "    - {intruder: large, bed: medium, segregation_speed: -0.012}"));
+  const std::string bare = "    - {intruder: large, bed: medium}";
+  const auto missing =
+      with_key(issues_of(edit(text, line, bare)), "segregation.pairs[2].segregation_speed");
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_TRUE(contains(missing[0]->message, "missing required key")) << missing[0]->to_string();
+  EXPECT_EQ(missing[0]->line, line_number(edit(text, line, bare), bare));
+  const auto extra =
+      with_key(issues_of(edit(text, line,
+                              "    - {intruder: large, bed: medium, segregation_speed: 0.01, "
+                              "neutral_mass: 3}")),
+               "segregation.pairs[2].neutral_mass");
+  EXPECT_EQ(extra.size(), 1u);  // not a key of this model
 }
 
 TEST(CaseLoader, HeightMustBePositive) {

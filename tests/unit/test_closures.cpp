@@ -15,6 +15,8 @@
 namespace {
 
 using segrheo::CaseContext;
+using segrheo::ClosureSpec;
+using segrheo::SpeciesPair;
 using segrheo::testing::example_parameters;
 
 double central_difference(const std::function<double(double)>& g, double x, double h = 1e-6) {
@@ -132,16 +134,24 @@ TEST(ClosureRegistry, CompositionFormOnThreeSpecies) {
 }
 
 // The pairwise closures of three or more species: built from the section, the composition and
-// the pairs, one speed per pair, finite; for two species the force-based pair's flux
-// f (1 - f) s is the binary flux f v_L at every f.
+// the pairs (each pair's own parameters, its model's pair_parameters), one speed per pair,
+// finite; for two species every pair model's flux f (1 - f) s is its binary form's flux f v_L at
+// every f.
 TEST(ClosureRegistry, PairwiseSegregationOnTheCompositionAndItsBinaryLimit) {
-  CaseContext ternary{segrheo::Composition({{1.0, 1.0, 0.4}, {1.5, 1.0, 0.3}, {2.0, 1.0, 0.3}}),
-                      25.0 * 3.14159265358979 / 180.0};
-  ternary.pairs = {{1, 0, 4.454, 1.5, 0.0}, {2, 0, 10.88, 2.0, 2.765}, {2, 1, 2.876, 1.5, 0.0}};
   const segrheo::FlowConditions flow{0.9, 12.0, 0.3};
   for (const auto& entry : segrheo::pair_segregation_fluxes().entries()) {
-    EXPECT_NE(segrheo::segregation_fluxes().find(entry.spec.name), nullptr)
-        << entry.spec.name << ": a pairwise model is named as its binary form";
+    const auto* binary_entry = segrheo::segregation_fluxes().find(entry.spec.name);
+    ASSERT_NE(binary_entry, nullptr) << entry.spec.name
+                                     << ": a pairwise model is named as its "
+                                        "binary form";
+    EXPECT_FALSE(entry.spec.pair_parameters.empty()) << entry.spec.name;
+    CaseContext ternary{segrheo::Composition({{1.0, 1.0, 0.4}, {1.5, 1.0, 0.3}, {2.0, 1.0, 0.3}}),
+                        25.0 * 3.14159265358979 / 180.0};
+    ClosureSpec per_pair;
+    per_pair.parameters = entry.spec.pair_parameters;
+    const segrheo::ParameterSet pair_values = example_parameters(per_pair);
+    for (const auto& [i, j] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 1}})
+      ternary.pairs.push_back({std::size_t(i), std::size_t(j), pair_values.reals});
     const auto closure = entry.make(example_parameters(entry.spec, "quadratic"), ternary);
     ASSERT_EQ(closure->pairs().size(), 3U) << entry.spec.name;
     for (std::size_t p = 0; p < 3; ++p) {
@@ -150,9 +160,28 @@ TEST(ClosureRegistry, PairwiseSegregationOnTheCompositionAndItsBinaryLimit) {
       for (const double f : {0.0, 0.3, 1.0})
         EXPECT_TRUE(std::isfinite(closure->speed(p, f, flow))) << entry.spec.name;
     }
+    // Two species: the pair (L in S) with the binary section's values of the pair's keys.
+    const segrheo::ParameterSet params = example_parameters(binary_entry->spec, "quadratic");
+    CaseContext two = kContext;
+    SpeciesPair pair{1, 0, {}};
+    for (const auto& spec : entry.spec.pair_parameters)
+      if (params.reals.contains(spec.key)) pair.values[spec.key] = params.real(spec.key);
+    two.pairs = {pair};
+    const auto binary = binary_entry->make(params, two);
+    const auto pairwise = entry.make(params, two);
+    for (const double f : {0.0, 0.2, 0.5, 0.9}) {
+      const double v = binary->velocity(f, flow).value;
+      EXPECT_NEAR(pairwise->speed(0, f, flow) * (1.0 - f), v, 1e-14 * std::abs(v))
+          << entry.spec.name << " at f = " << f;
+    }
   }
   // The pair with its own c (2 in 1, c = 2.765) and one with the section's (1.5 in 1): s_ij =
   // alpha0_ij m_i / (c pi d_i) cos(theta) / eta (1 + k f_i), alpha0_ij = m_N m_j / m_i - 1.
+  CaseContext ternary{segrheo::Composition({{1.0, 1.0, 0.4}, {1.5, 1.0, 0.3}, {2.0, 1.0, 0.3}}),
+                      25.0 * 3.14159265358979 / 180.0};
+  ternary.pairs = {{1, 0, {{"neutral_mass", 4.454}, {"k", 1.5}}},
+                   {2, 0, {{"neutral_mass", 10.88}, {"k", 2.0}, {"drag_coefficient", 2.765}}},
+                   {2, 1, {{"neutral_mass", 2.876}, {"k", 1.5}}}};
   const auto& force_based = *segrheo::pair_segregation_fluxes().find("force_based");
   const segrheo::ParameterSet section = example_parameters(force_based.spec, "quadratic");
   const auto pairs = force_based.make(section, ternary);
@@ -161,17 +190,6 @@ TEST(ClosureRegistry, PairwiseSegregationOnTheCompositionAndItsBinaryLimit) {
   const double shared = (4.454 / 3.375 - 1.0) * 3.375 / (c_section * 3.14159265358979 * 1.5);
   EXPECT_NEAR(pairs->speed(1, 0.3, flow), own * 0.9 / 12.0 * (1.0 + 2.0 * 0.3), 1e-12);
   EXPECT_NEAR(pairs->speed(0, 0.3, flow), shared * 0.9 / 12.0 * (1.0 + 1.5 * 0.3), 1e-12);
-  // Two species: the pair (L in S) with the binary section's m_N, k and c.
-  const auto& binary_entry = *segrheo::segregation_fluxes().find("force_based");
-  const segrheo::ParameterSet params = example_parameters(binary_entry.spec, "quadratic");
-  CaseContext two = kContext;
-  two.pairs = {{1, 0, params.real("neutral_mass"), params.real("k"), 0.0}};
-  const auto binary = binary_entry.make(params, two);
-  const auto pairwise = segrheo::pair_segregation_fluxes().find("force_based")->make(params, two);
-  for (const double f : {0.0, 0.2, 0.5, 0.9}) {
-    const double v = binary->velocity(f, flow).value;
-    EXPECT_NEAR(pairwise->speed(0, f, flow) * (1.0 - f), v, 1e-14 * std::abs(v)) << f;
-  }
 }
 
 TEST(ClosureRegistry, RheologyDerivativesLimitsAndInverse) {

@@ -51,15 +51,18 @@ ParameterSpec real_parameter(std::string key, std::string unit, std::string desc
 ParameterSpec choice_parameter(std::string key, std::vector<std::string> allowed,
                                std::string default_choice, std::string description);
 
-// The force-based exchange of a pair of species in a mixture of three or more (segregation.pairs):
-// the larger species rises through the smaller as an intruder of that size ratio would, with the
-// neutral mass m_N measured in a bed of the smaller species (in units of its grain mass) and the
-// pair's k (docs/theory.md, "Mixtures of N species").
+// One entry of segregation.pairs, for a mixture of three or more species: the larger species
+// (the intruder) and the smaller (the bed), and the pair's own parameters, the keys of the pair
+// model's ClosureSpec::pair_parameters that apply (given, or their defaults), in their units
+// (docs/theory.md, "Mixtures of N species"; docs/case-format.md).
 struct SpeciesPair {
   std::size_t larger = 0, smaller = 0;  // indices into Mixture::species (the composition's order)
-  double neutral_mass = 0.0;
-  double k = 0.0;
-  double drag_coefficient = 0.0;  // c of this pair; 0: the segregation section's
+  std::map<std::string, double> values;
+  // The pair's value of `key`, or `fallback` where the pair does not give it.
+  [[nodiscard]] double value(const std::string& key, double fallback) const {
+    const auto it = values.find(key);
+    return it == values.end() ? fallback : it->second;
+  }
 };
 
 // What a closure (its construction and its cross-parameter check) takes from the rest of the
@@ -83,6 +86,12 @@ struct ClosureSpec {
   std::string name;     // the name the case file uses, e.g. "force_based"
   std::string summary;  // one line, with the source of the formula
   std::vector<ParameterSpec> parameters;
+  // A segregation model of three or more species (closures/pair_segregation.hpp): the keys each
+  // entry of segregation.pairs takes besides intruder and bed, with the same rules as
+  // `parameters` (required, default, bounds, only_with the section's choices). A key of
+  // `parameters` of the same name that every pair has (required or defaulted) is read per pair
+  // only; an optional one (no default) is the section's, and a pair that gives it overrides it.
+  std::vector<ParameterSpec> pair_parameters;
   // Checks that need several parameters or the rest of the case (e.g. alpha(f) >= 0 on [0, 1]).
   std::function<std::vector<ParameterProblem>(const ParameterSet&, const CaseContext&)> check;
 };

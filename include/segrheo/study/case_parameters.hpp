@@ -2,8 +2,8 @@
 // "diffusion.b", "flow.height", "mixture.large_fraction", ...), read and set for fits and
 // sweeps. A closure parameter can be set only if the closure's section has it (after the
 // loader has filled defaults and calibration files in). Three or more species add each pair's
-// "segregation.pairs[i].neutral_mass", ".k" and, where the pair gives its own,
-// ".drag_coefficient" (i in the order of segregation.pairs, from 0).
+// parameters, "segregation.pairs[i].neutral_mass", ".k", ".segregation_speed", ... (those the
+// pair holds; i in the order of segregation.pairs, from 0).
 #pragma once
 
 #include <string>
