@@ -246,6 +246,11 @@ SPECIES_SCENES = [
 ]
 
 
+# The same three species with the multi-component Gray & Thornton flux, fitted beside the
+# force-based pairs on every species scene.
+GRAY_THORNTON_SPECIES_CASE = "cases/ternary_gray_thornton.yaml"
+
+
 def fitted_parameters(path):
     """{key: (value, ci_low, ci_high, start)} of a fit.yaml's parameters (keys quoted or not)."""
     out = {}
@@ -268,7 +273,7 @@ def species_scenes(segrheo, figures, include_unfinished, extra):
         shutil.rmtree(os.path.join(ROOT, folder), ignore_errors=True)
         run_dir, _ = finished(reference, include_unfinished)
         if run_dir is None:
-            out.append((name, what, reference, case, None, None))
+            out.append((name, what, reference, case, None, None, None))
             continue
         run([segrheo, "compare", case, run_dir, "--out", folder] + settings + extra)
         given = flat_yaml(os.path.join(folder, "comparison.yaml"))
@@ -283,7 +288,16 @@ def species_scenes(segrheo, figures, include_unfinished, extra):
             extra)
         fit = (flat_yaml(os.path.join(fit_folder, "fit.yaml")),
                fitted_parameters(os.path.join(fit_folder, "fit.yaml")))
-        out.append((name, what, run_dir, case, given, fit))
+        # The multi-component Gray & Thornton flux (Gray & Ancey 2011) beside it, each pair's
+        # constant speed fitted the same way (the profile depends on S_ij / D alone).
+        gt_folder = os.path.join(folder, "gray_thornton")
+        speeds = ",".join("segregation.pairs[%d].segregation_speed" % p
+                          for p in range(species * (species - 1) // 2))
+        run([segrheo, "fit", GRAY_THORNTON_SPECIES_CASE, run_dir, "--out", gt_folder, "--free",
+             speeds] + settings + extra)
+        gt = (flat_yaml(os.path.join(gt_folder, "fit.yaml")),
+              fitted_parameters(os.path.join(gt_folder, "fit.yaml")))
+        out.append((name, what, run_dir, case, given, fit, gt))
     return out
 
 
@@ -715,12 +729,15 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
            "species (`segrheo compare CASE RUN`, matched by name); the case's own inputs, no fit;",
            "then every pair's neutral mass fitted on the shares of every species (`segrheo fit",
            "--free segregation.pairs[i].neutral_mass,...`: the value, its 95% interval and the",
-           "case's).", "",
+           "case's); last, the multi-component Gray & Thornton flux of Gray & Ancey (2011,",
+           "`%s`) with each pair's constant speed S_ij fitted the same way." % GRAY_THORNTON_SPECIES_CASE,
+           "",
            "| scene | f_L rms (largest) | per species f rms | u rms | pairs' m_N fitted [95%] (case) "
-           "| f_L rms fitted |", "|---|---|---|---|---|---|"]
-    for name, what, reference, case, c, fit in species:
+           "| f_L rms fitted | Gray & Ancey: S_ij fitted [95%] | its f_L rms |",
+           "|---|---|---|---|---|---|---|---|"]
+    for name, what, reference, case, c, fit, gt in species:
         if c is None:
-            md.append("| %s (%s) | queued: `%s` not finished | | | | |" % (name, what, reference))
+            md.append("| %s (%s) | queued: `%s` not finished | | | | | | |" % (name, what, reference))
             continue
         per = ", ".join("%s %.3f" % (k[2:-4], number(v)) for k, v in c.items()
                         if k.startswith("f_") and k.endswith("_rms") and k != "f_L_rms"
@@ -729,12 +746,17 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
             int(re.search(r"\[(\d+)\]", key).group(1)), v, lo, hi, start)
             for key, (v, lo, hi, start) in sorted(fit[1].items()))
         after = re.search(r"f_L: ([^,}]+)", fit[0].get("rms_after", ""))
-        md.append("| %s (%s)%s | %.3f | %s | %.3f | %s | %s |" % (
+        gt_speeds = "; ".join("%d: %.3g [%.3g, %.3g]" % (
+            int(re.search(r"\[(\d+)\]", key).group(1)), v, lo, hi)
+            for key, (v, lo, hi, start) in sorted(gt[1].items()))
+        gt_after = re.search(r"f_L: ([^,}]+)", gt[0].get("rms_after", ""))
+        md.append("| %s (%s)%s | %.3f | %s | %.3f | %s | %s | %s | %s |" % (
             name, what, " (**unfinished run**)" if reference.endswith(".incomplete") else "",
             number(c["f_L_rms"]), per, number(c.get("u_rms", "nan")), fitted,
-            "%.3f" % float(after.group(1)) if after else "-"))
-    md += [""] + ["![](validation/species/%s/f_L.png)" % name
-                  for name, _, _, _, c, _ in species if c is not None] + [""]
+            "%.3f" % float(after.group(1)) if after else "-", gt_speeds,
+            "%.3f" % float(gt_after.group(1)) if gt_after else "-"))
+    md += [""] + ["![](validation/species/%s/f_L.png) ![](validation/species/%s/gray_thornton/f_L.png)"
+                  % (name, name) for name, _, _, _, c, _, _ in species if c is not None] + [""]
     discussion = os.path.join(ROOT, "docs", "validation_discussion.md")
     if os.path.exists(discussion):
         md += [open(discussion).read().rstrip(), ""]
