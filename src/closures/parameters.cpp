@@ -44,4 +44,13 @@ ParameterSpec choice_parameter(std::string key, std::vector<std::string> allowed
   return s;
 }
 
+bool applies(const ParameterSpec& spec, const ParameterSet& set) {
+  for (const auto& cond : spec.only_with) {
+    const auto eq = cond.find('=');
+    const auto it = set.choices.find(cond.substr(0, eq));
+    if (it == set.choices.end() || it->second != cond.substr(eq + 1)) return false;
+  }
+  return true;
+}
+
 }  // namespace segrheo

@@ -51,17 +51,6 @@ std::string method_names(unsigned methods) {
 
 using Reader = YamlSectionReader;
 
-// Does a parameter's "only_with" condition ("alpha=quadratic") hold for these choices?
-bool condition_holds(const ParameterSpec& spec, const ParameterSet& set) {
-  for (const auto& cond : spec.only_with) {
-    const auto eq = cond.find('=');
-    const std::string key = cond.substr(0, eq);
-    const std::string value = cond.substr(eq + 1);
-    if (!set.choices.contains(key) || set.choices.at(key) != value) return false;
-  }
-  return true;
-}
-
 // segregation.pairs of a mixture of three or more species: one entry {intruder, bed, and the pair
 // model's pair_parameters} per pair of species, the intruder the larger (or equal) one
 // (docs/case-format.md). The names are resolved here and each parameter read by its spec
@@ -72,7 +61,7 @@ void read_species_pairs(Reader& rd, const YAML::Node& sec, const ClosureSpec& sp
   std::vector<const ParameterSpec*> used;
   std::string keys = "intruder, bed";
   for (const ParameterSpec& p : spec.pair_parameters)
-    if (p.kind == ParameterSpec::Kind::real && condition_holds(p, section)) {
+    if (p.kind == ParameterSpec::Kind::real && applies(p, section)) {
       used.push_back(&p);
       keys += ", " + p.key;
     }
@@ -231,12 +220,19 @@ std::optional<ClosureChoice> read_closure(
   }
   for (const auto& p : entry->spec.parameters) {
     if (p.kind != ParameterSpec::Kind::real) continue;
-    const bool used = condition_holds(p, choice.parameters);
+    const bool used = applies(p, choice.parameters);
     const bool given = sec[p.key].IsDefined() && !sec[p.key].IsNull();
     if (elsewhere.parameters.contains(p.key)) {
-      if (given) {
+      if (given && used) {
         rd.issue(name + "." + p.key, line_of(sec[p.key]), "is given " + elsewhere.where);
         ok = false;
+      } else if (given) {
+        warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec[p.key])) + ": '" + name +
+                           "." + p.key + "' is ignored: it is used only with " + join(p.only_with));
+      } else if (used && calibration && calibration->reals.count(p.key) != 0) {
+        warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["calibration"])) +
+                           ": the calibration file's " + name + "." + p.key +
+                           " is not used: it is " + "given " + elsewhere.where);
       }
       continue;
     }
@@ -278,15 +274,21 @@ std::optional<ClosureChoice> read_closure(
 // The line a problem of validate_case is reported at: its key's, else its section's; a value
 // that came from a calibration file points at the section's `calibration:` line.
 int problem_line(const YAML::Node& root, const std::string& dotted,
-                 const std::map<std::string, std::string>& calibrated_from, int item = -1) {
+                 const std::map<std::string, std::string>& calibrated_from, int item = -1,
+                 const std::string& item_key = "") {
   const auto dot = dotted.find('.');
   const YAML::Node sec = root[dotted.substr(0, dot)];
   if (!sec.IsDefined() || !sec.IsMap()) return line_of(root);
   if (dot == std::string::npos) return line_of(sec);
   const YAML::Node node = sec[dotted.substr(dot + 1)];
   if (node.IsDefined() && node.IsSequence() && item >= 0 &&
-      static_cast<std::size_t>(item) < node.size())
-    return line_of(node[static_cast<std::size_t>(item)]);
+      static_cast<std::size_t>(item) < node.size()) {
+    // The item's key where the problem names one (segregation.pairs[1].k), else the item.
+    const YAML::Node entry = node[static_cast<std::size_t>(item)];
+    if (!item_key.empty() && entry.IsMap() && entry[item_key].IsDefined())
+      return line_of(entry[item_key]);
+    return line_of(entry);
+  }
   if (node.IsDefined() && !node.IsNull()) return line_of(node);
   if (calibrated_from.count(dotted) != 0 && sec["calibration"].IsDefined())
     return line_of(sec["calibration"]);
@@ -322,8 +324,11 @@ void report_validation(Reader& rd, const YAML::Node& root, const Case& c,
   for (const auto& p : v.errors) {
     if (rests_on_refused(p)) continue;
     const auto from = calibrated_from.find(p.key);
+    const auto item_key = p.key.rfind("].");
     rd.issue(
-        p.key, problem_line(root, p.line_at.empty() ? p.key : p.line_at, calibrated_from, p.item),
+        p.key,
+        problem_line(root, p.line_at.empty() ? p.key : p.line_at, calibrated_from, p.item,
+                     item_key == std::string::npos ? "" : p.key.substr(item_key + 2)),
         p.message + (from == calibrated_from.end()
                          ? ""
                          : "; the value comes from the calibration file '" + from->second + "'"));
@@ -702,11 +707,16 @@ void emit_closure(YAML::Emitter& e, const std::string& name, const ClosureChoice
     e << YAML::Key << k << YAML::Value << round_trip_text(v);
   if (pairs_of != nullptr && pairs_of->multicomponent()) {
     e << YAML::Key << "pairs" << YAML::Value << YAML::BeginSeq;
+    // Each pair's keys in the order of its model's spec, as a user writes them.
+    const auto* model = pair_segregation_fluxes().find(choice.model);
     for (const SpeciesPair& p : pairs_of->pairs) {
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "intruder" << YAML::Value
         << pairs_of->species[p.larger].name << YAML::Key << "bed" << YAML::Value
         << pairs_of->species[p.smaller].name;
-      for (const auto& [k, v] : p.values) e << YAML::Key << k << YAML::Value << round_trip_text(v);
+      if (model != nullptr)
+        for (const ParameterSpec& spec : model->spec.pair_parameters)
+          if (const auto it = p.values.find(spec.key); it != p.values.end())
+            e << YAML::Key << it->first << YAML::Value << round_trip_text(it->second);
       e << YAML::EndMap;
     }
     e << YAML::EndSeq;

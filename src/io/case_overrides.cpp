@@ -2,6 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
+#include <string>
+#include <utility>
+
 #include "segrheo/io/yaml_reader.hpp"
 
 namespace segrheo {
@@ -17,6 +21,14 @@ std::vector<std::string> key_parts(const std::string& key) {
       parts.back() += ch;
   }
   return parts;
+}
+
+// "pairs[1]" -> {"pairs", 1}; "k" -> {"k", none} (parse_case_override checked the form).
+std::pair<std::string, std::optional<std::size_t>> list_item(const std::string& part) {
+  const auto open = part.find('[');
+  if (open == std::string::npos || part.back() != ']') return {part, std::nullopt};
+  return {part.substr(0, open),
+          static_cast<std::size_t>(std::stoul(part.substr(open + 1, part.size() - open - 2)))};
 }
 
 // Does a problem reported at `issue_key` concern the override of `key`? Its own key, an item or
@@ -53,12 +65,26 @@ void apply_case_overrides(YAML::Node& root, const CaseOverrides& overrides,
     node.reset(root);
     std::string path;
     bool ok = true;
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < parts.size() && ok; ++i) {
       path += (i == 0 ? "" : ".") + parts[i];
-      YAML::Node child = node[parts[i]];
-      if (!child.IsDefined() || child.IsNull()) {
-        node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        child.reset(node[parts[i]]);
+      const auto [name, item] = list_item(parts[i]);
+      YAML::Node child = node[name];
+      if (item) {
+        // An item of a list that the file has: segregation.pairs[1].neutral_mass.
+        if (!child.IsDefined() || !child.IsSequence() || *item >= child.size() ||
+            !child[*item].IsMap()) {
+          issues.push_back({override_source(source, o), path, 0,
+                            "the file has no item " + std::to_string(*item) +
+                                " (counted from 0) "
+                                "with keys in a list '" +
+                                name + "' here"});
+          ok = false;
+          break;
+        }
+        child.reset(child[*item]);
+      } else if (!child.IsDefined() || child.IsNull()) {
+        node[name] = YAML::Node(YAML::NodeType::Map);
+        child.reset(node[name]);
       } else if (!child.IsMap()) {
         issues.push_back({override_source(source, o), path, 0,
                           "'" + path + "' is a value in the file, not a section with keys"});
@@ -66,6 +92,11 @@ void apply_case_overrides(YAML::Node& root, const CaseOverrides& overrides,
         break;
       }
       node.reset(child);
+    }
+    if (ok && list_item(parts.back()).second) {
+      issues.push_back({override_source(source, o), o.key, 0,
+                        "an item of a list is set by its keys (e.g. pairs[0].k=1), not whole"});
+      ok = false;
     }
     if (ok) node[parts.back()] = value;
   }

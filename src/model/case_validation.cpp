@@ -285,8 +285,8 @@ void check_solver(const Case& c, CaseValidation& out) {
 }
 
 // A mixture of three or more species runs the multicomponent solver (docs/theory.md, "Mixtures of
-// N species"): the pairwise force-based flux, quasi-steady momentum, a well-mixed start; every
-// pair of species given once, the intruder the larger one.
+// N species"): a segregation model with a pairwise form, quasi-steady momentum, IDA; every pair
+// of species given once, the intruder the larger one, with its model's pair parameters.
 void check_multicomponent(const Case& c, CaseValidation& out) {
   const Mixture& m = c.mixture;
   if (!m.multicomponent()) return;
@@ -357,12 +357,22 @@ void check_multicomponent(const Case& c, CaseValidation& out) {
               ", bed: " + a.name,
           {"mixture"}, "", item);
     if (model == nullptr) continue;  // reported above
-    // The pair's parameters in their ranges (a fit or a sweep may set them), then the binary
-    // model's own check on the pair seen as a binary mixture: its bed as S, its intruder as L.
+    // The pair's parameters there and in their ranges (a fit or a sweep may set them), then the
+    // binary model's own check on the pair seen as a binary mixture: its bed as S, its intruder
+    // as L (two species of one size and density are the same grains: nothing to check).
     bool in_range = true;
     for (const ParameterSpec& spec : model->spec.pair_parameters) {
       const auto it = p.values.find(spec.key);
-      if (it == p.values.end() || within(it->second, spec)) continue;
+      if (it == p.values.end()) {
+        if (spec.required && !spec.default_real && applies(spec, c.segregation.parameters)) {
+          in_range = false;
+          add(out.errors, "segregation.pairs[" + std::to_string(k) + "]." + spec.key,
+              what + ": missing " + spec.key + " (" + spec.description + ")", {},
+              "segregation.pairs", item);
+        }
+        continue;
+      }
+      if (within(it->second, spec)) continue;
       in_range = false;
       add(out.errors, "segregation.pairs[" + std::to_string(k) + "]." + spec.key,
           what + ": " + spec.key + " = " + fmt_g(it->second) + " is not allowed; need " +
@@ -370,6 +380,7 @@ void check_multicomponent(const Case& c, CaseValidation& out) {
           {}, "segregation.pairs", item);
     }
     if (!in_range || !model->spec.check) continue;
+    if (a.diameter == b.diameter && a.density == b.density) continue;
     ParameterSet merged = c.segregation.parameters;
     for (const auto& [key, value] : p.values) merged.reals[key] = value;
     const CaseContext pair_context{
@@ -378,6 +389,7 @@ void check_multicomponent(const Case& c, CaseValidation& out) {
     for (const ParameterProblem& problem : model->spec.check(merged, pair_context))
       add(out.errors, "segregation.pairs", what + ": " + problem.message, {"mixture"}, "", item);
   }
+  if (model == nullptr) return;  // a binary model: its pairs are not read
   for (std::size_t i = 0; i < count; ++i)
     for (std::size_t j = i + 1; j < count; ++j)
       if (seen[i * count + j] < 0)

@@ -144,9 +144,8 @@ segrheo::SpeciesPair binary_pair(const segrheo::Case& c) {
   segrheo::SpeciesPair pair{1, 0, {}};
   const auto& p = c.segregation.parameters;
   for (const auto& spec : model->spec.pair_parameters) {
-    const bool used = spec.only_with.empty() || (p.choices.contains("alpha") &&
-                                                 "alpha=" + p.choice("alpha") == spec.only_with[0]);
-    if (used && p.reals.contains(spec.key)) pair.values[spec.key] = p.real(spec.key);
+    if (segrheo::applies(spec, p) && p.reals.contains(spec.key))
+      pair.values[spec.key] = p.real(spec.key);
   }
   return pair;
 }

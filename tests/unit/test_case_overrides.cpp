@@ -119,6 +119,39 @@ TEST(CaseOverrides, AValueOutOfRangeIsReportedAtTheOverrideOthersAtTheirLines) {
   }
 }
 
+// An item of a list by its index: a pair of three species by segregation.pairs[i].KEY (what fit,
+// sweep and --set share), its problems at the override; an item that is not there, or a whole
+// item, refused.
+TEST(CaseOverrides, AnItemOfAListIsSetByItsKeys) {
+  EXPECT_EQ(parse_case_override("segregation.pairs[1].k=2").key, "segregation.pairs[1].k");
+  for (const std::string bad : {"a.b[x].c=1", "a.[0].c=1", "a.b[].c=1", "a.b[123].c=1", "a.b]=1"})
+    EXPECT_THROW((void)parse_case_override(bad), std::invalid_argument) << bad;
+  const std::string ternary = std::string(SEGRHEO_SOURCE_DIR) + "/cases/ternary_equal_volumes.yaml";
+  const auto loaded =
+      load_case_file(ternary,
+                     set({"segregation.pairs[1].neutral_mass=9.5", "segregation.pairs[2].k=1"}))
+          .value;
+  EXPECT_DOUBLE_EQ(loaded.mixture.pairs[1].values.at("neutral_mass"), 9.5);
+  EXPECT_DOUBLE_EQ(loaded.mixture.pairs[2].values.at("k"), 1.0);
+  EXPECT_DOUBLE_EQ(loaded.mixture.pairs[0].values.at("neutral_mass"), 4.454);  // as in the file
+  for (const auto& [argument, part] :
+       {std::pair<std::string, std::string>{"segregation.pairs[1].neutral_mass=-1",
+                                            "'segregation.pairs[1].neutral_mass'"},
+        {"segregation.pairs[7].k=1", "no item 7"},
+        {"segregation.pairs[1]=3", "set by its keys"},
+        {"flow[0].height=3", "no item 0"}}) {
+    SCOPED_TRACE(argument);
+    try {
+      (void)load_case_file(ternary, set({argument}));
+      FAIL() << "no error";
+    } catch (const ConfigError& e) {
+      const std::string all = issues_of(e);
+      EXPECT_NE(all.find("(--set " + argument + ")"), std::string::npos) << all;
+      EXPECT_NE(all.find(part), std::string::npos) << all;
+    }
+  }
+}
+
 TEST(CaseOverrides, WarningsAboutAnOverriddenKeyNameTheOverride) {
   const auto loaded = load_case_file(kCase, set({"solver.t_end=100"}));
   ASSERT_FALSE(loaded.warnings.empty());

@@ -25,7 +25,8 @@ class PairwiseForceBasedFlux final : public PairSegregation {
   // From the segregation section (drag_coefficient, alpha linear or quadratic), the composition
   // and the pairs of the context. Throws std::invalid_argument for an unusable choice.
   PairwiseForceBasedFlux(const ParameterSet& segregation, const CaseContext& context);
-  // The binary force-based flux's spec: the section's keys are the same.
+  // The binary force-based flux's spec (the section's keys), with neutral_mass, k and an optional
+  // drag_coefficient per pair.
   static ClosureSpec spec();
   [[nodiscard]] const std::vector<PairOfSpecies>& pairs() const override { return pairs_; }
   [[nodiscard]] double speed(std::size_t pair, double f_intruder,

@@ -50,6 +50,8 @@ ParameterSpec real_parameter(std::string key, std::string unit, std::string desc
                              std::optional<Bound> upper = std::nullopt);
 ParameterSpec choice_parameter(std::string key, std::vector<std::string> allowed,
                                std::string default_choice, std::string description);
+// Does `spec` apply with the choices of `set` (its only_with conditions, e.g. "alpha=quadratic")?
+[[nodiscard]] bool applies(const ParameterSpec& spec, const ParameterSet& set);
 
 // One entry of segregation.pairs, for a mixture of three or more species: the larger species
 // (the intruder) and the smaller (the bed), and the pair's own parameters, the keys of the pair
@@ -89,8 +91,10 @@ struct ClosureSpec {
   // A segregation model of three or more species (closures/pair_segregation.hpp): the keys each
   // entry of segregation.pairs takes besides intruder and bed, with the same rules as
   // `parameters` (required, default, bounds, only_with the section's choices). A key of
-  // `parameters` of the same name that every pair has (required or defaulted) is read per pair
-  // only; an optional one (no default) is the section's, and a pair that gives it overrides it.
+  // `parameters` of the same name that a pair must have where it applies (required or
+  // defaulted) is read per pair only (in the section: an error where it applies, ignored with a
+  // warning where not); an optional one (no default) is the section's, and a pair that gives it
+  // overrides it for that pair.
   std::vector<ParameterSpec> pair_parameters;
   // Checks that need several parameters or the rest of the case (e.g. alpha(f) >= 0 on [0, 1]).
   std::function<std::vector<ParameterProblem>(const ParameterSet&, const CaseContext&)> check;
