@@ -22,7 +22,8 @@ mixture asks for with each shape, and chi^2 per degree of freedom says which sha
 
     /usr/bin/python3 scripts/alpha_from_mixture.py      (Debian's numpy and matplotlib; seconds)
 
-writes docs/validation/alpha_from_mixture.md and docs/validation/alpha_<scene>.png.
+writes docs/validation/alpha_from_mixture.md, docs/validation/alpha_<scene>.png and
+docs/validation/alpha_vs_incline.png.
 Units: y in d_S, tau in m_S g / d_S^2; alpha dimensionless.
 """
 import glob
@@ -88,6 +89,54 @@ def fit_amplitude(f, a, se, k):
     return amp, math.sqrt(max(chi2, 1.0) / float(np.sum(w * g * g))), chi2
 
 
+# The Fig. 2 mixture (r = 1.5, f_T = 0.5) on its three inclines, against the intruder calibration
+# made at 25 deg: does alpha0 follow the incline?
+INCLINE_SCENES = ("fig2b_23deg", "fig2a", "fig2b_29deg")
+
+
+def inertial_number(theta_deg):
+    """I of steady flow at the incline, mu(I) = tan(theta), in the calibrated mu(I)."""
+    cal = open(os.path.join(ROOT, "validation_data", "dem_rheology_mono", "run",
+                            "calibration.yaml")).read()
+    get = lambda key: float(re.search(r"^\s+%s: ([^\s#]+)" % key, cal, re.M).group(1))
+    mu = math.tan(math.radians(theta_deg))
+    return get("I_0") * (mu - get("mu_s")) / (get("mu_2") - mu)
+
+
+def incline_section(rows):
+    """The table and figure of alpha0 against the incline (rows sorted by theta)."""
+    md = ["## alpha0 against the incline (r = 1.5, f_T = 0.5)", "",
+          "The intruders were calibrated at 25 deg, and the theory takes one alpha0 at every",
+          "incline; measured in the mixtures it falls with the incline (and the inertial number",
+          "of steady flow in the calibrated mu(I)). 25 deg's run recorded no displacements, so",
+          "its alpha0 uses the intruder run's b; alpha is proportional to b, and with the b_mix",
+          "of the other r = 1.5 runs at 25 deg (0.038 and 0.043 at f_T = 0.8 and 0.2) it would be",
+          "0.31-0.35: still between 23 and 29 deg's.", "",
+          "| theta (deg) | I | alpha0 measured (se) | model | measured / model |",
+          "|---|---|---|---|---|"]
+    for theta, a, se, model, own_b in rows:
+        md.append("| %g | %.3f | %.3f (%.3f)%s | %.3f | %.2f |" % (
+            theta, inertial_number(theta), a, se, "" if own_b else " (intruder run's b)", model,
+            a / model))
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for theta, a, se, model, own_b in rows:
+        ax.errorbar([theta], [a], yerr=[1.96 * se], fmt="o" if own_b else "s", ms=6,
+                    mfc=None if own_b else "white", color="C0")
+    ax.axhline(rows[0][3], color="C1", lw=2, label="intruder calibration at 25 deg: %.3f"
+               % rows[0][3])
+    ax.plot([], [], "o", color="C0", label="DEM mixture, its own b (95%)")
+    ax.plot([], [], "s", color="C0", mfc="white", label="DEM mixture, the intruder run's b")
+    ax.set_xlabel("theta (deg)")
+    ax.set_ylabel("alpha0 (k of the case)")
+    ax.set_ylim(bottom=0)
+    ax.set_title("alpha0 of the r = 1.5, f_T = 0.5 mixture against the incline", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, "alpha_vs_incline.png"), dpi=100)
+    plt.close(fig)
+    return md + ["", "![alpha0 against the incline](alpha_vs_incline.png)", ""]
+
+
 def main():
     md = ["# alpha(f) measured in the DEM mixtures",
           "",
@@ -103,6 +152,7 @@ def main():
           "| scene | b used | c [95%] | model alpha0 (k) | alpha0 fitted with the case's k: value, chi2/dof | with k = 0 | measured / model at f = 0.3, 0.5, 0.7 |",
           "|---|---|---|---|---|---|---|"]
     details = []
+    incline = []  # (theta, alpha0 fitted, se, model alpha0, own b) of r = 1.5, f_T = 0.5
     for scene, run_name, intruders, k, theta_deg, r, h in SCENES:
         run = os.path.join(ROOT, "validation_data", run_name, "run")
         cmp_path = os.path.join(OUT, scene, "calibrated", "comparison.yaml")
@@ -170,6 +220,8 @@ def main():
             rows.append("| %.2f | %.3f | %.4f (%.4f) | %.4f |" % (yi, fi, ai, si,
                                                                  model_alpha(fi, alpha0, k)))
         details.append((scene, n, steady_from, rows, (c_lo / c, c_hi / c)))
+        if scene in INCLINE_SCENES:
+            incline.append((theta_deg, fit_k[0], fit_k[1], alpha0, own is not None))
         # The figure: measured alpha against f, the model, the fit, the band of c's interval.
         fig, ax = plt.subplots(figsize=(6, 4.5))
         ax.errorbar(f_mean, a_mean, yerr=1.96 * a_se, fmt="o", ms=4,
@@ -192,6 +244,8 @@ def main():
         fig.savefig(os.path.join(OUT, "alpha_%s.png" % scene), dpi=100)
         plt.close(fig)
     md.append("")
+    if len(incline) >= 2:
+        md += incline_section(sorted(incline))
     for scene, n, steady_from, rows, (lo, hi) in details:
         md += ["## %s" % scene, "",
                "%d blocks from t = %g; c's 95%% interval multiplies every measured alpha by %.2f to "
