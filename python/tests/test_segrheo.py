@@ -147,6 +147,38 @@ def test_three_species_from_a_dict_stack_by_size_and_keep_their_sum():
     assert cm["fine"] < cm["mid"] < cm["coarse"]
 
 
+def test_three_species_with_the_gray_thornton_pairs_from_a_dict():
+    """Gray & Ancey's multi-component flux: one speed per pair, a constant D; the same invariants,
+    and a faster pair separates its species further."""
+    def ternary(speed_coarse_fine):
+        return {
+            "mixture": {"species": [{"name": "fine", "diameter": 1},
+                                    {"name": "mid", "diameter": 1.5},
+                                    {"name": "coarse", "diameter": 2}],
+                        "fractions": [0.5, 0.3, 0.2]},
+            "flow": {"inclination_deg": 25, "height": 25},
+            "segregation": {"model": "gray_thornton",
+                            "pairs": [{"intruder": "mid", "bed": "fine", "segregation_speed": 0.01},
+                                      {"intruder": "coarse", "bed": "fine",
+                                       "segregation_speed": speed_coarse_fine},
+                                      {"intruder": "coarse", "bed": "mid",
+                                       "segregation_speed": 0.012}]},
+            "diffusion": {"model": "constant", "diffusivity": 0.05},
+            "rheology": {"mu_s": 0.382, "mu_2": 0.643, "I_0": 0.279, "phi_max": 0.6,
+                         "phi_slope": 0.31},
+        }
+    slow, fast = (segrheo.solve(segrheo.case_from_dict(ternary(s))) for s in (0.015, 0.03))
+    for r in (slow, fast):
+        p = r["profile"]
+        np.testing.assert_allclose(p["f_fine"] + p["f_mid"] + p["f_coarse"], 1.0, rtol=0,
+                                   atol=1e-14)
+        cm = {n: r["summary"]["centre_of_mass_" + n] for n in ("fine", "mid", "coarse")}
+        assert cm["fine"] < cm["mid"] < cm["coarse"]
+    gap = [r["summary"]["centre_of_mass_coarse"] - r["summary"]["centre_of_mass_fine"]
+           for r in (slow, fast)]
+    assert gap[1] > gap[0]
+
+
 def test_compare_and_fit_give_the_numbers_of_the_cli(tmp_path):
     case = segrheo.load_case(CALIBRATED)
     c = segrheo.compare(case, DEM_FIG2A)
