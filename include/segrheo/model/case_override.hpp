@@ -16,7 +16,8 @@ struct CaseOverride {
 using CaseOverrides = std::vector<CaseOverride>;
 
 // "KEY=VALUE" as an override; std::invalid_argument (with what is wrong) when there is no '=',
-// KEY is not dotted words (letters, digits, '_'), or VALUE is empty or not one line.
+// KEY is not dotted words (letters, digits, '_'; a word may name an item of a list, pairs[N]), or
+// VALUE is empty or not one line.
 CaseOverride parse_case_override(const std::string& argument);
 
 }  // namespace segrheo
