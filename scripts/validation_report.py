@@ -24,26 +24,30 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
+# The scene's own case run in time from a well-mixed start (solver.method transient), for the
+# comparison of the centre-of-mass separation in time where the scene has no transient case.
+IN_TIME = "in_time"
+
 # scene: (DEM reference directory, continuum case stem, intruder calibration folder, transient
-# case of the same scene from a well-mixed start or None)
+# case of the same scene from a well-mixed start, or IN_TIME)
 SCENES = [
     ("fig2a", "validation_data/dem_mixture_fig2a/run", "fig2a_quadratic", "dem_intruders_r15",
      "transient_fig2a_well_mixed"),
     ("fig2b_29deg", "validation_data/dem_mixture_fig2b_29deg/run", "fig2b_theta29",
-     "dem_intruders_r15", None),
+     "dem_intruders_r15", IN_TIME),
     ("fig3b_r2_fT050", "validation_data/dem_mixture_fig3b_r2_f05/run", "fig3b_fT050",
-     "dem_intruders_r2_steady", None),
+     "dem_intruders_r2_steady", IN_TIME),
     # Queued in scripts/dem_reference_runs.sh; each is skipped until its run/ exists.
     ("fig3a_fT020", "validation_data/dem_mixture_fig3a_fT020/run", "fig3a_fT020",
-     "dem_intruders_r15", None),
+     "dem_intruders_r15", IN_TIME),
     ("fig3a_fT080", "validation_data/dem_mixture_fig3a_fT080/run", "fig3a_fT080",
-     "dem_intruders_r15", None),
+     "dem_intruders_r15", IN_TIME),
     ("fig3b_r2_fT020", "validation_data/dem_mixture_fig3b_r2_f02/run", "fig3b_fT020",
-     "dem_intruders_r2_steady", None),
+     "dem_intruders_r2_steady", IN_TIME),
     ("fig3b_r2_fT080", "validation_data/dem_mixture_fig3b_r2_f08/run", "fig3b_fT080",
-     "dem_intruders_r2_steady", None),
+     "dem_intruders_r2_steady", IN_TIME),
     ("fig2b_23deg", "validation_data/dem_mixture_fig2b_23deg/run", "fig2b_theta23",
-     "dem_intruders_r15", None),
+     "dem_intruders_r15", IN_TIME),
 ]
 
 
@@ -540,11 +544,17 @@ def main():
             sensitivity.append((label, flat_yaml(os.path.join(d, "comparison.yaml"))))
         transient_result = None
         if transient:
-            # The same inputs as (a) on the transient case, against the DEM's separation in time.
+            # The same inputs as (a) in time, against the DEM's separation in time.
             d = os.path.join(out, "transient")
-            run([args.segrheo, "compare", "cases/%s.yaml" % transient, reference, "--out", d] +
-                provided(intruders) + provided("dem_rheology_mono") + extra)
-            transient_result = (transient, flat_yaml(os.path.join(d, "comparison.yaml")))
+            if transient == IN_TIME:
+                label = "cases/%s.yaml --set solver.method=transient" % case
+                run([args.segrheo, "compare", "cases/%s.yaml" % case, reference, "--out", d,
+                     "--set", "solver.method=transient"] + extra)
+            else:
+                label = "cases/%s.yaml" % transient
+                run([args.segrheo, "compare", label, reference, "--out", d] +
+                    provided(intruders) + provided("dem_rheology_mono") + extra)
+            transient_result = (label, flat_yaml(os.path.join(d, "comparison.yaml")))
         # The other published fluxes on the same scene, each with its free parameters fitted.
         models = other_models(args.segrheo, cases["calibrated"], reference, out, extra)
         models_overlay(out, scene, [(os.path.join(out, "calibrated"), "force-based, no fit"),
@@ -659,7 +669,7 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
                 number(y["f_L_rms_above_base_layer"]), number(y["u_rms"]), cell(y, "phi_rms")))
         if transient:
             md += ["",
-                   "In time, from a well-mixed start: `cases/%s.yaml` with (a)'s inputs against "
+                   "In time, from a well-mixed start: `%s` with (a)'s inputs against "
                    "the DEM's centre-of-mass separation y_L - y_S of every window: rms %.2f d_S."
                    % (transient[0], number(transient[1]["separation_rms"])),
                    "",

@@ -1,0 +1,36 @@
+# segrheo compare: prediction - reference per reference bin (comparison.csv).
+# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
+# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
+written_by: "segrheo 0.1.0 (commit 05d04bcb4cd6-dirty)"
+case: "cases/fig3a_fT020.yaml"
+reference: "validation_data/dem_mixture_fig3a_fT020/run"
+reference_averaging: "125 windows from t = 2510 to 5010 in 25 blocks of 100 (standard errors over blocks)"
+layer_height: 25   # h of the prediction, from the case (flow.height)
+reference_surface: 26.144093   # where the reference's phi falls to half its bulk value
+y_range: [0, 25]
+points: 50
+points_outside_range: 6
+f_L_rms: 0.085617009
+f_L_max_abs: 0.24369485
+f_L_chi2_per_point: 5856.0633
+f_L_rms_above_base_layer: 0.087380259   # bins with y >= 1 d_S only
+f_L_chi2_per_point_above_base_layer: 119.00649
+u_rms: 0.11152248
+u_max_abs: 0.32117528
+u_chi2_per_point: 73.474903
+phi_rms: 0.0080143015
+phi_max_abs: 0.025380288
+# 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
+separation_rms: 1.0445212   # y_L - y_S against time, over the reference's 250 times (d_S)
+steady_shown: false
+plateau_fit: {s_inf: 12.3593, s_inf_se: 0.021559, time_constant: 1458.64, time_constant_se: 9.04852, approach_made: 0.9671, rms: 0.11}   # (SA1): s = y_L - y_S, d_S
+averaged_from: 2510   # sqrt(d_S/g)
+averaged_blocks: 25
+dem_windows: 250
+dem_diffusivity: {b_small: [0.04545, 0.00081], b_large: [0.01449, 0.0011], b_mix: [0.04283, 0.00077], shear_rate: [0.423, 0.0019], height: [13.64, 0.0095], windows: 125}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+prediction_f_0L: 0.0030332757   # f_L in the base cell (1)
+prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
+prediction_surface_velocity: 10.068712   # u in the top cell (sqrt(g d_S))
+notes:
+  - "the run has not made 98% of its fitted approach to the plateau (made 96.7%); averaged over its last half, which is not shown steady"
+  - "the reference's surface (26.14 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"

@@ -1,0 +1,34 @@
+# segrheo compare: prediction - reference per reference bin (comparison.csv).
+# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
+# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
+written_by: "segrheo 0.1.0 (commit 05d04bcb4cd6-dirty)"
+case: "cases/fig3a_fT080.yaml"
+reference: "validation_data/dem_mixture_fig3a_fT080/run"
+reference_averaging: "120 windows from t = 2570 to 4970 in 24 blocks of 100 (standard errors over blocks)"
+layer_height: 25   # h of the prediction, from the case (flow.height)
+reference_surface: 26.140597   # where the reference's phi falls to half its bulk value
+y_range: [0, 25]
+points: 50
+points_outside_range: 7
+f_L_rms: 0.082619223
+f_L_max_abs: 0.37216316
+f_L_rms_above_base_layer: 0.045004518   # bins with y >= 1 d_S only
+u_rms: 0.34385303
+u_max_abs: 0.51207016
+u_chi2_per_point: 616.99486
+phi_rms: 0.011792469
+phi_max_abs: 0.041715112
+# 7 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
+separation_rms: 1.9526751   # y_L - y_S against time, over the reference's 250 times (d_S)
+steady_shown: true
+plateau_fit: {s_inf: 10.6323, s_inf_se: 0.014885, time_constant: 650.571, time_constant_se: 5.69511, approach_made: 0.9995, rms: 0.163}   # (SA1): s = y_L - y_S, d_S
+averaged_from: 2570   # sqrt(d_S/g)
+averaged_blocks: 24
+dem_windows: 250
+dem_diffusivity: {b_small: [0.1157, 0.0047], b_large: [0.03661, 0.00082], b_mix: [0.03843, 0.00084], shear_rate: [0.2633, 0.002], height: [13.75, 0.012], windows: 122}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+prediction_f_0L: 0.38045591   # f_L in the base cell (1)
+prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
+prediction_surface_velocity: 7.7058187   # u in the top cell (sqrt(g d_S))
+notes:
+  - "2 window(s) at the end left out (not a whole block)"
+  - "the reference's surface (26.14 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"

@@ -1,0 +1,33 @@
+# segrheo compare: prediction - reference per reference bin (comparison.csv).
+# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
+# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
+written_by: "segrheo 0.1.0 (commit 05d04bcb4cd6-dirty)"
+case: "cases/fig3b_fT020.yaml"
+reference: "validation_data/dem_mixture_fig3b_r2_f02/run"
+reference_averaging: "100 windows from t = 3010 to 5010 in 20 blocks of 100 (standard errors over blocks)"
+layer_height: 25   # h of the prediction, from the case (flow.height)
+reference_surface: 25.976364   # where the reference's phi falls to half its bulk value
+y_range: [0, 25]
+points: 50
+points_outside_range: 6
+f_L_rms: 0.10307803
+f_L_max_abs: 0.35156115
+f_L_rms_above_base_layer: 0.10520358   # bins with y >= 1 d_S only
+u_rms: 0.24566465
+u_max_abs: 0.43119864
+u_chi2_per_point: 253.27584
+phi_rms: 0.016099916
+phi_max_abs: 0.04396343
+# 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
+separation_rms: 0.17803634   # y_L - y_S against time, over the reference's 250 times (d_S)
+steady_shown: true
+plateau_fit: {s_inf: 12.3626, s_inf_se: 0.00960433, time_constant: 760.263, time_constant_se: 3.4347, approach_made: 0.9986, rms: 0.096}   # (SA1): s = y_L - y_S, d_S
+averaged_from: 3010   # sqrt(d_S/g)
+averaged_blocks: 20
+dem_windows: 250
+dem_diffusivity: {b_small: [0.04329, 0.0013], b_large: [0.005709, 0.0018], b_mix: [0.04148, 0.0012], shear_rate: [0.4366, 0.0039], height: [13.71, 0.026], windows: 26}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+prediction_f_0L: 9.5552241e-06   # f_L in the base cell (1)
+prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
+prediction_surface_velocity: 9.9186334   # u in the top cell (sqrt(g d_S))
+notes:
+  - "the reference's surface (25.98 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"

@@ -1,0 +1,33 @@
+# segrheo compare: prediction - reference per reference bin (comparison.csv).
+# rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
+# Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
+written_by: "segrheo 0.1.0 (commit 05d04bcb4cd6-dirty)"
+case: "cases/fig3b_fT080.yaml"
+reference: "validation_data/dem_mixture_fig3b_r2_f08/run"
+reference_averaging: "195 windows from t = 1050 to 4950 in 39 blocks of 100 (standard errors over blocks)"
+layer_height: 25   # h of the prediction, from the case (flow.height)
+reference_surface: 25.688881   # where the reference's phi falls to half its bulk value
+y_range: [0, 25]
+points: 50
+points_outside_range: 7
+f_L_rms: 0.070940729
+f_L_max_abs: 0.21980915
+f_L_rms_above_base_layer: 0.057086985   # bins with y >= 1 d_S only
+u_rms: 0.43925772
+u_max_abs: 0.63786551
+u_chi2_per_point: 660.24823
+phi_rms: 0.027589169
+phi_max_abs: 0.065603285
+# 7 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
+separation_rms: 1.0303083   # y_L - y_S against time, over the reference's 250 times (d_S)
+steady_shown: true
+plateau_fit: {s_inf: 10.6285, s_inf_se: 0.0102824, time_constant: 258.828, time_constant_se: 2.71932, approach_made: 1, rms: 0.144}   # (SA1): s = y_L - y_S, d_S
+averaged_from: 1050   # sqrt(d_S/g)
+averaged_blocks: 39
+dem_windows: 250
+dem_diffusivity: {b_small: [0.2467, 0.02], b_large: [0.03298, 0.00088], b_mix: [0.03358, 0.00089], shear_rate: [0.1835, 0.0022], height: [13.65, 0.012], windows: 188}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+prediction_f_0L: 0.21148969   # f_L in the base cell (1)
+prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
+prediction_surface_velocity: 6.2358498   # u in the top cell (sqrt(g d_S))
+notes:
+  - "3 window(s) at the end left out (not a whole block)"
