@@ -785,22 +785,23 @@ TEST(CaseLoader, ThreeSpeciesGrayThorntonTakesASpeedPerPair) {
   const std::string line = "    - {intruder: large, bed: medium, segregation_speed: 0.012}";
   const std::string wrong =
       edit(text, line, "    - {intruder: large, bed: medium, segregation_speed: -0.012}");
-  const auto found = with_key(issues_of(wrong), "segregation.pairs[2].segregation_speed");
+  // (with_key points into the issues: they are kept while it is read.)
+  const auto wrong_issues = issues_of(wrong);
+  const auto found = with_key(wrong_issues, "segregation.pairs[2].segregation_speed");
   ASSERT_EQ(found.size(), 1u);
   EXPECT_TRUE(contains(found[0]->message, "is not allowed; need > 0")) << found[0]->to_string();
   EXPECT_EQ(found[0]->line,
             line_number(wrong, "    - {intruder: large, bed: medium, segregation_speed: -0.012}"));
   const std::string bare = "    - {intruder: large, bed: medium}";
-  const auto missing =
-      with_key(issues_of(edit(text, line, bare)), "segregation.pairs[2].segregation_speed");
+  const auto bare_issues = issues_of(edit(text, line, bare));
+  const auto missing = with_key(bare_issues, "segregation.pairs[2].segregation_speed");
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_TRUE(contains(missing[0]->message, "missing required key")) << missing[0]->to_string();
   EXPECT_EQ(missing[0]->line, line_number(edit(text, line, bare), bare));
-  const auto extra =
-      with_key(issues_of(edit(text, line,
-                              "    - {intruder: large, bed: medium, segregation_speed: 0.01, "
-                              "neutral_mass: 3}")),
-               "segregation.pairs[2].neutral_mass");
+  const auto extra_issues = issues_of(
+      edit(text, line,
+           "    - {intruder: large, bed: medium, segregation_speed: 0.01, neutral_mass: 3}"));
+  const auto extra = with_key(extra_issues, "segregation.pairs[2].neutral_mass");
   EXPECT_EQ(extra.size(), 1u);  // not a key of this model
 }
 
