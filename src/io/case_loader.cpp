@@ -232,7 +232,7 @@ std::optional<ClosureChoice> read_closure(
       } else if (used && calibration && calibration->reals.count(p.key) != 0) {
         warnings.push_back(rd.file() + ":" + std::to_string(line_of(sec["calibration"])) +
                            ": the calibration file's " + name + "." + p.key +
-                           " is not used: it is " + "given " + elsewhere.where);
+                           " is not used: it is given " + elsewhere.where);
       }
       continue;
     }

@@ -805,6 +805,34 @@ TEST(CaseLoader, ThreeSpeciesGrayThorntonTakesASpeedPerPair) {
   EXPECT_EQ(extra.size(), 1u);  // not a key of this model
 }
 
+// Three species whose segregation section takes a binary intruder calibration: its c is the
+// section's, its m_N (per pair here) is named as not used; k with linear alpha is ignored with a
+// warning, as for two species.
+TEST(CaseLoader, ThreeSpeciesNameWhatASectionKeyOrACalibrationGivesThatIsPerPair) {
+  std::string text = segrheo::testing::ternary_case_text();
+  const std::string c_line = "  drag_coefficient: 3.074\n";
+  ASSERT_NE(text.find(c_line), std::string::npos);
+  text.replace(text.find(c_line), c_line.size(),
+               "  calibration: " SEGRHEO_SOURCE_DIR
+               "/validation_data/dem_intruders_r15/run/calibration.yaml\n");
+  const LoadedCase loaded = load_ok(text);
+  EXPECT_NEAR(loaded.value.segregation.parameters.real("drag_coefficient"), 3.074, 1e-3);
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_TRUE(contains(loaded.warnings[0],
+                       "segregation.neutral_mass is not used: it is given per "
+                       "pair of species"))
+      << loaded.warnings[0];
+  std::string linear = segrheo::testing::ternary_case_text();
+  linear.replace(linear.find("alpha: quadratic"), 16, "alpha: linear\n  k: 1.5");
+  for (const auto& [pair_k, none] : {std::pair<std::string, std::string>{", k: 1.5}", "}"},
+                                     {", k: 1.5}", "}"},
+                                     {", k: 2,", ","}})
+    linear.replace(linear.find(pair_k), pair_k.size(), none);  // linear alpha: no k per pair
+  const LoadedCase l = load_case_text(linear, kSource);
+  ASSERT_EQ(l.warnings.size(), 1u);
+  EXPECT_TRUE(contains(l.warnings[0], "'segregation.k' is ignored")) << l.warnings[0];
+}
+
 TEST(CaseLoader, HeightMustBePositive) {
   for (const std::string& value : {std::string("0"), std::string("-25"), std::string("-1e-9")}) {
     SCOPED_TRACE(value);
