@@ -2,8 +2,8 @@
 // form of Gray & Ancey, JFM 678, 535 (2011), in which species i has the segregation flux
 // sum_j S_ij f_i f_j with constant, antisymmetric pair speeds S_ij = -S_ji (i the larger species
 // of the pair rises through j at S_ij (1 - f_i) where only the two are present). With one constant
-// D for every pair (Gray & Chugunov 2006; diffusion model "constant") their diffusive fluxes are
-// D f_i', the one diffusivity of this solver. Two species: the binary J_seg = S f (1 - f).
+// D for every pair (Gray & Chugunov 2006; diffusion model "constant") their diffusive fluxes sum
+// to -D df_i/dy, the one diffusivity of this solver. Two species: the binary J_seg = S f (1 - f).
 #pragma once
 
 #include <cstddef>
