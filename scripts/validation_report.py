@@ -269,7 +269,8 @@ def fitted_parameters(path):
 
 
 def species_scenes(segrheo, figures, include_unfinished, extra):
-    """Each of SPECIES_SCENES: (name, what, run or None, case, comparison or None)."""
+    """Each of SPECIES_SCENES: (name, what, run or None, case, comparison, force-based pair fit,
+    Gray & Ancey pair fit), the last three None until the run is finished."""
     out = []
     for name, what, reference, case, *settings in SPECIES_SCENES:
         settings = settings[0] if settings else []  # the case's own start unless set
@@ -285,22 +286,20 @@ def species_scenes(segrheo, figures, include_unfinished, extra):
         # change (the ternary case's 2-in-1.5 pair is the uncalibrated one).
         species = sum(1 for k in given if k.startswith("f_") and k.endswith("_rms")
                       and k not in ("f_L_rms",) and not k.startswith("f_L_"))
-        pairs = ",".join("segregation.pairs[%d].neutral_mass" % p
-                         for p in range(species * (species - 1) // 2))
-        fit_folder = os.path.join(folder, "fit_pairs")
-        run([segrheo, "fit", case, run_dir, "--out", fit_folder, "--free", pairs] + settings +
-            extra)
-        fit = (flat_yaml(os.path.join(fit_folder, "fit.yaml")),
-               fitted_parameters(os.path.join(fit_folder, "fit.yaml")))
+        def fit_every_pair(fit_case, key, sub):
+            """fit.yaml of fit_case with `key` of every pair free, and its parameters."""
+            fit_folder = os.path.join(folder, sub)
+            free = ",".join("segregation.pairs[%d].%s" % (p, key)
+                            for p in range(species * (species - 1) // 2))
+            run([segrheo, "fit", fit_case, run_dir, "--out", fit_folder, "--free", free] +
+                settings + extra)
+            path = os.path.join(fit_folder, "fit.yaml")
+            return flat_yaml(path), fitted_parameters(path)
+
+        fit = fit_every_pair(case, "neutral_mass", "fit_pairs")
         # The multi-component Gray & Thornton flux (Gray & Ancey 2011) beside it, each pair's
         # constant speed fitted the same way (the profile depends on S_ij / D alone).
-        gt_folder = os.path.join(folder, "gray_thornton")
-        speeds = ",".join("segregation.pairs[%d].segregation_speed" % p
-                          for p in range(species * (species - 1) // 2))
-        run([segrheo, "fit", GRAY_THORNTON_SPECIES_CASE, run_dir, "--out", gt_folder, "--free",
-             speeds] + settings + extra)
-        gt = (flat_yaml(os.path.join(gt_folder, "fit.yaml")),
-              fitted_parameters(os.path.join(gt_folder, "fit.yaml")))
+        gt = fit_every_pair(GRAY_THORNTON_SPECIES_CASE, "segregation_speed", "gray_thornton")
         out.append((name, what, run_dir, case, given, fit, gt))
     return out
 
