@@ -213,6 +213,7 @@ struct StudyArgs {
   std::vector<std::string> references;  // several: independent runs of one scene, combined
   std::optional<double> y_min, y_max, steady_from;
   double block_time = 100.0;
+  bool raw_block_errors = false;
   bool no_plot = false;
   std::vector<std::string> vary, set;
   int band_samples = 200;
@@ -243,6 +244,9 @@ void add_study_options(CLI::App* cmd, StudyArgs& a) {
   cmd->add_option("--block-time", a.block_time,
                   "DEM run: length of the blocks the standard errors are taken over (100)")
       ->check(positive());
+  cmd->add_flag("--raw-block-errors", a.raw_block_errors,
+                "DEM run: the errors over blocks as they are, without the correction for a flow "
+                "that fluctuates more slowly than a block (docs/theory.md, SA4)");
   cmd->add_flag("--no-plot", a.no_plot, "do not call gnuplot");
   cmd->add_option("--vary", a.vary,
                   "KEY=LOW:HIGH, a parameter's 95% interval (repeatable): draws the prediction's "
@@ -261,6 +265,7 @@ std::string default_out(const std::string& case_dir, const char* suffix) {
 segrheo::LoadedReference study_reference(const StudyArgs& a) {
   segrheo::SteadyAverageOptions steady;
   steady.block_time = a.block_time;
+  steady.correct_for_correlation = !a.raw_block_errors;
   steady.steady_from = a.steady_from;
   auto ref = segrheo::load_references(a.references, steady);
   if (!ref.shown_steady) {

@@ -8,8 +8,8 @@ _segrheo_options() {
     check) echo "--set" ;;
     run) echo "--out --no-plot --force --set" ;;
     calibrate) echo "--out --set --resume --restart --threads --cycles --stop-after" ;;
-    compare) echo "--out --y-min --y-max --height-from --steady-from --block-time --no-plot --vary --set --band-samples" ;;
-    fit) echo "--out --y-min --y-max --height-from --steady-from --block-time --no-plot --vary --set --band-samples --free --on" ;;
+    compare) echo "--out --y-min --y-max --height-from --steady-from --block-time --raw-block-errors --no-plot --vary --set --band-samples" ;;
+    fit) echo "--out --y-min --y-max --height-from --steady-from --block-time --raw-block-errors --no-plot --vary --set --band-samples --free --on" ;;
     sweep) echo "--over --zip --jobs --out --set --reference --y-min --y-max --plot --no-plot --restart --emit --collect" ;;
     help) echo "" ;;
     dem) echo "export-lammps analyse-lammps" ;;

@@ -63,6 +63,21 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
       {"averaged_from", fmt_g(avg.steady_from) + "   # sqrt(d_S/g)"},
       {"averaged_blocks", std::to_string(avg.blocks)},
       {"dem_windows", std::to_string(run.windows.size())}};
+  if (avg.correlation) {
+    const auto& c = *avg.correlation;
+    std::string shares;
+    for (std::size_t n = 0; n < c.species.size(); ++n)
+      shares += (n ? ", " : "") + fmt_g(c.species[n], 3);
+    out.steadiness.push_back(
+        {"block_correlation",
+         "{long_block_time: " + fmt_g(c.long_block_time) +
+             ", long_blocks: " + std::to_string(c.long_blocks) + ", g_f_L: " + fmt_g(c.f_L, 3) +
+             ", g_u: " + fmt_g(c.u, 3) + ", g_phi: " + fmt_g(c.phi, 3) +
+             (shares.empty() ? "" : ", g_species: [" + shares + "]") +
+             ", applied: " + (c.applied ? "true" : "false") +
+             "}   # (SA4): the squared errors of the long blocks over those of the blocks, summed "
+             "over the bins; applied: the errors were multiplied by sqrt(max(1, g))"});
+  }
   if (avg.diffusivity) {
     const auto& d = *avg.diffusivity;
     const auto me = [](const MeanAndError& m) {

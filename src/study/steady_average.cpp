@@ -127,6 +127,42 @@ std::optional<MixtureDiffusivity> mixture_diffusivity(
   return out;
 }
 
+// SA4's ratio for one quantity: x[k][b] per block k and bin b (NaN where a block has no grains),
+// each long block the mean of m consecutive blocks, weighted by w[k][b] where given (f_L, u and
+// the shares are phi-weighted, as the volumes in a slab are); over the first m L blocks and the
+// bins in `bins`.
+double long_block_growth(const std::vector<std::vector<double>>& x,
+                         const std::vector<std::vector<double>>* w, std::size_t m,
+                         std::size_t long_blocks, const std::vector<std::size_t>& bins) {
+  const auto variance_of_mean = [](const std::vector<double>& v) {
+    double sum = 0.0, sum2 = 0.0;
+    for (const double a : v) sum += a;
+    const double mean = sum / static_cast<double>(v.size());
+    for (const double a : v) sum2 += (a - mean) * (a - mean);
+    const auto n = static_cast<double>(v.size());
+    return sum2 / (n - 1.0) / n;
+  };
+  double short_sum = 0.0, long_sum = 0.0;
+  for (const std::size_t b : bins) {
+    std::vector<double> shorts, longs;
+    for (std::size_t l = 0; l < long_blocks; ++l) {
+      double sum = 0.0, weight = 0.0;
+      for (std::size_t k = l * m; k < (l + 1) * m; ++k) {
+        if (std::isnan(x[k][b])) continue;
+        const double wk = w ? (*w)[k][b] : 1.0;
+        sum += wk * x[k][b];
+        weight += wk;
+        shorts.push_back(x[k][b]);
+      }
+      if (weight > 0.0) longs.push_back(sum / weight);
+    }
+    if (longs.size() < 2 || shorts.size() < 2) continue;
+    short_sum += variance_of_mean(shorts);
+    long_sum += variance_of_mean(longs);
+  }
+  return short_sum > 0.0 ? long_sum / short_sum : 1.0;
+}
+
 }  // namespace
 
 SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double window_time,
@@ -240,10 +276,12 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
     }
     return std::pair{mean, n > 1 ? std::sqrt(sum2 / (n - 1) / n) : std::nan("")};
   };
+  std::vector<std::size_t> kept;  // the bins the profile reports
   for (std::size_t b = 0; b < bins; ++b) {
     int present = 0;
     for (std::size_t k = 0; k < blocks; ++k) present += std::isnan(f[k][b]) ? 0 : 1;
     if (2 * present < static_cast<int>(blocks) || present < 2) continue;
+    kept.push_back(b);
     const auto [p, p_se] = mean_se(phi, b);
     const auto [fl, fl_se] = mean_se(f, b);
     const auto [ux, ux_se] = mean_se(u, b);
@@ -261,13 +299,53 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
       ref.species_f_se[n].push_back(fn_se);
     }
   }
+  // SA4: the errors against those of the longest blocks with at least min_long_blocks of them.
+  const std::size_t min_long = static_cast<std::size_t>(std::max(2, options.min_long_blocks));
+  const std::size_t m = blocks / min_long;
+  std::string correlation_note;
+  if (m >= 2) {
+    BlockCorrelation c;
+    const std::size_t long_blocks = blocks / m;
+    c.long_block_time = static_cast<double>(m) * options.block_time;
+    c.long_blocks = static_cast<int>(long_blocks);
+    c.phi = long_block_growth(phi, nullptr, m, long_blocks, kept);
+    c.f_L = long_block_growth(f, &phi, m, long_blocks, kept);
+    c.u = long_block_growth(u, &phi, m, long_blocks, kept);
+    for (std::size_t n = 0; n < n_species; ++n)
+      c.species.push_back(long_block_growth(f_n[n], &phi, m, long_blocks, kept));
+    c.applied = options.correct_for_correlation;
+    if (c.applied) {
+      const auto scale = [](std::vector<double>& se, double g) {
+        const double k = std::sqrt(std::max(1.0, g));
+        for (auto& e : se) e *= k;
+      };
+      scale(ref.phi_se, c.phi);
+      scale(ref.f_L_se, c.f_L);
+      scale(ref.u_se, c.u);
+      for (std::size_t n = 0; n < n_species; ++n) scale(ref.species_f_se[n], c.species[n]);
+    }
+    correlation_note = "; against " + std::to_string(long_blocks) + " blocks of " +
+                       fmt_g(c.long_block_time) +
+                       " the errors' squares grow by g = " + fmt_g(c.f_L, 3) + " (f_L), " +
+                       fmt_g(c.u, 3) + " (u), " + fmt_g(c.phi, 3) + " (phi)" +
+                       (c.applied ? ", and are multiplied by max(1, g) (SA4)"
+                                  : ", not applied (SA2's errors as they are)");
+    out.correlation = c;
+  } else {
+    correlation_note = "; fewer than " + std::to_string(2 * min_long) +
+                       " blocks: no check of the errors against longer blocks (SA4)";
+    out.notes.push_back("only " + std::to_string(blocks) + " blocks of " +
+                        fmt_g(options.block_time) +
+                        ": the standard errors are not checked against longer blocks (SA4) and "
+                        "may understate a slowly fluctuating flow's");
+  }
   ref.surface_height = half_bulk_height(ref.y, ref.phi);
   if (options.size_ratio >= 1.0 || !options.diameters.empty())
     out.diffusivity = mixture_diffusivity(used, options);
   ref.averaging = std::to_string(out.windows) + " windows from t = " + fmt_g(out.steady_from) +
                   " to " + fmt_g(out.steady_from + out.windows * window_time) + " in " +
                   std::to_string(blocks) + " blocks of " + fmt_g(options.block_time) +
-                  " (standard errors over blocks)";
+                  " (standard errors over blocks" + correlation_note + ")";
   return out;
 }
 

@@ -97,7 +97,8 @@ TEST(ReferenceProfile, HalfBulkHeightInterpolatesTheSurface) {
 }
 
 // Windows of a synthetic "DEM run": phi = 0.6, f_L(y) = y / 10 and u = y plus independent
-// Gaussian noise per window, and the species' centres from the profile.
+// Gaussian noise per window (independent from window to window), and the species' centres from
+// the profile.
 std::vector<dem::CycleRecord> synthetic_windows(int count, double window, double noise,
                                                 std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, noise);
@@ -142,6 +143,62 @@ TEST(SteadyAverage, StandardErrorsCoverTheTrueProfile95PercentOfTheTime) {
   std::printf("steady average: 95%% intervals cover f_L in %.4f of %d bins\n", share, total);
   // Binomial sd of the share over 6000 bins (correlated in blocks of 20 per trial): < 0.01.
   EXPECT_NEAR(share, 0.95, 0.02);
+}
+
+// A flow that fluctuates more slowly than a block: f_L of every bin an AR(1) series with a
+// correlation time of 100 (a block), half of it common to all bins as the layer's slow modes
+// are. SA2's errors then cover the truth about 78% of the time; SA4's, about 90% (it corrects
+// to blocks of 600, not beyond: docs/theory.md, SA4).
+TEST(SteadyAverage, CorrelationBeyondABlockWidensTheErrorsTowardTheirCoverage) {
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double rho = std::exp(-20.0 / 100.0), kick = std::sqrt(1.0 - rho * rho);
+  int raw = 0, corrected = 0, total = 0;
+  double g_sum = 0.0;
+  const int trials = 300;
+  for (int t = 0; t < trials; ++t) {
+    auto windows = synthetic_windows(150, 20.0, 0.0, rng);  // 30 blocks of 100
+    std::vector<double> x(20);
+    for (auto& v : x) v = n(rng);
+    double common = n(rng);
+    for (auto& w : windows) {
+      common = rho * common + kick * n(rng);
+      for (std::size_t b = 0; b < 20; ++b) {
+        x[b] = rho * x[b] + kick * n(rng);
+        w.profile.large_fraction[b] += 0.05 * std::sqrt(0.5) * (x[b] + common);
+      }
+    }
+    SteadyAverageOptions o;
+    o.steady_from = 0.0;
+    const SteadyAverage a = steady_average(windows, 20.0, o);
+    o.correct_for_correlation = false;
+    const SteadyAverage plain = steady_average(windows, 20.0, o);
+    ASSERT_TRUE(a.correlation.has_value());
+    EXPECT_EQ(a.correlation->long_blocks, 5);
+    EXPECT_DOUBLE_EQ(a.correlation->long_block_time, 600.0);
+    EXPECT_DOUBLE_EQ(plain.correlation->f_L, a.correlation->f_L);
+    g_sum += a.correlation->f_L;
+    for (std::size_t b = 0; b < a.profile.size(); ++b) {
+      const double truth = a.profile.y[b] / 10.0;
+      const double d = std::abs(a.profile.f_L[b] - truth);
+      EXPECT_NEAR(a.profile.f_L_se[b],
+                  plain.profile.f_L_se[b] * std::sqrt(std::max(1.0, a.correlation->f_L)), 1e-15);
+      raw += d <= 1.96 * plain.profile.f_L_se[b] ? 1 : 0;
+      corrected += d <= 1.96 * a.profile.f_L_se[b] ? 1 : 0;
+      ++total;
+    }
+  }
+  const double raw_share = static_cast<double>(raw) / total;
+  const double share = static_cast<double>(corrected) / total;
+  std::printf(
+      "steady average, correlated flow: 95%% intervals cover f_L in %.3f (SA2) and %.3f "
+      "(SA4) of %d bins; mean g %.2f\n",
+      raw_share, share, total, g_sum / trials);
+  // The common mode makes the bins of one trial move together: the shares' sd is about 0.015.
+  EXPECT_LT(raw_share, 0.85);
+  EXPECT_GT(share, 0.86);
+  EXPECT_LT(share, 0.97);
+  EXPECT_GT(g_sum / trials, 1.5);
 }
 
 TEST(SteadyAverage, AveragesOnlyWholeBlocksAfterTheSteadyTime) {

@@ -4,9 +4,15 @@
 //   s(t) = s_inf - (s_inf - s_0) exp(-(t - t_1) / T)                                     (SA1)
 // (t_1 the first window's midpoint), the profile is averaged over the windows after the fit has
 // made 98% of its approach, t >= t_1 + T ln 50, and its standard error is taken over blocks of
-// consecutive windows (100 time units by default; successive blocks of that length are nearly
-// independent at 25 deg, docs/validation.md):
+// consecutive windows (100 time units by default):
 //   x_bin = mean over blocks of X_block,   se = sd over blocks / sqrt(blocks)            (SA2)
+// Successive blocks are not independent where the flow fluctuates more slowly than a block (in
+// the project's runs the layer's structure does, on the scale of the segregation time), and SA2
+// then understates the error. The squared errors of blocks m times as long (the longest with at
+// least five of them, over the same windows), summed over the bins, against those of SA2,
+//   g = sum_bins se_m^2 / sum_bins se^2,   se -> se sqrt(max(1, g))                     (SA4)
+// for each of phi, f_L, u and every species' share: a lower bound of the correction where the
+// errors still grow with the block length (docs/theory.md, SA4).
 // with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
 // the slab are. A bin enters only if at least half the blocks have grains in it. A mixture of
 // three or more species has every species' share averaged the same way, and s is the separation
@@ -44,12 +50,23 @@ struct PlateauFit {
 PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s);
 
 struct SteadyAverageOptions {
-  double block_time = 100.0;          // SA2's blocks, sqrt(d_S/g)
-  double approach_share = 0.98;       // the share of the fitted approach that counts as steady
-  std::optional<double> steady_from;  // override: average windows starting at or after this
-  double size_ratio = 0.0;            // r, for SA3 (0: no b)
-  std::vector<double> diameters;      // three or more species: each d_n (d_S), smallest first
-  double msd_band = 1.5;              // the band's half-width, d_S
+  double block_time = 100.0;            // SA2's blocks, sqrt(d_S/g)
+  double approach_share = 0.98;         // the share of the fitted approach that counts as steady
+  std::optional<double> steady_from;    // override: average windows starting at or after this
+  double size_ratio = 0.0;              // r, for SA3 (0: no b)
+  std::vector<double> diameters;        // three or more species: each d_n (d_S), smallest first
+  double msd_band = 1.5;                // the band's half-width, d_S
+  bool correct_for_correlation = true;  // SA4 (false: SA2's errors as they are)
+  int min_long_blocks = 5;              // SA4's longest blocks: at least this many of them
+};
+
+// SA4's check: the long blocks and each quantity's g (1 where no check was possible).
+struct BlockCorrelation {
+  double long_block_time = 0.0;  // m times the block time, sqrt(d_S/g)
+  int long_blocks = 0;
+  double phi = 1.0, f_L = 1.0, u = 1.0;
+  std::vector<double> species;  // every species' share, smallest first (three or more species)
+  bool applied = false;         // the errors were multiplied by sqrt(max(1, g))
 };
 
 struct MeanAndError {
@@ -70,6 +87,7 @@ struct SteadyAverage {
   int blocks = 0, windows = 0;
   bool shown_steady = false;  // the plateau fit reached approach_share within the run
   std::optional<MixtureDiffusivity> diffusivity;  // when the windows carry SA3's displacements
+  std::optional<BlockCorrelation> correlation;    // SA4, when there were blocks enough for it
   std::vector<std::string> notes;
 };
 
