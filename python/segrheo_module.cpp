@@ -137,12 +137,13 @@ py::dict result_dict(const segrheo::SolverResult& r) {
 // (docs/theory.md, RE1-RE3).
 using References = std::variant<std::string, std::vector<std::string>>;
 
-// A DEM run's steady average as `--block-time` and `--steady-from` set it.
+// A DEM run's steady average as `--block-time`, `--steady-from` and `--raw-block-errors` set it.
 segrheo::LoadedReference reference_of(const References& paths, double block_time,
-                                      std::optional<double> steady_from) {
+                                      std::optional<double> steady_from, bool raw_block_errors) {
   if (!(block_time > 0.0)) throw py::value_error("block_time must be > 0");
   segrheo::SteadyAverageOptions steady;
   steady.block_time = block_time;
+  steady.correct_for_correlation = !raw_block_errors;
   steady.steady_from = steady_from;
   if (const auto* one = std::get_if<std::string>(&paths))
     return segrheo::load_reference(*one, steady);
@@ -308,10 +309,10 @@ PYBIND11_MODULE(segrheo, m) {
       "compare",
       [](const PyCase& c, const References& reference, std::optional<double> y_min,
          std::optional<double> y_max, const std::string& height_from, double block_time,
-         std::optional<double> steady_from) {
+         std::optional<double> steady_from, bool raw_block_errors) {
         if (height_from != "case" && height_from != "reference")
           throw py::value_error("height_from must be 'case' or 'reference'");
-        const auto ref = reference_of(reference, block_time, steady_from);
+        const auto ref = reference_of(reference, block_time, steady_from, raw_block_errors);
         segrheo::CompareOptions o;
         o.range = range_of(y_min, y_max);
         o.height_from_reference = height_from == "reference";
@@ -323,16 +324,17 @@ PYBIND11_MODULE(segrheo, m) {
       },
       py::arg("case"), py::arg("reference"), py::arg("y_min") = py::none(),
       py::arg("y_max") = py::none(), py::arg("height_from") = "case", py::arg("block_time") = 100.0,
-      py::arg("steady_from") = py::none(),
+      py::arg("steady_from") = py::none(), py::arg("raw_block_errors") = false,
       "Measures the case against reference data (a DEM mixture run directory or a CSV, or a list "
       "of independent runs of one scene taken together), as `segrheo compare`: {'f_L': {'rms', "
       "'max_abs', 'chi2_per_point'}, 'u', 'bins', ...}");
   m.def(
       "compare_references",
       [](const References& a, const References& b, std::optional<double> y_min,
-         std::optional<double> y_max, double block_time, std::optional<double> steady_from) {
-        const auto ra = reference_of(a, block_time, steady_from),
-                   rb = reference_of(b, block_time, steady_from);
+         std::optional<double> y_max, double block_time, std::optional<double> steady_from,
+         bool raw_block_errors) {
+        const auto ra = reference_of(a, block_time, steady_from, raw_block_errors),
+                   rb = reference_of(b, block_time, steady_from, raw_block_errors);
         const auto r = segrheo::compare_references(ra.profile, rb.profile, range_of(y_min, y_max));
         py::dict d;
         d["f_L"] = agreement_stats_dict(r.f_L);
@@ -365,7 +367,7 @@ PYBIND11_MODULE(segrheo, m) {
         return d;
       },
       py::arg("a"), py::arg("b"), py::arg("y_min") = py::none(), py::arg("y_max") = py::none(),
-      py::arg("block_time") = 100.0, py::arg("steady_from") = py::none(),
+      py::arg("block_time") = 100.0, py::arg("steady_from") = py::none(), py::arg("raw_block_errors") = false,
       "Two references of one scene (two DEM mixture runs, or a run and a CSV) against each other, "
       "as `segrheo compare DEM_RUN REFERENCE`: b - a per common bin with the combined standard "
       "error; {'f_L': {'rms', 'chi2_per_point', 'within_95', ...}, 'u', 'phi', 'bins', ...}");
@@ -373,9 +375,9 @@ PYBIND11_MODULE(segrheo, m) {
       "fit",
       [](const PyCase& c, const References& reference, const std::vector<std::string>& free,
          const std::string& on, std::optional<double> y_min, std::optional<double> y_max,
-         double block_time, std::optional<double> steady_from) {
+         double block_time, std::optional<double> steady_from, bool raw_block_errors) {
         if (on != "f_L" && on != "f_L,u") throw py::value_error("on must be 'f_L' or 'f_L,u'");
-        const auto ref = reference_of(reference, block_time, steady_from);
+        const auto ref = reference_of(reference, block_time, steady_from, raw_block_errors);
         segrheo::check_same_scene(c.loaded.value, ref.profile);
         segrheo::FitOptions f;
         f.free = free;
@@ -413,6 +415,6 @@ PYBIND11_MODULE(segrheo, m) {
       },
       py::arg("case"), py::arg("reference"), py::arg("free"), py::arg("on") = "f_L",
       py::arg("y_min") = py::none(), py::arg("y_max") = py::none(), py::arg("block_time") = 100.0,
-      py::arg("steady_from") = py::none(),
+      py::arg("steady_from") = py::none(), py::arg("raw_block_errors") = false,
       "Fits the free keys to the reference by least squares, as `segrheo fit`");
 }

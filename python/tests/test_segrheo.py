@@ -247,6 +247,25 @@ def test_a_list_of_runs_is_taken_together_as_the_cli_takes_them(tmp_path):
     assert 0.0 < c["f_L"]["rms"] < 0.05
 
 
+def test_raw_block_errors_are_the_clis_and_the_widened_ones_larger(tmp_path):
+    seed2 = os.path.join(ROOT, "validation_data", "dem_mixture_fig2a_seed2", "run")
+    widened = segrheo.compare_references(DEM_FIG2A, seed2)
+    raw = segrheo.compare_references(DEM_FIG2A, seed2, raw_block_errors=True)
+    out = tmp_path / "raw"
+    subprocess.run([CLI, "compare", DEM_FIG2A, seed2, "--raw-block-errors", "--out", str(out),
+                    "--no-plot"], check=True, capture_output=True)
+    cli = flat_yaml(out / "agreement.yaml")
+    assert float(cli["f_L_chi2_per_point"]) == pytest.approx(raw["f_L"]["chi2_per_point"],
+                                                             rel=1e-6)
+    # Each run's errors are its block errors times one factor >= 1 (SA4): never smaller.
+    se, se_raw = np.asarray(widened["bins"]["f_L_a_se"]), np.asarray(raw["bins"]["f_L_a_se"])
+    ratio = se[se_raw > 0.0] / se_raw[se_raw > 0.0]  # the pure layers' bins have se = 0
+    assert len(ratio) > 40
+    assert ratio.min() >= 1.0 and ratio.max() == pytest.approx(ratio.min(), rel=1e-9)
+    assert widened["f_L"]["chi2_per_point"] < raw["f_L"]["chi2_per_point"]
+    assert widened["f_L"]["rms"] == raw["f_L"]["rms"]
+
+
 def test_a_transient_returns_its_series_and_a_failure_raises():
     case = segrheo.load_case(os.path.join(ROOT, "cases", "transient_fig2a_well_mixed.yaml"))
     quick = case.with_values({"solver.t_end": 50, "solver.cells": 40})
