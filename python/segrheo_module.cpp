@@ -367,7 +367,8 @@ PYBIND11_MODULE(segrheo, m) {
         return d;
       },
       py::arg("a"), py::arg("b"), py::arg("y_min") = py::none(), py::arg("y_max") = py::none(),
-      py::arg("block_time") = 100.0, py::arg("steady_from") = py::none(), py::arg("raw_block_errors") = false,
+      py::arg("block_time") = 100.0, py::arg("steady_from") = py::none(),
+      py::arg("raw_block_errors") = false,
       "Two references of one scene (two DEM mixture runs, or a run and a CSV) against each other, "
       "as `segrheo compare DEM_RUN REFERENCE`: b - a per common bin with the combined standard "
       "error; {'f_L': {'rms', 'chi2_per_point', 'within_95', ...}, 'u', 'phi', 'bins', ...}");

@@ -7,7 +7,8 @@
 #   scripts/gates.sh sanitize        build with ASan + UBSan (build-asan/), run ctest (less the long
 #                                    DEM runs of SANITIZE_SKIP); any sanitizer report, even from a
 #                                    child process, fails
-#   scripts/gates.sh fuzz [SECONDS]  build the libFuzzer target (build-fuzz/), replay
+#   scripts/gates.sh fuzz [SECONDS]  build the libFuzzer target (build-fuzz/; `all` takes the
+#                                    sanitize gate's, built with clang in build-asan/), replay
 #                                    fuzz/regressions/ and fuzz/corpus/, then fuzz for SECONDS
 #                                    (default 60); a crash, leak, timeout or OOM fails and its
 #                                    input is saved into fuzz/regressions/
@@ -132,8 +133,14 @@ gate_sanitize() {
   if [[ -z "$cxx" ]]; then
     if have clang++-14; then cxx="clang++-14"; else cxx="g++"; fi
   fi
+  # With clang the same build also makes the libFuzzer binary (the library then carries the
+  # fuzzer's coverage instrumentation too): ctest's fuzz_regressions replays the saved inputs
+  # through it, and `all` fuzzes with it instead of compiling the library a third time.
+  local fuzz=OFF
+  [[ "$cxx" == *clang* ]] && fuzz=ON
   configure_and_build "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_WERROR=OFF -DSEGRHEO_BUILD_PYTHON=OFF || return 1
+    -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_WERROR=OFF -DSEGRHEO_BUILD_PYTHON=OFF \
+    -DSEGRHEO_BUILD_FUZZ="$fuzz" || return 1
 
   # Reports go to files as well as failing the process: a report from a child process (the CLI
   # tests run the sanitized segrheo binary) whose exit status a test does not check still fails
@@ -164,9 +171,14 @@ gate_fuzz() {
   [[ "$seconds" =~ ^[0-9]+$ ]] || die "fuzz: SECONDS must be a whole number, got '$seconds'"
   have clang++-14 || die "clang++-14 not found (scripts/setup.sh --dev)"
   local dir="$ROOT/build-fuzz"
-  BUILD_TARGET=case_loader_fuzzer configure_and_build "$dir" -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEGRHEO_BUILD_FUZZ=ON -DSEGRHEO_SANITIZE=address,undefined -DSEGRHEO_BUILD_TESTS=OFF \
-    -DSEGRHEO_WERROR=OFF || return 1
+  if [[ -n "${SEGRHEO_FUZZ_BUILT:-}" && -x "$SEGRHEO_FUZZ_BUILT/fuzz/case_loader_fuzzer" ]]; then
+    dir="$SEGRHEO_FUZZ_BUILT"  # `all`: the sanitize gate's build, made from this tree just now
+    log "fuzz: the libFuzzer binary of $dir"
+  else
+    BUILD_TARGET=case_loader_fuzzer configure_and_build "$dir" -DCMAKE_CXX_COMPILER=clang++-14 \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEGRHEO_BUILD_FUZZ=ON -DSEGRHEO_SANITIZE=address,undefined \
+      -DSEGRHEO_BUILD_TESTS=OFF -DSEGRHEO_WERROR=OFF || return 1
+  fi
   local fuzzer="$dir/fuzz/case_loader_fuzzer"
   [[ -x "$fuzzer" ]] || die "fuzz: $fuzzer was not built"
 
@@ -266,8 +278,9 @@ gate_all() {
   else
     WERROR_BUILD_ONLY=1 timed werror gate_werror || failed+=(werror)
   fi
-  timed sanitize gate_sanitize || failed+=(sanitize)
-  timed fuzz gate_fuzz "${1:-60}" || failed+=(fuzz)
+  local fuzz_built=""
+  if timed sanitize gate_sanitize; then fuzz_built="$ROOT/build-asan"; else failed+=(sanitize); fi
+  SEGRHEO_FUZZ_BUILT="$fuzz_built" timed fuzz gate_fuzz "${1:-60}" || failed+=(fuzz)
   if [[ ${#failed[@]} -gt 0 ]]; then
     log "failed gates: ${failed[*]}"
     return 1

@@ -2,39 +2,41 @@
 # s = sqrt(se_a^2 + se_b^2); chi2_per_point = mean ((b - a) / s)^2; within_95 = share of bins with |b - a| <= 1.96 s
 # (agreement within the error bars: chi2_per_point near 1, within_95 near 0.95).
 # Units: y in d_S; u in sqrt(g d_S); f_L and phi dimensionless.
-written_by: "segrheo 0.1.0 (commit 4b159c5b4762-dirty)"
+written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
 a: "validation_data/dem_mixture_fig2a/run"
-a_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks)"
+a_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks; against 7 blocks of 200 the errors' squares grow by g = 1.49 (f_L), 1.82 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
 b: "validation_data/dem_mixture_fig2a_box20/run"
-b_averaging: "60 windows from t = 3810 to 5010 in 12 blocks of 100 (standard errors over blocks)"
+b_averaging: "60 windows from t = 3810 to 5010 in 12 blocks of 100 (standard errors over blocks; against 6 blocks of 200 the errors' squares grow by g = 1.45 (f_L), 1.23 (u), 1.21 (phi), and are multiplied by max(1, g) (SA4))"
 y_range: [0, 25.938519]   # d_S above the base
 points: 52
 unmatched_bins: 0
 skipped_bins: 4   # matched, outside y_range
 f_L_rms: 0.014990352
 f_L_max_abs: 0.040782965
-f_L_chi2_per_point: 6.4501283
-f_L_within_95: 0.65384615
+f_L_chi2_per_point: 4.3677685
+f_L_within_95: 0.73076923
 f_L_above_base_layer_rms: 0.015287091
 f_L_above_base_layer_max_abs: 0.040782965
-f_L_above_base_layer_chi2_per_point: 6.6912422
-f_L_above_base_layer_within_95: 0.64
+f_L_above_base_layer_chi2_per_point: 4.5311291
+f_L_above_base_layer_within_95: 0.72
 u_rms: 0.047652601
 u_max_abs: 0.083048556
-u_chi2_per_point: 13.909807
-u_within_95: 0.34615385
+u_chi2_per_point: 8.2095124
+u_within_95: 0.69230769
 phi_rms: 0.0024328385
 phi_max_abs: 0.0096978367
-phi_chi2_per_point: 3.395194
+phi_chi2_per_point: 2.9993791
 phi_within_95: 0.82692308
 a_steady_shown: true
 a_plateau_fit: {s_inf: 10.7999, s_inf_se: 0.00995433, time_constant: 911.657, time_constant_se: 4.2239, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S
 a_averaged_from: 3590   # sqrt(d_S/g)
 a_averaged_blocks: 14
 a_dem_windows: 250
+a_block_correlation: {long_block_time: 200, long_blocks: 7, g_f_L: 1.49, g_u: 1.82, g_phi: 1.11, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
 b_steady_shown: true
 b_plateau_fit: {s_inf: 10.5523, s_inf_se: 0.00852442, time_constant: 967.68, time_constant_se: 3.84746, approach_made: 0.9942, rms: 0.0705}   # (SA1): s = y_L - y_S, d_S
 b_averaged_from: 3810   # sqrt(d_S/g)
 b_averaged_blocks: 12
 b_dem_windows: 250
+b_block_correlation: {long_block_time: 200, long_blocks: 6, g_f_L: 1.45, g_u: 1.23, g_phi: 1.21, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
 b_dem_diffusivity: {b_small: [0.07593, 0.0015], b_large: [0.02457, 0.00046], b_mix: [0.044, 0.00068], shear_rate: [0.2885, 0.0016], height: [13.74, 0.013], windows: 60}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)

@@ -1,10 +1,10 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit bae27ab7083d-dirty)"
+written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
 case: "cases/fig2a_quadratic.yaml"
 reference: "validation_data/dem_mixture_fig2a/run"
-reference_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks)"
+reference_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks; against 7 blocks of 200 the errors' squares grow by g = 1.49 (f_L), 1.82 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
 layer_height: 25   # h of the prediction, from the case (flow.height)
 reference_surface: 25.959841   # where the reference's phi falls to half its bulk value
 y_range: [0, 25]
@@ -12,12 +12,12 @@ points: 50
 points_outside_range: 6
 f_L_rms: 0.033466236
 f_L_max_abs: 0.070924165
-f_L_chi2_per_point: 612.14022
+f_L_chi2_per_point: 411.22365
 f_L_rms_above_base_layer: 0.031143593   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 60.905105
+f_L_chi2_per_point_above_base_layer: 40.91484
 u_rms: 1.8907307
 u_max_abs: 2.8270572
-u_chi2_per_point: 11700.685
+u_chi2_per_point: 6419.482
 phi_rms: 0.010271049
 phi_max_abs: 0.03635667
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,6 +26,7 @@ plateau_fit: {s_inf: 10.7999, s_inf_se: 0.00995433, time_constant: 911.657, time
 averaged_from: 3590   # sqrt(d_S/g)
 averaged_blocks: 14
 dem_windows: 250
+block_correlation: {long_block_time: 200, long_blocks: 7, g_f_L: 1.49, g_u: 1.82, g_phi: 1.11, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
 prediction_f_0L: 0.065650987   # large fraction at the base, f_L(0) (1)
 prediction_A: 1.3944532   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.57156288   # packing fraction phi(I) (1)

@@ -1,10 +1,10 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
 case: "docs/validation/fig2b_29deg/percolation/case.yaml"
 reference: "validation_data/dem_mixture_fig2b_29deg/run"
-reference_averaging: "120 windows from t = 2550 to 4950 in 24 blocks of 100 (standard errors over blocks)"
+reference_averaging: "120 windows from t = 2550 to 4950 in 24 blocks of 100 (standard errors over blocks; against 6 blocks of 400 the errors' squares grow by g = 1.01 (f_L), 1.9 (u), 0.76 (phi), and are multiplied by max(1, g) (SA4))"
 layer_height: 25   # h of the prediction, from the case (flow.height)
 reference_surface: 28.056116   # where the reference's phi falls to half its bulk value
 y_range: [0, 25]
@@ -12,12 +12,12 @@ points: 50
 points_outside_range: 12
 f_L_rms: 0.28899712
 f_L_max_abs: 0.51163965
-f_L_chi2_per_point: 4164.4747
+f_L_chi2_per_point: 4122.4873
 f_L_rms_above_base_layer: 0.29495266   # bins with y >= 1 d_S only
-f_L_chi2_per_point_above_base_layer: 4335.5729
+f_L_chi2_per_point_above_base_layer: 4291.8604
 u_rms: 0.59598848
 u_max_abs: 1.4417354
-u_chi2_per_point: 2659.4394
+u_chi2_per_point: 1397.3808
 phi_rms: 0.013193828
 phi_max_abs: 0.036849971
 # 12 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
@@ -26,6 +26,7 @@ plateau_fit: {s_inf: 9.54374, s_inf_se: 0.0128364, time_constant: 645.449, time_
 averaged_from: 2550   # sqrt(d_S/g)
 averaged_blocks: 24
 dem_windows: 250
+block_correlation: {long_block_time: 400, long_blocks: 6, g_f_L: 1.01, g_u: 1.9, g_phi: 0.76, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
 dem_diffusivity: {b_small: [0.06812, 0.00099], b_large: [0.02209, 0.00057], b_mix: [0.0392, 0.00063], shear_rate: [0.7431, 0.0036], height: [15.07, 0.039], windows: 123}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 7.2857035e-14   # large fraction at the base, f_L(0) (1)
 prediction_phi: 0.52328575   # packing fraction phi(I) (1)
