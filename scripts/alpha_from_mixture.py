@@ -15,7 +15,8 @@ alpha0 = m_N / r^3 - 1, with m_N, c from the same calibration and the paper's k.
 
 Blocks of 100 time units of the steady part (the windows `segrheo compare` averages): the profile
 of each block gives alpha in each bin, d ln f / dy by central differences over 1 d_S; mean and
-standard error over the blocks. Bins with 0.05 < f < 0.95 and 2 <= y <= h - 3 d_S only (the
+standard error over the blocks, widened as `segrheo compare` widens its errors where blocks five
+or more times as long scatter more (docs/theory.md, SA4). Bins with 0.05 < f < 0.95 and 2 <= y <= h - 3 d_S only (the
 layering at the base and the dilute surface are outside the theory). Weighted least-squares fits
 of alpha0 (1 - f)(1 + k f) with the case's k and with k = 0 (the linear form) give the alpha0 the
 mixture asks for with each shape, and chi^2 per degree of freedom says which shape it follows.
@@ -58,6 +59,36 @@ SCENES = [
 ]
 WINDOW = 20.0  # time units per mixture window (the reference runs' measure.profile_interval)
 BLOCK = 100.0
+MIN_LONG_BLOCKS = 5  # SA4's longest blocks: at least this many of them
+
+# Intruders calibrated at a scene's own incline as well (theta -> run folder): the incline table
+# then also gives alpha measured with that calibration's c and its model alpha0.
+OWN_INCLINE_CALIBRATIONS = {29.0: "dem_intruders_r15_theta29"}
+
+
+def long_block_growth(x):
+    """SA4 of docs/theory.md for per-block values x[block, bin]: the squared errors of the longest
+    blocks of m consecutive blocks with at least MIN_LONG_BLOCKS of them, over those of the
+    blocks, summed over the bins (1 where there are too few blocks to tell)."""
+    m = x.shape[0] // MIN_LONG_BLOCKS
+    if m < 2:
+        return 1.0
+    n_long = x.shape[0] // m
+    short = x[:n_long * m]
+    longs = short.reshape(n_long, m, -1).mean(axis=1)
+    v_short = (short.var(axis=0, ddof=1) / short.shape[0]).sum()
+    v_long = (longs.var(axis=0, ddof=1) / n_long).sum()
+    return v_long / v_short if v_short > 0 else 1.0
+
+
+def calibration_values(folder):
+    """m_N, c and c's 95% interval of an intruder calibration."""
+    cal = open(os.path.join(ROOT, "validation_data", folder, "run", "calibration.yaml")).read()
+    m_n = float(re.search(r"^\s+neutral_mass: ([^\s#]+)", cal, re.M).group(1))
+    c = float(re.search(r"^\s+drag_coefficient: ([^\s#]+)", cal, re.M).group(1))
+    c_lo, c_hi = (float(v) for v in re.search(
+        r"drag_coefficient_ci95: \[([^,]+), ([^\]]+)\]", cal).groups())
+    return m_n, c, c_lo, c_hi, cal
 
 
 def windows(run):
@@ -112,16 +143,23 @@ def incline_section(rows):
           "its alpha0 uses the intruder run's b; alpha is proportional to b, and with the b_mix",
           "of the other r = 1.5 runs at 25 deg (0.038 and 0.043 at f_T = 0.8 and 0.2) it would be",
           "0.31-0.35: still between 23 and 29 deg's.", "",
-          "| theta (deg) | I | alpha0 measured (se) | model | measured / model |",
-          "|---|---|---|---|---|"]
-    for theta, a, se, model, own_b in rows:
-        md.append("| %g | %.3f | %.3f (%.3f)%s | %.3f | %.2f |" % (
-            theta, inertial_number(theta), a, se, "" if own_b else " (intruder run's b)", model,
-            a / model))
+          "| theta (deg) | I | intruders (m_N, c) | alpha0 measured (se) | model | measured / model |",
+          "|---|---|---|---|---|---|"]
+    base = rows[0][5]
+    for theta, a, se, model, own_b, intruders in rows:
+        md.append("| %g | %.3f | %s | %.3f (%.3f)%s | %.3f | %.2f |" % (
+            theta, inertial_number(theta), intruders, a, se,
+            "" if own_b else " (intruder run's b)", model, a / model))
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    for theta, a, se, model, own_b in rows:
-        ax.errorbar([theta], [a], yerr=[1.96 * se], fmt="o" if own_b else "s", ms=6,
-                    mfc=None if own_b else "white", color="C0")
+    for theta, a, se, model, own_b, intruders in rows:
+        other = intruders != base
+        ax.errorbar([theta + (0.25 if other else 0.0)], [a], yerr=[1.96 * se],
+                    fmt="o" if own_b else "s", ms=6, mfc=None if own_b else "white",
+                    color="C2" if other else "C0")
+        if other:
+            ax.plot([theta - 0.6, theta + 0.9], [model, model], color="C2", lw=2,
+                    label="intruders at %g deg: %.3f (and the mixture with their c)"
+                    % (theta, model))
     ax.axhline(rows[0][3], color="C1", lw=2, label="intruder calibration at 25 deg: %.3f"
                % rows[0][3])
     ax.plot([], [], "o", color="C0", label="DEM mixture, its own b (95%)")
@@ -145,7 +183,8 @@ def main():
           "gammadot and v_L = alpha(f) m_L g cos(theta) / (c pi eta d_L) each bin of the DEM profile",
           "gives alpha = pi b c d_L d_mix^2 tau (d ln f/dy) / (m_L g cos theta), with the DEM's own",
           "tau, the mixture's own b (b_mix) where the run measured it, and c from the intruder",
-          "calibration. Mean and standard error over blocks of 100 time units of the steady part;",
+          "calibration. Mean and standard error over blocks of 100 time units of the steady part",
+          "(widened by SA4 of docs/theory.md where longer blocks scatter more);",
           "bins with 0.05 < f < 0.95 and 2 <= y <= h - 3. alpha is proportional to b c: the",
           "calibration's 95% interval of c alone moves every measured value by the factor given.",
           "",
@@ -161,12 +200,7 @@ def main():
             continue
         cmp = flat(cmp_path)
         steady_from = float(cmp["averaged_from"])
-        cal = open(os.path.join(ROOT, "validation_data", intruders, "run",
-                                "calibration.yaml")).read()
-        m_n = float(re.search(r"^\s+neutral_mass: ([^\s#]+)", cal, re.M).group(1))
-        c = float(re.search(r"^\s+drag_coefficient: ([^\s#]+)", cal, re.M).group(1))
-        c_lo, c_hi = (float(v) for v in re.search(
-            r"drag_coefficient_ci95: \[([^,]+), ([^\]]+)\]", cal).groups())
+        m_n, c, c_lo, c_hi, cal = calibration_values(intruders)
         own = re.search(r"b_mix: \[([^,]+), ([^\]]+)\]", cmp.get("dem_diffusivity", ""))
         if own:
             b, b_label = float(own.group(1)), "b_mix = %.4f (the run's own)" % float(own.group(1))
@@ -202,7 +236,8 @@ def main():
         keep = np.all(np.isfinite(alphas), axis=0)
         n = len(blocks)
         a_mean = alphas[:, keep].mean(axis=0)
-        a_se = alphas[:, keep].std(axis=0, ddof=1) / math.sqrt(n)
+        growth = long_block_growth(alphas[:, keep])
+        a_se = alphas[:, keep].std(axis=0, ddof=1) / math.sqrt(n) * math.sqrt(max(1.0, growth))
         f_mean = fs[:, keep].mean(axis=0)
         y_keep = y[keep]
         fit_k = fit_amplitude(f_mean, a_mean, a_se, k)
@@ -219,9 +254,16 @@ def main():
         for yi, fi, ai, si in zip(y_keep, f_mean, a_mean, a_se):
             rows.append("| %.2f | %.3f | %.4f (%.4f) | %.4f |" % (yi, fi, ai, si,
                                                                  model_alpha(fi, alpha0, k)))
-        details.append((scene, n, steady_from, rows, (c_lo / c, c_hi / c)))
+        details.append((scene, n, steady_from, rows, (c_lo / c, c_hi / c), growth))
         if scene in INCLINE_SCENES:
-            incline.append((theta_deg, fit_k[0], fit_k[1], alpha0, own is not None))
+            incline.append((theta_deg, fit_k[0], fit_k[1], alpha0, own is not None, intruders))
+            # alpha is proportional to c: with the scene's own incline's intruders, measured
+            # alpha0 scales by their c over the 25 deg one's, and the model takes their m_N.
+            folder = OWN_INCLINE_CALIBRATIONS.get(theta_deg)
+            if folder and os.path.isdir(os.path.join(ROOT, "validation_data", folder, "run")):
+                m_own, c_own = calibration_values(folder)[:2]
+                incline.append((theta_deg, fit_k[0] * c_own / c, fit_k[1] * c_own / c,
+                                m_own / r ** 3 - 1.0, own is not None, folder))
         # The figure: measured alpha against f, the model, the fit, the band of c's interval.
         fig, ax = plt.subplots(figsize=(6, 4.5))
         ax.errorbar(f_mean, a_mean, yerr=1.96 * a_se, fmt="o", ms=4,
@@ -246,10 +288,11 @@ def main():
     md.append("")
     if len(incline) >= 2:
         md += incline_section(sorted(incline))
-    for scene, n, steady_from, rows, (lo, hi) in details:
+    for scene, n, steady_from, rows, (lo, hi), growth in details:
         md += ["## %s" % scene, "",
-               "%d blocks from t = %g; c's 95%% interval multiplies every measured alpha by %.2f to "
-               "%.2f. ![alpha](alpha_%s.png)" % (n, steady_from, lo, hi, scene), ""] + rows + [""]
+               "%d blocks from t = %g (SA4's g = %.2f); c's 95%% interval multiplies every "
+               "measured alpha by %.2f to %.2f. ![alpha](alpha_%s.png)"
+               % (n, steady_from, growth, lo, hi, scene), ""] + rows + [""]
     with open(os.path.join(OUT, "alpha_from_mixture.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("wrote", os.path.join(OUT, "alpha_from_mixture.md"))
