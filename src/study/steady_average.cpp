@@ -10,6 +10,26 @@
 
 namespace segrheo {
 
+double integrated_correlation_time(std::span<const double> x) {
+  const std::size_t n = x.size();
+  if (n < 8) return 1.0;
+  double mean = 0.0;
+  for (const double v : x) mean += v;
+  mean /= static_cast<double>(n);
+  double c0 = 0.0;
+  for (const double v : x) c0 += (v - mean) * (v - mean);
+  if (!(c0 > 0.0)) return 1.0;
+  // Sokal's window: the smallest M with M >= 5 tau(M), and M below a quarter of the series.
+  double tau = 1.0;
+  for (std::size_t k = 1; k < n / 4; ++k) {
+    double ck = 0.0;
+    for (std::size_t i = 0; i + k < n; ++i) ck += (x[i] - mean) * (x[i + k] - mean);
+    tau += 2.0 * ck / c0;
+    if (static_cast<double>(k) >= 5.0 * tau) break;
+  }
+  return tau;
+}
+
 PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s) {
   const auto m = static_cast<Eigen::Index>(t.size());
   if (m < 4 || s.size() != t.size()) {
@@ -38,8 +58,14 @@ PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s) {
   fit.s_inf = r.x[0];
   fit.s_0 = r.x[1];
   fit.time_constant = std::exp(r.x[2]);
-  fit.s_inf_se = std::sqrt(r.covariance(0, 0));
-  fit.time_constant_se = fit.time_constant * std::sqrt(r.covariance(2, 2));
+  // SA5: the residuals of successive windows are correlated (the separation fluctuates slowly),
+  // so the covariance, which takes them as independent, is scaled by their integrated
+  // autocorrelation time.
+  fit.residual_correlation = integrated_correlation_time(
+      std::span<const double>(r.residual.data(), static_cast<std::size_t>(r.residual.size())));
+  const double g = std::max(1.0, fit.residual_correlation);
+  fit.s_inf_se = std::sqrt(g * r.covariance(0, 0));
+  fit.time_constant_se = fit.time_constant * std::sqrt(g * r.covariance(2, 2));
   fit.approach = 1.0 - std::exp(-span / fit.time_constant);
   fit.rms = std::sqrt(r.rss / static_cast<double>(m));
   fit.converged = r.converged;

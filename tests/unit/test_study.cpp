@@ -354,6 +354,61 @@ TEST(PlateauFit, RecoversAKnownApproachAndItsIntervalsCoverIt) {
   EXPECT_GE(t_in, 90);
 }
 
+// The separation of successive windows is correlated in a DEM run: with AR(1) noise of
+// correlation time 9 windows (rho = 0.8) the least-squares errors alone cover the truth about
+// half the time; scaled by the residuals' tau (SA5) about 83%: the fit absorbs part of the slow
+// noise, so the residuals' tau comes out near 6, short of 9 (docs/theory.md, SA5).
+TEST(PlateauFit, CorrelatedNoiseWidensItsIntervalsByTheResidualsCorrelationTime) {
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double rho = 0.8;
+  const int trials = 200;
+  int raw = 0, corrected = 0;
+  double tau_sum = 0.0;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<double> t, s;
+    double e = n(rng);
+    for (int k = 0; k < 400; ++k) {
+      e = rho * e + std::sqrt(1.0 - rho * rho) * n(rng);
+      t.push_back(20.0 + 20.0 * k);
+      s.push_back(4.0 - 4.2 * std::exp(-(t.back() - 20.0) / 900.0) + 0.03 * e);
+    }
+    const PlateauFit f = fit_plateau(t, s);
+    ASSERT_TRUE(f.converged);
+    const double g = std::max(1.0, f.residual_correlation);
+    tau_sum += f.residual_correlation;
+    const double d = std::abs(f.s_inf - 4.0);
+    raw += d <= 1.96 * f.s_inf_se / std::sqrt(g) ? 1 : 0;
+    corrected += d <= 1.96 * f.s_inf_se ? 1 : 0;
+  }
+  std::printf(
+      "plateau, correlated noise: s_inf covered in %d (least squares) and %d (SA5) of %d "
+      "trials; mean tau %.2f (true 9)\n",
+      raw, corrected, trials, tau_sum / trials);
+  // Binomial sd of the counts about 5-7: each bound is two or more of them from what it holds.
+  EXPECT_GE(corrected, 155);
+  EXPECT_LT(raw, 110);
+  EXPECT_GE(corrected - raw, 50);
+  EXPECT_GT(tau_sum / trials, 4.5);
+  EXPECT_LT(tau_sum / trials, 9.5);
+}
+
+TEST(PlateauFit, CorrelationTimeOfIndependentAndOfAR1Series) {
+  std::mt19937_64 rng(29);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<double> iid(20000), ar(20000);
+  double e = 0.0;
+  for (std::size_t i = 0; i < iid.size(); ++i) {
+    iid[i] = n(rng);
+    e = 0.5 * e + std::sqrt(0.75) * n(rng);
+    ar[i] = e;
+  }
+  EXPECT_NEAR(integrated_correlation_time(iid), 1.0, 0.1);
+  // (1 + rho) / (1 - rho); the estimate's sd at 20,000 points is about 0.17.
+  EXPECT_NEAR(integrated_correlation_time(ar), 3.0, 0.45);
+  EXPECT_DOUBLE_EQ(integrated_correlation_time(std::vector<double>(50, 2.0)), 1.0);
+}
+
 TEST(ProfileComparison, MetricsAreThoseComputedByHand) {
   Prediction p;
   p.y = {0.0, 10.0};

@@ -2,6 +2,8 @@
 // separation of the species s(t) = y_L - y_S of every window is fitted with an approach to a
 // plateau,
 //   s(t) = s_inf - (s_inf - s_0) exp(-(t - t_1) / T)                                     (SA1)
+// whose parameter covariance is scaled by the integrated autocorrelation time tau of the fit's
+// residuals (at least 1): successive windows are not independent                         (SA5)
 // (t_1 the first window's midpoint), the profile is averaged over the windows after the fit has
 // made 98% of its approach, t >= t_1 + T ln 50, and its standard error is taken over blocks of
 // consecutive windows (100 time units by default):
@@ -39,8 +41,9 @@ namespace segrheo {
 
 struct PlateauFit {
   double s_inf = 0.0, s_0 = 0.0, time_constant = 0.0;  // (SA1), d_S and sqrt(d_S/g)
-  double s_inf_se = 0.0, time_constant_se = 0.0;
-  double t_first = 0.0, t_last = 0.0;  // the series' first and last times
+  double s_inf_se = 0.0, time_constant_se = 0.0;       // with SA5's correction
+  double residual_correlation = 1.0;                   // SA5's tau of the residuals, in windows
+  double t_first = 0.0, t_last = 0.0;                  // the series' first and last times
   double approach = 0.0;  // 1 - exp(-(t_last - t_first) / T): the share of the approach made
   double rms = 0.0;       // of the residuals
   bool converged = false;
@@ -48,6 +51,11 @@ struct PlateauFit {
 
 // Throws std::invalid_argument for fewer than four points.
 PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s);
+
+// tau = 1 + 2 sum_{k=1}^{M} rho_k of a series (Sokal's window: the smallest M >= 5 tau, M < n/4):
+// the factor by which its correlations multiply the variance of a mean (SA5). 1 for fewer than
+// eight points or a constant series.
+double integrated_correlation_time(std::span<const double> x);
 
 struct SteadyAverageOptions {
   double block_time = 100.0;            // SA2's blocks, sqrt(d_S/g)
