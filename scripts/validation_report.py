@@ -528,12 +528,19 @@ def main():
                              ["--set", "diffusion.b=%s" % m.group(1)]))
         # The intruders calibrated at the scene's own incline, where such a run exists (the
         # theory carries the incline into A through cot(theta) and phi alone: Eq. 7).
+        # Both: every input of that run, and the paper's assumption (m_N independent of the
+        # incline, after van der Vaart et al. 2015; c and phi carry it): m_N of 25 deg, the rest
+        # of the scene's incline.
         own_incline = OWN_INCLINE_CALIBRATIONS.get(scene)
         if own_incline and os.path.isdir(os.path.join(ROOT, "validation_data", own_incline[0], "run")):
             values = provided(own_incline[0])
+            pairs = list(zip(values[0::2], values[1::2]))
             variants.append(("%s (validation_data/%s): %s" % (
                 own_incline[1], own_incline[0],
-                ", ".join(v.split(".", 1)[1] for v in values[1::2])), values))
+                ", ".join(v.split(".", 1)[1] for _, v in pairs)), values))
+            kept = [x for pair in pairs if "neutral_mass" not in pair[1] for x in pair]
+            variants.append(("c and b of %s, m_N of 25 deg (the paper's assumption): %s" % (
+                own_incline[0], ", ".join(v.split(".", 1)[1] for v in kept[1::2])), kept))
         sensitivity = []
         for label, opts in variants:
             d = os.path.join(out, "variants", re.sub(r"[^A-Za-z0-9_.=-]+", "_", label)[:60])
