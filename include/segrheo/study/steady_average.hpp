@@ -2,9 +2,9 @@
 // separation of the species s(t) = y_L - y_S of every window is fitted with an approach to a
 // plateau,
 //   s(t) = s_inf - (s_inf - s_0) exp(-(t - t_1) / T)                                     (SA1)
-// whose parameter covariance is scaled by the integrated autocorrelation time tau of the fit's
-// residuals (at least 1): successive windows are not independent                         (SA5)
-// (t_1 the first window's midpoint), the profile is averaged over the windows after the fit has
+// (t_1 the first window's midpoint; the fit's covariance is scaled by the integrated
+// autocorrelation time of its residuals, at least 1, since successive windows are not
+// independent: SA5), the profile is averaged over the windows after the fit has
 // made 98% of its approach, t >= t_1 + T ln 50, and its standard error is taken over blocks of
 // consecutive windows (100 time units by default):
 //   x_bin = mean over blocks of X_block,   se = sd over blocks / sqrt(blocks)            (SA2)
