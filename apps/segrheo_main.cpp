@@ -322,6 +322,14 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
   if (c.separation_rms) {
     std::cout << "  separation y_L - y_S: rms " << *c.separation_rms << " d_S over " << c.t.size()
               << " times\n";
+    if (c.separation_fit_ref && c.separation_fit_pred) {
+      std::cout << "  approach to the plateau (SA1): T = " << c.separation_fit_pred->time_constant
+                << " (prediction) against " << c.separation_fit_ref->time_constant
+                << " (reference), ratio "
+                << c.separation_fit_pred->time_constant / c.separation_fit_ref->time_constant
+                << "; plateau " << c.separation_fit_pred->s_inf << " against "
+                << c.separation_fit_ref->s_inf << " d_S\n";
+    }
   }
 }
 

@@ -189,6 +189,22 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
   bins["u_se"] = array(u_se);
   bins["u_pred"] = array(u_pred);
   out["bins"] = bins;
+  // A transient case against a DEM run from its start: the separation y_L - y_S in time, and
+  // the approach to the plateau (SA1) fitted to each side.
+  if (c.separation_rms) {
+    py::dict sep;
+    sep["t"] = array(c.t);
+    sep["s_ref"] = array(c.s_ref);
+    sep["s_pred"] = array(c.s_pred);
+    sep["rms"] = *c.separation_rms;
+    if (c.separation_fit_ref && c.separation_fit_pred) {
+      sep["time_constant_ref"] = c.separation_fit_ref->time_constant;
+      sep["time_constant_pred"] = c.separation_fit_pred->time_constant;
+      sep["s_inf_ref"] = c.separation_fit_ref->s_inf;
+      sep["s_inf_pred"] = c.separation_fit_pred->s_inf;
+    }
+    out["separation"] = sep;
+  }
   return out;
 }
 

@@ -69,6 +69,12 @@ def flat_yaml(path):
     return out
 
 
+def flat_braces(text):
+    """{key: value, ...} of our flat YAML maps, values as text."""
+    body = text.split("#")[0].strip().strip("{}")
+    return dict((k.strip(), v.strip()) for k, v in (item.split(":", 1) for item in body.split(",")))
+
+
 def number(text):
     return float(text.strip().strip("{}[]").split(",")[0])
 
@@ -657,6 +663,28 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
            "a, A, B and C_s dimensionless); \"at its limit\": the fit ran into the edge of the",
            "parameter's range (a < 1, a >= 0, A + B > 0), so that model's best lies outside it;",
            "\"[-inf, inf]\": the two parameters are not separately determined by the profile."]
+    # In time: the separation's approach to its plateau (SA1) fitted to the DEM and to the
+    # prediction from a well-mixed start over the same times.
+    timed = [(scene, transient) for scene, _, _, _, _, _, _, _, transient in sections if transient
+             and "separation_approach_reference" in transient[1]]
+    if timed:
+        md += ["",
+               "**In time** (each scene's case from a well-mixed start, (a)'s inputs, against the",
+               "DEM's y_L - y_S of every window): the approach to the plateau, s_inf - (s_inf - s_0)",
+               "exp(-t/T), fitted to both over the DEM's times (docs/theory.md, SA1; T in",
+               "sqrt(d_S/g), s_inf in d_S; the DEM's errors with SA5). A ratio above 1: the theory",
+               "segregates slower than the particles.",
+               "",
+               "| scene | separation rms | DEM: T | theory: T | T theory / DEM | DEM: s_inf | theory: s_inf |",
+               "|---|---|---|---|---|---|---|"]
+        for scene, (label, y) in timed:
+            ref = flat_braces(y["separation_approach_reference"])
+            pred = flat_braces(y["separation_approach_prediction"])
+            md.append("| %s | %.2f | %.0f +- %.0f | %.0f | %.2f | %.2f +- %.2f | %.2f |" % (
+                scene, number(y["separation_rms"]), float(ref["time_constant"]),
+                float(ref["time_constant_se"]), float(pred["time_constant"]),
+                number(y["separation_time_constant_ratio"]), float(ref["s_inf"]),
+                float(ref["s_inf_se"]), float(pred["s_inf"])))
     md.append("")
     for scene, reference, case, cal, fit, lit, k, sensitivity, transient in sections:
         md += ["## %s" % scene, "",
@@ -692,8 +720,11 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
         if transient:
             md += ["",
                    "In time, from a well-mixed start: `%s` with (a)'s inputs against "
-                   "the DEM's centre-of-mass separation y_L - y_S of every window: rms %.2f d_S."
-                   % (transient[0], number(transient[1]["separation_rms"])),
+                   "the DEM's centre-of-mass separation y_L - y_S of every window: rms %.2f d_S; "
+                   "approach time constant T of the theory over the DEM's: %s."
+                   % (transient[0], number(transient[1]["separation_rms"]),
+                      "%.2f" % number(transient[1]["separation_time_constant_ratio"])
+                      if "separation_time_constant_ratio" in transient[1] else "-"),
                    "",
                    "![](validation/%s/transient/separation.png)" % scene]
         md += ["",

@@ -266,6 +266,21 @@ def test_raw_block_errors_are_the_clis_and_the_widened_ones_larger(tmp_path):
     assert widened["f_L"]["rms"] == raw["f_L"]["rms"]
 
 
+def test_a_transient_against_a_dem_run_compares_the_separation_in_time(tmp_path):
+    case = segrheo.load_case(CALIBRATED, {"solver.method": "transient"})
+    c = segrheo.compare(case, DEM_FIG2A)
+    sep = c["separation"]
+    assert len(sep["t"]) == len(sep["s_ref"]) == len(sep["s_pred"]) > 100
+    assert sep["rms"] == pytest.approx(np.sqrt(np.mean((sep["s_pred"] - sep["s_ref"]) ** 2)))
+    out = tmp_path / "in_time"
+    subprocess.run([CLI, "compare", CALIBRATED, DEM_FIG2A, "--set", "solver.method=transient",
+                    "--out", str(out), "--no-plot"], check=True, capture_output=True)
+    cli = flat_yaml(out / "comparison.yaml")
+    assert float(cli["separation_time_constant_ratio"]) == pytest.approx(
+        sep["time_constant_pred"] / sep["time_constant_ref"], rel=1e-5)
+    assert "separation" not in segrheo.compare(segrheo.load_case(CALIBRATED), DEM_FIG2A)
+
+
 def test_a_transient_returns_its_series_and_a_failure_raises():
     case = segrheo.load_case(os.path.join(ROOT, "cases", "transient_fig2a_well_mixed.yaml"))
     quick = case.with_values({"solver.t_end": 50, "solver.cells": 40})

@@ -68,6 +68,22 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
     o << "separation_rms: " << yaml_number(*c.separation_rms, 8)
       << "   # y_L - y_S against time, over the reference's " << c.t.size() << " times (d_S)\n";
   }
+  if (c.separation_fit_ref && c.separation_fit_pred) {
+    // The prediction's curve has no noise: its fit is a summary of its shape, without errors.
+    const auto fit = [](const PlateauFit& f, bool errors) {
+      return "{s_inf: " + fmt_g(f.s_inf, 5) +
+             (errors ? ", s_inf_se: " + fmt_g(f.s_inf_se, 3) : std::string()) +
+             ", time_constant: " + fmt_g(f.time_constant, 5) +
+             (errors ? ", time_constant_se: " + fmt_g(f.time_constant_se, 3) : std::string()) +
+             ", converged: " + (f.converged ? "true" : "false") + "}";
+    };
+    o << "separation_approach_reference: " << fit(*c.separation_fit_ref, true)
+      << "   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)\n"
+      << "separation_approach_prediction: " << fit(*c.separation_fit_pred, false) << "\n"
+      << "separation_time_constant_ratio: "
+      << yaml_number(c.separation_fit_pred->time_constant / c.separation_fit_ref->time_constant, 6)
+      << "   # the prediction's T over the reference's: > 1, the prediction segregates slower\n";
+  }
   for (const auto& [k, v] : x.extra) o << k << ": " << v << "\n";
   if (!x.notes.empty()) {
     o << "notes:\n";

@@ -215,6 +215,10 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
       sum2 += (s_pred - s_ref) * (s_pred - s_ref);
     }
     if (!out.t.empty()) out.separation_rms = std::sqrt(sum2 / static_cast<double>(out.t.size()));
+    if (out.t.size() >= 4) {
+      out.separation_fit_ref = fit_plateau(out.t, out.s_ref);
+      out.separation_fit_pred = fit_plateau(out.t, out.s_pred);
+    }
   }
   return out;
 }

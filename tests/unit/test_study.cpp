@@ -444,6 +444,44 @@ TEST(ProfileComparison, MetricsAreThoseComputedByHand) {
   EXPECT_THROW((void)compare_profiles(p, r, o), ConfigError);
 }
 
+// Two separations that approach their plateaus with T = 500 (prediction) and 1,000 (reference):
+// the fits of SA1 over the reference's times find each, and their ratio 0.5.
+TEST(ProfileComparison, SeparationsInTimeHaveTheirApproachesFittedAndCompared) {
+  Prediction p;
+  p.y = {0.0, 10.0};
+  p.f_L = {0.0, 1.0};
+  p.height = 10.0;
+  for (int k = 0; k <= 400; ++k) {
+    p.t.push_back(10.0 * k);
+    p.separation.push_back(9.0 - 8.0 * std::exp(-p.t.back() / 500.0));
+  }
+  ReferenceProfile r;
+  r.y = {5.0};
+  r.f_L = {0.5};
+  for (int k = 1; k <= 150; ++k) {
+    const double t = 20.0 * k;
+    r.t.push_back(t);
+    r.centre_large.push_back(10.0 + 0.5 * (10.0 - 9.0 * std::exp(-t / 1000.0)));
+    r.centre_small.push_back(10.0 - 0.5 * (10.0 - 9.0 * std::exp(-t / 1000.0)));
+  }
+  const ProfileComparison c = compare_profiles(p, r);
+  ASSERT_TRUE(c.separation_fit_ref.has_value());
+  ASSERT_TRUE(c.separation_fit_pred.has_value());
+  EXPECT_EQ(c.t.size(), 150U);
+  EXPECT_NEAR(c.separation_fit_ref->time_constant, 1000.0, 1e-3);
+  EXPECT_NEAR(c.separation_fit_ref->s_inf, 10.0, 1e-6);
+  // Linear interpolation of the prediction between its 10-unit steps: T to 1e-3 relative.
+  EXPECT_NEAR(c.separation_fit_pred->time_constant, 500.0, 0.5);
+  EXPECT_NEAR(c.separation_fit_pred->s_inf, 9.0, 1e-3);
+  EXPECT_NEAR(c.separation_fit_pred->time_constant / c.separation_fit_ref->time_constant, 0.5,
+              1e-3);
+  // Fewer than four common times: no fit.
+  r.t.resize(3);
+  r.centre_large.resize(3);
+  r.centre_small.resize(3);
+  EXPECT_FALSE(compare_profiles(p, r).separation_fit_ref.has_value());
+}
+
 TEST(ProfileComparison, BandShareCountsReferenceBinsInsideTheBand) {
   Prediction p;
   p.y = {0.0, 10.0};

@@ -5,8 +5,11 @@
 // The rms is given also without the bins below `base_layer` (1 d_S): DEM layers the grains against
 // a bumpy base, which a continuum does not describe (docs/validation.md). When both give the
 // species' centres of mass against time, their separation s = y_L - y_S is compared the same way
-// at the reference's times within the prediction's. With three or more species, each species that
-// both sides name is compared on its share f_n(y) too.
+// at the reference's times within the prediction's, and the approach to the plateau (SA1 of
+// steady_average.hpp) is fitted to each of the two separations over those times: the ratio of
+// their time constants says how much faster or slower the prediction segregates, apart from
+// where it ends. With three or more species, each species that both sides name is compared on
+// its share f_n(y) too.
 #pragma once
 
 #include <optional>
@@ -16,6 +19,7 @@
 
 #include "segrheo/model/profile.hpp"
 #include "segrheo/model/reference_profile.hpp"
+#include "segrheo/study/steady_average.hpp"
 
 namespace segrheo {
 
@@ -69,6 +73,9 @@ struct ProfileComparison {
   // Transient: the separation at the reference's times.
   std::vector<double> t, s_ref, s_pred;
   std::optional<double> separation_rms;
+  // SA1 fitted to the reference's and to the prediction's separation over the times above (at
+  // least four of them).
+  std::optional<PlateauFit> separation_fit_ref, separation_fit_pred;
   // Three or more species: each species both name, over the same bins (PC1 on its share), and
   // the names only one side has.
   std::vector<std::pair<std::string, SeriesStats>> species;

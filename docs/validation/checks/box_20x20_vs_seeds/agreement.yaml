@@ -2,7 +2,7 @@
 # s = sqrt(se_a^2 + se_b^2); chi2_per_point = mean ((b - a) / s)^2; within_95 = share of bins with |b - a| <= 1.96 s
 # (agreement within the error bars: chi2_per_point near 1, within_95 near 0.95).
 # Units: y in d_S; u in sqrt(g d_S); f_L and phi dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 a: "validation_data/dem_mixture_fig2a_box20/run"
 a_averaging: "60 windows from t = 3810 to 5010 in 12 blocks of 100 (standard errors over blocks; against 6 blocks of 200 the errors' squares grow by g = 1.45 (f_L), 1.23 (u), 1.21 (phi), and are multiplied by max(1, g) (SA4))"
 b: "validation_data/dem_mixture_fig2a/run + validation_data/dem_mixture_fig2a_seed2/run + validation_data/dem_mixture_fig2a_seed3/run"
@@ -30,7 +30,7 @@ phi_max_abs: 0.01142834
 phi_chi2_per_point: 2.3600067
 phi_within_95: 0.84615385
 a_steady_shown: true
-a_plateau_fit: {s_inf: 10.5523, s_inf_se: 0.00852442, time_constant: 967.68, time_constant_se: 3.84746, approach_made: 0.9942, rms: 0.0705}   # (SA1): s = y_L - y_S, d_S
+a_plateau_fit: {s_inf: 10.5523, s_inf_se: 0.0381125, time_constant: 967.68, time_constant_se: 17.2019, residual_tau: 20, approach_made: 0.9942, rms: 0.0705}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 a_averaged_from: 3810   # sqrt(d_S/g)
 a_averaged_blocks: 12
 a_dem_windows: 250
@@ -38,14 +38,14 @@ a_block_correlation: {long_block_time: 200, long_blocks: 6, g_f_L: 1.45, g_u: 1.
 a_dem_diffusivity: {b_small: [0.07593, 0.0015], b_large: [0.02457, 0.00046], b_mix: [0.044, 0.00068], shear_rate: [0.2885, 0.0016], height: [13.74, 0.013], windows: 60}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 b_run1_source: "validation_data/dem_mixture_fig2a/run"
 b_run1_steady_shown: true
-b_run1_plateau_fit: {s_inf: 10.7999, s_inf_se: 0.00995433, time_constant: 911.657, time_constant_se: 4.2239, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S
+b_run1_plateau_fit: {s_inf: 10.7999, s_inf_se: 0.031935, time_constant: 911.657, time_constant_se: 13.5509, residual_tau: 10.3, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 b_run1_averaged_from: 3590   # sqrt(d_S/g)
 b_run1_averaged_blocks: 14
 b_run1_dem_windows: 250
 b_run1_block_correlation: {long_block_time: 200, long_blocks: 7, g_f_L: 1.49, g_u: 1.82, g_phi: 1.11, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
 b_run2_source: "validation_data/dem_mixture_fig2a_seed2/run"
 b_run2_steady_shown: true
-b_run2_plateau_fit: {s_inf: 11.0049, s_inf_se: 0.0157849, time_constant: 990.105, time_constant_se: 6.77088, approach_made: 0.9935, rms: 0.128}   # (SA1): s = y_L - y_S, d_S
+b_run2_plateau_fit: {s_inf: 11.0049, s_inf_se: 0.0510121, time_constant: 990.105, time_constant_se: 21.8814, residual_tau: 10.4, approach_made: 0.9935, rms: 0.128}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 b_run2_averaged_from: 3910   # sqrt(d_S/g)
 b_run2_averaged_blocks: 11
 b_run2_dem_windows: 250
@@ -53,7 +53,7 @@ b_run2_block_correlation: {long_block_time: 200, long_blocks: 5, g_f_L: 1.47, g_
 b_run2_dem_diffusivity: {b_small: [0.07583, 0.002], b_large: [0.02357, 0.00081], b_mix: [0.04264, 0.0011], shear_rate: [0.2939, 0.0031], height: [13.61, 0.016], windows: 55}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 b_run3_source: "validation_data/dem_mixture_fig2a_seed3/run"
 b_run3_steady_shown: true
-b_run3_plateau_fit: {s_inf: 10.6899, s_inf_se: 0.0163635, time_constant: 909.023, time_constant_se: 7.17454, approach_made: 0.9958, rms: 0.143}   # (SA1): s = y_L - y_S, d_S
+b_run3_plateau_fit: {s_inf: 10.6899, s_inf_se: 0.0741553, time_constant: 909.023, time_constant_se: 32.5132, residual_tau: 20.5, approach_made: 0.9958, rms: 0.143}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 b_run3_averaged_from: 3590   # sqrt(d_S/g)
 b_run3_averaged_blocks: 14
 b_run3_dem_windows: 250

@@ -2,7 +2,7 @@
 # s = sqrt(se_a^2 + se_b^2); chi2_per_point = mean ((b - a) / s)^2; within_95 = share of bins with |b - a| <= 1.96 s
 # (agreement within the error bars: chi2_per_point near 1, within_95 near 0.95).
 # Units: y in d_S; u in sqrt(g d_S); f_L and phi dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 a: "validation_data/dem_mixture_fig2a/run"
 a_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks; against 7 blocks of 200 the errors' squares grow by g = 1.49 (f_L), 1.82 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
 b: "validation_data/dem_mixture_fig2a_seed2/run"
@@ -28,13 +28,13 @@ phi_max_abs: 0.0067038306
 phi_chi2_per_point: 1.2619374
 phi_within_95: 0.94230769
 a_steady_shown: true
-a_plateau_fit: {s_inf: 10.7999, s_inf_se: 0.00995433, time_constant: 911.657, time_constant_se: 4.2239, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S
+a_plateau_fit: {s_inf: 10.7999, s_inf_se: 0.031935, time_constant: 911.657, time_constant_se: 13.5509, residual_tau: 10.3, approach_made: 0.9958, rms: 0.0868}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 a_averaged_from: 3590   # sqrt(d_S/g)
 a_averaged_blocks: 14
 a_dem_windows: 250
 a_block_correlation: {long_block_time: 200, long_blocks: 7, g_f_L: 1.49, g_u: 1.82, g_phi: 1.11, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
 b_steady_shown: true
-b_plateau_fit: {s_inf: 11.0049, s_inf_se: 0.0157849, time_constant: 990.105, time_constant_se: 6.77088, approach_made: 0.9935, rms: 0.128}   # (SA1): s = y_L - y_S, d_S
+b_plateau_fit: {s_inf: 11.0049, s_inf_se: 0.0510121, time_constant: 990.105, time_constant_se: 21.8814, residual_tau: 10.4, approach_made: 0.9935, rms: 0.128}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 b_averaged_from: 3910   # sqrt(d_S/g)
 b_averaged_blocks: 11
 b_dem_windows: 250

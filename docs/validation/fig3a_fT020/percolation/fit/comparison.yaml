@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 case: "docs/validation/fig3a_fT020/percolation/case.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT020/run"
 reference_averaging: "125 windows from t = 2510 to 5010 in 25 blocks of 100 (standard errors over blocks; against 5 blocks of 500 the errors' squares grow by g = 3.36 (f_L), 4.85 (u), 1.25 (phi), and are multiplied by max(1, g) (SA4))"
@@ -22,7 +22,7 @@ phi_rms: 0.0080143015
 phi_max_abs: 0.025380288
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 steady_shown: false
-plateau_fit: {s_inf: 12.3593, s_inf_se: 0.021559, time_constant: 1458.64, time_constant_se: 9.04852, approach_made: 0.9671, rms: 0.11}   # (SA1): s = y_L - y_S, d_S
+plateau_fit: {s_inf: 12.3593, s_inf_se: 0.074532, time_constant: 1458.64, time_constant_se: 31.2817, residual_tau: 12, approach_made: 0.9671, rms: 0.11}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 averaged_from: 2510   # sqrt(d_S/g)
 averaged_blocks: 25
 dem_windows: 250

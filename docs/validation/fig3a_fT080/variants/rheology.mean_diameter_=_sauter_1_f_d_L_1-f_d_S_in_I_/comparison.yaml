@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 case: "cases/fig3a_fT080.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT080/run"
 reference_averaging: "120 windows from t = 2570 to 4970 in 24 blocks of 100 (standard errors over blocks; against 6 blocks of 400 the errors' squares grow by g = 1.17 (f_L), 1.24 (u), 1.32 (phi), and are multiplied by max(1, g) (SA4))"
@@ -20,7 +20,7 @@ phi_rms: 0.011792469
 phi_max_abs: 0.041715112
 # 7 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 steady_shown: true
-plateau_fit: {s_inf: 10.6323, s_inf_se: 0.014885, time_constant: 650.571, time_constant_se: 5.69511, approach_made: 0.9995, rms: 0.163}   # (SA1): s = y_L - y_S, d_S
+plateau_fit: {s_inf: 10.6323, s_inf_se: 0.069937, time_constant: 650.571, time_constant_se: 26.7585, residual_tau: 22.1, approach_made: 0.9995, rms: 0.163}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 averaged_from: 2570   # sqrt(d_S/g)
 averaged_blocks: 24
 dem_windows: 250

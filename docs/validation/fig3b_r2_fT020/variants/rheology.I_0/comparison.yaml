@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 case: "cases/fig3b_fT020.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f02/run"
 reference_averaging: "100 windows from t = 3010 to 5010 in 20 blocks of 100 (standard errors over blocks; against 5 blocks of 400 the errors' squares grow by g = 1.37 (f_L), 2.08 (u), 1.26 (phi), and are multiplied by max(1, g) (SA4))"
@@ -20,7 +20,7 @@ phi_rms: 0.016548403
 phi_max_abs: 0.044915824
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 steady_shown: true
-plateau_fit: {s_inf: 12.3626, s_inf_se: 0.00960433, time_constant: 760.263, time_constant_se: 3.4347, approach_made: 0.9986, rms: 0.096}   # (SA1): s = y_L - y_S, d_S
+plateau_fit: {s_inf: 12.3626, s_inf_se: 0.022305, time_constant: 760.263, time_constant_se: 7.97669, residual_tau: 5.39, approach_made: 0.9986, rms: 0.096}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 averaged_from: 3010   # sqrt(d_S/g)
 averaged_blocks: 20
 dem_windows: 250

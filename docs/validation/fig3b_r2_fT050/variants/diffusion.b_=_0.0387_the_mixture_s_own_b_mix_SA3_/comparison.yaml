@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 case: "cases/fig3b_fT050.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f05/run"
 reference_averaging: "145 windows from t = 2090 to 4990 in 29 blocks of 100 (standard errors over blocks; against 5 blocks of 500 the errors' squares grow by g = 1.44 (f_L), 2.72 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
@@ -21,7 +21,7 @@ phi_rms: 0.025984364
 phi_max_abs: 0.071712264
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 steady_shown: true
-plateau_fit: {s_inf: 10.4456, s_inf_se: 0.0100625, time_constant: 526.82, time_constant_se: 3.84223, approach_made: 0.9999, rms: 0.12}   # (SA1): s = y_L - y_S, d_S
+plateau_fit: {s_inf: 10.4456, s_inf_se: 0.0347399, time_constant: 526.82, time_constant_se: 13.265, residual_tau: 11.9, approach_made: 0.9999, rms: 0.12}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250

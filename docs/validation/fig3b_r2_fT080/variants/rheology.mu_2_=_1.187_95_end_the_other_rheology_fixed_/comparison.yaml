@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 7b7350649343-dirty)"
+written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
 case: "cases/fig3b_fT080.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f08/run"
 reference_averaging: "195 windows from t = 1050 to 4950 in 39 blocks of 100 (standard errors over blocks; against 5 blocks of 700 the errors' squares grow by g = 1.66 (f_L), 3.77 (u), 1.05 (phi), and are multiplied by max(1, g) (SA4))"
@@ -20,7 +20,7 @@ phi_rms: 0.025392547
 phi_max_abs: 0.075725708
 # 7 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 steady_shown: true
-plateau_fit: {s_inf: 10.6285, s_inf_se: 0.0102824, time_constant: 258.828, time_constant_se: 2.71932, approach_made: 1, rms: 0.144}   # (SA1): s = y_L - y_S, d_S
+plateau_fit: {s_inf: 10.6285, s_inf_se: 0.0259078, time_constant: 258.828, time_constant_se: 6.8517, residual_tau: 6.35, approach_made: 1, rms: 0.144}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
 averaged_from: 1050   # sqrt(d_S/g)
 averaged_blocks: 39
 dem_windows: 250
