@@ -322,7 +322,11 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
   if (c.separation_rms) {
     std::cout << "  separation y_L - y_S: rms " << *c.separation_rms << " d_S over " << c.t.size()
               << " times\n";
-    if (c.separation_fit_ref && c.separation_fit_pred) {
+    if (c.separation_fit_ref && c.separation_fit_pred &&
+        !(c.separation_fit_ref->determined && c.separation_fit_pred->determined)) {
+      std::cout << "  approach to the plateau (SA1): not determined by "
+                << (c.separation_fit_ref->determined ? "the prediction" : "the reference") << "\n";
+    } else if (c.separation_fit_ref && c.separation_fit_pred) {
       std::cout << "  approach to the plateau (SA1): T = " << c.separation_fit_pred->time_constant
                 << " (prediction) against " << c.separation_fit_ref->time_constant
                 << " (reference), ratio "

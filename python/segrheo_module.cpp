@@ -197,8 +197,10 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
     sep["s_ref"] = array(c.s_ref);
     sep["s_pred"] = array(c.s_pred);
     sep["rms"] = *c.separation_rms;
-    if (c.separation_fit_ref && c.separation_fit_pred) {
+    if (c.separation_fit_ref && c.separation_fit_pred && c.separation_fit_ref->determined &&
+        c.separation_fit_pred->determined) {
       sep["time_constant_ref"] = c.separation_fit_ref->time_constant;
+      sep["time_constant_ref_se"] = c.separation_fit_ref->time_constant_se;
       sep["time_constant_pred"] = c.separation_fit_pred->time_constant;
       sep["s_inf_ref"] = c.separation_fit_ref->s_inf;
       sep["s_inf_pred"] = c.separation_fit_pred->s_inf;

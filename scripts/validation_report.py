@@ -75,6 +75,12 @@ def flat_braces(text):
     return dict((k.strip(), v.strip()) for k, v in (item.split(":", 1) for item in body.split(",")))
 
 
+def time_constant_ratio(comparison):
+    """The theory's approach time over the DEM's, or "not determined" (comparison.yaml)."""
+    text = comparison.get("separation_time_constant_ratio", "null")
+    return "not determined" if text.startswith("null") else "%.2f" % number(text)
+
+
 def number(text):
     return float(text.strip().strip("{}[]").split(",")[0])
 
@@ -680,11 +686,11 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
         for scene, (label, y) in timed:
             ref = flat_braces(y["separation_approach_reference"])
             pred = flat_braces(y["separation_approach_prediction"])
-            md.append("| %s | %.2f | %.0f +- %.0f | %.0f | %.2f | %.2f +- %.2f | %.2f |" % (
+            md.append("| %s | %.2f | %.0f +- %.0f | %.0f | %s | %.2f +- %.2f | %.2f |" % (
                 scene, number(y["separation_rms"]), float(ref["time_constant"]),
                 float(ref["time_constant_se"]), float(pred["time_constant"]),
-                number(y["separation_time_constant_ratio"]), float(ref["s_inf"]),
-                float(ref["s_inf_se"]), float(pred["s_inf"])))
+                time_constant_ratio(y), float(ref["s_inf"]), float(ref["s_inf_se"]),
+                float(pred["s_inf"])))
     md.append("")
     for scene, reference, case, cal, fit, lit, k, sensitivity, transient in sections:
         md += ["## %s" % scene, "",
@@ -723,8 +729,7 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
                    "the DEM's centre-of-mass separation y_L - y_S of every window: rms %.2f d_S; "
                    "approach time constant T of the theory over the DEM's: %s."
                    % (transient[0], number(transient[1]["separation_rms"]),
-                      "%.2f" % number(transient[1]["separation_time_constant_ratio"])
-                      if "separation_time_constant_ratio" in transient[1] else "-"),
+                      time_constant_ratio(transient[1])),
                    "",
                    "![](validation/%s/transient/separation.png)" % scene]
         md += ["",

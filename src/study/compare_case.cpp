@@ -56,12 +56,13 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
   const auto& p = avg.plateau;
   out.steadiness = {
       {"steady_shown", avg.shown_steady ? "true" : "false"},
-      {"plateau_fit", "{s_inf: " + fmt_g(p.s_inf) + ", s_inf_se: " + fmt_g(p.s_inf_se) +
-                          ", time_constant: " + fmt_g(p.time_constant) +
-                          ", time_constant_se: " + fmt_g(p.time_constant_se) +
-                          ", residual_tau: " + fmt_g(p.residual_correlation, 3) +
-                          ", approach_made: " + fmt_g(p.approach, 4) + ", rms: " + fmt_g(p.rms, 3) +
-                          "}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)"},
+      {"plateau_fit",
+       "{s_inf: " + yaml_number(p.s_inf, 6) + ", s_inf_se: " + yaml_number(p.s_inf_se, 6) +
+           ", time_constant: " + yaml_number(p.time_constant, 6) +
+           ", time_constant_se: " + yaml_number(p.time_constant_se, 6) +
+           ", residual_tau: " + yaml_number(p.residual_tau, 3) +
+           ", approach_made: " + yaml_number(p.approach, 4) + ", rms: " + yaml_number(p.rms, 3) +
+           "}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)"},
       {"averaged_from", fmt_g(avg.steady_from) + "   # sqrt(d_S/g)"},
       {"averaged_blocks", std::to_string(avg.blocks)},
       {"dem_windows", std::to_string(run.windows.size())}};

@@ -71,18 +71,25 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   if (c.separation_fit_ref && c.separation_fit_pred) {
     // The prediction's curve has no noise: its fit is a summary of its shape, without errors.
     const auto fit = [](const PlateauFit& f, bool errors) {
-      return "{s_inf: " + fmt_g(f.s_inf, 5) +
-             (errors ? ", s_inf_se: " + fmt_g(f.s_inf_se, 3) : std::string()) +
-             ", time_constant: " + fmt_g(f.time_constant, 5) +
-             (errors ? ", time_constant_se: " + fmt_g(f.time_constant_se, 3) : std::string()) +
-             ", converged: " + (f.converged ? "true" : "false") + "}";
+      return "{s_inf: " + yaml_number(f.s_inf, 5) +
+             (errors ? ", s_inf_se: " + yaml_number(f.s_inf_se, 3) : std::string()) +
+             ", time_constant: " + yaml_number(f.time_constant, 5) +
+             (errors ? ", time_constant_se: " + yaml_number(f.time_constant_se, 3)
+                     : std::string()) +
+             ", determined: " + (f.determined ? "true" : "false") + "}";
     };
     o << "separation_approach_reference: " << fit(*c.separation_fit_ref, true)
       << "   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)\n"
-      << "separation_approach_prediction: " << fit(*c.separation_fit_pred, false) << "\n"
-      << "separation_time_constant_ratio: "
-      << yaml_number(c.separation_fit_pred->time_constant / c.separation_fit_ref->time_constant, 6)
-      << "   # the prediction's T over the reference's: > 1, the prediction segregates slower\n";
+      << "separation_approach_prediction: " << fit(*c.separation_fit_pred, false) << "\n";
+    if (c.separation_fit_ref->determined && c.separation_fit_pred->determined) {
+      o << "separation_time_constant_ratio: "
+        << yaml_number(c.separation_fit_pred->time_constant / c.separation_fit_ref->time_constant,
+                       6)
+        << "   # the prediction's T over the reference's: > 1, the prediction segregates slower\n";
+    } else {
+      o << "separation_time_constant_ratio: null   # a fit did not determine its T (a flat "
+           "separation, or one not yet bending toward its plateau)\n";
+    }
   }
   for (const auto& [k, v] : x.extra) o << k << ": " << v << "\n";
   if (!x.notes.empty()) {

@@ -215,7 +215,10 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
       sum2 += (s_pred - s_ref) * (s_pred - s_ref);
     }
     if (!out.t.empty()) out.separation_rms = std::sqrt(sum2 / static_cast<double>(out.t.size()));
-    if (out.t.size() >= 4) {
+    const auto finite = [](const std::vector<double>& v) {
+      return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+    };
+    if (out.t.size() >= 4 && finite(out.s_ref) && finite(out.s_pred)) {
       out.separation_fit_ref = fit_plateau(out.t, out.s_ref);
       out.separation_fit_pred = fit_plateau(out.t, out.s_pred);
     }

@@ -61,19 +61,23 @@ PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s) {
   // SA5: the residuals of successive windows are correlated (the separation fluctuates slowly),
   // so the covariance, which takes them as independent, is scaled by their integrated
   // autocorrelation time.
-  fit.residual_correlation = integrated_correlation_time(
+  fit.residual_tau = integrated_correlation_time(
       std::span<const double>(r.residual.data(), static_cast<std::size_t>(r.residual.size())));
-  const double g = std::max(1.0, fit.residual_correlation);
-  fit.s_inf_se = std::sqrt(g * r.covariance(0, 0));
-  fit.time_constant_se = fit.time_constant * std::sqrt(g * r.covariance(2, 2));
+  const double inflation = std::max(1.0, fit.residual_tau);
+  fit.s_inf_se = std::sqrt(inflation * r.covariance(0, 0));
+  fit.time_constant_se = fit.time_constant * std::sqrt(inflation * r.covariance(2, 2));
   fit.approach = 1.0 - std::exp(-span / fit.time_constant);
   fit.rms = std::sqrt(r.rss / static_cast<double>(m));
   fit.converged = r.converged;
+  fit.determined = r.converged && r.undetermined.empty() && std::isfinite(fit.s_inf_se) &&
+                   std::isfinite(fit.time_constant_se) && std::isfinite(fit.time_constant);
   return fit;
 }
 
 namespace {
 
+// Mean and standard error of a series of successive windows: the error is scaled by the series'
+// integrated autocorrelation time (SA5), since successive windows are not independent.
 MeanAndError mean_and_error(const std::vector<double>& x) {
   MeanAndError m;
   m.n = static_cast<int>(x.size());
@@ -83,7 +87,8 @@ MeanAndError mean_and_error(const std::vector<double>& x) {
   double s2 = 0.0;
   for (const double v : x) s2 += (v - m.mean) * (v - m.mean);
   m.se = x.size() > 1
-             ? std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()))
+             ? std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()) *
+                         std::max(1.0, integrated_correlation_time(x)))
              : std::nan("");
   return m;
 }
@@ -332,7 +337,7 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
   if (m >= 2) {
     BlockCorrelation c;
     const std::size_t long_blocks = blocks / m;
-    c.long_block_time = static_cast<double>(m) * options.block_time;
+    c.long_block_time = static_cast<double>(m * per_block) * window_time;
     c.long_blocks = static_cast<int>(long_blocks);
     c.phi = long_block_growth(phi, nullptr, m, long_blocks, kept);
     c.f_L = long_block_growth(f, &phi, m, long_blocks, kept);

@@ -4,6 +4,7 @@
 // known parameters from noisy synthetic profiles with intervals that cover them 95% of the time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -123,7 +124,8 @@ std::vector<dem::CycleRecord> synthetic_windows(int count, double window, double
 
 TEST(SteadyAverage, StandardErrorsCoverTheTrueProfile95PercentOfTheTime) {
   std::mt19937_64 rng(7);
-  int covered = 0, total = 0;
+  int covered = 0, covered_plain = 0, total = 0;
+  double g_sum = 0.0;
   const int trials = 300;
   for (int t = 0; t < trials; ++t) {
     // 100 windows of 20 = 20 blocks of 100.
@@ -131,23 +133,35 @@ TEST(SteadyAverage, StandardErrorsCoverTheTrueProfile95PercentOfTheTime) {
     SteadyAverageOptions o;
     o.steady_from = 0.0;
     const SteadyAverage a = steady_average(windows, 20.0, o);
+    o.correct_for_correlation = false;
+    const SteadyAverage plain = steady_average(windows, 20.0, o);
     ASSERT_EQ(a.blocks, 20);
+    ASSERT_TRUE(a.correlation.has_value());
+    g_sum += a.correlation->f_L;
     const double q = t_quantile_975(a.blocks - 1);
     for (std::size_t b = 0; b < a.profile.size(); ++b) {
       const double truth = a.profile.y[b] / 10.0;
-      covered += std::abs(a.profile.f_L[b] - truth) <= q * a.profile.f_L_se[b] ? 1 : 0;
+      const double d = std::abs(a.profile.f_L[b] - truth);
+      covered += d <= q * a.profile.f_L_se[b] ? 1 : 0;
+      covered_plain += d <= q * plain.profile.f_L_se[b] ? 1 : 0;
       ++total;
     }
   }
   const double share = static_cast<double>(covered) / total;
-  std::printf("steady average: 95%% intervals cover f_L in %.4f of %d bins\n", share, total);
+  const double plain_share = static_cast<double>(covered_plain) / total;
+  std::printf(
+      "steady average: 95%% intervals cover f_L in %.4f (SA2) and %.4f (SA4) of %d bins; "
+      "mean g %.3f\n",
+      plain_share, share, total, g_sum / trials);
   // Binomial sd of the share over 6000 bins (correlated in blocks of 20 per trial): < 0.01.
-  EXPECT_NEAR(share, 0.95, 0.02);
+  EXPECT_NEAR(plain_share, 0.95, 0.02);
+  EXPECT_NEAR(share, 0.95, 0.025);  // max(1, g) errs on the wide side when g is noise
+  EXPECT_NEAR(g_sum / trials, 1.0, 0.1);
 }
 
 // A flow that fluctuates more slowly than a block: f_L of every bin an AR(1) series with a
 // correlation time of 100 (a block), half of it common to all bins as the layer's slow modes
-// are. SA2's errors then cover the truth about 78% of the time; SA4's, about 90% (it corrects
+// are. SA2's errors then cover the truth about 75% of the time; SA4's, about 90% (it corrects
 // to blocks of 600, not beyond: docs/theory.md, SA4).
 TEST(SteadyAverage, CorrelationBeyondABlockWidensTheErrorsTowardTheirCoverage) {
   std::mt19937_64 rng(17);
@@ -220,7 +234,7 @@ TEST(SteadyAverage, AveragesOnlyWholeBlocksAfterTheSteadyTime) {
 // shares sum to 1 in every bin, and two runs are compared species by species by name.
 TEST(SteadyAverage, EverySpeciesOfThreeIsAveragedAndComparedByName) {
   std::mt19937_64 rng(13);
-  auto windows = synthetic_windows(40, 20.0, 0.02, rng);
+  auto windows = synthetic_windows(50, 20.0, 0.02, rng);  // 10 blocks: SA4 applies
   for (auto& w : windows) {
     auto& p = w.profile;
     p.species_fractions.assign(3, {});
@@ -243,6 +257,16 @@ TEST(SteadyAverage, EverySpeciesOfThreeIsAveragedAndComparedByName) {
     EXPECT_NEAR(r.species_f[0][b] + r.species_f[1][b] + r.species_f[2][b], 1.0, 1e-14);
     EXPECT_NEAR(r.species_f_se[1][b], 0.5 * r.f_L_se[b], 1e-14);
   }
+  // SA4's g is that of f_L for every share here (each an affine map of f_L).
+  ASSERT_TRUE(a.correlation.has_value());
+  ASSERT_EQ(a.correlation->species.size(), 3U);
+  for (const double g : a.correlation->species) EXPECT_NEAR(g, a.correlation->f_L, 1e-9);
+  // Fewer than ten blocks: no check, and a note says so.
+  const SteadyAverage few = steady_average(std::span(windows).first(45), 20.0, o);
+  EXPECT_FALSE(few.correlation.has_value());
+  EXPECT_TRUE(std::any_of(few.notes.begin(), few.notes.end(), [](const std::string& n) {
+    return n.find("not checked against longer blocks") != std::string::npos;
+  }));
   ReferenceProfile named = r, other = r;
   named.species_names = {"fine", "mid", "coarse"};
   other.species_names = {"fine", "coarse", "odd"};  // mid is missing; coarse at another place
@@ -375,8 +399,8 @@ TEST(PlateauFit, CorrelatedNoiseWidensItsIntervalsByTheResidualsCorrelationTime)
     }
     const PlateauFit f = fit_plateau(t, s);
     ASSERT_TRUE(f.converged);
-    const double g = std::max(1.0, f.residual_correlation);
-    tau_sum += f.residual_correlation;
+    const double g = std::max(1.0, f.residual_tau);
+    tau_sum += f.residual_tau;
     const double d = std::abs(f.s_inf - 4.0);
     raw += d <= 1.96 * f.s_inf_se / std::sqrt(g) ? 1 : 0;
     corrected += d <= 1.96 * f.s_inf_se ? 1 : 0;
@@ -468,6 +492,7 @@ TEST(ProfileComparison, SeparationsInTimeHaveTheirApproachesFittedAndCompared) {
   ASSERT_TRUE(c.separation_fit_ref.has_value());
   ASSERT_TRUE(c.separation_fit_pred.has_value());
   EXPECT_EQ(c.t.size(), 150U);
+  EXPECT_TRUE(c.separation_fit_ref->determined && c.separation_fit_pred->determined);
   EXPECT_NEAR(c.separation_fit_ref->time_constant, 1000.0, 1e-3);
   EXPECT_NEAR(c.separation_fit_ref->s_inf, 10.0, 1e-6);
   // Linear interpolation of the prediction between its 10-unit steps: T to 1e-3 relative.
@@ -475,6 +500,13 @@ TEST(ProfileComparison, SeparationsInTimeHaveTheirApproachesFittedAndCompared) {
   EXPECT_NEAR(c.separation_fit_pred->s_inf, 9.0, 1e-3);
   EXPECT_NEAR(c.separation_fit_pred->time_constant / c.separation_fit_ref->time_constant, 0.5,
               1e-3);
+  // A prediction that does not segregate leaves its T undetermined: no ratio is claimed.
+  Prediction flat = p;
+  for (auto& v : flat.separation) v = 1.0;
+  const ProfileComparison none = compare_profiles(flat, r);
+  ASSERT_TRUE(none.separation_fit_pred.has_value());
+  EXPECT_FALSE(none.separation_fit_pred->determined);
+  EXPECT_TRUE(none.separation_fit_ref->determined);
   // Fewer than four common times: no fit.
   r.t.resize(3);
   r.centre_large.resize(3);

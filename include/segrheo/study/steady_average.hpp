@@ -8,6 +8,10 @@
 // made 98% of its approach, t >= t_1 + T ln 50, and its standard error is taken over blocks of
 // consecutive windows (100 time units by default):
 //   x_bin = mean over blocks of X_block,   se = sd over blocks / sqrt(blocks)            (SA2)
+// with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
+// the slab are. A bin enters only if at least half the blocks have grains in it. A mixture of
+// three or more species has every species' share averaged the same way, and s is the separation
+// of the largest and the smallest species.
 // Successive blocks are not independent where the flow fluctuates more slowly than a block (in
 // the project's runs the layer's structure does, on the scale of the segregation time), and SA2
 // then understates the error. The squared errors of blocks m times as long (the longest with at
@@ -15,10 +19,6 @@
 //   g = sum_bins se_m^2 / sum_bins se^2,   se -> se sqrt(max(1, g))                     (SA4)
 // for each of phi, f_L, u and every species' share: a lower bound of the correction where the
 // errors still grow with the block length (docs/theory.md, SA4).
-// with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
-// the slab are. A bin enters only if at least half the blocks have grains in it. A mixture of
-// three or more species has every species' share averaged the same way, and s is the separation
-// of the largest and the smallest species.
 // Where the windows carry each species' mean-square displacement in a band about mid-height
 // (mixture_run.hpp), the diffusivity constant of the mixture's own flow follows per window,
 //   b_S = D_S / (d_S^2 gammadot),  b_L = D_L / (d_L^2 gammadot),
@@ -42,11 +42,14 @@ namespace segrheo {
 struct PlateauFit {
   double s_inf = 0.0, s_0 = 0.0, time_constant = 0.0;  // (SA1), d_S and sqrt(d_S/g)
   double s_inf_se = 0.0, time_constant_se = 0.0;       // with SA5's correction
-  double residual_correlation = 1.0;                   // SA5's tau of the residuals, in windows
+  double residual_tau = 1.0;                           // SA5's tau of the residuals, in windows
   double t_first = 0.0, t_last = 0.0;                  // the series' first and last times
   double approach = 0.0;  // 1 - exp(-(t_last - t_first) / T): the share of the approach made
   double rms = 0.0;       // of the residuals
   bool converged = false;
+  // converged with finite errors and every parameter determined by the series (a flat series,
+  // or one still straight at its end, leaves T undetermined)
+  bool determined = false;
 };
 
 // Throws std::invalid_argument for fewer than four points.
