@@ -16,6 +16,7 @@ and the checks of the DEM reference itself (REFERENCE_CHECKS: another box size, 
 `segrheo compare RUN_A RUN_B` once their second run is finished.
 """
 import argparse
+import math
 import os
 import re
 import shutil
@@ -73,6 +74,45 @@ def flat_braces(text):
     """{key: value, ...} of our flat YAML maps, values as text."""
     body = text.split("#")[0].strip().strip("{}")
     return dict((k.strip(), v.strip()) for k, v in (item.split(":", 1) for item in body.split(",")))
+
+
+# The time scale alone (docs/validation_discussion.md, "The time scale"): b times lambda and c
+# over lambda leave b c, and with it A of Eq. 7 and the steady profile, as they are.
+TIME_SCALES = (0.5, 0.6, 0.7, 0.85, 1.0, 1.15, 1.3, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0)
+
+
+def time_scale_scan(segrheo, in_time, intruders, out, steady_compared):
+    """(lambda, separation rms) at each TIME_SCALES, and the best lambda by a parabola in
+    log(lambda) through the smallest rms and its neighbours. steady_compared: the case's f_L is
+    its steady profile (a steady case run in time), which lambda must leave as it is."""
+    cal = dict(zip([v.split("=")[0] for v in provided(intruders)[1::2]],
+                   [float(v.split("=")[1]) for v in provided(intruders)[1::2]]))
+    b, c = cal["diffusion.b"], cal["segregation.drag_coefficient"]
+    points = []
+    for lam in TIME_SCALES:
+        d = os.path.join(out, "time_scale", "lambda_%g" % lam)
+        run([segrheo] + in_time + ["--set", "diffusion.b=%.10g" % (b * lam), "--set",
+                                   "segregation.drag_coefficient=%.10g" % (c / lam), "--out", d,
+                                   "--no-plot"])
+        y = flat_yaml(os.path.join(d, "comparison.yaml"))
+        points.append((lam, number(y["separation_rms"]), number(y["f_L_rms"])))
+    shutil.rmtree(os.path.join(out, "time_scale"), ignore_errors=True)  # 13 directories of it
+    spread = max(p[2] for p in points) - min(p[2] for p in points)
+    if steady_compared and spread > 1e-6:
+        sys.exit("time_scale_scan: the steady f_L rms moved by %g with lambda: b c is not all "
+                 "that the steady profile depends on (%s)" % (spread, " ".join(in_time)))
+    k = min(range(len(points)), key=lambda i: points[i][1])
+    best = points[k][0]
+    if 0 < k < len(points) - 1:
+        (x0, y0, _), (x1, y1, _), (x2, y2, _) = points[k - 1:k + 2]
+        u0, u1, u2 = (math.log(x) for x in (x0, x1, x2))
+        den = (u0 - u1) * (u0 - u2) * (u1 - u2)
+        a = (u2 * (y1 - y0) + u1 * (y0 - y2) + u0 * (y2 - y1)) / den
+        bb = (u2 * u2 * (y0 - y1) + u1 * u1 * (y2 - y0) + u0 * u0 * (y1 - y2)) / den
+        if a > 0:
+            best = math.exp(-bb / (2 * a))
+    at_edge = k in (0, len(points) - 1)
+    return points, best, points[k][1], at_edge
 
 
 def time_constant_ratio(comparison):
@@ -581,13 +621,16 @@ def main():
             d = os.path.join(out, "transient")
             if transient == IN_TIME:
                 label = "cases/%s.yaml --set solver.method=transient" % case
-                run([args.segrheo, "compare", "cases/%s.yaml" % case, reference, "--out", d,
-                     "--set", "solver.method=transient"] + extra)
+                in_time = ["compare", "cases/%s.yaml" % case, reference, "--set",
+                           "solver.method=transient"] + extra
             else:
                 label = "cases/%s.yaml" % transient
-                run([args.segrheo, "compare", label, reference, "--out", d] +
-                    provided(intruders) + provided("dem_rheology_mono") + extra)
-            transient_result = (label, flat_yaml(os.path.join(d, "comparison.yaml")))
+                in_time = (["compare", label, reference] + provided(intruders) +
+                           provided("dem_rheology_mono") + extra)
+            run([args.segrheo] + in_time + ["--out", d])
+            transient_result = (label, flat_yaml(os.path.join(d, "comparison.yaml")),
+                                time_scale_scan(args.segrheo, in_time, intruders, out,
+                                                transient == IN_TIME))
         # The other published fluxes on the same scene, each with its free parameters fitted.
         models = other_models(args.segrheo, cases["calibrated"], reference, out, extra)
         models_overlay(out, scene, [(os.path.join(out, "calibrated"), "force-based, no fit"),
@@ -681,16 +724,24 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
                "sqrt(d_S/g), s_inf in d_S; the DEM's errors with SA5). A ratio above 1: the theory",
                "segregates slower than the particles.",
                "",
-               "| scene | separation rms | DEM: T | theory: T | T theory / DEM | DEM: s_inf | theory: s_inf |",
-               "|---|---|---|---|---|---|---|"]
-        for scene, (label, y) in timed:
+               "The last two columns: b times lambda and c over lambda (b c, and with it the",
+               "steady profile, unchanged: the steady f_L rms stays the same at every lambda), the lambda",
+               "of the smallest separation rms over lambda = %s, and that rms: the time"
+               % ", ".join("%g" % v for v in TIME_SCALES),
+               "scale the particles ask for, apart from where the separation ends.",
+               "",
+               "| scene | separation rms | DEM: T | theory: T | T theory / DEM | DEM: s_inf | theory: s_inf | best lambda | its rms |",
+               "|---|---|---|---|---|---|---|---|---|"]
+        for scene, (label, y, scan) in timed:
             ref = flat_braces(y["separation_approach_reference"])
             pred = flat_braces(y["separation_approach_prediction"])
-            md.append("| %s | %.2f | %.0f +- %.0f | %.0f | %s | %.2f +- %.2f | %.2f |" % (
+            _, best, best_rms, at_edge = scan
+            md.append("| %s | %.2f | %.0f +- %.0f | %.0f | %s | %.2f +- %.2f | %.2f | %s | %.2f |" % (
                 scene, number(y["separation_rms"]), float(ref["time_constant"]),
                 float(ref["time_constant_se"]), float(pred["time_constant"]),
                 time_constant_ratio(y), float(ref["s_inf"]), float(ref["s_inf_se"]),
-                float(pred["s_inf"])))
+                float(pred["s_inf"]), ("%.2f" % best) + (" (at the scan's end)" if at_edge else ""),
+                best_rms))
     md.append("")
     for scene, reference, case, cal, fit, lit, k, sensitivity, transient in sections:
         md += ["## %s" % scene, "",

@@ -2,7 +2,7 @@
 # s = sqrt(se_a^2 + se_b^2); chi2_per_point = mean ((b - a) / s)^2; within_95 = share of bins with |b - a| <= 1.96 s
 # (agreement within the error bars: chi2_per_point near 1, within_95 near 0.95).
 # Units: y in d_S; u in sqrt(g d_S); f_L and phi dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 a: "validation_data/dem_mixture_fig2a_box20/run"
 a_averaging: "60 windows from t = 3810 to 5010 in 12 blocks of 100 (standard errors over blocks; against 6 blocks of 200 the errors' squares grow by g = 1.45 (f_L), 1.23 (u), 1.21 (phi), and are multiplied by max(1, g) (SA4))"
 b: "validation_data/dem_mixture_fig2a/run + validation_data/dem_mixture_fig2a_seed2/run + validation_data/dem_mixture_fig2a_seed3/run"
@@ -50,7 +50,7 @@ b_run2_averaged_from: 3910   # sqrt(d_S/g)
 b_run2_averaged_blocks: 11
 b_run2_dem_windows: 250
 b_run2_block_correlation: {long_block_time: 200, long_blocks: 5, g_f_L: 1.47, g_u: 1.14, g_phi: 1.03, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-b_run2_dem_diffusivity: {b_small: [0.07583, 0.002], b_large: [0.02357, 0.00081], b_mix: [0.04264, 0.0011], shear_rate: [0.2939, 0.0031], height: [13.61, 0.016], windows: 55}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+b_run2_dem_diffusivity: {b_small: [0.07583, 0.002], b_large: [0.02357, 0.00081], b_mix: [0.04264, 0.0011], shear_rate: [0.2939, 0.0042], height: [13.61, 0.016], windows: 55}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 b_run3_source: "validation_data/dem_mixture_fig2a_seed3/run"
 b_run3_steady_shown: true
 b_run3_plateau_fit: {s_inf: 10.6899, s_inf_se: 0.0741553, time_constant: 909.023, time_constant_se: 32.5132, residual_tau: 20.5, approach_made: 0.9958, rms: 0.143}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -58,5 +58,5 @@ b_run3_averaged_from: 3590   # sqrt(d_S/g)
 b_run3_averaged_blocks: 14
 b_run3_dem_windows: 250
 b_run3_block_correlation: {long_block_time: 200, long_blocks: 7, g_f_L: 1.37, g_u: 1.07, g_phi: 0.911, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-b_run3_dem_diffusivity: {b_small: [0.07249, 0.0022], b_large: [0.0247, 0.00095], b_mix: [0.04289, 0.0013], shear_rate: [0.2952, 0.0025], height: [13.63, 0.013], windows: 71}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+b_run3_dem_diffusivity: {b_small: [0.07249, 0.0023], b_large: [0.0247, 0.00095], b_mix: [0.04289, 0.0013], shear_rate: [0.2952, 0.0025], height: [13.63, 0.013], windows: 71}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 b_run_scatter: {runs: 3, bins: 56, f_L_kappa2: 4.234, f_L_ratio: 4.234, u_kappa2: 4.608, u_ratio: 4.608, phi_kappa2: 1.436, phi_ratio: 1.436}   # docs/theory.md, RE2

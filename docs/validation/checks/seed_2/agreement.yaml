@@ -2,7 +2,7 @@
 # s = sqrt(se_a^2 + se_b^2); chi2_per_point = mean ((b - a) / s)^2; within_95 = share of bins with |b - a| <= 1.96 s
 # (agreement within the error bars: chi2_per_point near 1, within_95 near 0.95).
 # Units: y in d_S; u in sqrt(g d_S); f_L and phi dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 a: "validation_data/dem_mixture_fig2a/run"
 a_averaging: "70 windows from t = 3590 to 4990 in 14 blocks of 100 (standard errors over blocks; against 7 blocks of 200 the errors' squares grow by g = 1.49 (f_L), 1.82 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
 b: "validation_data/dem_mixture_fig2a_seed2/run"
@@ -39,4 +39,4 @@ b_averaged_from: 3910   # sqrt(d_S/g)
 b_averaged_blocks: 11
 b_dem_windows: 250
 b_block_correlation: {long_block_time: 200, long_blocks: 5, g_f_L: 1.47, g_u: 1.14, g_phi: 1.03, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-b_dem_diffusivity: {b_small: [0.07583, 0.002], b_large: [0.02357, 0.00081], b_mix: [0.04264, 0.0011], shear_rate: [0.2939, 0.0031], height: [13.61, 0.016], windows: 55}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+b_dem_diffusivity: {b_small: [0.07583, 0.002], b_large: [0.02357, 0.00081], b_mix: [0.04264, 0.0011], shear_rate: [0.2939, 0.0042], height: [13.61, 0.016], windows: 55}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig2b_theta23.yaml"
 reference: "validation_data/dem_mixture_fig2b_23deg/run"
 reference_averaging: "275 windows from t = 4470 to 9970 in 55 blocks of 100 (standard errors over blocks; against 5 blocks of 1100 the errors' squares grow by g = 1.98 (f_L), 1.44 (u), 1.3 (phi), and are multiplied by max(1, g) (SA4))"
@@ -20,8 +20,8 @@ phi_rms: 0.011169861
 phi_max_abs: 0.042844998
 # 5 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 separation_rms: 1.9473496   # y_L - y_S against time, over the reference's 500 times (d_S)
-separation_approach_reference: {s_inf: 11.177, s_inf_se: 0.0348, time_constant: 1133.5, time_constant_se: 24.8, converged: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
-separation_approach_prediction: {s_inf: 10.297, time_constant: 2198.5, converged: true}
+separation_approach_reference: {s_inf: 11.177, s_inf_se: 0.0348, time_constant: 1133.5, time_constant_se: 24.8, determined: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
+separation_approach_prediction: {s_inf: 10.297, time_constant: 2198.5, determined: true}
 separation_time_constant_ratio: 1.93953   # the prediction's T over the reference's: > 1, the prediction segregates slower
 steady_shown: true
 plateau_fit: {s_inf: 11.1773, s_inf_se: 0.0347781, time_constant: 1133.54, time_constant_se: 24.7774, residual_tau: 33.1, approach_made: 0.9998, rms: 0.0997}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -29,7 +29,7 @@ averaged_from: 4470   # sqrt(d_S/g)
 averaged_blocks: 55
 dem_windows: 500
 block_correlation: {long_block_time: 1100, long_blocks: 5, g_f_L: 1.98, g_u: 1.44, g_phi: 1.3, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.07743, 0.001], b_large: [0.02431, 0.00047], b_mix: [0.04356, 0.00061], shear_rate: [0.1497, 0.00096], height: [13.29, 0.0066], windows: 277}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.07743, 0.001], b_large: [0.02431, 0.00047], b_mix: [0.04356, 0.00061], shear_rate: [0.1497, 0.0014], height: [13.29, 0.0066], windows: 277}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.05520725   # f_L in the base cell (1)
 prediction_phi: 0.57483916   # packing fraction phi(I) (uniform) (1)
 prediction_surface_velocity: 4.6825057   # u in the top cell (sqrt(g d_S))

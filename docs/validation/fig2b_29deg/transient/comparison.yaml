@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig2b_theta29.yaml"
 reference: "validation_data/dem_mixture_fig2b_29deg/run"
 reference_averaging: "120 windows from t = 2550 to 4950 in 24 blocks of 100 (standard errors over blocks; against 6 blocks of 400 the errors' squares grow by g = 1.01 (f_L), 1.9 (u), 0.76 (phi), and are multiplied by max(1, g) (SA4))"
@@ -22,8 +22,8 @@ phi_rms: 0.013193828
 phi_max_abs: 0.036849971
 # 12 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 separation_rms: 0.45407734   # y_L - y_S against time, over the reference's 250 times (d_S)
-separation_approach_reference: {s_inf: 9.5437, s_inf_se: 0.0534, time_constant: 645.45, time_constant_se: 23.2, converged: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
-separation_approach_prediction: {s_inf: 9.6618, time_constant: 557.69, converged: true}
+separation_approach_reference: {s_inf: 9.5437, s_inf_se: 0.0534, time_constant: 645.45, time_constant_se: 23.2, determined: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
+separation_approach_prediction: {s_inf: 9.6618, time_constant: 557.69, determined: true}
 separation_time_constant_ratio: 0.864031   # the prediction's T over the reference's: > 1, the prediction segregates slower
 steady_shown: true
 plateau_fit: {s_inf: 9.54374, s_inf_se: 0.0533509, time_constant: 645.449, time_constant_se: 23.2024, residual_tau: 17.3, approach_made: 0.9996, rms: 0.141}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -31,7 +31,7 @@ averaged_from: 2550   # sqrt(d_S/g)
 averaged_blocks: 24
 dem_windows: 250
 block_correlation: {long_block_time: 400, long_blocks: 6, g_f_L: 1.01, g_u: 1.9, g_phi: 0.76, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.06812, 0.00099], b_large: [0.02209, 0.00057], b_mix: [0.0392, 0.00063], shear_rate: [0.7431, 0.0036], height: [15.07, 0.039], windows: 123}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.06812, 0.00099], b_large: [0.02209, 0.00062], b_mix: [0.0392, 0.00066], shear_rate: [0.7431, 0.0036], height: [15.07, 0.052], windows: 123}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.078674145   # f_L in the base cell (1)
 prediction_phi: 0.52328575   # packing fraction phi(I) (uniform) (1)
 prediction_surface_velocity: 20.236159   # u in the top cell (sqrt(g d_S))

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3a_fT080.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT080/run"
 reference_averaging: "120 windows from t = 2570 to 4970 in 24 blocks of 100 (standard errors over blocks; against 6 blocks of 400 the errors' squares grow by g = 1.17 (f_L), 1.24 (u), 1.32 (phi), and are multiplied by max(1, g) (SA4))"
@@ -20,8 +20,8 @@ phi_rms: 0.011792469
 phi_max_abs: 0.041715112
 # 7 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 separation_rms: 1.9526751   # y_L - y_S against time, over the reference's 250 times (d_S)
-separation_approach_reference: {s_inf: 10.632, s_inf_se: 0.0699, time_constant: 650.57, time_constant_se: 26.8, converged: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
-separation_approach_prediction: {s_inf: 8.8435, time_constant: 893.1, converged: true}
+separation_approach_reference: {s_inf: 10.632, s_inf_se: 0.0699, time_constant: 650.57, time_constant_se: 26.8, determined: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
+separation_approach_prediction: {s_inf: 8.8435, time_constant: 893.1, determined: true}
 separation_time_constant_ratio: 1.37279   # the prediction's T over the reference's: > 1, the prediction segregates slower
 steady_shown: true
 plateau_fit: {s_inf: 10.6323, s_inf_se: 0.069937, time_constant: 650.571, time_constant_se: 26.7585, residual_tau: 22.1, approach_made: 0.9995, rms: 0.163}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -29,7 +29,7 @@ averaged_from: 2570   # sqrt(d_S/g)
 averaged_blocks: 24
 dem_windows: 250
 block_correlation: {long_block_time: 400, long_blocks: 6, g_f_L: 1.17, g_u: 1.24, g_phi: 1.32, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.1157, 0.0047], b_large: [0.03661, 0.00082], b_mix: [0.03843, 0.00084], shear_rate: [0.2633, 0.002], height: [13.75, 0.012], windows: 122}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.1157, 0.0053], b_large: [0.03661, 0.00082], b_mix: [0.03843, 0.00084], shear_rate: [0.2633, 0.003], height: [13.75, 0.013], windows: 122}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.38045591   # f_L in the base cell (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
 prediction_surface_velocity: 7.7058187   # u in the top cell (sqrt(g d_S))

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3b_fT020.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f02/run"
 reference_averaging: "100 windows from t = 3010 to 5010 in 20 blocks of 100 (standard errors over blocks; against 5 blocks of 400 the errors' squares grow by g = 1.37 (f_L), 2.08 (u), 1.26 (phi), and are multiplied by max(1, g) (SA4))"
@@ -25,7 +25,7 @@ averaged_from: 3010   # sqrt(d_S/g)
 averaged_blocks: 20
 dem_windows: 250
 block_correlation: {long_block_time: 400, long_blocks: 5, g_f_L: 1.37, g_u: 2.08, g_phi: 1.26, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.04329, 0.0013], b_large: [0.005709, 0.0018], b_mix: [0.04148, 0.0012], shear_rate: [0.4366, 0.0039], height: [13.71, 0.026], windows: 26}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.04329, 0.0013], b_large: [0.005709, 0.0018], b_mix: [0.04148, 0.0012], shear_rate: [0.4366, 0.0063], height: [13.71, 0.026], windows: 26}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 5.270103e-05   # large fraction at the base, f_L(0) (1)
 prediction_A: 1.7913107   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3b_fT020.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f02/run"
 reference_averaging: "100 windows from t = 3010 to 5010 in 20 blocks of 100 (standard errors over blocks; against 5 blocks of 400 the errors' squares grow by g = 1.37 (f_L), 2.08 (u), 1.26 (phi), and are multiplied by max(1, g) (SA4))"
@@ -20,8 +20,8 @@ phi_rms: 0.016099916
 phi_max_abs: 0.04396343
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 separation_rms: 0.17803634   # y_L - y_S against time, over the reference's 250 times (d_S)
-separation_approach_reference: {s_inf: 12.363, s_inf_se: 0.0223, time_constant: 760.26, time_constant_se: 7.98, converged: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
-separation_approach_prediction: {s_inf: 12.309, time_constant: 752.42, converged: true}
+separation_approach_reference: {s_inf: 12.363, s_inf_se: 0.0223, time_constant: 760.26, time_constant_se: 7.98, determined: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
+separation_approach_prediction: {s_inf: 12.309, time_constant: 752.42, determined: true}
 separation_time_constant_ratio: 0.989678   # the prediction's T over the reference's: > 1, the prediction segregates slower
 steady_shown: true
 plateau_fit: {s_inf: 12.3626, s_inf_se: 0.022305, time_constant: 760.263, time_constant_se: 7.97669, residual_tau: 5.39, approach_made: 0.9986, rms: 0.096}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -29,7 +29,7 @@ averaged_from: 3010   # sqrt(d_S/g)
 averaged_blocks: 20
 dem_windows: 250
 block_correlation: {long_block_time: 400, long_blocks: 5, g_f_L: 1.37, g_u: 2.08, g_phi: 1.26, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.04329, 0.0013], b_large: [0.005709, 0.0018], b_mix: [0.04148, 0.0012], shear_rate: [0.4366, 0.0039], height: [13.71, 0.026], windows: 26}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.04329, 0.0013], b_large: [0.005709, 0.0018], b_mix: [0.04148, 0.0012], shear_rate: [0.4366, 0.0063], height: [13.71, 0.026], windows: 26}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 9.5552241e-06   # f_L in the base cell (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
 prediction_surface_velocity: 9.9186334   # u in the top cell (sqrt(g d_S))

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3b_fT050.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f05/run"
 reference_averaging: "145 windows from t = 2090 to 4990 in 29 blocks of 100 (standard errors over blocks; against 5 blocks of 500 the errors' squares grow by g = 1.44 (f_L), 2.72 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
@@ -21,8 +21,8 @@ phi_rms: 0.025984364
 phi_max_abs: 0.071712264
 # 6 reference bin(s) outside y_range left out (above the layer: the reference's dilated surface, or --height-from reference)
 separation_rms: 0.91259418   # y_L - y_S against time, over the reference's 250 times (d_S)
-separation_approach_reference: {s_inf: 10.446, s_inf_se: 0.0347, time_constant: 526.82, time_constant_se: 13.3, converged: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
-separation_approach_prediction: {s_inf: 11.579, time_constant: 618.69, converged: true}
+separation_approach_reference: {s_inf: 10.446, s_inf_se: 0.0347, time_constant: 526.82, time_constant_se: 13.3, determined: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
+separation_approach_prediction: {s_inf: 11.579, time_constant: 618.69, determined: true}
 separation_time_constant_ratio: 1.17438   # the prediction's T over the reference's: > 1, the prediction segregates slower
 steady_shown: true
 plateau_fit: {s_inf: 10.4456, s_inf_se: 0.0347399, time_constant: 526.82, time_constant_se: 13.265, residual_tau: 11.9, approach_made: 0.9999, rms: 0.12}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -30,7 +30,7 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 block_correlation: {long_block_time: 500, long_blocks: 5, g_f_L: 1.44, g_u: 2.72, g_phi: 1.11, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.002], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.0068187817   # f_L in the base cell (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
 prediction_surface_velocity: 8.2604866   # u in the top cell (sqrt(g d_S))

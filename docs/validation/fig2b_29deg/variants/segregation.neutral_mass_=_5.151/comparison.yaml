@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig2b_theta29.yaml"
 reference: "validation_data/dem_mixture_fig2b_29deg/run"
 reference_averaging: "120 windows from t = 2550 to 4950 in 24 blocks of 100 (standard errors over blocks; against 6 blocks of 400 the errors' squares grow by g = 1.01 (f_L), 1.9 (u), 0.76 (phi), and are multiplied by max(1, g) (SA4))"
@@ -27,7 +27,7 @@ averaged_from: 2550   # sqrt(d_S/g)
 averaged_blocks: 24
 dem_windows: 250
 block_correlation: {long_block_time: 400, long_blocks: 6, g_f_L: 1.01, g_u: 1.9, g_phi: 0.76, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.06812, 0.00099], b_large: [0.02209, 0.00057], b_mix: [0.0392, 0.00063], shear_rate: [0.7431, 0.0036], height: [15.07, 0.039], windows: 123}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.06812, 0.00099], b_large: [0.02209, 0.00062], b_mix: [0.0392, 0.00066], shear_rate: [0.7431, 0.0036], height: [15.07, 0.052], windows: 123}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.022797613   # large fraction at the base, f_L(0) (1)
 prediction_A: 2.1086445   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.52328575   # packing fraction phi(I) (1)

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3a_fT020.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT020/run"
 reference_averaging: "125 windows from t = 2510 to 5010 in 25 blocks of 100 (standard errors over blocks; against 5 blocks of 500 the errors' squares grow by g = 3.36 (f_L), 4.85 (u), 1.25 (phi), and are multiplied by max(1, g) (SA4))"
@@ -27,7 +27,7 @@ averaged_from: 2510   # sqrt(d_S/g)
 averaged_blocks: 25
 dem_windows: 250
 block_correlation: {long_block_time: 500, long_blocks: 5, g_f_L: 3.36, g_u: 4.85, g_phi: 1.25, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.04545, 0.00081], b_large: [0.01449, 0.0011], b_mix: [0.04283, 0.00077], shear_rate: [0.423, 0.0019], height: [13.64, 0.0095], windows: 125}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.04545, 0.00081], b_large: [0.01449, 0.0011], b_mix: [0.04283, 0.00077], shear_rate: [0.423, 0.0029], height: [13.64, 0.0095], windows: 125}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.012197131   # large fraction at the base, f_L(0) (1)
 prediction_A: 0.98964906   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)

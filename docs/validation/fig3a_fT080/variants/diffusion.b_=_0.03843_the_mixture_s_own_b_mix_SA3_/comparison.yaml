@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3a_fT080.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT080/run"
 reference_averaging: "120 windows from t = 2570 to 4970 in 24 blocks of 100 (standard errors over blocks; against 6 blocks of 400 the errors' squares grow by g = 1.17 (f_L), 1.24 (u), 1.32 (phi), and are multiplied by max(1, g) (SA4))"
@@ -25,7 +25,7 @@ averaged_from: 2570   # sqrt(d_S/g)
 averaged_blocks: 24
 dem_windows: 250
 block_correlation: {long_block_time: 400, long_blocks: 6, g_f_L: 1.17, g_u: 1.24, g_phi: 1.32, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.1157, 0.0047], b_large: [0.03661, 0.00082], b_mix: [0.03843, 0.00084], shear_rate: [0.2633, 0.002], height: [13.75, 0.012], windows: 122}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.1157, 0.0053], b_large: [0.03661, 0.00082], b_mix: [0.03843, 0.00084], shear_rate: [0.2633, 0.003], height: [13.75, 0.013], windows: 122}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.32033674   # large fraction at the base, f_L(0) (1)
 prediction_A: 1.7229846   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3b_fT050.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f05/run"
 reference_averaging: "145 windows from t = 2090 to 4990 in 29 blocks of 100 (standard errors over blocks; against 5 blocks of 500 the errors' squares grow by g = 1.44 (f_L), 2.72 (u), 1.11 (phi), and are multiplied by max(1, g) (SA4))"
@@ -26,7 +26,7 @@ averaged_from: 2090   # sqrt(d_S/g)
 averaged_blocks: 29
 dem_windows: 250
 block_correlation: {long_block_time: 500, long_blocks: 5, g_f_L: 1.44, g_u: 2.72, g_phi: 1.11, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.0019], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.09724, 0.0017], b_large: [0.01532, 0.00049], b_mix: [0.0387, 0.00073], shear_rate: [0.2288, 0.002], height: [13.49, 0.013], windows: 146}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.002584945   # large fraction at the base, f_L(0) (1)
 prediction_A: 2.1431016   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.56144046   # packing fraction phi(I) (1)

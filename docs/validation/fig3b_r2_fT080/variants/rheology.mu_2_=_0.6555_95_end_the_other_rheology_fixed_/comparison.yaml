@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit d6630ee15a04-dirty)"
+written_by: "segrheo 0.1.0 (commit fbf61f6d88a0-dirty)"
 case: "cases/fig3b_fT080.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f08/run"
 reference_averaging: "195 windows from t = 1050 to 4950 in 39 blocks of 100 (standard errors over blocks; against 5 blocks of 700 the errors' squares grow by g = 1.66 (f_L), 3.77 (u), 1.05 (phi), and are multiplied by max(1, g) (SA4))"
@@ -25,7 +25,7 @@ averaged_from: 1050   # sqrt(d_S/g)
 averaged_blocks: 39
 dem_windows: 250
 block_correlation: {long_block_time: 700, long_blocks: 5, g_f_L: 1.66, g_u: 3.77, g_phi: 1.05, applied: true}   # (SA4): the squared errors of the long blocks over those of the blocks, summed over the bins; applied: the errors were multiplied by sqrt(max(1, g))
-dem_diffusivity: {b_small: [0.2467, 0.02], b_large: [0.03298, 0.00088], b_mix: [0.03358, 0.00089], shear_rate: [0.1835, 0.0022], height: [13.65, 0.012], windows: 188}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
+dem_diffusivity: {b_small: [0.2467, 0.025], b_large: [0.03298, 0.00093], b_mix: [0.03358, 0.00094], shear_rate: [0.1835, 0.0033], height: [13.65, 0.013], windows: 188}   # [mean, se] over the steady windows; D / (d^2 gammadot) in the band about mid-height (docs/theory.md, SA3)
 prediction_f_0L: 0.18436424   # large fraction at the base, f_L(0) (1)
 prediction_A: 1.9234739   # segregation number alpha0 cot(theta)/(6 b c phi), Eq. 7 (1)
 prediction_phi: 0.52286351   # packing fraction phi(I) (1)
