@@ -142,7 +142,9 @@ def incline_section(rows):
           "of steady flow in the calibrated mu(I)). 25 deg's run recorded no displacements, so",
           "its alpha0 uses the intruder run's b; alpha is proportional to b, and with the b_mix",
           "of the other r = 1.5 runs at 25 deg (0.038 and 0.043 at f_T = 0.8 and 0.2) it would be",
-          "0.31-0.35: still between 23 and 29 deg's.", "",
+          "0.31-0.35: still between 23 and 29 deg's. A row with other intruders: the same",
+          "protocol at that incline (its m_N in the model; the mixture's alpha scaled by its c",
+          "over the 25 deg one's, alpha being proportional to c).", "",
           "| theta (deg) | I | intruders (m_N, c) | alpha0 measured (se) | model | measured / model |",
           "|---|---|---|---|---|---|"]
     base = rows[0][5]
