@@ -122,41 +122,58 @@ std::vector<dem::CycleRecord> synthetic_windows(int count, double window, double
   return out;
 }
 
+// The steady average of `windows` (f_L = y / 10 in truth) with SA4's errors and with SA2's:
+// counts the bins whose 95% interval (q standard errors) covers the truth with each, and adds
+// up SA4's g of f_L. Checks that SA4's errors are SA2's times sqrt(max(1, g)).
+struct Coverage {
+  int sa4 = 0, sa2 = 0, total = 0;
+  double g_sum = 0.0;
+  int blocks = 0, long_blocks = 0;
+  double long_block_time = 0.0;
+};
+
+void count_coverage(const std::vector<dem::CycleRecord>& windows, double q, Coverage& c) {
+  SteadyAverageOptions o;
+  o.steady_from = 0.0;
+  const SteadyAverage a = steady_average(windows, 20.0, o);
+  o.correct_for_correlation = false;
+  const SteadyAverage plain = steady_average(windows, 20.0, o);
+  ASSERT_TRUE(a.correlation.has_value());
+  ASSERT_TRUE(plain.correlation.has_value());
+  EXPECT_DOUBLE_EQ(plain.correlation->f_L, a.correlation->f_L);
+  c.blocks = a.blocks;
+  c.long_blocks = a.correlation->long_blocks;
+  c.long_block_time = a.correlation->long_block_time;
+  c.g_sum += a.correlation->f_L;
+  for (std::size_t b = 0; b < a.profile.size(); ++b) {
+    const double d = std::abs(a.profile.f_L[b] - a.profile.y[b] / 10.0);
+    EXPECT_NEAR(a.profile.f_L_se[b],
+                plain.profile.f_L_se[b] * std::sqrt(std::max(1.0, a.correlation->f_L)), 1e-15);
+    c.sa4 += d <= q * a.profile.f_L_se[b] ? 1 : 0;
+    c.sa2 += d <= q * plain.profile.f_L_se[b] ? 1 : 0;
+    ++c.total;
+  }
+}
+
 TEST(SteadyAverage, StandardErrorsCoverTheTrueProfile95PercentOfTheTime) {
   std::mt19937_64 rng(7);
-  int covered = 0, covered_plain = 0, total = 0;
-  double g_sum = 0.0;
+  Coverage c;
   const int trials = 300;
   for (int t = 0; t < trials; ++t) {
     // 100 windows of 20 = 20 blocks of 100.
-    const auto windows = synthetic_windows(100, 20.0, 0.05, rng);
-    SteadyAverageOptions o;
-    o.steady_from = 0.0;
-    const SteadyAverage a = steady_average(windows, 20.0, o);
-    o.correct_for_correlation = false;
-    const SteadyAverage plain = steady_average(windows, 20.0, o);
-    ASSERT_EQ(a.blocks, 20);
-    ASSERT_TRUE(a.correlation.has_value());
-    g_sum += a.correlation->f_L;
-    const double q = t_quantile_975(a.blocks - 1);
-    for (std::size_t b = 0; b < a.profile.size(); ++b) {
-      const double truth = a.profile.y[b] / 10.0;
-      const double d = std::abs(a.profile.f_L[b] - truth);
-      covered += d <= q * a.profile.f_L_se[b] ? 1 : 0;
-      covered_plain += d <= q * plain.profile.f_L_se[b] ? 1 : 0;
-      ++total;
-    }
+    count_coverage(synthetic_windows(100, 20.0, 0.05, rng), t_quantile_975(19), c);
+    ASSERT_EQ(c.blocks, 20);
   }
-  const double share = static_cast<double>(covered) / total;
-  const double plain_share = static_cast<double>(covered_plain) / total;
+  const double share = static_cast<double>(c.sa4) / c.total;
+  const double plain_share = static_cast<double>(c.sa2) / c.total;
   std::printf(
       "steady average: 95%% intervals cover f_L in %.4f (SA2) and %.4f (SA4) of %d bins; "
       "mean g %.3f\n",
-      plain_share, share, total, g_sum / trials);
+      plain_share, share, c.total, c.g_sum / trials);
   // Binomial sd of the share over 6000 bins (correlated in blocks of 20 per trial): < 0.01.
   EXPECT_NEAR(plain_share, 0.95, 0.02);
   EXPECT_NEAR(share, 0.95, 0.025);  // max(1, g) errs on the wide side when g is noise
-  EXPECT_NEAR(g_sum / trials, 1.0, 0.1);
+  EXPECT_NEAR(c.g_sum / trials, 1.0, 0.1);
 }
 
 // A flow that fluctuates more slowly than a block: f_L of every bin an AR(1) series with a
@@ -167,8 +184,7 @@ TEST(SteadyAverage, CorrelationBeyondABlockWidensTheErrorsTowardTheirCoverage) {
   std::mt19937_64 rng(17);
   std::normal_distribution<double> n(0.0, 1.0);
   const double rho = std::exp(-20.0 / 100.0), kick = std::sqrt(1.0 - rho * rho);
-  int raw = 0, corrected = 0, total = 0;
-  double g_sum = 0.0;
+  Coverage c;
   const int trials = 300;
   for (int t = 0; t < trials; ++t) {
     auto windows = synthetic_windows(150, 20.0, 0.0, rng);  // 30 blocks of 100
@@ -182,37 +198,21 @@ TEST(SteadyAverage, CorrelationBeyondABlockWidensTheErrorsTowardTheirCoverage) {
         w.profile.large_fraction[b] += 0.05 * std::sqrt(0.5) * (x[b] + common);
       }
     }
-    SteadyAverageOptions o;
-    o.steady_from = 0.0;
-    const SteadyAverage a = steady_average(windows, 20.0, o);
-    o.correct_for_correlation = false;
-    const SteadyAverage plain = steady_average(windows, 20.0, o);
-    ASSERT_TRUE(a.correlation.has_value());
-    EXPECT_EQ(a.correlation->long_blocks, 5);
-    EXPECT_DOUBLE_EQ(a.correlation->long_block_time, 600.0);
-    EXPECT_DOUBLE_EQ(plain.correlation->f_L, a.correlation->f_L);
-    g_sum += a.correlation->f_L;
-    for (std::size_t b = 0; b < a.profile.size(); ++b) {
-      const double truth = a.profile.y[b] / 10.0;
-      const double d = std::abs(a.profile.f_L[b] - truth);
-      EXPECT_NEAR(a.profile.f_L_se[b],
-                  plain.profile.f_L_se[b] * std::sqrt(std::max(1.0, a.correlation->f_L)), 1e-15);
-      raw += d <= 1.96 * plain.profile.f_L_se[b] ? 1 : 0;
-      corrected += d <= 1.96 * a.profile.f_L_se[b] ? 1 : 0;
-      ++total;
-    }
+    count_coverage(windows, 1.96, c);
+    EXPECT_EQ(c.long_blocks, 5);
+    EXPECT_DOUBLE_EQ(c.long_block_time, 600.0);
   }
-  const double raw_share = static_cast<double>(raw) / total;
-  const double share = static_cast<double>(corrected) / total;
+  const double raw_share = static_cast<double>(c.sa2) / c.total;
+  const double share = static_cast<double>(c.sa4) / c.total;
   std::printf(
       "steady average, correlated flow: 95%% intervals cover f_L in %.3f (SA2) and %.3f "
       "(SA4) of %d bins; mean g %.2f\n",
-      raw_share, share, total, g_sum / trials);
+      raw_share, share, c.total, c.g_sum / trials);
   // The common mode makes the bins of one trial move together: the shares' sd is about 0.015.
   EXPECT_LT(raw_share, 0.85);
   EXPECT_GT(share, 0.86);
   EXPECT_LT(share, 0.97);
-  EXPECT_GT(g_sum / trials, 1.5);
+  EXPECT_GT(c.g_sum / trials, 1.5);
 }
 
 TEST(SteadyAverage, AveragesOnlyWholeBlocksAfterTheSteadyTime) {
