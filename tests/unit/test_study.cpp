@@ -130,6 +130,8 @@ struct Coverage {
   double g_sum = 0.0;
   int blocks = 0, long_blocks = 0;
   double long_block_time = 0.0;
+  [[nodiscard]] double sa4_share() const { return static_cast<double>(sa4) / total; }
+  [[nodiscard]] double sa2_share() const { return static_cast<double>(sa2) / total; }
 };
 
 void count_coverage(const std::vector<dem::CycleRecord>& windows, double q, Coverage& c) {
@@ -164,8 +166,7 @@ TEST(SteadyAverage, StandardErrorsCoverTheTrueProfile95PercentOfTheTime) {
     count_coverage(synthetic_windows(100, 20.0, 0.05, rng), t_quantile_975(19), c);
     ASSERT_EQ(c.blocks, 20);
   }
-  const double share = static_cast<double>(c.sa4) / c.total;
-  const double plain_share = static_cast<double>(c.sa2) / c.total;
+  const double share = c.sa4_share(), plain_share = c.sa2_share();
   std::printf(
       "steady average: 95%% intervals cover f_L in %.4f (SA2) and %.4f (SA4) of %d bins; "
       "mean g %.3f\n",
@@ -202,8 +203,7 @@ TEST(SteadyAverage, CorrelationBeyondABlockWidensTheErrorsTowardTheirCoverage) {
     EXPECT_EQ(c.long_blocks, 5);
     EXPECT_DOUBLE_EQ(c.long_block_time, 600.0);
   }
-  const double raw_share = static_cast<double>(c.sa2) / c.total;
-  const double share = static_cast<double>(c.sa4) / c.total;
+  const double raw_share = c.sa2_share(), share = c.sa4_share();
   std::printf(
       "steady average, correlated flow: 95%% intervals cover f_L in %.3f (SA2) and %.3f "
       "(SA4) of %d bins; mean g %.2f\n",
