@@ -21,8 +21,8 @@ segrheo=build/apps/segrheo
 queue=(dem_mixture_fig2b_29deg dem_intruders_r2_steady dem_mixture_fig3a_fT020 dem_mixture_fig3a_fT080
        dem_mixture_fig2a_box20 dem_mixture_fig2a_seed2 dem_mixture_fig3b_r2_f02 dem_mixture_fig2a_seed3
        dem_mixture_fig3b_r2_f08 dem_mixture_fig2b_23deg dem_mixture_fig3a_fT020_presegregated
-       dem_intruders_r15_theta29 dem_mixture_ternary dem_mixture_ternary_small_near_base
-       dem_intruders_r15_steady dem_mixture_density_r1 dem_intruders_r133)
+       dem_intruders_r15_theta29 dem_mixture_ternary dem_intruders_r15_steady
+       dem_mixture_ternary_small_near_base dem_mixture_density_r1 dem_intruders_r133)
 scenes=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
