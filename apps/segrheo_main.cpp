@@ -309,8 +309,9 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
     if (c.u->chi2_per_point) std::cout << ", chi2/point " << *c.u->chi2_per_point;
     std::cout << "\n";
   }
-  for (const auto& [name, s] : c.species) {
-    std::cout << "  f_" << name << ": rms " << s.rms << ", max |diff| " << s.max_abs;
+  for (const auto& sp : c.species) {
+    const segrheo::SeriesStats& s = sp.stats;
+    std::cout << "  f_" << sp.name << ": rms " << s.rms << ", max |diff| " << s.max_abs;
     if (s.chi2_per_point) std::cout << ", chi2/point " << *s.chi2_per_point;
     std::cout << "\n";
   }

@@ -165,7 +165,7 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
   if (c.u) out["u"] = stats_dict(*c.u);
   // Three or more species: each species both sides name, by name.
   py::dict species;
-  for (const auto& [name, s] : c.species) species[py::str(name)] = stats_dict(s);
+  for (const auto& sp : c.species) species[py::str(sp.name)] = stats_dict(sp.stats);
   if (!c.species.empty()) out["species"] = species;
   out["height"] = c.height;
   out["y_min"] = c.y_min;
@@ -188,6 +188,11 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
   bins["u_ref"] = array(u_ref);
   bins["u_se"] = array(u_se);
   bins["u_pred"] = array(u_pred);
+  for (const auto& sp : c.species) {
+    bins[py::str("f_" + sp.name + "_ref")] = array(sp.reference);
+    bins[py::str("f_" + sp.name + "_se")] = array(sp.se);
+    bins[py::str("f_" + sp.name + "_pred")] = array(sp.prediction);
+  }
   out["bins"] = bins;
   // A transient case against a DEM run from its start: the separation y_L - y_S in time, and
   // the approach to the plateau (SA1) fitted to each side.

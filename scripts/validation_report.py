@@ -315,15 +315,17 @@ GRAY_THORNTON_SPECIES_CASE = "cases/ternary_gray_thornton.yaml"
 
 
 def fitted_parameters(path):
-    """{key: (value, ci_low, ci_high, start)} of a fit.yaml's parameters (keys quoted or not)."""
+    """{key: (value, ci_low, ci_high, start, at_limit)} of a fit.yaml's parameters (keys quoted
+    or not)."""
     out = {}
     pattern = re.compile(r'^  "?([^":]+)"?: \{value: ([^,]+), ci95: \[([^,]+), ([^\]]+)\], '
-                         r'se: [^,]+, start: ([^,]+),')
+                         r'se: [^,]+, start: ([^,]+),.*at_limit: (true|false)')
     with open(os.path.join(ROOT, path)) as f:
         for line in f:
             m = pattern.match(line)
             if m:
-                out[m.group(1)] = tuple(float(m.group(k)) for k in (2, 3, 4, 5))
+                out[m.group(1)] = tuple(float(m.group(k)) for k in (2, 3, 4, 5)) + (
+                    m.group(6) == "true",)
     return out
 
 
@@ -861,21 +863,31 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
         per = ", ".join("%s %.3f" % (k[2:-4], number(v)) for k, v in c.items()
                         if k.startswith("f_") and k.endswith("_rms") and k != "f_L_rms"
                         and not k.startswith("f_L_"))
-        fitted = "; ".join("%d: %.2f [%.2f, %.2f] (%.3f)" % (
-            int(re.search(r"\[(\d+)\]", key).group(1)), v, lo, hi, start)
-            for key, (v, lo, hi, start) in sorted(fit[1].items()))
+        pair = lambda key: int(re.search(r"\[(\d+)\]", key).group(1))
+        fitted = "; ".join(("%d: %.2f, at its limit (%.3f)" % (pair(key), v, start)) if limit else
+                           ("%d: %.2f [%.2f, %.2f] (%.3f)" % (pair(key), v, lo, hi, start))
+                           for key, (v, lo, hi, start, limit) in sorted(fit[1].items()))
         after = re.search(r"f_L: ([^,}]+)", fit[0].get("rms_after", ""))
-        gt_speeds = "; ".join("%d: %.3g [%.3g, %.3g]" % (
-            int(re.search(r"\[(\d+)\]", key).group(1)), v, lo, hi)
-            for key, (v, lo, hi, start) in sorted(gt[1].items()))
+        gt_speeds = "; ".join(("%d: %.3g, at its limit" % (pair(key), v)) if limit else
+                              ("%d: %.3g [%.3g, %.3g]" % (pair(key), v, lo, hi))
+                              for key, (v, lo, hi, start, limit) in sorted(gt[1].items()))
         gt_after = re.search(r"f_L: ([^,}]+)", gt[0].get("rms_after", ""))
         md.append("| %s (%s)%s | %.3f | %s | %.3f | %s | %s | %s | %s |" % (
             name, what, " (**unfinished run**)" if reference.endswith(".incomplete") else "",
             number(c["f_L_rms"]), per, number(c.get("u_rms", "nan")), fitted,
             "%.3f" % float(after.group(1)) if after else "-", gt_speeds,
             "%.3f" % float(gt_after.group(1)) if gt_after else "-"))
-    md += [""] + ["![](validation/species/%s/f_L.png) ![](validation/species/%s/gray_thornton/f_L.png)"
-                  % (name, name) for name, _, _, _, c, _, _ in species if c is not None] + [""]
+    md += [""] + ["![](validation/species/%s/f_species.png) "
+                  "![](validation/species/%s/fit_pairs/f_species.png) "
+                  "![](validation/species/%s/gray_thornton/f_species.png)"
+                  % (name, name, name) for name, _, _, _, c, _, _ in species if c is not None]
+    if any(c is not None for _, _, _, _, c, _, _ in species):
+        md += ["", "Left to right: the case as given, every pair's m_N fitted, Gray & Ancey with "
+               "every S_ij fitted; each species' share, prediction as a line, DEM with its 95% "
+               "interval. Pairs numbered as in the case's `segregation.pairs`; \"at its limit\": "
+               "the fit ran into the edge of the parameter's range (a speed >= 0).", ""]
+    else:
+        md += [""]
     discussion = os.path.join(ROOT, "docs", "validation_discussion.md")
     if os.path.exists(discussion):
         md += [open(discussion).read().rstrip(), ""]

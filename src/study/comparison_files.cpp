@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "segrheo/format.hpp"
@@ -48,7 +49,8 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   }
   if (c.u) stats_yaml(o, "u", *c.u);
   if (c.phi) stats_yaml(o, "phi", *c.phi);
-  for (const auto& [name, s] : c.species) stats_yaml(o, "f_" + name, s);  // three or more species
+  for (const auto& sp : c.species)
+    stats_yaml(o, "f_" + sp.name, sp.stats);  // three or more species
   if (!c.unmatched_species.empty()) {
     o << "species_not_compared: [";
     for (std::size_t k = 0; k < c.unmatched_species.size(); ++k)
@@ -104,14 +106,26 @@ std::string comparison_csv(const ProfileComparison& c) {
   o << "# written by " << provenance() << "\n";
   o << "# per reference bin: y (d_S above the base), f_L (1) and u (sqrt(g d_S)) of the reference "
        "with their standard errors (nan: not given), the prediction at y, prediction - "
-       "reference; phi (1) likewise\n"
-    << "y,f_L_ref,f_L_se,f_L_pred,f_L_diff,u_ref,u_se,u_pred,u_diff,phi_ref,phi_pred\n";
-  for (const auto& b : c.bins) {
+       "reference; phi (1) likewise"
+    << (c.species.empty() ? "" : "; f_<name> (1): each species' share likewise")
+    << "\ny,f_L_ref,f_L_se,f_L_pred,f_L_diff,u_ref,u_se,u_pred,u_diff,phi_ref,phi_pred";
+  for (const auto& sp : c.species) {
+    const std::string f = ",f_" + sp.name;
+    o << f << "_ref" << f << "_se" << f << "_pred" << f << "_diff";
+  }
+  o << '\n';
+  for (std::size_t k = 0; k < c.bins.size(); ++k) {
+    const ComparedBin& b = c.bins[k];
     o << csv_number(b.y) << ',' << csv_number(b.f_ref) << ',' << csv_number(b.f_se) << ','
       << csv_number(b.f_pred) << ',' << csv_number(b.f_pred - b.f_ref) << ',' << csv_number(b.u_ref)
       << ',' << csv_number(b.u_se) << ',' << csv_number(b.u_pred) << ','
       << csv_number(b.u_pred - b.u_ref) << ',' << csv_number(b.phi_ref) << ','
-      << csv_number(b.phi_pred) << '\n';
+      << csv_number(b.phi_pred);
+    for (const auto& sp : c.species) {
+      o << ',' << csv_number(sp.reference[k]) << ',' << csv_number(sp.se[k]) << ','
+        << csv_number(sp.prediction[k]) << ',' << csv_number(sp.difference(k));
+    }
+    o << '\n';
   }
   return o.str();
 }
@@ -121,14 +135,19 @@ std::string prediction_csv(const Prediction& p) {
   const bool u_band = p.u_low.size() == p.y.size();
   std::ostringstream o;
   o << "# written by " << provenance() << "\n";
-  o << "# the prediction: y (d_S), f_L (1), u (sqrt(g d_S)); _low, _high: its band (nan: none)\n"
-    << "y,f_L,u,f_L_low,f_L_high,u_low,u_high\n";
+  o << "# the prediction: y (d_S), f_L (1), u (sqrt(g d_S)); _low, _high: its band (nan: none)"
+    << (p.species.empty() ? "" : "; f_<name> (1): each species' share")
+    << "\ny,f_L,u,f_L_low,f_L_high,u_low,u_high";
+  for (const auto& sp : p.species) o << ",f_" << sp.name;
+  o << '\n';
   for (std::size_t k = 0; k < p.y.size(); ++k) {
     o << csv_number(p.y[k]) << ',' << csv_number(p.f_L[k]) << ','
       << csv_number(p.u.empty() ? NAN : p.u[k]) << ',' << csv_number(band ? p.f_L_low[k] : NAN)
       << ',' << csv_number(band ? p.f_L_high[k] : NAN) << ','
-      << csv_number(u_band ? p.u_low[k] : NAN) << ',' << csv_number(u_band ? p.u_high[k] : NAN)
-      << '\n';
+      << csv_number(u_band ? p.u_low[k] : NAN) << ',' << csv_number(u_band ? p.u_high[k] : NAN);
+    for (const auto& sp : p.species)
+      o << ',' << csv_number(k < sp.values.size() ? sp.values[k] : NAN);
+    o << '\n';
   }
   return o.str();
 }
@@ -189,6 +208,36 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
       << gnuplot_quoted("prediction (rms " + fmt_g(c.u->rms, 3) + ")") << ", "
       << "'comparison.csv' using 6:1:(column(7) == column(7) ? 1.96*column(7) : 0) with "
          "xerrorbars pt 7 ps 0.6 lc rgb '#c03020' title 'reference (95%)'\n";
+  }
+  if (!c.species.empty()) {
+    // Every species compared: its predicted share as a line (column 8 + n of prediction.csv
+    // when the prediction names it there) and the reference's with 95% bars (comparison.csv's
+    // four columns per species after the eleven of the binary view), one colour per species.
+    static const char* const colours[] = {"#1f5fa8", "#c03020", "#2a8a3a", "#8a4fb0",
+                                          "#d08a10", "#108a8a", "#a04060", "#606060"};
+    s << "set output 'f_species.png'\n"
+      << "set xlabel 'f (volume fraction of each species)'\n"
+      << "set xrange [0:1]\n"
+      << "set key below maxrows 3\n"
+      << "plot ";
+    for (std::size_t n = 0; n < c.species.size(); ++n) {
+      const ComparedSpecies& sp = c.species[n];
+      const char* colour = colours[n % std::size(colours)];
+      std::size_t column = 0;
+      for (std::size_t q = 0; q < p.species.size(); ++q)
+        if (p.species[q].name == sp.name) column = 8 + q;
+      const std::size_t ref = 12 + 4 * n;
+      if (n > 0) s << ", ";
+      if (column > 0) {
+        s << "'prediction.csv' using " << column << ":1 with lines lw 2 lc rgb '" << colour
+          << "' title "
+          << gnuplot_quoted(sp.name + ": prediction (rms " + fmt_g(sp.stats.rms, 3) + ")") << ", ";
+      }
+      s << "'comparison.csv' using " << ref << ":1:(column(" << ref + 1 << ") == column(" << ref + 1
+        << ") ? 1.96*column(" << ref + 1 << ") : 0) with xerrorbars pt 7 ps 0.5 lc rgb '" << colour
+        << "' title " << gnuplot_quoted(sp.name + ": reference (95%)");
+    }
+    s << "\nset key bottom right\n";
   }
   if (transient && !c.t.empty()) {
     s << "set output 'separation.png'\n"

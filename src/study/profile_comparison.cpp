@@ -188,15 +188,19 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
     }
     const auto n = static_cast<std::size_t>(at - ref.species_names.begin());
     if (n >= ref.species_f.size()) continue;
-    std::vector<double> d, se;
+    ComparedSpecies sp;
+    sp.name = column.name;
     const bool with_se = n < ref.species_f_se.size() && ref.species_f_se[n].size() == ref.size();
+    std::vector<double> d;
     for (std::size_t k = 0; k < ref.size(); ++k) {
       if (ref.y[k] < out.y_min || ref.y[k] > out.y_max) continue;
-      d.push_back(interpolate(pred.y, column.values, ref.y[k]) - ref.species_f[n][k]);
-      se.push_back(with_se ? ref.species_f_se[n][k] : kNaN);
+      sp.reference.push_back(ref.species_f[n][k]);
+      sp.se.push_back(with_se ? ref.species_f_se[n][k] : kNaN);
+      sp.prediction.push_back(interpolate(pred.y, column.values, ref.y[k]));
+      d.push_back(sp.prediction.back() - sp.reference.back());
     }
-    out.species.emplace_back(column.name, stats(d, with_se ? se : std::vector<double>{}));
-    out.species_difference.push_back(d);
+    sp.stats = stats(d, with_se ? sp.se : std::vector<double>{});
+    out.species.push_back(std::move(sp));
   }
   for (const auto& name : ref.species_names) {
     const bool named = std::any_of(pred.species.begin(), pred.species.end(),

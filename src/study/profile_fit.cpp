@@ -54,15 +54,15 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
   // the whole composition. Both sides' shares sum to 1 in each bin, so N - 1 of them carry all
   // of it: the first species compared is left out, which keeps the residual variance RSS /
   // (m - n) of the intervals right.
-  const auto compared = static_cast<Eigen::Index>(out.before.species_difference.size());
+  const auto compared = static_cast<Eigen::Index>(out.before.species.size());
   const Eigen::Index species = compared > 1 ? compared - 1 : 0;
-  for (const auto& d : out.before.species_difference)
-    if (static_cast<Eigen::Index>(d.size()) != bins)
+  for (const auto& sp : out.before.species)
+    if (static_cast<Eigen::Index>(sp.reference.size()) != bins)
       throw std::runtime_error("fit: a species' bins are not the compared bins");
   if (species > 0)
     out.notes.push_back("fitted on the shares of " + std::to_string(species) + " of the " +
                         std::to_string(compared) + " species in every bin (all but " +
-                        out.before.species.front().first + ", which the others fix)");
+                        out.before.species.front().name + ", which the others fix)");
   const Eigen::Index f_rows = species > 0 ? species * bins : bins;
   const Eigen::Index m = on_u ? f_rows + bins : f_rows;
   if (m <= n) {
@@ -78,7 +78,7 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
     if (static_cast<Eigen::Index>(cmp.bins.size()) != bins) {
       throw std::runtime_error("fit: the bins in range changed with the parameters");
     }
-    if (static_cast<Eigen::Index>(cmp.species_difference.size()) != compared) {
+    if (static_cast<Eigen::Index>(cmp.species.size()) != compared) {
       throw std::runtime_error("fit: the species compared changed with the parameters");
     }
     Eigen::VectorXd res(m);
@@ -87,7 +87,7 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
       if (species == 0) res[k] = b.f_pred - b.f_ref;
       for (Eigen::Index s = 0; s < species; ++s)
         res[s * bins + k] =
-            cmp.species_difference[static_cast<std::size_t>(s + 1)][static_cast<std::size_t>(k)];
+            cmp.species[static_cast<std::size_t>(s + 1)].difference(static_cast<std::size_t>(k));
       if (on_u) res[f_rows + k] = (b.u_pred - b.u_ref) / u_scale;
     }
     return res;

@@ -269,6 +269,28 @@ TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
   }
   EXPECT_EQ(y["f_large_rms"].as<double>(), y["f_L_rms"].as<double>());
   EXPECT_FALSE(y["species_not_compared"]);
+  // comparison.csv holds every species' share bin by bin: the rms of its f_medium_diff column
+  // is the YAML's.
+  std::vector<std::string> rows;
+  for (const auto& l : lines_of(read_text(work() / "cmp" / "comparison.csv")))
+    if (!l.empty() && l[0] != '#') rows.push_back(l);
+  ASSERT_GE(rows.size(), 2U);
+  const std::string medium = "f_medium_ref,f_medium_se,f_medium_pred,f_medium_diff";
+  ASSERT_TRUE(contains(rows[0], "f_small_ref,") && contains(rows[0], medium) &&
+              contains(rows[0], ",f_large_diff"))
+      << rows[0];
+  std::size_t diff_column = 0;
+  for (std::size_t at = 0; at < rows[0].find(medium); at = rows[0].find(',', at) + 1) ++diff_column;
+  diff_column += 3;
+  double sum2 = 0.0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    std::string cell = rows[k];
+    for (std::size_t n = 0; n < diff_column; ++n) cell = cell.substr(cell.find(',') + 1);
+    const double d = std::stod(cell.substr(0, cell.find(',')));
+    sum2 += d * d;
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / static_cast<double>(rows.size() - 1)),
+              y["f_medium_rms"].as<double>(), 1e-8);
   // The mixture's own diffusivity (SA3) of every species by name, and of the mixture.
   // (Each key once: the species small and large are b_small and b_large.)
   const std::string cmp_text = read_text(work() / "cmp" / "comparison.yaml");

@@ -16,6 +16,7 @@
 #include "segrheo/io/reference_reader.hpp"
 #include "segrheo/study/case_parameters.hpp"
 #include "segrheo/study/case_runner.hpp"
+#include "segrheo/study/comparison_files.hpp"
 #include "segrheo/study/least_squares.hpp"
 #include "segrheo/study/profile_comparison.hpp"
 #include "segrheo/study/profile_fit.hpp"
@@ -466,6 +467,78 @@ TEST(ProfileComparison, MetricsAreThoseComputedByHand) {
   o.y_min.reset();
   o.y_max = 12.0;  // above the layer
   EXPECT_THROW((void)compare_profiles(p, r, o), ConfigError);
+}
+
+// Three species: each one both sides name is compared in every bin (the reference's species in
+// another order than the prediction's, one name on each side only), and the files carry every
+// species' four columns, read back here by name, and its overlay.
+TEST(ProfileComparison, EachSpeciesIsComparedBinByBinAndWrittenByName) {
+  Prediction p;
+  p.y = {0.0, 10.0};
+  p.f_L = {0.0, 0.6};
+  p.height = 10.0;
+  p.species = {{"fine", {0.8, 0.1}}, {"mid", {0.2, 0.3}}, {"coarse", {0.0, 0.6}}};
+  ReferenceProfile r;
+  r.source = "hand";
+  r.y = {2.0, 5.0, 12.0};  // the last above the layer
+  r.f_L = {0.1, 0.3, 0.6};
+  r.species_names = {"coarse", "other", "fine"};
+  r.species_f = {{0.1, 0.3, 0.6}, {0.0, 0.0, 0.0}, {0.7, 0.5, 0.1}};
+  r.species_f_se = {{0.01, 0.02, 0.01}, {0.0, 0.0, 0.0}, {0.05, 0.05, 0.05}};
+  const ProfileComparison c = compare_profiles(p, r);
+  ASSERT_EQ(c.bins.size(), 2U);
+  ASSERT_EQ(c.species.size(), 2U);  // in the prediction's order
+  const ComparedSpecies& fine = c.species[0];
+  const ComparedSpecies& coarse = c.species[1];
+  EXPECT_EQ(fine.name, "fine");
+  EXPECT_EQ(coarse.name, "coarse");
+  // fine: prediction 0.8 - 0.07 y = 0.66, 0.45 against 0.7, 0.5; coarse: 0.06 y = 0.12, 0.3.
+  EXPECT_NEAR(fine.prediction[0], 0.66, 1e-14);
+  EXPECT_NEAR(fine.difference(1), -0.05, 1e-14);
+  EXPECT_DOUBLE_EQ(fine.se[1], 0.05);
+  EXPECT_NEAR(fine.stats.rms, std::sqrt((0.04 * 0.04 + 0.05 * 0.05) / 2.0), 1e-14);
+  ASSERT_TRUE(fine.stats.chi2_per_point.has_value());
+  EXPECT_NEAR(*fine.stats.chi2_per_point, (0.64 + 1.0) / 2.0, 1e-12);
+  EXPECT_NEAR(coarse.difference(0), 0.02, 1e-14);
+  EXPECT_NEAR(coarse.difference(1), 0.0, 1e-14);
+  EXPECT_EQ(c.unmatched_species, (std::vector<std::string>{"mid", "other"}));
+
+  // comparison.csv: the binary view's eleven columns, then f_<name>_ref, _se, _pred, _diff.
+  const std::string csv = comparison_csv(c);
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, next; (next = csv.find('\n', at)) != std::string::npos; at = next + 1)
+    if (csv[at] != '#') lines.push_back(csv.substr(at, next - at));
+  ASSERT_EQ(lines.size(), 3U);  // header and two bins
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::size_t at = 0;
+    for (std::size_t next; (next = line.find(',', at)) != std::string::npos; at = next + 1)
+      out.push_back(line.substr(at, next - at));
+    out.push_back(line.substr(at));
+    return out;
+  };
+  const std::vector<std::string> header = cells(lines[0]);
+  ASSERT_EQ(header.size(), 11U + 8U);
+  EXPECT_EQ(header[11], "f_fine_ref");
+  EXPECT_EQ(header[18], "f_coarse_diff");
+  const std::vector<std::string> second = cells(lines[2]);
+  EXPECT_NEAR(std::stod(second[11]), 0.5, 1e-12);   // f_fine_ref at y = 5
+  EXPECT_NEAR(std::stod(second[13]), 0.45, 1e-12);  // f_fine_pred
+  EXPECT_NEAR(std::stod(second[15]), 0.3, 1e-12);   // f_coarse_ref
+  EXPECT_NEAR(std::stod(second[16]), 0.02, 1e-12);  // f_coarse_se
+  EXPECT_NEAR(std::stod(second[12]), 0.05, 1e-12);  // f_fine_se
+  // prediction.csv: one f_<name> per predicted species after the seven of the binary view.
+  const std::string pred = prediction_csv(p);
+  EXPECT_NE(pred.find("y,f_L,u,f_L_low,f_L_high,u_low,u_high,f_fine,f_mid,f_coarse\n"),
+            std::string::npos)
+      << pred;
+  // The overlay draws each compared species from those columns: coarse is the prediction's
+  // third species (column 10) and the comparison's second (columns 16-19).
+  const std::string plot = comparison_plot_script("t", c, p, false);
+  EXPECT_NE(plot.find("set output 'f_species.png'"), std::string::npos);
+  EXPECT_NE(plot.find("'prediction.csv' using 10:1 with lines"), std::string::npos) << plot;
+  EXPECT_NE(plot.find("'comparison.csv' using 16:1:(column(17)"), std::string::npos) << plot;
+  EXPECT_EQ(plot.find("using 9:1"), std::string::npos) << plot;  // mid: not in the reference
 }
 
 // Two separations that approach their plateaus with T = 500 (prediction) and 1,000 (reference):

@@ -63,6 +63,16 @@ struct SeriesStats {
   std::optional<double> chi2_per_point;
 };
 
+// One species' share in every bin of ProfileComparison::bins, in their order.
+struct ComparedSpecies {
+  std::string name;
+  SeriesStats stats;
+  std::vector<double> reference, se, prediction;  // se NaN when not given
+  [[nodiscard]] double difference(std::size_t bin) const {
+    return prediction[bin] - reference[bin];
+  }
+};
+
 struct ProfileComparison {
   std::vector<ComparedBin> bins;
   double height = 0.0, y_min = 0.0, y_max = 0.0;
@@ -78,9 +88,7 @@ struct ProfileComparison {
   std::optional<PlateauFit> separation_fit_ref, separation_fit_pred;
   // Three or more species: each species both name, over the same bins (PC1 on its share), and
   // the names only one side has.
-  std::vector<std::pair<std::string, SeriesStats>> species;
-  // For each of `species`, prediction - reference in every bin of `bins`.
-  std::vector<std::vector<double>> species_difference;
+  std::vector<ComparedSpecies> species;
   std::vector<std::string> unmatched_species;
 };
 
