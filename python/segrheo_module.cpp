@@ -428,6 +428,14 @@ PYBIND11_MODULE(segrheo, m) {
           parameters[py::str(p.key)] = q;
         }
         d["parameters"] = parameters;
+        // The free keys' correlations, in the order of `free` (NaN: a key not determined).
+        const auto n = static_cast<py::ssize_t>(fit.correlation.size());
+        py::array_t<double> corr({n, n});
+        auto cells = corr.mutable_unchecked<2>();
+        for (py::ssize_t i = 0; i < n; ++i)
+          for (py::ssize_t j = 0; j < n; ++j)
+            cells(i, j) = fit.correlation[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+        d["correlation"] = corr;
         d["f_L_rms_before"] = fit.before.f_L.rms;
         d["f_L_rms_after"] = fit.after.f_L.rms;
         d["converged"] = fit.converged;

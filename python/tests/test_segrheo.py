@@ -200,6 +200,18 @@ def test_compare_and_fit_give_the_numbers_of_the_cli(tmp_path):
     assert f["f_L_rms_after"] <= f["f_L_rms_before"]
     fitted = segrheo.solve(f["case"])
     assert fitted["summary"]["mean_f_L"] == pytest.approx(0.5, abs=1e-6)
+    # Two keys: their correlations, the matrix fit.yaml writes.
+    two = segrheo.fit(case, DEM_FIG2A, ["segregation.k", "diffusion.b"])
+    out = tmp_path / "fit2"
+    subprocess.run([CLI, "fit", CALIBRATED, DEM_FIG2A, "--free", "segregation.k,diffusion.b",
+                    "--out", str(out), "--no-plot"], check=True, capture_output=True)
+    rows = re.search(r"\ncorrelation:[^\n]*\n  - \[([^\]]+)\]\n  - \[([^\]]+)\]",
+                     (out / "fit.yaml").read_text())
+    cli_corr = np.array([[float(v) for v in rows.group(g).split(",")] for g in (1, 2)])
+    assert two["correlation"].shape == (2, 2)
+    assert two["correlation"][0, 1] == two["correlation"][1, 0]
+    assert np.allclose(two["correlation"], cli_corr, atol=1e-3)
+    assert abs(two["correlation"][0, 1]) < 1.0
 
 
 @pytest.mark.skipif(not os.path.isdir(DEM_FIG2A), reason="no DEM reference run")

@@ -276,6 +276,16 @@ std::string fit_yaml(const ProfileFit& f, const ComparisonContext& x) {
       << ", determined: " << (p.determined ? "true" : "false")
       << ", at_limit: " << (p.at_limit ? "true" : "false") << "}\n";
   }
+  if (f.parameters.size() > 1 && f.correlation.size() == f.parameters.size()) {
+    o << "correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; "
+         "null: a key not determined\n";
+    for (const auto& row : f.correlation) {
+      o << "  - [";
+      for (std::size_t j = 0; j < row.size(); ++j)
+        o << (j > 0 ? ", " : "") << (std::isfinite(row[j]) ? yaml_number(row[j], 4) : "null");
+      o << "]\n";
+    }
+  }
   if (f.A) {
     o << "A: {value: " << yaml_number(*f.A, 8);
     if (f.A_low)

@@ -126,11 +126,18 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
     }
     out.parameters.push_back(p);
   }
-  // Pairs the data cannot tell apart: |correlation| > 0.99.
+  // The correlations, and the pairs the data cannot tell apart: |correlation| > 0.99.
+  out.correlation.assign(static_cast<std::size_t>(n),
+                         std::vector<double>(static_cast<std::size_t>(n), NAN));
   for (Eigen::Index i = 0; i < n; ++i) {
+    const auto a = static_cast<std::size_t>(i);
+    out.correlation[a][a] = 1.0;
     for (Eigen::Index j = i + 1; j < n; ++j) {
+      const auto b = static_cast<std::size_t>(j);
+      const bool both = out.parameters[a].determined && out.parameters[b].determined;
       const double corr =
           lsq.covariance(i, j) / std::sqrt(lsq.covariance(i, i) * lsq.covariance(j, j));
+      out.correlation[a][b] = out.correlation[b][a] = both && std::isfinite(corr) ? corr : NAN;
       if (std::isfinite(corr) && std::abs(corr) > 0.99) {
         out.notes.push_back(options.free[static_cast<std::size_t>(i)] + " and " +
                             options.free[static_cast<std::size_t>(j)] +

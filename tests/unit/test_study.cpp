@@ -669,11 +669,19 @@ TEST(ProfileFit, RecoversKnownParametersAndItsIntervalsCoverThem) {
   o.free = {"segregation.k", "diffusion.b"};
   const int trials = 40;
   int k_in = 0, b_in = 0;
+  std::vector<double> ks, bs, reported;
   for (int t = 0; t < trials; ++t) {
     const ReferenceProfile ref = noisy_reference(truth, rng);
     const ProfileFit f = fit_case(start, ref, o);
     ASSERT_TRUE(f.converged) << f.status;
     ASSERT_EQ(f.parameters.size(), 2U);
+    ASSERT_EQ(f.correlation.size(), 2U);
+    EXPECT_EQ(f.correlation[0][0], 1.0);
+    EXPECT_EQ(f.correlation[1][1], 1.0);
+    EXPECT_EQ(f.correlation[0][1], f.correlation[1][0]);
+    ks.push_back(f.parameters[0].value);
+    bs.push_back(f.parameters[1].value);
+    reported.push_back(f.correlation[0][1]);
     k_in += f.parameters[0].ci_low <= 0.8 && 0.8 <= f.parameters[0].ci_high ? 1 : 0;
     b_in += f.parameters[1].ci_low <= 0.06 && 0.06 <= f.parameters[1].ci_high ? 1 : 0;
     EXPECT_LT(f.after.f_L.rms, 0.03);
@@ -688,6 +696,24 @@ TEST(ProfileFit, RecoversKnownParametersAndItsIntervalsCoverThem) {
       EXPECT_GT(*f.A_high, *f.A);
     }
   }
+  // The reported correlation of k and b is that of the estimates over the trials: the sample
+  // correlation of 40 pairs has a standard error of about (1 - r^2) / sqrt(40).
+  const auto mean = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (const double x : v) m += x;
+    return m / static_cast<double>(v.size());
+  };
+  const double mk = mean(ks), mb = mean(bs), r_reported = mean(reported);
+  double skb = 0.0, skk = 0.0, sbb = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    skb += (ks[t] - mk) * (bs[t] - mb);
+    skk += (ks[t] - mk) * (ks[t] - mk);
+    sbb += (bs[t] - mb) * (bs[t] - mb);
+  }
+  const double r_sample = skb / std::sqrt(skk * sbb);
+  std::printf("fit: correlation of k and b reported %.3f, over the trials %.3f\n", r_reported,
+              r_sample);
+  EXPECT_NEAR(r_sample, r_reported, 3.0 * (1.0 - r_reported * r_reported) / std::sqrt(40.0));
   std::printf("fit: 95%% intervals cover k in %d and b in %d of %d trials\n", k_in, b_in, trials);
   // At a true coverage of 0.95, 40 trials give 34 or fewer with probability 1.4%.
   EXPECT_GE(k_in, 35);
@@ -777,6 +803,8 @@ TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
   EXPECT_TRUE(said);
   EXPECT_TRUE(why);
   for (const auto& p : f.parameters) EXPECT_FALSE(p.determined) << p.key;
+  ASSERT_EQ(f.correlation.size(), 2U);
+  EXPECT_TRUE(std::isnan(f.correlation[0][1])) << f.correlation[0][1];
   ASSERT_TRUE(f.A.has_value());
   // A, their combination, keeps an interval.
   ASSERT_TRUE(f.A_low && f.A_high);
@@ -790,6 +818,8 @@ TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
   EXPECT_NEAR(three.parameters[0].value, 0.8, 4.0 * three.parameters[0].se);
   EXPECT_FALSE(three.parameters[1].determined);
   EXPECT_FALSE(three.parameters[2].determined);
+  EXPECT_TRUE(std::isnan(three.correlation[0][1]));
+  EXPECT_EQ(three.correlation[0][0], 1.0);
   EXPECT_LT(f.after.f_L.rms, 0.06);  // the misfit of k = 1.5 against 0.8, not of A
 }
 
