@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit c6a01024069d)"
 case: "docs/validation/fig2b_29deg/gajjar_gray/case.yaml"
 reference: "validation_data/dem_mixture_fig2b_29deg/run"
 points: 50
@@ -10,6 +10,9 @@ condition: 18.095723   # of the scaled J^T J
 parameters:
   segregation.segregation_speed: {value: 0.017835012, ci95: [0.012832512, 0.022837511], se: 0.0024880204, start: 0.02, determined: true, at_limit: false}
   segregation.asymmetry: {value: 1, ci95: [0.78879347, 1.2112065], se: 0.10504472, start: 0.5, determined: true, at_limit: true}
+correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; null: a key not determined
+  - [1, 0.8953]
+  - [0.8953, 1]
 rms_before: {f_L: 0.13219292, u: 1.0695761}
 rms_after: {f_L: 0.069461172, u: 1.5394486}
 notes:

@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit c6a01024069d)"
 case: "docs/validation/fig2b_29deg/two_term/case.yaml"
 reference: "validation_data/dem_mixture_fig2b_29deg/run"
 points: 50
@@ -10,6 +10,9 @@ condition: 99.158599   # of the scaled J^T J
 parameters:
   segregation.linear_coefficient: {value: 0.022815163, ci95: [0.01605312, 0.029577206], se: 0.0033631389, start: 0.05, determined: true, at_limit: true}
   segregation.quadratic_coefficient: {value: -0.022815163, ci95: [-0.034223497, -0.011406829], se: 0.0056739972, start: 0.05, determined: true, at_limit: true}
+correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; null: a key not determined
+  - [1, -0.98]
+  - [-0.98, 1]
 rms_before: {f_L: 0.27046659, u: 0.62445849}
 rms_after: {f_L: 0.075337756, u: 1.5432404}
 notes:

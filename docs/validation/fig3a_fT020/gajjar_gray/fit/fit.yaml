@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit c6a01024069d)"
 case: "docs/validation/fig3a_fT020/gajjar_gray/case.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT020/run"
 points: 50
@@ -10,6 +10,9 @@ condition: 12.717915   # of the scaled J^T J
 parameters:
   segregation.segregation_speed: {value: 0.074538821, ci95: [0.062791767, 0.086285875], se: 0.0058424614, start: 0.02, determined: true, at_limit: false}
   segregation.asymmetry: {value: 1, ci95: [0.96976599, 1.030234], se: 0.015037048, start: 0.5, determined: true, at_limit: true}
+correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; null: a key not determined
+  - [1, 0.8542]
+  - [0.8542, 1]
 rms_before: {f_L: 0.10465444, u: 0.21946912}
 rms_after: {f_L: 0.039352444, u: 0.21156568}
 notes:

@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit c6a01024069d)"
 case: "docs/validation/fig3a_fT020/two_term/case.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT020/run"
 points: 50
@@ -10,6 +10,9 @@ condition: 401.73273   # of the scaled J^T J
 parameters:
   segregation.linear_coefficient: {value: 0.077806267, ci95: [0.063081329, 0.092531206], se: 0.0073235285, start: 0.05, determined: true, at_limit: true}
   segregation.quadratic_coefficient: {value: -0.077806267, ci95: [-0.095002028, -0.060610507], se: 0.0085524054, start: 0.05, determined: true, at_limit: true}
+correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; null: a key not determined
+  - [1, -0.995]
+  - [-0.995, 1]
 rms_before: {f_L: 0.14326804, u: 0.079671995}
 rms_after: {f_L: 0.051609729, u: 0.21052359}
 notes:

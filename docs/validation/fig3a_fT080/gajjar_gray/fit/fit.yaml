@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit c6a01024069d)"
 case: "docs/validation/fig3a_fT080/gajjar_gray/case.yaml"
 reference: "validation_data/dem_mixture_fig3a_fT080/run"
 points: 50
@@ -10,6 +10,9 @@ condition: 32.652947   # of the scaled J^T J
 parameters:
   segregation.segregation_speed: {value: 0.015530707, ci95: [0.010241004, 0.02082041], se: 0.0026308628, start: 0.02, determined: true, at_limit: false}
   segregation.asymmetry: {value: 1.6472199e-10, ci95: [-0.88245321, 0.88245321], se: 0.43889291, start: 0.5, determined: true, at_limit: true}
+correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; null: a key not determined
+  - [1, 0.9406]
+  - [0.9406, 1]
 rms_before: {f_L: 0.062152103, u: 0.39954542}
 rms_after: {f_L: 0.055419427, u: 0.38846769}
 notes:

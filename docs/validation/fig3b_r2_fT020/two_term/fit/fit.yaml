@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 0cea536ca9ee-dirty)"
+written_by: "segrheo 0.1.0 (commit c6a01024069d)"
 case: "docs/validation/fig3b_r2_fT020/two_term/case.yaml"
 reference: "validation_data/dem_mixture_fig3b_r2_f02/run"
 points: 50
@@ -10,6 +10,9 @@ condition: 388.46988   # of the scaled J^T J
 parameters:
   segregation.linear_coefficient: {value: 0.13099207, ci95: [0.11024823, 0.1517359], se: 0.01031706, start: 0.05, determined: true, at_limit: true}
   segregation.quadratic_coefficient: {value: -0.13099207, ci95: [-0.15426599, -0.10771815], se: 0.011575411, start: 0.05, determined: true, at_limit: true}
+correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parameters; null: a key not determined
+  - [1, -0.9949]
+  - [-0.9949, 1]
 rms_before: {f_L: 0.10758914, u: 0.26611078}
 rms_after: {f_L: 0.045380232, u: 0.46457039}
 notes:
