@@ -885,7 +885,8 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
         md += ["", "Left to right: the case as given, every pair's m_N fitted, Gray & Ancey with "
                "every S_ij fitted; each species' share, prediction as a line, DEM with its 95% "
                "interval. Pairs numbered as in the case's `segregation.pairs`; \"at its limit\": "
-               "the fit ran into the edge of the parameter's range (a speed >= 0).", ""]
+               "the fit ran into the edge of the parameter's range (S_ij >= 0; m_N > m_L, the rising "
+               "species' own mass).", ""]
     else:
         md += [""]
     discussion = os.path.join(ROOT, "docs", "validation_discussion.md")

@@ -355,14 +355,17 @@ def test_three_species_are_compared_by_name(tmp_path):
     assert set(c["species"]) == {"small", "medium", "large"}
     assert c["species"]["large"]["rms"] == c["f_L"]["rms"]
     assert all(s["rms"] > 0.0 for s in c["species"].values())
-    # Every species' share bin by bin: its rms is the one reported, the shares sum to 1.
+    # Every species' share bin by bin: the largest's columns are f_L's, the predicted shares
+    # sum to 1 in every bin, and each species' rms is that of its own columns.
     bins = c["bins"]
+    assert np.array_equal(bins["f_large_ref"], bins["f_L_ref"])
+    assert np.allclose(bins["f_large_pred"], bins["f_L_pred"], rtol=0, atol=1e-12)
+    total = sum(bins["f_%s_pred" % n] for n in ("small", "medium", "large"))
+    assert np.allclose(total, 1.0, rtol=0, atol=1e-9)
     for name in ("small", "medium", "large"):
         d = bins["f_%s_pred" % name] - bins["f_%s_ref" % name]
         assert np.sqrt(np.mean(d ** 2)) == pytest.approx(c["species"][name]["rms"], rel=1e-12)
         assert len(bins["f_%s_se" % name]) == len(bins["y"])
-    total = sum(bins["f_%s_ref" % n] for n in ("small", "medium", "large"))
-    assert np.allclose(total, 1.0, atol=1e-9)
     same = segrheo.compare_references(str(tmp_path / "dem3"), str(tmp_path / "dem3"),
                                       block_time=1.0, steady_from=1.5)
     assert set(same["species"]) == {"small", "medium", "large"}

@@ -82,6 +82,14 @@ void read_species(YamlSectionReader& rd, const YAML::Node& sec, Mixture& m) {
                "the fractions sum to " + fmt_g(sum) + "; they must sum to 1");
     }
   }
+  // Three or more species write f_<name> beside the largest species' f_L (profile.csv,
+  // comparison.csv): a species named L would give two columns of one name.
+  if (list.size() > 2)
+    for (std::size_t k = 0; k < species.size(); ++k)
+      if (species[k].name == "L")
+        rd.issue("mixture.species[" + std::to_string(k) + "].name", line_of(list[k]["name"]),
+                 "'L' names the largest species' column f_L in the outputs of three or more "
+                 "species: choose another name");
   if (list.size() < 2 || list.size() > kMaxSpecies)
     rd.issue("mixture.species", line,
              std::to_string(list.size()) + " species: a mixture has 2 to " +

@@ -210,21 +210,22 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
          "xerrorbars pt 7 ps 0.6 lc rgb '#c03020' title 'reference (95%)'\n";
   }
   if (!c.species.empty()) {
-    // Every species compared: its predicted share as a line (column 8 + n of prediction.csv
-    // when the prediction names it there) and the reference's with 95% bars (comparison.csv's
-    // four columns per species after the eleven of the binary view), one colour per species.
+    // Every species compared: its predicted share as a line (column 8 + q of prediction.csv, q
+    // its place among the prediction's species) and the reference's with 95% bars
+    // (comparison.csv's four columns per species after the eleven of the binary view), one
+    // colour per species; names as they are (noenhanced: an underscore is no subscript).
     static const char* const colours[] = {"#1f5fa8", "#c03020", "#2a8a3a", "#8a4fb0",
                                           "#d08a10", "#108a8a", "#a04060", "#606060"};
     s << "set output 'f_species.png'\n"
       << "set xlabel 'f (volume fraction of each species)'\n"
       << "set xrange [0:1]\n"
-      << "set key below maxrows 3\n"
+      << "set key below maxrows 3 noenhanced\n"
       << "plot ";
     for (std::size_t n = 0; n < c.species.size(); ++n) {
       const ComparedSpecies& sp = c.species[n];
       const char* colour = colours[n % std::size(colours)];
       std::size_t column = 0;
-      for (std::size_t q = 0; q < p.species.size(); ++q)
+      for (std::size_t q = 0; q < p.species.size() && column == 0; ++q)
         if (p.species[q].name == sp.name) column = 8 + q;
       const std::size_t ref = 12 + 4 * n;
       if (n > 0) s << ", ";
@@ -237,7 +238,7 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
         << ") ? 1.96*column(" << ref + 1 << ") : 0) with xerrorbars pt 7 ps 0.5 lc rgb '" << colour
         << "' title " << gnuplot_quoted(sp.name + ": reference (95%)");
     }
-    s << "\nset key bottom right\n";
+    s << "\nset key default\nset key bottom right\n";
   }
   if (transient && !c.t.empty()) {
     s << "set output 'separation.png'\n"

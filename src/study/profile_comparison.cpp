@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
@@ -188,6 +189,9 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
     }
     const auto n = static_cast<std::size_t>(at - ref.species_names.begin());
     if (n >= ref.species_f.size()) continue;
+    if (column.values.size() != pred.y.size() || ref.species_f[n].size() != ref.size())
+      throw std::invalid_argument("compare_profiles: species " + column.name +
+                                  " has not one value per height");
     ComparedSpecies sp;
     sp.name = column.name;
     const bool with_se = n < ref.species_f_se.size() && ref.species_f_se[n].size() == ref.size();

@@ -131,7 +131,7 @@ ProfileFit fit_case(const Case& c, const ReferenceProfile& ref, const FitOptions
                          std::vector<double>(static_cast<std::size_t>(n), NAN));
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto a = static_cast<std::size_t>(i);
-    out.correlation[a][a] = 1.0;
+    out.correlation[a][a] = out.parameters[a].determined ? 1.0 : NAN;
     for (Eigen::Index j = i + 1; j < n; ++j) {
       const auto b = static_cast<std::size_t>(j);
       const bool both = out.parameters[a].determined && out.parameters[b].determined;

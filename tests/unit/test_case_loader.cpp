@@ -833,6 +833,27 @@ TEST(CaseLoader, ThreeSpeciesNameWhatASectionKeyOrACalibrationGivesThatIsPerPair
   EXPECT_TRUE(contains(l.warnings[0], "'segregation.k' is ignored")) << l.warnings[0];
 }
 
+// The outputs of three or more species have f_<name> beside the largest's f_L: a species named
+// L is refused there (at its entry's line), and allowed in a binary mixture, which writes f_L
+// alone.
+TEST(CaseLoader, ASpeciesNamedLIsRefusedAmongThree) {
+  const std::string entry = "    - {name: medium, diameter: 1.5}";
+  const std::string named_l = "    - {name: L, diameter: 1.5}";
+  const std::string text = edit(segrheo::testing::ternary_case_text(), entry, named_l);
+  const auto issues = issues_of(text);
+  const auto found = with_key(issues, "mixture.species[1].name");
+  ASSERT_EQ(found.size(), 1u) << describe(issues);
+  EXPECT_TRUE(contains(found[0]->message, "f_L")) << found[0]->to_string();
+  EXPECT_EQ(found[0]->line, line_number(text, named_l));
+  std::string binary = kBase;
+  const std::string mixture = "  size_ratio: 1.5\n  large_fraction: 0.5\n";
+  ASSERT_NE(binary.find(mixture), std::string::npos);
+  binary.replace(binary.find(mixture), mixture.size(),
+                 "  species:\n    - {name: S, diameter: 1}\n    - {name: L, diameter: 1.5}\n"
+                 "  fractions: [0.5, 0.5]\n");
+  EXPECT_EQ(load_ok(binary).value.mixture.large_name(), "L");
+}
+
 TEST(CaseLoader, HeightMustBePositive) {
   for (const std::string& value : {std::string("0"), std::string("-25"), std::string("-1e-9")}) {
     SCOPED_TRACE(value);

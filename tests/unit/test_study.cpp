@@ -805,6 +805,7 @@ TEST(ProfileFit, SaysWhenParametersAreNotSeparatelyDetermined) {
   for (const auto& p : f.parameters) EXPECT_FALSE(p.determined) << p.key;
   ASSERT_EQ(f.correlation.size(), 2U);
   EXPECT_TRUE(std::isnan(f.correlation[0][1])) << f.correlation[0][1];
+  EXPECT_TRUE(std::isnan(f.correlation[1][1])) << f.correlation[1][1];
   ASSERT_TRUE(f.A.has_value());
   // A, their combination, keeps an interval.
   ASSERT_TRUE(f.A_low && f.A_high);

@@ -35,8 +35,8 @@ struct ProfileFit {
   std::vector<FittedParameter> parameters;
   Case fitted;
   ProfileComparison before, after;
-  // C_ij / sqrt(C_ii C_jj) of the free keys, in their order; NaN off the diagonal where a key is
-  // not determined. Near +-1: the data move the two keys only together.
+  // C_ij / sqrt(C_ii C_jj) of the free keys, in their order; NaN in the row and column of a key
+  // that is not determined. Near +-1: the data move the two keys only together.
   std::vector<std::vector<double>> correlation;
   std::optional<double> A, A_low, A_high;  // Eq. 7's A at the fit and its 95% interval
   bool converged = false;
