@@ -335,6 +335,14 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
                 << "; plateau " << c.separation_fit_pred->s_inf << " against "
                 << c.separation_fit_ref->s_inf << " d_S\n";
     }
+    for (const auto& p : c.pair_separations) {
+      std::cout << "  separation " << p.upper << " - " << p.lower << ": rms " << p.rms << " d_S";
+      if (p.fit_ref && p.fit_pred && p.fit_ref->determined && p.fit_pred->determined)
+        std::cout << "; T = " << p.fit_pred->time_constant << " (prediction) against "
+                  << p.fit_ref->time_constant << " (reference), plateau " << p.fit_pred->s_inf
+                  << " against " << p.fit_ref->s_inf << " d_S";
+      std::cout << "\n";
+    }
   }
 }
 

@@ -210,6 +210,25 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
       sep["s_inf_ref"] = c.separation_fit_ref->s_inf;
       sep["s_inf_pred"] = c.separation_fit_pred->s_inf;
     }
+    // Three or more species: each pair adjacent in size, on the same times.
+    py::list pairs;
+    for (const auto& p : c.pair_separations) {
+      py::dict q;
+      q["upper"] = p.upper;
+      q["lower"] = p.lower;
+      q["s_ref"] = array(p.s_ref);
+      q["s_pred"] = array(p.s_pred);
+      q["rms"] = p.rms;
+      if (p.fit_ref && p.fit_pred && p.fit_ref->determined && p.fit_pred->determined) {
+        q["time_constant_ref"] = p.fit_ref->time_constant;
+        q["time_constant_ref_se"] = p.fit_ref->time_constant_se;
+        q["time_constant_pred"] = p.fit_pred->time_constant;
+        q["s_inf_ref"] = p.fit_ref->s_inf;
+        q["s_inf_pred"] = p.fit_pred->s_inf;
+      }
+      pairs.append(q);
+    }
+    if (!c.pair_separations.empty()) sep["pairs"] = pairs;
     out["separation"] = sep;
   }
   return out;

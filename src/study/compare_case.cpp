@@ -66,6 +66,24 @@ LoadedReference load_reference(const std::string& path, const SteadyAverageOptio
       {"averaged_from", fmt_g(avg.steady_from) + "   # sqrt(d_S/g)"},
       {"averaged_blocks", std::to_string(avg.blocks)},
       {"dem_windows", std::to_string(run.windows.size())}};
+  if (!avg.pair_plateaus.empty()) {
+    // Three or more species: SA1 of each pair adjacent in size, by name.
+    const auto& names = run.dem_case.species_names;
+    std::string pairs;
+    for (std::size_t k = 0; k < avg.pair_plateaus.size() && k + 1 < names.size(); ++k) {
+      const PlateauFit& f = avg.pair_plateaus[k];
+      pairs += std::string(k > 0 ? ", " : "") + "{upper: " + yaml_quoted(names[k + 1]) +
+               ", lower: " + yaml_quoted(names[k]) + ", s_inf: " + yaml_number(f.s_inf, 5) +
+               ", s_inf_se: " + yaml_number(f.s_inf_se, 3) +
+               ", time_constant: " + yaml_number(f.time_constant, 5) +
+               ", time_constant_se: " + yaml_number(f.time_constant_se, 3) +
+               ", approach_made: " + yaml_number(f.approach, 4) +
+               ", determined: " + (f.determined ? "true" : "false") + "}";
+    }
+    out.steadiness.push_back({"pair_plateau_fits", "[" + pairs +
+                                                       "]   # (SA1) of each pair adjacent in "
+                                                       "size: y_upper - y_lower, d_S"});
+  }
   if (avg.correlation) {
     const auto& c = *avg.correlation;
     std::string shares;
@@ -211,6 +229,9 @@ CaseComparison compare_case(const Case& c, const LoadedReference& ref,
     separation_from_series(out.prediction, out.result.series,
                            "y_cm_" + out.solved.mixture.large_name(),
                            "y_cm_" + out.solved.mixture.small_name());
+    std::vector<std::string> names;
+    for (const auto& sp : out.solved.mixture.species) names.push_back(sp.name);
+    centres_from_series(out.prediction, out.result.series, names);
   }
   std::string band_method;
   if (!options.band.vary.empty()) {

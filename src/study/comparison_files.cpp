@@ -93,6 +93,30 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
            "separation, or one not yet bending toward its plateau)\n";
     }
   }
+  if (!c.pair_separations.empty()) {
+    o << "pair_separations:   # each pair of species adjacent in size: y_upper - y_lower against "
+         "time over the same times (d_S); SA1 of each side (s_inf d_S, T sqrt(d_S/g)); ratio: the "
+         "prediction's T over the reference's\n";
+    for (const auto& p : c.pair_separations) {
+      o << "  - {upper: " << yaml_quoted(p.upper) << ", lower: " << yaml_quoted(p.lower)
+        << ", rms: " << yaml_number(p.rms, 6);
+      const bool both = p.fit_ref && p.fit_pred && p.fit_ref->determined && p.fit_pred->determined;
+      if (p.fit_ref && p.fit_ref->determined) {
+        o << ", reference: {s_inf: " << yaml_number(p.fit_ref->s_inf, 5)
+          << ", s_inf_se: " << yaml_number(p.fit_ref->s_inf_se, 3)
+          << ", time_constant: " << yaml_number(p.fit_ref->time_constant, 5)
+          << ", time_constant_se: " << yaml_number(p.fit_ref->time_constant_se, 3) << "}";
+      }
+      if (p.fit_pred && p.fit_pred->determined) {
+        o << ", prediction: {s_inf: " << yaml_number(p.fit_pred->s_inf, 5)
+          << ", time_constant: " << yaml_number(p.fit_pred->time_constant, 5) << "}";
+      }
+      o << ", time_constant_ratio: "
+        << (both ? yaml_number(p.fit_pred->time_constant / p.fit_ref->time_constant, 6)
+                 : std::string("null"))
+        << "}\n";
+    }
+  }
   for (const auto& [k, v] : x.extra) o << k << ": " << v << "\n";
   if (!x.notes.empty()) {
     o << "notes:\n";
@@ -156,10 +180,20 @@ std::string separation_csv(const ProfileComparison& c) {
   std::ostringstream o;
   o << "# written by " << provenance() << "\n";
   o << "# centre-of-mass separation y_L - y_S of the species (d_S) at time t (sqrt(d_S/g))\n"
-    << "t,s_ref,s_pred\n";
+    << (c.pair_separations.empty()
+            ? ""
+            : "# s_<upper>_<lower>: the same for each pair of species adjacent in size (d_S)\n")
+    << "t,s_ref,s_pred";
+  for (const auto& p : c.pair_separations) {
+    const std::string s = ",s_" + p.upper + "_" + p.lower;
+    o << s << "_ref" << s << "_pred";
+  }
+  o << '\n';
   for (std::size_t k = 0; k < c.t.size(); ++k) {
-    o << csv_number(c.t[k]) << ',' << csv_number(c.s_ref[k]) << ',' << csv_number(c.s_pred[k])
-      << '\n';
+    o << csv_number(c.t[k]) << ',' << csv_number(c.s_ref[k]) << ',' << csv_number(c.s_pred[k]);
+    for (const auto& p : c.pair_separations)
+      o << ',' << csv_number(p.s_ref[k]) << ',' << csv_number(p.s_pred[k]);
+    o << '\n';
   }
   return o.str();
 }
@@ -251,6 +285,26 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
       << gnuplot_quoted("prediction (rms " + fmt_g(c.separation_rms.value_or(NAN), 3) + ")")
       << ", 'separation.csv' using 1:2 with points pt 7 ps 0.5 lc rgb '#c03020' title "
          "'reference'\n";
+    if (!c.pair_separations.empty()) {
+      // Each pair adjacent in size: columns 4 + 2 n (reference) and 5 + 2 n (prediction).
+      static const char* const colours[] = {"#1f5fa8", "#c03020", "#2a8a3a", "#8a4fb0",
+                                            "#d08a10", "#108a8a", "#a04060"};
+      s << "set output 'separation_pairs.png'\n"
+        << "set ylabel 'y_{upper} - y_{lower} / d_S'\n"
+        << "set key inside bottom right noenhanced\n"
+        << "plot ";
+      for (std::size_t n = 0; n < c.pair_separations.size(); ++n) {
+        const ComparedSeparation& pair = c.pair_separations[n];
+        const char* colour = colours[n % std::size(colours)];
+        const std::string name = pair.upper + " - " + pair.lower;
+        s << (n > 0 ? ", " : "") << "'separation.csv' using 1:" << 5 + 2 * n
+          << " with lines lw 2 lc rgb '" << colour << "' title "
+          << gnuplot_quoted(name + ": prediction (rms " + fmt_g(pair.rms, 3) + ")")
+          << ", 'separation.csv' using 1:" << 4 + 2 * n << " with points pt 7 ps 0.4 lc rgb '"
+          << colour << "' title " << gnuplot_quoted(name + ": reference");
+      }
+      s << "\nset key enhanced\n";
+    }
   }
   s << "unset output\n";
   return s.str();

@@ -100,6 +100,25 @@ void separation_from_series(Prediction& p, const TimeSeries& series,
   }
 }
 
+void centres_from_series(Prediction& p, const TimeSeries& series,
+                         const std::vector<std::string>& names) {
+  p.centres.clear();
+  std::size_t t = series.columns.size();
+  for (std::size_t k = 0; k < series.columns.size(); ++k)
+    if (series.columns[k].name == "t") t = k;
+  if (t == series.columns.size()) return;
+  for (const auto& name : names) {
+    for (std::size_t k = 0; k < series.columns.size(); ++k) {
+      if (series.columns[k].name != "y_cm_" + name) continue;
+      SpeciesColumn c{name, {}};
+      for (const auto& row : series.rows) c.values.push_back(row.at(k));
+      p.centres.push_back(std::move(c));
+    }
+  }
+  // The centres are on the series' times: they must be the prediction's.
+  if (!p.centres.empty() && p.t.size() != series.rows.size()) p.centres.clear();
+}
+
 ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfile& ref,
                                    const ComparisonOptions& options) {
   ProfileComparison out;
@@ -229,6 +248,39 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
     if (out.t.size() >= 4 && finite(out.s_ref) && finite(out.s_pred)) {
       out.separation_fit_ref = fit_plateau(out.t, out.s_ref);
       out.separation_fit_pred = fit_plateau(out.t, out.s_pred);
+    }
+    // Each pair adjacent in size (the reference's order, smallest first) that both sides have.
+    const auto centre_of = [&](const std::string& name) -> const SpeciesColumn* {
+      for (const auto& c : pred.centres)
+        if (c.name == name && c.values.size() == pred.t.size()) return &c;
+      return nullptr;
+    };
+    const std::size_t n_species =
+        ref.species_centre.size() == ref.species_names.size() ? ref.species_names.size() : 0;
+    for (std::size_t n = 0; n + 1 < n_species; ++n) {
+      const SpeciesColumn* lower = centre_of(ref.species_names[n]);
+      const SpeciesColumn* upper = centre_of(ref.species_names[n + 1]);
+      if (!lower || !upper || ref.species_centre[n].size() != ref.t.size() ||
+          ref.species_centre[n + 1].size() != ref.t.size())
+        continue;
+      ComparedSeparation s;
+      s.lower = lower->name;
+      s.upper = upper->name;
+      double pair_sum2 = 0.0;
+      for (std::size_t k = 0; k < ref.t.size(); ++k) {
+        if (ref.t[k] < pred.t.front() || ref.t[k] > pred.t.back()) continue;
+        s.s_ref.push_back(ref.species_centre[n + 1][k] - ref.species_centre[n][k]);
+        s.s_pred.push_back(interpolate(pred.t, upper->values, ref.t[k]) -
+                           interpolate(pred.t, lower->values, ref.t[k]));
+        pair_sum2 += (s.s_pred.back() - s.s_ref.back()) * (s.s_pred.back() - s.s_ref.back());
+      }
+      if (s.s_ref.empty()) continue;
+      s.rms = std::sqrt(pair_sum2 / static_cast<double>(s.s_ref.size()));
+      if (s.s_ref.size() >= 4 && finite(s.s_ref) && finite(s.s_pred)) {
+        s.fit_ref = fit_plateau(out.t, s.s_ref);
+        s.fit_pred = fit_plateau(out.t, s.s_pred);
+      }
+      out.pair_separations.push_back(std::move(s));
     }
   }
   return out;

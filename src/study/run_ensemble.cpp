@@ -103,6 +103,16 @@ void average_centres(std::span<const ReferenceProfile> runs, ReferenceProfile& o
       out.centre_small[k] += r.centre_small[k] / n;
     }
   }
+  // Every species' centre too where every run has them (three or more species).
+  const bool each = std::all_of(runs.begin(), runs.end(), [&](const ReferenceProfile& r) {
+    return !r.species_centre.empty() && r.species_centre.size() == first.species_centre.size();
+  });
+  if (!each) return;
+  out.species_centre.assign(first.species_centre.size(), std::vector<double>(first.t.size(), 0.0));
+  for (const auto& r : runs)
+    for (std::size_t s = 0; s < r.species_centre.size(); ++s)
+      for (std::size_t k = 0; k < r.t.size(); ++k)
+        out.species_centre[s][k] += r.species_centre[s][k] / n;
 }
 
 }  // namespace

@@ -194,6 +194,31 @@ double long_block_growth(const std::vector<std::vector<double>>& x,
   return short_sum > 0.0 ? long_sum / short_sum : 1.0;
 }
 
+// Where a separation overshoots its end (a middle pair of three or more species rises with the
+// fast sorting of the outer ones and falls back with the slow one), its approach is fitted from
+// the overshoot on: the window where its running mean over five windows peaks (or dips) by more
+// than 5% of its range beyond its last value, with ten windows after it at least; 0 otherwise.
+std::size_t turning_point(const std::vector<double>& s) {
+  const std::size_t n = s.size();
+  if (n < 20) return 0;
+  std::vector<double> smooth(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i < 2 ? 0 : i - 2, b = std::min(n, i + 3);
+    double sum = 0.0;
+    for (std::size_t k = a; k < b; ++k) sum += s[k];
+    smooth[i] = sum / static_cast<double>(b - a);
+  }
+  const auto [lo, hi] = std::minmax_element(smooth.begin(), smooth.end());
+  const double range = *hi - *lo, end = smooth.back();
+  const auto index = [&](std::vector<double>::const_iterator it) {
+    return static_cast<std::size_t>(it - smooth.cbegin());
+  };
+  if (!(range > 0.0)) return 0;
+  if (*hi - end > 0.05 * range && index(hi) + 10 <= n) return index(hi);
+  if (end - *lo > 0.05 * range && index(lo) > 0 && index(lo) + 10 <= n) return index(lo);
+  return 0;
+}
+
 }  // namespace
 
 SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double window_time,
@@ -210,6 +235,11 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
     ref.centre_large.push_back(centres.large);
     ref.centre_small.push_back(centres.small);
     separation.push_back(centres.large - centres.small);
+    const auto each = dem::each_species_centre(w.profile);
+    if (ref.species_centre.empty()) ref.species_centre.resize(each.size());
+    if (each.size() != ref.species_centre.size())
+      throw std::invalid_argument("steady_average: windows of different species counts");
+    for (std::size_t k = 0; k < each.size(); ++k) ref.species_centre[k].push_back(each[k]);
   }
   if (windows.size() >= 4) {
     out.plateau = fit_plateau(ref.t, separation);
@@ -217,8 +247,37 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
   } else {
     out.notes.push_back("fewer than four windows: no plateau fit");
   }
-  const double t98 = out.plateau.t_first +
-                     out.plateau.time_constant * std::log(1.0 / (1.0 - options.approach_share));
+  const double ln_share = std::log(1.0 / (1.0 - options.approach_share));
+  double t98 = out.plateau.t_first + out.plateau.time_constant * ln_share;
+  // Three or more species: each pair adjacent in size has to have settled as well.
+  if (windows.size() >= 4 && ref.species_centre.size() >= 3) {
+    for (std::size_t k = 0; k + 1 < ref.species_centre.size(); ++k) {
+      std::vector<double> s(ref.t.size());
+      for (std::size_t i = 0; i < s.size(); ++i)
+        s[i] = ref.species_centre[k + 1][i] - ref.species_centre[k][i];
+      const std::size_t from_index = turning_point(s);
+      const PlateauFit pair =
+          fit_plateau(std::span(ref.t).subspan(from_index), std::span(s).subspan(from_index));
+      out.pair_plateaus.push_back(pair);
+      const std::string which =
+          "the species " + std::to_string(k + 1) + " and " + std::to_string(k + 2) + " by size";
+      if (!pair.determined) {
+        out.notes.push_back("the approach of " + which +
+                            " to their plateau is not determined by the run: not used");
+        continue;
+      }
+      const double pair_t98 = pair.t_first + pair.time_constant * ln_share;
+      if (pair_t98 > t98) {
+        if (out.shown_steady && !options.steady_from)
+          out.notes.push_back("averaged from " + which + "'s " +
+                              fmt_g(100.0 * options.approach_share, 3) +
+                              "% time, t = " + fmt_g(pair_t98, 4) +
+                              " (the largest and the smallest species': " + fmt_g(t98, 4) + ")");
+        t98 = pair_t98;
+      }
+      out.shown_steady = out.shown_steady && pair.approach >= options.approach_share;
+    }
+  }
   double from = options.steady_from.value_or(t98);
   if (!options.steady_from && !out.shown_steady) {
     // Not steady by the fit's own measure: the last half, said as such.

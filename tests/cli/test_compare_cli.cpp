@@ -308,6 +308,18 @@ TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
   // In time too: the separation of the largest and the smallest species' centres.
   ASSERT_TRUE(y["separation_rms"]) << read_text(work() / "cmp" / "comparison.yaml");
   EXPECT_GT(y["separation_rms"].as<double>(), 0.0);
+  // And each pair adjacent in size on its own separation, smallest first.
+  const YAML::Node pairs = y["pair_separations"];
+  ASSERT_TRUE(pairs && pairs.size() == 2) << read_text(work() / "cmp" / "comparison.yaml");
+  EXPECT_EQ(pairs[0]["upper"].as<std::string>(), "medium");
+  EXPECT_EQ(pairs[0]["lower"].as<std::string>(), "small");
+  EXPECT_EQ(pairs[1]["upper"].as<std::string>(), "large");
+  EXPECT_EQ(pairs[1]["lower"].as<std::string>(), "medium");
+  for (const auto& p : pairs) EXPECT_GE(p["rms"].as<double>(), 0.0);
+  EXPECT_TRUE(
+      contains(read_text(work() / "cmp" / "separation.csv"),
+               "\nt,s_ref,s_pred,s_medium_small_ref,s_medium_small_pred,s_large_medium_ref"))
+      << read_text(work() / "cmp" / "separation.csv");
   // A pair's parameter fitted on every species' share; the fitted case runs as it is.
   const Result fit =
       segrheo("fit ternary27.yaml dem3 --free 'segregation.pairs[1].k' --out fit" + steady);

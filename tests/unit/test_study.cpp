@@ -282,6 +282,71 @@ TEST(SteadyAverage, EverySpeciesOfThreeIsAveragedAndComparedByName) {
   EXPECT_NEAR(g.species[1].second.rms, 0.1, 1e-12);
 }
 
+// Three species whose largest and smallest settle apart within T = 100 while the large and the
+// medium keep sorting with T = 1,000 (the medium then overshoots and falls back, as the ternary
+// DEM run does): shares 1/3 + e_n(t) g(y), g odd about mid-height, so that each centre is linear
+// in its e_n. The average waits for the slow pair's 98%, and a run too short for it is not
+// shown steady.
+std::vector<dem::CycleRecord> sorting_ternary(int count, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1e-3);
+  std::vector<dem::CycleRecord> out;
+  for (int k = 0; k < count; ++k) {
+    dem::CycleRecord r;
+    r.cycle = k;
+    r.start_time = 10.0 + 20.0 * k;
+    const double t = r.start_time + 10.0;
+    const double outer = 0.3 * (1.0 - std::exp(-t / 100.0));    // 2 e_L + e_M: largest - smallest
+    const double upper = 0.15 * (1.0 - std::exp(-t / 1000.0));  // e_L - e_M: large - medium
+    const double e_l = (outer + upper) / 3.0 + n(rng), e_m = (outer - 2.0 * upper) / 3.0 + n(rng);
+    r.profile.species_fractions.assign(3, {});
+    for (int b = 0; b < 20; ++b) {
+      const double y = 0.5 * b + 0.25, g = (y - 5.0) / 5.0;
+      r.profile.y.push_back(y);
+      r.profile.phi.push_back(0.6);
+      const double f_l = 1.0 / 3.0 + e_l * g, f_m = 1.0 / 3.0 + e_m * g;
+      r.profile.species_fractions[0].push_back(1.0 - f_l - f_m);
+      r.profile.species_fractions[1].push_back(f_m);
+      r.profile.species_fractions[2].push_back(f_l);
+      r.profile.large_fraction.push_back(f_l);
+      r.profile.u.push_back(y);
+      r.profile.stress_xy.push_back(0.0);
+      r.profile.stress_yy.push_back(0.0);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+TEST(SteadyAverage, ThreeSpeciesWaitForTheSlowestPairAdjacentInSize) {
+  std::mt19937_64 rng(4);
+  const auto windows = sorting_ternary(250, rng);
+  const SteadyAverage a = steady_average(windows, 20.0);
+  EXPECT_NEAR(a.plateau.time_constant, 100.0, 10.0);
+  ASSERT_EQ(a.pair_plateaus.size(), 2U);
+  // Both pairs carry the slow sorting: the large and the medium from the start, the medium and
+  // the small (fitted from its overshoot on, at t of about 400) as it falls back.
+  double latest = 0.0;
+  for (const PlateauFit& pair : a.pair_plateaus) {
+    ASSERT_TRUE(pair.determined);
+    EXPECT_NEAR(pair.time_constant, 1000.0, 60.0);
+    latest = std::max(latest, pair.t_first + pair.time_constant * std::log(50.0));
+  }
+  EXPECT_GT(a.pair_plateaus[0].t_first, 200.0);
+  EXPECT_LT(a.pair_plateaus[1].t_first, 30.0);
+  EXPECT_TRUE(a.shown_steady);
+  // The latest pair's t_1 + T ln 50, about 4,400, against about 410 for the outer one.
+  EXPECT_GT(latest, 3800.0);
+  EXPECT_GE(a.steady_from, latest - 20.0);
+  EXPECT_LT(a.steady_from, latest + 20.0);
+  EXPECT_TRUE(std::any_of(a.notes.begin(), a.notes.end(), [](const std::string& note) {
+    return note.find("by size's 98% time") != std::string::npos;
+  })) << (a.notes.empty() ? std::string() : a.notes.front());
+  // 2,400 time units: the outer pair settled, the slow one 91% of the way: not steady.
+  const SteadyAverage early = steady_average(std::span(windows).first(120), 20.0);
+  EXPECT_GT(early.plateau.approach, 0.98);
+  EXPECT_FALSE(early.shown_steady);
+}
+
 TEST(SteadyAverage, DiffusivityOfTheMixtureFromEachSpeciesDisplacement) {
   // u = y (gammadot 1), f_L = y / 10 (0.5 at the band's centre y = 5), D_S = 0.05 and
   // D_L = 0.1125 = 0.05 r^2 for r = 1.5: b_S = b_L = 0.05, b_mix = (0.5 D_L + 0.5 D_S) / 1.25^2.
@@ -539,6 +604,61 @@ TEST(ProfileComparison, EachSpeciesIsComparedBinByBinAndWrittenByName) {
   EXPECT_NE(plot.find("'prediction.csv' using 10:1 with lines"), std::string::npos) << plot;
   EXPECT_NE(plot.find("'comparison.csv' using 16:1:(column(17)"), std::string::npos) << plot;
   EXPECT_EQ(plot.find("using 9:1"), std::string::npos) << plot;  // mid: not in the reference
+}
+
+// Three species in time: each pair adjacent in size (the reference's order, smallest first) on
+// its own separation at the reference's times within the prediction's; a pair whose species the
+// prediction lacks is left out.
+TEST(ProfileComparison, EachPairAdjacentInSizeIsComparedInTime) {
+  Prediction p;
+  p.y = {0.0, 10.0};
+  p.f_L = {0.0, 0.6};
+  p.height = 10.0;
+  p.t = {0.0, 100.0};
+  p.separation = {0.0, 4.0};
+  p.centres = {{"coarse", {5.0, 8.0}}, {"fine", {5.0, 3.0}}, {"mid", {5.0, 5.0}}};
+  ReferenceProfile r;
+  r.source = "hand";
+  r.y = {5.0};
+  r.f_L = {0.3};
+  r.species_names = {"fine", "mid", "coarse"};
+  r.species_f = {{0.4}, {0.3}, {0.3}};
+  r.t = {10.0, 50.0, 90.0, 95.0, 150.0};  // the last after the prediction's end
+  r.centre_small = {5.0, 4.0, 3.0, 3.0, 3.0};
+  r.centre_large = {5.0, 7.0, 8.0, 8.0, 8.0};
+  r.species_centre = {r.centre_small, {5.0, 5.5, 5.5, 5.5, 5.5}, r.centre_large};
+  const ProfileComparison c = compare_profiles(p, r);
+  ASSERT_EQ(c.t.size(), 4U);
+  ASSERT_EQ(c.pair_separations.size(), 2U);
+  const ComparedSeparation& low = c.pair_separations[0];
+  const ComparedSeparation& high = c.pair_separations[1];
+  EXPECT_EQ(low.lower, "fine");
+  EXPECT_EQ(low.upper, "mid");
+  EXPECT_EQ(high.upper, "coarse");
+  // mid - fine: prediction 2 t / 100 at t = 10, 50, 90, 95 against 0, 1.5, 2.5, 2.5.
+  const double d_low[] = {0.2, -0.5, -0.7, -0.6};
+  // coarse - mid: prediction 3 t / 100 against 0, 1.5, 2.5, 2.5.
+  const double d_high[] = {0.3, 0.0, 0.2, 0.35};
+  double s_low = 0.0, s_high = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(low.s_pred[k] - low.s_ref[k], d_low[k], 1e-12) << k;
+    EXPECT_NEAR(high.s_pred[k] - high.s_ref[k], d_high[k], 1e-12) << k;
+    s_low += d_low[k] * d_low[k];
+    s_high += d_high[k] * d_high[k];
+  }
+  EXPECT_NEAR(low.rms, std::sqrt(s_low / 4.0), 1e-12);
+  EXPECT_NEAR(high.rms, std::sqrt(s_high / 4.0), 1e-12);
+  EXPECT_TRUE(low.fit_ref.has_value() && low.fit_pred.has_value());
+  // Without the prediction's mid, neither pair has both of its species.
+  Prediction no_mid = p;
+  no_mid.centres.pop_back();
+  EXPECT_TRUE(compare_profiles(no_mid, r).pair_separations.empty());
+  // separation.csv carries each pair's two columns after the three of y_L - y_S.
+  const std::string csv = separation_csv(c);
+  EXPECT_NE(csv.find("t,s_ref,s_pred,s_mid_fine_ref,s_mid_fine_pred,s_coarse_mid_ref,"
+                     "s_coarse_mid_pred\n"),
+            std::string::npos)
+      << csv;
 }
 
 // Two separations that approach their plateaus with T = 500 (prediction) and 1,000 (reference):

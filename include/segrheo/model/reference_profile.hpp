@@ -30,8 +30,10 @@ struct ReferenceProfile {
   std::vector<std::string> species_names;
   std::vector<std::vector<double>> species_f, species_f_se;
 
-  // The species' centres of mass above the base against time (a DEM run from its start).
+  // The species' centres of mass above the base against time (a DEM run from its start); with
+  // three or more species each species' too (smallest first, as species_names).
   std::vector<double> t, centre_large, centre_small;
+  std::vector<std::vector<double>> species_centre;
 
   // An ensemble of independent runs of the scene (study/run_ensemble.hpp): how many runs, per
   // quantity the factor kappa by which one run's block standard errors understate its scatter

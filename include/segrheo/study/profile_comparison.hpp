@@ -9,7 +9,8 @@
 // steady_average.hpp) is fitted to each of the two separations over those times: the ratio of
 // their time constants says how much faster or slower the prediction segregates, apart from
 // where it ends. With three or more species, each species that both sides name is compared on
-// its share f_n(y) too.
+// its share f_n(y) too, and in time each pair adjacent in size on its own separation (the
+// largest and the smallest species' can settle while a middle pair still sorts).
 #pragma once
 
 #include <optional>
@@ -29,6 +30,8 @@ struct Prediction {
   std::vector<double> y, f_L, u, phi;  // u, phi may be empty
   double height = 0.0;                 // h
   std::vector<double> t, separation;
+  // Three or more species: each species' centre of mass on t, by name.
+  std::vector<SpeciesColumn> centres;
   // Optional band (study/uncertainty_band): lower and upper f_L and u on y.
   std::vector<double> f_L_low, f_L_high, u_low, u_high;
   // Three or more species: each species' volume fraction on y, by name.
@@ -42,6 +45,11 @@ Prediction prediction_of(const SolverResult& result, double height);
 // column is missing.
 void separation_from_series(Prediction& prediction, const TimeSeries& series,
                             const std::string& large_column, const std::string& small_column);
+
+// Each named species' centre of mass from the series' column y_cm_<name> (three or more
+// species), on the prediction's t; a species without its column is left out.
+void centres_from_series(Prediction& prediction, const TimeSeries& series,
+                         const std::vector<std::string>& names);
 
 struct ComparisonOptions {
   std::optional<double> y_min, y_max;
@@ -61,6 +69,15 @@ struct ComparedBin {
 struct SeriesStats {
   double rms = 0.0, max_abs = 0.0;
   std::optional<double> chi2_per_point;
+};
+
+// Three or more species: the separation of two species adjacent in size (the upper's centre
+// minus the lower's, d_S) at the times of ProfileComparison::t, with SA1 fitted to each side.
+struct ComparedSeparation {
+  std::string lower, upper;
+  std::vector<double> s_ref, s_pred;
+  double rms = 0.0;
+  std::optional<PlateauFit> fit_ref, fit_pred;
 };
 
 // One species' share in every bin of ProfileComparison::bins, in their order.
@@ -86,6 +103,8 @@ struct ProfileComparison {
   // SA1 fitted to the reference's and to the prediction's separation over the times above (at
   // least four of them).
   std::optional<PlateauFit> separation_fit_ref, separation_fit_pred;
+  // Three or more species: each pair adjacent in size that both sides have, smallest first.
+  std::vector<ComparedSeparation> pair_separations;
   // Three or more species: each species both name, over the same bins (PC1 on its share), and
   // the names only one side has.
   std::vector<ComparedSpecies> species;

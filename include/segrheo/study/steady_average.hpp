@@ -11,7 +11,10 @@
 // with f_L and u of a block weighted by phi, f_L = sum(phi f_L) / sum(phi), as the volumes in
 // the slab are. A bin enters only if at least half the blocks have grains in it. A mixture of
 // three or more species has every species' share averaged the same way, and s is the separation
-// of the largest and the smallest species.
+// of the largest and the smallest species; SA1 is fitted to the separation of every pair adjacent
+// in size too (a middle pair may still sort after the outer ones have settled), and the run is
+// steady when each whose fit determines its T has made 98% of its approach; the average starts at
+// the latest of their 98% times.
 // Successive blocks are not independent where the flow fluctuates more slowly than a block (in
 // the project's runs the layer's structure does, on the scale of the segregation time), and SA2
 // then understates the error. The squared errors of blocks m times as long (the longest with at
@@ -94,6 +97,9 @@ struct MixtureDiffusivity {
 struct SteadyAverage {
   ReferenceProfile profile;  // y, phi, f_L, u with their _se, the centres against time
   PlateauFit plateau;
+  // Three or more species: SA1 of each pair adjacent in size (the larger's centre minus the
+  // smaller's), smallest pair first.
+  std::vector<PlateauFit> pair_plateaus;
   double steady_from = 0.0;  // first averaged window's start
   int blocks = 0, windows = 0;
   bool shown_steady = false;  // the plateau fit reached approach_share within the run
