@@ -362,6 +362,10 @@ def test_three_species_are_compared_by_name(tmp_path):
     assert np.allclose(bins["f_large_pred"], bins["f_L_pred"], rtol=0, atol=1e-12)
     total = sum(bins["f_%s_pred" % n] for n in ("small", "medium", "large"))
     assert np.allclose(total, 1.0, rtol=0, atol=1e-9)
+    # In time, each pair adjacent in size on its own separation, smallest first.
+    pairs = c["separation"]["pairs"]
+    assert [(p["upper"], p["lower"]) for p in pairs] == [("medium", "small"), ("large", "medium")]
+    assert all(len(p["s_ref"]) == len(c["separation"]["t"]) for p in pairs)
     for name in ("small", "medium", "large"):
         d = bins["f_%s_pred" % name] - bins["f_%s_ref" % name]
         assert np.sqrt(np.mean(d ** 2)) == pytest.approx(c["species"][name]["rms"], rel=1e-12)
