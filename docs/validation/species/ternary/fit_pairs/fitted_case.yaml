@@ -14,9 +14,9 @@ segregation:
   alpha: quadratic
   drag_coefficient: 3.074
   pairs:
-    - {intruder: medium, bed: small, neutral_mass: 5.3638832943915835, k: 1.5}
-    - {intruder: large, bed: small, neutral_mass: 8.414660677025822, k: 2, drag_coefficient: 2.765}
-    - {intruder: large, bed: medium, neutral_mass: 2.9937235631716455, k: 1.5}
+    - {intruder: medium, bed: small, neutral_mass: 5.111312092665089, k: 1.5}
+    - {intruder: large, bed: small, neutral_mass: 9.52969050993225, k: 2, drag_coefficient: 2.765}
+    - {intruder: large, bed: medium, neutral_mass: 2.9541785386527994, k: 1.5}
 diffusion:
   model: shear_scaled
   b: 0.04664311225

@@ -12,9 +12,9 @@ flow:
 segregation:
   model: gray_thornton
   pairs:
-    - {intruder: medium, bed: small, segregation_speed: 0.02127688755542685}
-    - {intruder: large, bed: small, segregation_speed: 4.494128695213405e-12}
-    - {intruder: large, bed: medium, segregation_speed: 0.01664902851160542}
+    - {intruder: medium, bed: small, segregation_speed: 0.019174877171898023}
+    - {intruder: large, bed: small, segregation_speed: 0.002683225444421068}
+    - {intruder: large, bed: medium, segregation_speed: 0.017501607310866637}
 diffusion:
   model: constant
   diffusivity: 0.05
