@@ -337,10 +337,13 @@ void print_comparison(const segrheo::ProfileComparison& c, const segrheo::Loaded
     }
     for (const auto& p : c.pair_separations) {
       std::cout << "  separation " << p.upper << " - " << p.lower << ": rms " << p.rms << " d_S";
-      if (p.fit_ref && p.fit_pred && p.fit_ref->determined && p.fit_pred->determined)
+      if (p.time_constants_comparable())
         std::cout << "; T = " << p.fit_pred->time_constant << " (prediction) against "
                   << p.fit_ref->time_constant << " (reference), plateau " << p.fit_pred->s_inf
                   << " against " << p.fit_ref->s_inf << " d_S";
+      else if (p.overshoots)
+        std::cout << "; the reference overshoots (rises and falls back): no time constants "
+                     "compared";
       std::cout << "\n";
     }
   }

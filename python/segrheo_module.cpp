@@ -219,7 +219,8 @@ py::dict comparison_dict(const segrheo::ProfileComparison& c) {
       q["s_ref"] = array(p.s_ref);
       q["s_pred"] = array(p.s_pred);
       q["rms"] = p.rms;
-      if (p.fit_ref && p.fit_pred && p.fit_ref->determined && p.fit_pred->determined) {
+      q["reference_overshoots"] = p.overshoots;
+      if (p.time_constants_comparable()) {
         q["time_constant_ref"] = p.fit_ref->time_constant;
         q["time_constant_ref_se"] = p.fit_ref->time_constant_se;
         q["time_constant_pred"] = p.fit_pred->time_constant;

@@ -95,12 +95,13 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
   }
   if (!c.pair_separations.empty()) {
     o << "pair_separations:   # each pair of species adjacent in size: y_upper - y_lower against "
-         "time over the same times (d_S); SA1 of each side (s_inf d_S, T sqrt(d_S/g)); ratio: the "
+         "time over the same times (d_S); SA1 of each side (s_inf d_S, T sqrt(d_S/g); a "
+         "reference that overshoots fitted from there on, and then no ratio); ratio: the "
          "prediction's T over the reference's\n";
     for (const auto& p : c.pair_separations) {
       o << "  - {upper: " << yaml_quoted(p.upper) << ", lower: " << yaml_quoted(p.lower)
         << ", rms: " << yaml_number(p.rms, 6);
-      const bool both = p.fit_ref && p.fit_pred && p.fit_ref->determined && p.fit_pred->determined;
+      const bool both = p.time_constants_comparable();
       if (p.fit_ref && p.fit_ref->determined) {
         o << ", reference: {s_inf: " << yaml_number(p.fit_ref->s_inf, 5)
           << ", s_inf_se: " << yaml_number(p.fit_ref->s_inf_se, 3)
@@ -111,7 +112,7 @@ std::string comparison_yaml(const ProfileComparison& c, const ReferenceProfile& 
         o << ", prediction: {s_inf: " << yaml_number(p.fit_pred->s_inf, 5)
           << ", time_constant: " << yaml_number(p.fit_pred->time_constant, 5) << "}";
       }
-      o << ", time_constant_ratio: "
+      o << (p.overshoots ? ", reference_overshoots: true" : "") << ", time_constant_ratio: "
         << (both ? yaml_number(p.fit_pred->time_constant / p.fit_ref->time_constant, 6)
                  : std::string("null"))
         << "}\n";

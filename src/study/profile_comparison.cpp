@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
 #include "segrheo/errors.hpp"
@@ -277,7 +278,9 @@ ProfileComparison compare_profiles(const Prediction& pred, const ReferenceProfil
       if (s.s_ref.empty()) continue;
       s.rms = std::sqrt(pair_sum2 / static_cast<double>(s.s_ref.size()));
       if (s.s_ref.size() >= 4 && finite(s.s_ref) && finite(s.s_pred)) {
-        s.fit_ref = fit_plateau(out.t, s.s_ref);
+        const std::size_t from = separation_turning_point(s.s_ref);
+        s.overshoots = from > 0;
+        s.fit_ref = fit_plateau(std::span(out.t).subspan(from), std::span(s.s_ref).subspan(from));
         s.fit_pred = fit_plateau(out.t, s.s_pred);
       }
       out.pair_separations.push_back(std::move(s));

@@ -105,7 +105,9 @@ void average_centres(std::span<const ReferenceProfile> runs, ReferenceProfile& o
   }
   // Every species' centre too where every run has them (three or more species).
   const bool each = std::all_of(runs.begin(), runs.end(), [&](const ReferenceProfile& r) {
-    return !r.species_centre.empty() && r.species_centre.size() == first.species_centre.size();
+    return !r.species_centre.empty() && r.species_centre.size() == first.species_centre.size() &&
+           std::all_of(r.species_centre.begin(), r.species_centre.end(),
+                       [&](const std::vector<double>& c) { return c.size() == r.t.size(); });
   });
   if (!each) return;
   out.species_centre.assign(first.species_centre.size(), std::vector<double>(first.t.size(), 0.0));

@@ -194,32 +194,32 @@ double long_block_growth(const std::vector<std::vector<double>>& x,
   return short_sum > 0.0 ? long_sum / short_sum : 1.0;
 }
 
-// Where a separation overshoots its end (a middle pair of three or more species rises with the
-// fast sorting of the outer ones and falls back with the slow one), its approach is fitted from
-// the overshoot on: the window where its running mean over five windows peaks (or dips) by more
-// than 5% of its range beyond its last value, with ten windows after it at least; 0 otherwise.
-std::size_t turning_point(const std::vector<double>& s) {
+}  // namespace
+
+std::size_t separation_turning_point(std::span<const double> s) {
   const std::size_t n = s.size();
   if (n < 20) return 0;
-  std::vector<double> smooth(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t a = i < 2 ? 0 : i - 2, b = std::min(n, i + 3);
+  const auto mean_of = [&](std::size_t a, std::size_t b) {
     double sum = 0.0;
     for (std::size_t k = a; k < b; ++k) sum += s[k];
-    smooth[i] = sum / static_cast<double>(b - a);
-  }
-  const auto [lo, hi] = std::minmax_element(smooth.begin(), smooth.end());
-  const double range = *hi - *lo, end = smooth.back();
-  const auto index = [&](std::vector<double>::const_iterator it) {
-    return static_cast<std::size_t>(it - smooth.cbegin());
+    return sum / static_cast<double>(b - a);
   };
+  // Running means over five windows, centred (the ends over those there are).
+  std::vector<double> smooth(n);
+  for (std::size_t i = 0; i < n; ++i) smooth[i] = mean_of(i < 2 ? 0 : i - 2, std::min(n, i + 3));
+  // The last of equal extremes, so that a plateau reached at the extreme counts from its end.
+  std::size_t hi = 0, lo = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (smooth[i] >= smooth[hi]) hi = i;
+    if (smooth[i] <= smooth[lo]) lo = i;
+  }
+  const double range = smooth[hi] - smooth[lo], end = mean_of(n - 5, n);
   if (!(range > 0.0)) return 0;
-  if (*hi - end > 0.05 * range && index(hi) + 10 <= n) return index(hi);
-  if (end - *lo > 0.05 * range && index(lo) > 0 && index(lo) + 10 <= n) return index(lo);
+  const auto usable = [&](std::size_t i) { return i > 0 && i + 10 < n; };  // ten windows after
+  if (usable(hi) && smooth[hi] - end > 0.05 * range) return hi;
+  if (usable(lo) && end - smooth[lo] > 0.05 * range) return lo;
   return 0;
 }
-
-}  // namespace
 
 SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double window_time,
                              const SteadyAverageOptions& options) {
@@ -236,7 +236,7 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
     ref.centre_small.push_back(centres.small);
     separation.push_back(centres.large - centres.small);
     const auto each = dem::each_species_centre(w.profile);
-    if (ref.species_centre.empty()) ref.species_centre.resize(each.size());
+    if (ref.t.size() == 1) ref.species_centre.resize(each.size());  // the first window's count
     if (each.size() != ref.species_centre.size())
       throw std::invalid_argument("steady_average: windows of different species counts");
     for (std::size_t k = 0; k < each.size(); ++k) ref.species_centre[k].push_back(each[k]);
@@ -249,44 +249,64 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
   }
   const double ln_share = std::log(1.0 / (1.0 - options.approach_share));
   double t98 = out.plateau.t_first + out.plateau.time_constant * ln_share;
-  // Three or more species: each pair adjacent in size has to have settled as well.
+  // Three or more species: each pair adjacent in size has to have settled as well. The fit that
+  // fails (least approach made) or that sets the start is named in the notes.
+  double worst_approach = out.plateau.approach;
+  std::string worst = "the separation of the largest and the smallest species", latest;
+  const double outer_t98 = t98;
   if (windows.size() >= 4 && ref.species_centre.size() >= 3) {
     for (std::size_t k = 0; k + 1 < ref.species_centre.size(); ++k) {
       std::vector<double> s(ref.t.size());
       for (std::size_t i = 0; i < s.size(); ++i)
         s[i] = ref.species_centre[k + 1][i] - ref.species_centre[k][i];
-      const std::size_t from_index = turning_point(s);
+      const std::size_t from_index = separation_turning_point(s);
       const PlateauFit pair =
           fit_plateau(std::span(ref.t).subspan(from_index), std::span(s).subspan(from_index));
       out.pair_plateaus.push_back(pair);
       const std::string which =
           "the species " + std::to_string(k + 1) + " and " + std::to_string(k + 2) + " by size";
+      // A flat pair (its fitted change within three times its scatter) has nothing to settle; one
+      // whose T the run does not determine but that changes is still sorting: not steady.
+      const bool flat = !(std::abs(pair.s_inf - pair.s_0) > 3.0 * pair.rms);
       if (!pair.determined) {
-        out.notes.push_back("the approach of " + which +
-                            " to their plateau is not determined by the run: not used");
+        if (flat) {
+          out.notes.push_back(which + " hardly separate: their approach is not used");
+        } else {
+          out.shown_steady = false;
+          if (worst_approach >= options.approach_share || pair.approach < worst_approach) {
+            worst_approach = std::min(worst_approach, pair.approach);
+            worst = "the separation of " + which + " (still sorting, its T not determined)";
+          }
+        }
         continue;
       }
       const double pair_t98 = pair.t_first + pair.time_constant * ln_share;
       if (pair_t98 > t98) {
-        if (out.shown_steady && !options.steady_from)
-          out.notes.push_back("averaged from " + which + "'s " +
-                              fmt_g(100.0 * options.approach_share, 3) +
-                              "% time, t = " + fmt_g(pair_t98, 4) +
-                              " (the largest and the smallest species': " + fmt_g(t98, 4) + ")");
         t98 = pair_t98;
+        latest = which;
       }
-      out.shown_steady = out.shown_steady && pair.approach >= options.approach_share;
+      if (pair.approach < options.approach_share) out.shown_steady = false;
+      if (pair.approach < worst_approach) {
+        worst_approach = pair.approach;
+        worst = "the separation of " + which;
+      }
     }
   }
   double from = options.steady_from.value_or(t98);
+  if (!options.steady_from && out.shown_steady && !latest.empty()) {
+    out.notes.push_back("averaged from t = " + fmt_g(t98, 4) + ", where the separation of " +
+                        latest + " has made " + fmt_g(100.0 * options.approach_share, 3) +
+                        "% of its approach (the largest and the smallest species' at t = " +
+                        fmt_g(outer_t98, 4) + ")");
+  }
   if (!options.steady_from && !out.shown_steady) {
-    // Not steady by the fit's own measure: the last half, said as such.
+    // Not steady by the fits' own measure: the last half, said as such.
     from = windows.empty() ? 0.0
                            : windows.front().start_time +
                                  0.5 * (windows.back().start_time - windows.front().start_time);
     out.notes.push_back("the run has not made " + fmt_g(100.0 * options.approach_share, 3) +
-                        "% of its fitted approach to the plateau (made " +
-                        fmt_g(100.0 * out.plateau.approach, 3) +
+                        "% of the fitted approach to the plateau of " + worst + " (made " +
+                        fmt_g(100.0 * worst_approach, 3) +
                         "%); averaged over its last half, which is not shown steady");
   }
   const auto per_block = static_cast<std::size_t>(std::lround(options.block_time / window_time));

@@ -287,7 +287,8 @@ TEST(SteadyAverage, EverySpeciesOfThreeIsAveragedAndComparedByName) {
 // DEM run does): shares 1/3 + e_n(t) g(y), g odd about mid-height, so that each centre is linear
 // in its e_n. The average waits for the slow pair's 98%, and a run too short for it is not
 // shown steady.
-std::vector<dem::CycleRecord> sorting_ternary(int count, std::mt19937_64& rng) {
+std::vector<dem::CycleRecord> sorting_ternary(int count, std::mt19937_64& rng,
+                                              double slow_time = 1000.0) {
   std::normal_distribution<double> n(0.0, 1e-3);
   std::vector<dem::CycleRecord> out;
   for (int k = 0; k < count; ++k) {
@@ -295,8 +296,8 @@ std::vector<dem::CycleRecord> sorting_ternary(int count, std::mt19937_64& rng) {
     r.cycle = k;
     r.start_time = 10.0 + 20.0 * k;
     const double t = r.start_time + 10.0;
-    const double outer = 0.3 * (1.0 - std::exp(-t / 100.0));    // 2 e_L + e_M: largest - smallest
-    const double upper = 0.15 * (1.0 - std::exp(-t / 1000.0));  // e_L - e_M: large - medium
+    const double outer = 0.3 * (1.0 - std::exp(-t / 100.0));  // 2 e_L + e_M: largest - smallest
+    const double upper = 0.15 * (1.0 - std::exp(-t / slow_time));  // e_L - e_M: large - medium
     const double e_l = (outer + upper) / 3.0 + n(rng), e_m = (outer - 2.0 * upper) / 3.0 + n(rng);
     r.profile.species_fractions.assign(3, {});
     for (int b = 0; b < 20; ++b) {
@@ -324,7 +325,7 @@ TEST(SteadyAverage, ThreeSpeciesWaitForTheSlowestPairAdjacentInSize) {
   EXPECT_NEAR(a.plateau.time_constant, 100.0, 10.0);
   ASSERT_EQ(a.pair_plateaus.size(), 2U);
   // Both pairs carry the slow sorting: the large and the medium from the start, the medium and
-  // the small (fitted from its overshoot on, at t of about 400) as it falls back.
+  // the small (fitted from its overshoot on, at t of about 330) as it falls back.
   double latest = 0.0;
   for (const PlateauFit& pair : a.pair_plateaus) {
     ASSERT_TRUE(pair.determined);
@@ -339,12 +340,25 @@ TEST(SteadyAverage, ThreeSpeciesWaitForTheSlowestPairAdjacentInSize) {
   EXPECT_GE(a.steady_from, latest - 20.0);
   EXPECT_LT(a.steady_from, latest + 20.0);
   EXPECT_TRUE(std::any_of(a.notes.begin(), a.notes.end(), [](const std::string& note) {
-    return note.find("by size's 98% time") != std::string::npos;
+    return note.find("has made 98% of its approach") != std::string::npos;
   })) << (a.notes.empty() ? std::string() : a.notes.front());
   // 2,400 time units: the outer pair settled, the slow one 91% of the way: not steady.
   const SteadyAverage early = steady_average(std::span(windows).first(120), 20.0);
   EXPECT_GT(early.plateau.approach, 0.98);
   EXPECT_FALSE(early.shown_steady);
+  const auto said = [](const SteadyAverage& x, const std::string& part) {
+    return std::any_of(x.notes.begin(), x.notes.end(),
+                       [&](const std::string& n) { return n.find(part) != std::string::npos; });
+  };
+  EXPECT_TRUE(said(early, "the species 1 and 2 by size (made")) << early.notes.back();
+  EXPECT_FALSE(said(early, "has made 98% of its approach"));
+  // A neighbour pair still sorting in a straight line (T far beyond the run, not determined by
+  // it) keeps the run from being shown steady as well.
+  std::mt19937_64 rng2(5);
+  const SteadyAverage straight = steady_average(sorting_ternary(250, rng2, 1e6), 20.0);
+  EXPECT_GT(straight.plateau.approach, 0.98);
+  EXPECT_FALSE(straight.shown_steady);
+  EXPECT_TRUE(said(straight, "not shown steady")) << straight.notes.back();
 }
 
 TEST(SteadyAverage, DiffusivityOfTheMixtureFromEachSpeciesDisplacement) {
@@ -632,6 +646,9 @@ TEST(ProfileComparison, EachPairAdjacentInSizeIsComparedInTime) {
   ASSERT_EQ(c.pair_separations.size(), 2U);
   const ComparedSeparation& low = c.pair_separations[0];
   const ComparedSeparation& high = c.pair_separations[1];
+  ASSERT_EQ(low.s_ref.size(), 4U);
+  ASSERT_EQ(high.s_pred.size(), 4U);
+  EXPECT_FALSE(low.overshoots);  // too short a series to tell
   EXPECT_EQ(low.lower, "fine");
   EXPECT_EQ(low.upper, "mid");
   EXPECT_EQ(high.upper, "coarse");

@@ -2,8 +2,8 @@
 // fit`): comparison.yaml / fit.yaml (numbers with their units), comparison.csv (per reference
 // bin), prediction.csv (the predicted profile and its band), separation.csv (transient), and the
 // gnuplot script of the overlays (f_L.png, u.png, separation.png; f_species.png of every species
-// of a mixture of three or more). Units: y in d_S, u in sqrt(g d_S), t in sqrt(d_S/g), f_L, f_<name>
-// and phi dimensionless.
+// of a mixture of three or more). Units: y in d_S, u in sqrt(g d_S), t in sqrt(d_S/g), f_L,
+// f_<name> and phi dimensionless.
 #pragma once
 
 #include <string>

@@ -73,11 +73,17 @@ struct SeriesStats {
 
 // Three or more species: the separation of two species adjacent in size (the upper's centre
 // minus the lower's, d_S) at the times of ProfileComparison::t, with SA1 fitted to each side.
+// A reference that overshoots (separation_turning_point) has its SA1 fitted from the overshoot
+// on, and the two time constants are then of different stages: no ratio of them is claimed.
 struct ComparedSeparation {
   std::string lower, upper;
   std::vector<double> s_ref, s_pred;
   double rms = 0.0;
   std::optional<PlateauFit> fit_ref, fit_pred;
+  bool overshoots = false;
+  [[nodiscard]] bool time_constants_comparable() const {
+    return !overshoots && fit_ref && fit_pred && fit_ref->determined && fit_pred->determined;
+  }
 };
 
 // One species' share in every bin of ProfileComparison::bins, in their order.

@@ -58,6 +58,13 @@ struct PlateauFit {
 // Throws std::invalid_argument for fewer than four points.
 PlateauFit fit_plateau(std::span<const double> t, std::span<const double> s);
 
+// Where a separation overshoots its end (a middle pair of three or more species rises with the
+// fast sorting of the outer ones and falls back with the slow one), SA1 is fitted from the
+// overshoot on: the last window where the running mean over five windows peaks (or dips) by more
+// than 5% of its range beyond the mean of the last five, with ten windows after it at least;
+// 0 (the whole series) otherwise, and for fewer than 20 windows.
+std::size_t separation_turning_point(std::span<const double> s);
+
 // tau = 1 + 2 sum_{k=1}^{M} rho_k of a series (Sokal's window: the smallest M >= 5 tau, M < n/4):
 // the factor by which its correlations multiply the variance of a mean (SA5). 1 for fewer than
 // eight points or a constant series.
