@@ -252,7 +252,7 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
   // Three or more species: each pair adjacent in size has to have settled as well. The fit that
   // fails (least approach made) or that sets the start is named in the notes.
   double worst_approach = out.plateau.approach;
-  std::string worst = "the separation of the largest and the smallest species", latest;
+  std::string worst, latest;  // worst empty: the largest and the smallest species' separation
   const double outer_t98 = t98;
   if (windows.size() >= 4 && ref.species_centre.size() >= 3) {
     for (std::size_t k = 0; k + 1 < ref.species_centre.size(); ++k) {
@@ -273,7 +273,7 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
           out.notes.push_back(which + " hardly separate: their approach is not used");
         } else {
           out.shown_steady = false;
-          if (worst_approach >= options.approach_share || pair.approach < worst_approach) {
+          if (worst.empty() || pair.approach < worst_approach) {
             worst_approach = std::min(worst_approach, pair.approach);
             worst = "the separation of " + which + " (still sorting, its T not determined)";
           }
@@ -305,8 +305,10 @@ SteadyAverage steady_average(std::span<const dem::CycleRecord> windows, double w
                            : windows.front().start_time +
                                  0.5 * (windows.back().start_time - windows.front().start_time);
     out.notes.push_back("the run has not made " + fmt_g(100.0 * options.approach_share, 3) +
-                        "% of the fitted approach to the plateau of " + worst + " (made " +
-                        fmt_g(100.0 * worst_approach, 3) +
+                        "% of " +
+                        (worst.empty() ? "its fitted approach to the plateau"
+                                       : "the fitted approach to the plateau of " + worst) +
+                        " (made " + fmt_g(100.0 * worst_approach, 3) +
                         "%); averaged over its last half, which is not shown steady");
   }
   const auto per_block = static_cast<std::size_t>(std::lround(options.block_time / window_time));
