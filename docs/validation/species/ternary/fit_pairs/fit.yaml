@@ -1,7 +1,7 @@
 # segrheo fit: least squares of the prediction on the reference (Levenberg-Marquardt).
 # ci95: linearised 95% interval, value +- t sqrt(C_jj), C = s^2 (J^T J)^-1.
 # Units as in the case file; rms of f_L (1) and u (sqrt(g d_S)).
-written_by: "segrheo 0.1.0 (commit 7977fc3c4417)"
+written_by: "segrheo 0.1.0 (commit ae6931c6bc44)"
 case: "cases/ternary_equal_volumes.yaml"
 reference: "validation_data/dem_mixture_ternary/run"
 points: 50
@@ -18,7 +18,7 @@ correlation:   # C_ij / sqrt(C_ii C_jj), rows and columns in the order of parame
 rms_before: {f_L: 0.030694137, u: 0.50269524}
 rms_after: {f_L: 0.02589127, u: 0.5188203}
 notes:
-  - "averaged from the species 1 and 2 by size's 98% time, t = 4377 (the largest and the smallest species': 2325)"
+  - "averaged from t = 4377, where the separation of the species 1 and 2 by size has made 98% of its approach (the largest and the smallest species' at t = 2325)"
   - "1 window(s) at the end left out (not a whole block)"
   - "only 6 blocks of 100: the standard errors are not checked against longer blocks (SA4) and may understate a slowly fluctuating flow's"
   - "the reference's surface (25.76 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"

@@ -1,7 +1,7 @@
 # segrheo compare: prediction - reference per reference bin (comparison.csv).
 # rms = sqrt(mean d^2), chi2_per_point = mean (d / se)^2 where the reference gives se.
 # Units: y, heights in d_S; u in sqrt(g d_S); f_L dimensionless.
-written_by: "segrheo 0.1.0 (commit 7977fc3c4417)"
+written_by: "segrheo 0.1.0 (commit ae6931c6bc44)"
 case: "cases/ternary_gray_thornton.yaml"
 reference: "validation_data/dem_mixture_ternary/run"
 reference_averaging: "30 windows from t = 4390 to 4990 in 6 blocks of 100 (standard errors over blocks; fewer than 10 blocks: no check of the errors against longer blocks (SA4))"
@@ -31,8 +31,8 @@ separation_rms: 1.8466429   # y_L - y_S against time, over the reference's 250 t
 separation_approach_reference: {s_inf: 13.704, s_inf_se: 0.0701, time_constant: 589.12, time_constant_se: 20.7, determined: true}   # SA1 over the same times: s_inf in d_S, T in sqrt(d_S/g)
 separation_approach_prediction: {s_inf: 12.924, time_constant: 1003.1, determined: true}
 separation_time_constant_ratio: 1.70267   # the prediction's T over the reference's: > 1, the prediction segregates slower
-pair_separations:   # each pair of species adjacent in size: y_upper - y_lower against time over the same times (d_S); SA1 of each side (s_inf d_S, T sqrt(d_S/g)); ratio: the prediction's T over the reference's
-  - {upper: "medium", lower: "small", rms: 1.09282, reference: {s_inf: 6.9751, s_inf_se: 0.0961, time_constant: 396.68, time_constant_se: 44.6}, prediction: {s_inf: 6.7679, time_constant: 918.49}, time_constant_ratio: 2.31543}
+pair_separations:   # each pair of species adjacent in size: y_upper - y_lower against time over the same times (d_S); SA1 of each side (s_inf d_S, T sqrt(d_S/g); a reference that overshoots fitted from there on, and then no ratio); ratio: the prediction's T over the reference's
+  - {upper: "medium", lower: "small", rms: 1.09282, reference: {s_inf: 6.7154, s_inf_se: 0.0213, time_constant: 398.07, time_constant_se: 59.5}, prediction: {s_inf: 6.7679, time_constant: 918.49}, reference_overshoots: true, time_constant_ratio: null}
   - {upper: "large", lower: "medium", rms: 0.917229, reference: {s_inf: 6.9632, s_inf_se: 0.147, time_constant: 951.6, time_constant_se: 105}, prediction: {s_inf: 6.1703, time_constant: 1105}, time_constant_ratio: 1.16119}
 steady_shown: true
 plateau_fit: {s_inf: 13.7038, s_inf_se: 0.0701197, time_constant: 589.122, time_constant_se: 20.7378, residual_tau: 16.1, approach_made: 0.9998, rms: 0.2}   # (SA1): s = y_L - y_S, d_S; errors with SA5's tau (windows)
@@ -45,7 +45,7 @@ prediction_f_0L: 0.03184299   # fraction of the largest species in the base cell
 prediction_phi: 0.56144046   # packing fraction phi(I) (uniform) (1)
 prediction_surface_velocity: 7.7771334   # u in the top cell (sqrt(g d_S))
 notes:
-  - "averaged from the species 1 and 2 by size's 98% time, t = 4377 (the largest and the smallest species': 2325)"
+  - "averaged from t = 4377, where the separation of the species 1 and 2 by size has made 98% of its approach (the largest and the smallest species' at t = 2325)"
   - "1 window(s) at the end left out (not a whole block)"
   - "only 6 blocks of 100: the standard errors are not checked against longer blocks (SA4) and may understate a slowly fluctuating flow's"
   - "the reference's surface (25.76 d_S) differs from the layer height h = 25 by more than 3% (--height-from reference uses it)"
