@@ -286,6 +286,11 @@ CaseComparison compare_run_directory(const std::string& dir, const LoadedReferen
   out.prediction.height = out.solved.flow.height;
   out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
   out.context = context_for(dir, ref, false);
+  if (out.solved.mixture.multicomponent()) {
+    out.context.notes.push_back(
+        "a run directory of three or more species is compared on f_L (the largest species) only, "
+        "and not in time: give its case file to compare every species");
+  }
   return out;
 }
 

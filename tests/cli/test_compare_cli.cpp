@@ -320,6 +320,11 @@ TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
       contains(read_text(work() / "cmp" / "separation.csv"),
                "\nt,s_ref,s_pred,s_medium_small_ref,s_medium_small_pred,s_large_medium_ref"))
       << read_text(work() / "cmp" / "separation.csv");
+  // A finished run of the ternary case: compared on f_L alone, and said so.
+  ASSERT_EQ(segrheo("run ternary27.yaml --out t27 --no-plot").status, 0);
+  const Result from_dir = segrheo("compare t27 dem3 --out cmp_dir" + steady);
+  ASSERT_EQ(from_dir.status, 0) << shown(from_dir);
+  EXPECT_TRUE(contains(from_dir.out, "compared on f_L (the largest species) only")) << from_dir.out;
   // A pair's parameter fitted on every species' share; the fitted case runs as it is.
   const Result fit =
       segrheo("fit ternary27.yaml dem3 --free 'segregation.pairs[1].k' --out fit" + steady);
