@@ -355,7 +355,8 @@ def species_scenes(segrheo, figures, include_unfinished, extra):
             run([segrheo, "fit", fit_case, run_dir, "--out", fit_folder, "--free", free] +
                 settings + extra)
             path = os.path.join(fit_folder, "fit.yaml")
-            return flat_yaml(path), fitted_parameters(path)
+            return (flat_yaml(path), fitted_parameters(path),
+                    flat_yaml(os.path.join(fit_folder, "comparison.yaml")))
 
         fit = fit_every_pair(case, "neutral_mass", "fit_pairs")
         # The multi-component Gray & Thornton flux (Gray & Ancey 2011) beside it, each pair's
@@ -854,29 +855,31 @@ def write_markdown(out, rows, sections, checks=(), density=(), species=(), ensem
            "`%s`) with each pair's constant speed S_ij fitted the same way." % GRAY_THORNTON_SPECIES_CASE,
            "",
            "| scene | f_L rms (largest) | per species f rms | u rms | pairs' m_N fitted [95%] (case) "
-           "| f_L rms fitted | Gray & Ancey: S_ij fitted [95%] | its f_L rms |",
+           "| per species f rms fitted | Gray & Ancey: S_ij fitted [95%] | its per species f rms |",
            "|---|---|---|---|---|---|---|---|"]
     for name, what, reference, case, c, fit, gt in species:
         if c is None:
             md.append("| %s (%s) | queued: `%s` not finished | | | | | | |" % (name, what, reference))
             continue
-        per = ", ".join("%s %.3f" % (k[2:-4], number(v)) for k, v in c.items()
-                        if k.startswith("f_") and k.endswith("_rms") and k != "f_L_rms"
-                        and not k.startswith("f_L_"))
+        def per_species(cmp):
+            """'name rms, ...' of a comparison.yaml's species (f_<name>_rms but f_L's)."""
+            return ", ".join("%s %.3f" % (k[2:-4], number(v)) for k, v in cmp.items()
+                             if k.startswith("f_") and k.endswith("_rms") and k != "f_L_rms"
+                             and not k.startswith("f_L_"))
+        per = per_species(c)
         pair = lambda key: int(re.search(r"\[(\d+)\]", key).group(1))
         fitted = "; ".join(("%d: %.2f, at its limit (%.3f)" % (pair(key), v, start)) if limit else
                            ("%d: %.2f [%.2f, %.2f] (%.3f)" % (pair(key), v, lo, hi, start))
                            for key, (v, lo, hi, start, limit) in sorted(fit[1].items()))
-        after = re.search(r"f_L: ([^,}]+)", fit[0].get("rms_after", ""))
+
         gt_speeds = "; ".join(("%d: %.3g, at its limit" % (pair(key), v)) if limit else
                               ("%d: %.3g [%.3g, %.3g]" % (pair(key), v, lo, hi))
                               for key, (v, lo, hi, start, limit) in sorted(gt[1].items()))
-        gt_after = re.search(r"f_L: ([^,}]+)", gt[0].get("rms_after", ""))
+
         md.append("| %s (%s)%s | %.3f | %s | %.3f | %s | %s | %s | %s |" % (
             name, what, " (**unfinished run**)" if reference.endswith(".incomplete") else "",
             number(c["f_L_rms"]), per, number(c.get("u_rms", "nan")), fitted,
-            "%.3f" % float(after.group(1)) if after else "-", gt_speeds,
-            "%.3f" % float(gt_after.group(1)) if gt_after else "-"))
+            per_species(fit[2]) or "-", gt_speeds, per_species(gt[2]) or "-"))
     md += [""] + ["![](validation/species/%s/f_species.png) "
                   "![](validation/species/%s/fit_pairs/f_species.png) "
                   "![](validation/species/%s/gray_thornton/f_species.png)"
