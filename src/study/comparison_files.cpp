@@ -12,6 +12,11 @@
 namespace segrheo {
 namespace {
 
+// One colour per species or pair of species in the overlays, the first two those of the
+// binary plots' prediction and reference.
+constexpr const char* kSeriesColours[] = {"#1f5fa8", "#c03020", "#2a8a3a", "#8a4fb0",
+                                          "#d08a10", "#108a8a", "#a04060", "#606060"};
+
 void stats_yaml(std::ostringstream& o, const std::string& name, const SeriesStats& s) {
   o << name << "_rms: " << yaml_number(s.rms, 8) << "\n"
     << name << "_max_abs: " << yaml_number(s.max_abs, 8) << "\n";
@@ -249,8 +254,6 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
     // its place among the prediction's species) and the reference's with 95% bars
     // (comparison.csv's four columns per species after the eleven of the binary view), one
     // colour per species; names as they are (noenhanced: an underscore is no subscript).
-    static const char* const colours[] = {"#1f5fa8", "#c03020", "#2a8a3a", "#8a4fb0",
-                                          "#d08a10", "#108a8a", "#a04060", "#606060"};
     s << "set output 'f_species.png'\n"
       << "set xlabel 'f (volume fraction of each species)'\n"
       << "set xrange [0:1]\n"
@@ -258,7 +261,7 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
       << "plot ";
     for (std::size_t n = 0; n < c.species.size(); ++n) {
       const ComparedSpecies& sp = c.species[n];
-      const char* colour = colours[n % std::size(colours)];
+      const char* colour = kSeriesColours[n % std::size(kSeriesColours)];
       std::size_t column = 0;
       for (std::size_t q = 0; q < p.species.size() && column == 0; ++q)
         if (p.species[q].name == sp.name) column = 8 + q;
@@ -288,15 +291,13 @@ std::string comparison_plot_script(const std::string& title, const ProfileCompar
          "'reference'\n";
     if (!c.pair_separations.empty()) {
       // Each pair adjacent in size: columns 4 + 2 n (reference) and 5 + 2 n (prediction).
-      static const char* const colours[] = {"#1f5fa8", "#c03020", "#2a8a3a", "#8a4fb0",
-                                            "#d08a10", "#108a8a", "#a04060"};
       s << "set output 'separation_pairs.png'\n"
         << "set ylabel 'y_{upper} - y_{lower} / d_S'\n"
         << "set key inside bottom right noenhanced\n"
         << "plot ";
       for (std::size_t n = 0; n < c.pair_separations.size(); ++n) {
         const ComparedSeparation& pair = c.pair_separations[n];
-        const char* colour = colours[n % std::size(colours)];
+        const char* colour = kSeriesColours[n % std::size(kSeriesColours)];
         const std::string name = pair.upper + " - " + pair.lower;
         s << (n > 0 ? ", " : "") << "'separation.csv' using 1:" << 5 + 2 * n
           << " with lines lw 2 lc rgb '" << colour << "' title "
