@@ -228,7 +228,8 @@ std::string joined(const std::vector<std::string>& paths) {
 void add_study_options(CLI::App* cmd, StudyArgs& a) {
   cmd->add_option("reference", a.references,
                   "DEM mixture run directory, or CSV with columns y, f_L [, u, phi, f_L_se, "
-                  "u_se, phi_se]; several: independent runs of one scene, taken together as "
+                  "u_se, phi_se; three or more species: f_<name>, f_<name>_se]; several: "
+                  "independent runs of one scene, taken together as "
                   "their mean with errors from their scatter")
       ->required();
   cmd->add_option("--out", a.out_dir, "output directory");

@@ -1,5 +1,6 @@
 #include "segrheo/io/reference_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -10,7 +11,37 @@
 #include "segrheo/io/text_file.hpp"
 
 namespace segrheo {
-ReferenceProfile read_reference_csv(const std::string& path) {
+namespace {
+
+// The shares of a mixture of three or more species beside f_L: every column f_<name> but f_L
+// and f_L_se, with f_<name>_se its standard error where that column is there too (a species
+// may itself be named x_se). Fewer than three leaves a binary file as it is: f_S beside f_L
+// is not a mixture of species by name.
+struct ShareColumns {
+  std::vector<std::string> names;
+  std::vector<int> value, se;  // indices in the header; se -1 where not given
+};
+
+ShareColumns share_columns(const std::vector<std::string>& header) {
+  const auto index = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    return at == header.end() ? -1 : static_cast<int>(at - header.begin());
+  };
+  ShareColumns out;
+  for (const auto& column : header) {
+    if (!column.starts_with("f_") || column == "f_L" || column == "f_L_se") continue;
+    if (column.ends_with("_se") && index(column.substr(0, column.size() - 3)) >= 0) continue;
+    out.names.push_back(column.substr(2));
+    out.value.push_back(index(column));
+    out.se.push_back(index(column + "_se"));
+  }
+  if (out.names.size() < 3) return {};
+  return out;
+}
+
+}  // namespace
+
+ReferenceProfile read_reference_csv(const std::string& path, double share_slack) {
   std::ifstream in(path);
   if (!in) throw ConfigError({{path, "", 0, "cannot open the reference file"}});
   ReferenceProfile ref;
@@ -20,6 +51,7 @@ ReferenceProfile read_reference_csv(const std::string& path) {
       {"u_se", &ref.u_se}, {"phi", &ref.phi}, {"phi_se", &ref.phi_se}};
   std::map<std::string, int> column;  // wanted name -> index in the header
   std::vector<std::string> header;
+  ShareColumns shares;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -38,9 +70,14 @@ ReferenceProfile read_reference_csv(const std::string& path) {
       if (!column.contains("y") || !column.contains("f_L")) {
         throw ConfigError({{path, "", line_no,
                             "the header must name columns y and f_L (u, phi, f_L_se, u_se, "
-                            "phi_se optional); it names: " +
+                            "phi_se, f_<species>, f_<species>_se optional); it names: " +
                                 line}});
       }
+      shares = share_columns(header);
+      ref.species_names = shares.names;
+      ref.species_f.resize(shares.names.size());
+      ref.species_f_se.resize(shares.names.size());
+      if (!shares.names.empty()) ref.species_count = shares.names.size();
       continue;
     }
     if (cells.size() != header.size()) {
@@ -48,10 +85,8 @@ ReferenceProfile read_reference_csv(const std::string& path) {
                           "expected " + std::to_string(header.size()) + " fields, got " +
                               std::to_string(cells.size())}});
     }
-    for (const auto& [name, target] : wanted) {
-      const auto it = column.find(name);
-      if (it == column.end()) continue;
-      const std::string& cell = cells[static_cast<std::size_t>(it->second)];
+    const auto number = [&](const std::string& name, int k) {
+      const std::string& cell = cells[static_cast<std::size_t>(k)];
       double v = 0.0;
       try {
         std::size_t used = 0;
@@ -61,13 +96,29 @@ ReferenceProfile read_reference_csv(const std::string& path) {
         throw ConfigError({{path, name, line_no, "'" + cell + "' is not a number"}});
       }
       if (!std::isfinite(v)) throw ConfigError({{path, name, line_no, "must be finite"}});
-      if (name == "f_L" && (v < 0.0 || v > 1.0)) {
-        throw ConfigError({{path, name, line_no, "f_L = " + fmt_g(v) + " must lie in [0, 1]"}});
-      }
       if (name.ends_with("_se") && v < 0.0) {
         throw ConfigError({{path, name, line_no, "a standard error must be >= 0"}});
       }
-      target->push_back(v);
+      return v;
+    };
+    // A share lies in [0, 1]; share_slack more is a solver's tolerance, clipped.
+    const auto share = [&](const std::string& name, int k) {
+      const double v = number(name, k);
+      if (v < -share_slack || v > 1.0 + share_slack) {
+        throw ConfigError(
+            {{path, name, line_no, name + " = " + fmt_g(v, 8) + " must lie in [0, 1]"}});
+      }
+      return std::clamp(v, 0.0, 1.0);
+    };
+    for (const auto& [name, target] : wanted) {
+      const auto it = column.find(name);
+      if (it == column.end()) continue;
+      target->push_back(name == "f_L" ? share(name, it->second) : number(name, it->second));
+    }
+    for (std::size_t n = 0; n < shares.names.size(); ++n) {
+      const std::string name = "f_" + shares.names[n];
+      ref.species_f[n].push_back(share(name, shares.value[n]));
+      if (shares.se[n] >= 0) ref.species_f_se[n].push_back(number(name + "_se", shares.se[n]));
     }
     if (ref.y.size() > 1 && !(ref.y.back() > ref.y[ref.y.size() - 2])) {
       throw ConfigError({{path, "y", line_no, "y must increase down the file"}});

@@ -10,7 +10,6 @@
 #include "segrheo/format.hpp"
 #include "segrheo/io/case_loader.hpp"
 #include "segrheo/io/gnuplot_plot.hpp"
-#include "segrheo/io/profile_reader.hpp"
 #include "segrheo/io/reference_reader.hpp"
 #include "segrheo/io/staged_output.hpp"
 #include "segrheo/study/case_runner.hpp"
@@ -166,7 +165,7 @@ void check_same_scene(const Case& c, const ReferenceProfile& ref) {
   const std::size_t species = c.mixture.multicomponent() ? c.mixture.species.size() : 2;
   if (ref.species_count && *ref.species_count != species) {
     issues.push_back({ref.source, "mixture.species", 0,
-                      "the DEM run has " + std::to_string(*ref.species_count) +
+                      "the reference has " + std::to_string(*ref.species_count) +
                           " species, the case " + c.source + " " + std::to_string(species)});
   }
   if (ref.size_ratio && differs(*ref.size_ratio, c.mixture.size_ratio, 1e-9)) {
@@ -279,17 +278,23 @@ CaseComparison compare_run_directory(const std::string& dir, const LoadedReferen
   CaseComparison out;
   out.solved = load_case_file(case_file.string()).value;
   check_same_scene(out.solved, ref.profile);
-  const InitialProfile p = read_profile_csv((fs::path(dir) / "profile.csv").string());
-  out.prediction.y = p.y;
-  out.prediction.f_L = p.f;
-  out.prediction.u = p.u;
+  // The run's own profile.csv read as a table: y, f_L, u, phi and, of three or more species,
+  // f_<name> of each; its fractions may lie a solver tolerance outside [0, 1].
+  constexpr double kSolverSlack = 1e-3;
+  ReferenceProfile p = read_reference_csv((fs::path(dir) / "profile.csv").string(), kSolverSlack);
+  out.prediction.y = std::move(p.y);
+  out.prediction.f_L = std::move(p.f_L);
+  out.prediction.u = std::move(p.u);
+  out.prediction.phi = std::move(p.phi);
+  for (std::size_t n = 0; n < p.species_names.size(); ++n)
+    out.prediction.species.push_back({p.species_names[n], std::move(p.species_f[n])});
   out.prediction.height = out.solved.flow.height;
   out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
   out.context = context_for(dir, ref, false);
-  if (out.solved.mixture.multicomponent()) {
+  if (!ref.profile.t.empty()) {
     out.context.notes.push_back(
-        "a run directory of three or more species is compared on f_L (the largest species) only, "
-        "and not in time: give its case file to compare every species");
+        "a finished run directory is compared on its profile, not in time: give its case file "
+        "to compare the separation against time");
   }
   return out;
 }

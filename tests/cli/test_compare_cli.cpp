@@ -320,11 +320,32 @@ TEST_F(CliTest, ThreeSpeciesAreComparedSpeciesBySpecies) {
       contains(read_text(work() / "cmp" / "separation.csv"),
                "\nt,s_ref,s_pred,s_medium_small_ref,s_medium_small_pred,s_large_medium_ref"))
       << read_text(work() / "cmp" / "separation.csv");
-  // A finished run of the ternary case: compared on f_L alone, and said so.
+  // A finished run of the ternary case: species by species from its profile.csv, as the case
+  // solved on the fly (the file holds 12 digits), and said to be not in time.
   ASSERT_EQ(segrheo("run ternary27.yaml --out t27 --no-plot").status, 0);
   const Result from_dir = segrheo("compare t27 dem3 --out cmp_dir" + steady);
   ASSERT_EQ(from_dir.status, 0) << shown(from_dir);
-  EXPECT_TRUE(contains(from_dir.out, "compared on f_L (the largest species) only")) << from_dir.out;
+  EXPECT_TRUE(contains(from_dir.out, "not in time")) << from_dir.out;
+  const YAML::Node yd = YAML::LoadFile((work() / "cmp_dir" / "comparison.yaml").string());
+  for (const char* name : {"f_small_rms", "f_medium_rms", "f_large_rms", "f_L_rms", "phi_rms"}) {
+    ASSERT_TRUE(yd[name]) << name << "\n" << read_text(work() / "cmp_dir" / "comparison.yaml");
+    EXPECT_NEAR(yd[name].as<double>(), y[name].as<double>(), 1e-6) << name;
+  }
+  EXPECT_FALSE(yd["species_not_compared"]);
+  // The run's profile.csv is also a CSV reference of three species by name: the case it came
+  // from meets it species by species to the file's digits; a binary case is another scene.
+  const Result csv = segrheo("compare ternary27.yaml t27/profile.csv --out cmp_csv --no-plot");
+  ASSERT_EQ(csv.status, 0) << shown(csv);
+  const YAML::Node yc = YAML::LoadFile((work() / "cmp_csv" / "comparison.yaml").string());
+  for (const char* name : {"f_small_rms", "f_medium_rms", "f_large_rms"}) {
+    ASSERT_TRUE(yc[name]) << name << "\n" << read_text(work() / "cmp_csv" / "comparison.yaml");
+    EXPECT_LT(yc[name].as<double>(), 1e-9) << name;
+  }
+  const Result csv_binary =
+      segrheo("compare " + quote(kQuadratic) + " t27/profile.csv --out bad_csv --no-plot");
+  EXPECT_EQ(csv_binary.status, 1) << shown(csv_binary);
+  EXPECT_TRUE(contains(csv_binary.err, "the reference has 3 species")) << shown(csv_binary);
+  EXPECT_FALSE(fs::exists(work() / "bad_csv"));
   // A pair's parameter fitted on every species' share; the fitted case runs as it is.
   const Result fit =
       segrheo("fit ternary27.yaml dem3 --free 'segregation.pairs[1].k' --out fit" + steady);

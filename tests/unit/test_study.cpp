@@ -60,6 +60,40 @@ TEST(ReferenceCsv, ReadsColumnsByNameAndSkipsComments) {
   EXPECT_EQ(r.lines[1], 5);
 }
 
+// Three or more shares by name beside f_L are a mixture of that many species, each with its
+// standard error where given; one such column (f_S of a binary file) is no species at all.
+TEST(ReferenceCsv, ReadsTheSharesOfThreeOrMoreSpeciesByName) {
+  const fs::path dir = scratch("species");
+  write_text(dir / "ternary.csv",
+             "y,f_small,f_medium,f_medium_se,f_large,f_L,f_L_se\n0.5,0.7,0.2,0.01,0.1,0.1,0.02\n"
+             "1.5,0.3,0.3,0.02,0.4,0.4,0.03\n");
+  const ReferenceProfile r = read_reference_csv((dir / "ternary.csv").string());
+  ASSERT_EQ(r.species_names, (std::vector<std::string>{"small", "medium", "large"}));
+  ASSERT_EQ(r.species_count, std::optional<std::size_t>{3});
+  ASSERT_EQ(r.species_f.size(), 3U);
+  EXPECT_DOUBLE_EQ(r.species_f[0][1], 0.3);
+  EXPECT_DOUBLE_EQ(r.species_f[2][1], 0.4);
+  EXPECT_TRUE(r.species_f_se[0].empty());
+  ASSERT_EQ(r.species_f_se[1].size(), 2U);
+  EXPECT_DOUBLE_EQ(r.species_f_se[1][1], 0.02);
+  EXPECT_DOUBLE_EQ(r.f_L_se[0], 0.02);
+  write_text(dir / "binary.csv", "y,f_L,f_S\n0.5,0.1,0.9\n");
+  const ReferenceProfile b = read_reference_csv((dir / "binary.csv").string());
+  EXPECT_TRUE(b.species_names.empty());
+  EXPECT_FALSE(b.species_count.has_value());
+  // A share outside [0, 1] names its column; a solver's slack is clipped into it.
+  write_text(dir / "over.csv", "y,f_a,f_b,f_c,f_L\n0.5,0.5,0.5000004,-0.0000004,0.5\n");
+  try {
+    (void)read_reference_csv((dir / "over.csv").string());
+    ADD_FAILURE() << "accepted f_c = -4e-7";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(issue_text(e).find(":2: 'f_c': f_c = -4e-07 must lie in [0, 1]"), std::string::npos)
+        << issue_text(e);
+  }
+  const ReferenceProfile clipped = read_reference_csv((dir / "over.csv").string(), 1e-3);
+  EXPECT_EQ(clipped.species_f[2][0], 0.0);
+}
+
 TEST(ReferenceCsv, BadFilesNameTheColumnAndTheLine) {
   const fs::path dir = scratch("bad");
   const std::pair<std::string, std::string> cases[] = {

@@ -25,8 +25,9 @@ struct ReferenceProfile {
   std::optional<double> surface_height;
   std::string averaging;  // how the profile was averaged (a DEM run), for reports
 
-  // A mixture of three or more species: every species' share per bin (smallest first; f_L is the
-  // largest's), with standard errors, and the species' names (empty where the source gave none).
+  // A mixture of three or more species: every species' share per bin (a DEM run's smallest
+  // first, a CSV file's in its columns' order; f_L is the largest's), with standard errors (each
+  // empty where the source gave none), and the species' names.
   std::vector<std::string> species_names;
   std::vector<std::vector<double>> species_f, species_f_se;
 
