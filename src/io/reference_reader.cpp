@@ -1,6 +1,7 @@
 #include "segrheo/io/reference_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,40 +9,65 @@
 
 #include "segrheo/errors.hpp"
 #include "segrheo/format.hpp"
+#include "segrheo/io/species_reader.hpp"
 #include "segrheo/io/text_file.hpp"
 
 namespace segrheo {
 namespace {
 
-// The shares of a mixture of three or more species beside f_L: every column f_<name> but f_L
-// and f_L_se, with f_<name>_se its standard error where that column is there too (a species
-// may itself be named x_se). Fewer than three leaves a binary file as it is: f_S beside f_L
-// is not a mixture of species by name.
+// The shares of a mixture of three or more species beside f_L, with f_<name>_se their standard
+// errors where given. Named by the caller (a run of a known case), or else every column
+// f_<word> that is not of f_L's family (f_L_se, f_L_low, ...) nor another column's error, low,
+// high, reference, prediction or difference; fewer than three such leave a binary file as it
+// is (f_S beside f_L is not a mixture of species by name).
 struct ShareColumns {
   std::vector<std::string> names;
   std::vector<int> value, se;  // indices in the header; se -1 where not given
 };
 
-ShareColumns share_columns(const std::vector<std::string>& header) {
+bool is_word(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+  });
+}
+
+ShareColumns share_columns(const std::vector<std::string>& header,
+                           const std::vector<std::string>& named, const std::string& path,
+                           int line_no) {
   const auto index = [&](const std::string& name) {
     const auto at = std::find(header.begin(), header.end(), name);
     return at == header.end() ? -1 : static_cast<int>(at - header.begin());
   };
   ShareColumns out;
-  for (const auto& column : header) {
-    if (!column.starts_with("f_") || column == "f_L" || column == "f_L_se") continue;
-    if (column.ends_with("_se") && index(column.substr(0, column.size() - 3)) >= 0) continue;
-    out.names.push_back(column.substr(2));
-    out.value.push_back(index(column));
-    out.se.push_back(index(column + "_se"));
+  if (!named.empty()) {
+    for (const auto& name : named) {
+      if (index("f_" + name) < 0)
+        throw ConfigError(
+            {{path, "f_" + name, line_no, "no column f_" + name + " for the species " + name}});
+      out.names.push_back(name);
+    }
+  } else {
+    for (const auto& column : header) {
+      if (!column.starts_with("f_")) continue;
+      const std::string name = column.substr(2);
+      if (!is_word(name) || name == "L" || name.starts_with("L_")) continue;
+      const bool derived = std::any_of(kDerivedShareSuffixes.begin(), kDerivedShareSuffixes.end(),
+                                       [&](const char* suffix) { return name.ends_with(suffix); });
+      if (!derived) out.names.push_back(name);
+    }
+    if (out.names.size() < 3) return {};
   }
-  if (out.names.size() < 3) return {};
+  for (const auto& name : out.names) {
+    out.value.push_back(index("f_" + name));
+    out.se.push_back(index("f_" + name + "_se"));
+  }
   return out;
 }
 
 }  // namespace
 
-ReferenceProfile read_reference_csv(const std::string& path, double share_slack) {
+ReferenceProfile read_reference_csv(const std::string& path, const ReferenceCsvOptions& options) {
+  const double share_slack = options.share_slack;
   std::ifstream in(path);
   if (!in) throw ConfigError({{path, "", 0, "cannot open the reference file"}});
   ReferenceProfile ref;
@@ -73,7 +99,7 @@ ReferenceProfile read_reference_csv(const std::string& path, double share_slack)
                             "phi_se, f_<species>, f_<species>_se optional); it names: " +
                                 line}});
       }
-      shares = share_columns(header);
+      shares = share_columns(header, options.species, path, line_no);
       ref.species_names = shares.names;
       ref.species_f.resize(shares.names.size());
       ref.species_f_se.resize(shares.names.size());

@@ -85,11 +85,20 @@ void read_species(YamlSectionReader& rd, const YAML::Node& sec, Mixture& m) {
   // Three or more species write f_<name> beside the largest species' f_L (profile.csv,
   // comparison.csv): a species named L would give two columns of one name.
   if (list.size() > 2)
-    for (std::size_t k = 0; k < species.size(); ++k)
-      if (species[k].name == "L")
-        rd.issue("mixture.species[" + std::to_string(k) + "].name", line_of(list[k]["name"]),
-                 "'L' names the largest species' column f_L in the outputs of three or more "
-                 "species: choose another name");
+    for (std::size_t k = 0; k < species.size(); ++k) {
+      const std::string& name = species[k].name;
+      const auto key = "mixture.species[" + std::to_string(k) + "].name";
+      if (name == "L" || name.starts_with("L_"))
+        rd.issue(key, line_of(list[k]["name"]),
+                 "'" + name +
+                     "': L names the largest species' column f_L (and f_L_se, ...) in the "
+                     "outputs of three or more species: choose another name");
+      for (const char* suffix : kDerivedShareSuffixes)
+        if (name.ends_with(suffix))
+          rd.issue(key, line_of(list[k]["name"]),
+                   "'" + name + "' ends as a column derived from a species' share does (f_<name>" +
+                       suffix + "): choose another name");
+    }
   if (list.size() < 2 || list.size() > kMaxSpecies)
     rd.issue("mixture.species", line,
              std::to_string(list.size()) + " species: a mixture has 2 to " +

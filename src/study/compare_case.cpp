@@ -279,9 +279,13 @@ CaseComparison compare_run_directory(const std::string& dir, const LoadedReferen
   out.solved = load_case_file(case_file.string()).value;
   check_same_scene(out.solved, ref.profile);
   // The run's own profile.csv read as a table: y, f_L, u, phi and, of three or more species,
-  // f_<name> of each; its fractions may lie a solver tolerance outside [0, 1].
-  constexpr double kSolverSlack = 1e-3;
-  ReferenceProfile p = read_reference_csv((fs::path(dir) / "profile.csv").string(), kSolverSlack);
+  // f_<name> of each by the case's names; its fractions may lie a solver tolerance outside
+  // [0, 1] (as read_profile_csv allows).
+  ReferenceCsvOptions table;
+  table.share_slack = 1e-3;
+  if (out.solved.mixture.multicomponent())
+    for (const auto& sp : out.solved.mixture.species) table.species.push_back(sp.name);
+  ReferenceProfile p = read_reference_csv((fs::path(dir) / "profile.csv").string(), table);
   out.prediction.y = std::move(p.y);
   out.prediction.f_L = std::move(p.f_L);
   out.prediction.u = std::move(p.u);
@@ -291,7 +295,9 @@ CaseComparison compare_run_directory(const std::string& dir, const LoadedReferen
   out.prediction.height = out.solved.flow.height;
   out.comparison = compare_profiles(out.prediction, ref.profile, options.range);
   out.context = context_for(dir, ref, false);
-  if (!ref.profile.t.empty()) {
+  // A transient run (its timeseries.csv) against a DEM run from its start: the case file would
+  // be compared in time as well.
+  if (!ref.profile.t.empty() && fs::exists(fs::path(dir) / "timeseries.csv")) {
     out.context.notes.push_back(
         "a finished run directory is compared on its profile, not in time: give its case file "
         "to compare the separation against time");

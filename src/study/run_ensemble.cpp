@@ -191,12 +191,20 @@ RunEnsemble combine_runs(std::span<const ReferenceProfile> runs) {
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (!runs[i].averaging.empty())
       p.averaging += "; run " + std::to_string(i + 1) + ": " + runs[i].averaging;
-  // Three or more species: each one's share as f_L (the runs are of one scene, so the same
-  // species in the same order; their names must agree too).
+  // Three or more species: each one's share as f_L, matched by name (a DEM run lists its
+  // species smallest first, a CSV file in its columns' order).
+  const auto column_of = [](const ReferenceProfile& r, const std::string& name) {
+    const auto at = std::find(r.species_names.begin(), r.species_names.end(), name);
+    return static_cast<std::size_t>(at - r.species_names.begin());
+  };
   const bool same_species = std::all_of(runs.begin(), runs.end(), [&](const ReferenceProfile& r) {
-    return r.species_f.size() == first.species_f.size() &&
-           r.species_f_se.size() == first.species_f.size() &&
-           r.species_names == first.species_names;
+    return r.species_names.size() == first.species_names.size() &&
+           r.species_f.size() == r.species_names.size() &&
+           r.species_f_se.size() == r.species_names.size() &&
+           std::all_of(first.species_names.begin(), first.species_names.end(),
+                       [&](const std::string& name) {
+                         return column_of(r, name) < r.species_names.size();
+                       });
   });
   if (!first.species_f.empty() && same_species) {
     p.species_names = first.species_names;
@@ -205,11 +213,12 @@ RunEnsemble combine_runs(std::span<const ReferenceProfile> runs) {
     p.species_f_se.resize(n_species);
     std::vector<double> sd;
     for (std::size_t n = 0; n < n_species; ++n) {
-      const auto value = [n](const ReferenceProfile& r) -> const std::vector<double>& {
-        return r.species_f[n];
+      const std::string& name = first.species_names[n];
+      const auto value = [&](const ReferenceProfile& r) -> const std::vector<double>& {
+        return r.species_f[column_of(r, name)];
       };
-      const auto error = [n](const ReferenceProfile& r) -> const std::vector<double>& {
-        return r.species_f_se[n];
+      const auto error = [&](const ReferenceProfile& r) -> const std::vector<double>& {
+        return r.species_f_se[column_of(r, name)];
       };
       (void)combine(runs, index, {value, error}, p.species_f[n], p.species_f_se[n], sd);
     }

@@ -124,6 +124,18 @@ TEST_F(CliTest, CompareWithATinyDemRunAndASceneThatDiffers) {
   ASSERT_EQ(h.status, 0) << shown(h);
   const YAML::Node yh = YAML::LoadFile((work() / "cmp" / "comparison.yaml").string());
   EXPECT_DOUBLE_EQ(yh["layer_height"].as<double>(), yh["reference_surface"].as<double>());
+  // A finished steady run of the case: the same profile comparison, phi included (the run's
+  // profile.csv holds 12 digits), and no note about time (a steady run has none).
+  ASSERT_EQ(segrheo("run tiny27.yaml --out run27 --no-plot").status, 0);
+  const Result d =
+      segrheo("compare run27 tiny --block-time 0.5 --steady-from 1.5 --out cmp_run --no-plot");
+  ASSERT_EQ(d.status, 0) << shown(d);
+  EXPECT_FALSE(contains(d.out + d.err, "not in time")) << shown(d);
+  const YAML::Node yd = YAML::LoadFile((work() / "cmp_run" / "comparison.yaml").string());
+  for (const char* name : {"f_L_rms", "u_rms", "phi_rms"}) {
+    ASSERT_TRUE(y[name] && yd[name]) << name;
+    EXPECT_NEAR(yd[name].as<double>(), y[name].as<double>(), 1e-6) << name;
+  }
 }
 
 // Two DEM runs of one scene against each other (another seed here; another box size or LAMMPS

@@ -845,6 +845,25 @@ TEST(CaseLoader, ASpeciesNamedLIsRefusedAmongThree) {
   ASSERT_EQ(found.size(), 1u) << describe(issues);
   EXPECT_TRUE(contains(found[0]->message, "f_L")) << found[0]->to_string();
   EXPECT_EQ(found[0]->line, line_number(text, named_l));
+  // Nor as f_L's family or a column derived from a share (f_<name>_se, _ref, ...), which a
+  // table's header would not tell from a species; a name merely containing such a part is
+  // a name.
+  for (const auto& [name, refused] : {std::pair<std::string, bool>{"L_big", true},
+                                      {"fine_se", true},
+                                      {"coarse_ref", true},
+                                      {"a_low", true},
+                                      {"b_diff", true},
+                                      {"sediment", false},
+                                      {"_pred_x", false}}) {
+    const std::string entry_named = "    - {name: " + name + ", diameter: 1.5}";
+    const std::string t = edit(segrheo::testing::ternary_case_text(), entry, entry_named);
+    const auto all = issues_of(t);
+    const auto named = with_key(all, "mixture.species[1].name");
+    EXPECT_EQ(named.size(), refused ? 1u : 0u) << name << ": " << describe(all);
+    if (refused && !named.empty()) {
+      EXPECT_TRUE(contains(named[0]->message, name));
+    }
+  }
   std::string binary = kBase;
   const std::string mixture = "  size_ratio: 1.5\n  large_fraction: 0.5\n";
   ASSERT_NE(binary.find(mixture), std::string::npos);

@@ -90,8 +90,37 @@ TEST(ReferenceCsv, ReadsTheSharesOfThreeOrMoreSpeciesByName) {
     EXPECT_NE(issue_text(e).find(":2: 'f_c': f_c = -4e-07 must lie in [0, 1]"), std::string::npos)
         << issue_text(e);
   }
-  const ReferenceProfile clipped = read_reference_csv((dir / "over.csv").string(), 1e-3);
+  const ReferenceProfile clipped = read_reference_csv((dir / "over.csv").string(), {1e-3, {}});
   EXPECT_EQ(clipped.species_f[2][0], 0.0);
+  EXPECT_THROW((void)read_reference_csv((dir / "over.csv").string(), {1e-7, {}}), ConfigError);
+  // Columns derived from a share are no species: a compare's own prediction.csv (f_L_low,
+  // f_L_high) and comparison.csv (f_<name>_ref, _pred, _diff) name three species each.
+  write_text(dir / "derived.csv",
+             "y,f_L,f_L_low,f_L_high,f_a,f_b,f_c,f_a_ref,f_a_pred,f_a_diff,f_b_low\n"
+             "0.5,0.2,nan,nan,0.5,0.3,0.2,0.5,0.4,-0.1,0.1\n");
+  const ReferenceProfile d = read_reference_csv((dir / "derived.csv").string());
+  EXPECT_EQ(d.species_names, (std::vector<std::string>{"a", "b", "c"}));
+  // A known case names its species: exactly those columns are read, a missing one is an error.
+  const ReferenceProfile named =
+      read_reference_csv((dir / "derived.csv").string(), {1e-9, {"c", "a"}});
+  EXPECT_EQ(named.species_names, (std::vector<std::string>{"c", "a"}));
+  EXPECT_DOUBLE_EQ(named.species_f[0][0], 0.2);
+  try {
+    (void)read_reference_csv((dir / "derived.csv").string(), {1e-9, {"a", "z"}});
+    ADD_FAILURE() << "accepted a species without its column";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(issue_text(e).find(":1: 'f_z': no column f_z for the species z"), std::string::npos)
+        << issue_text(e);
+  }
+  // A species' standard error is an error: >= 0, named by its column.
+  write_text(dir / "se.csv", "y,f_L,f_a,f_b,f_c,f_b_se\n0.5,0.2,0.5,0.3,0.2,-0.01\n");
+  try {
+    (void)read_reference_csv((dir / "se.csv").string());
+    ADD_FAILURE() << "accepted f_b_se = -0.01";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(issue_text(e).find(":2: 'f_b_se': a standard error must be >= 0"), std::string::npos)
+        << issue_text(e);
+  }
 }
 
 TEST(ReferenceCsv, BadFilesNameTheColumnAndTheLine) {
@@ -1218,6 +1247,18 @@ TEST(RunEnsemble, EachSpeciesShareIsCombinedAsFLIs) {
     EXPECT_NEAR(e.profile.species_f_se[2][k], e.profile.f_L_se[k], 1e-15);
     EXPECT_NEAR(e.profile.species_f[0][k] + e.profile.species_f[1][k] + e.profile.species_f[2][k],
                 1.0, 1e-14);
+  }
+  // A run listing its species in another order (a CSV file's columns) is matched by name.
+  std::vector<ReferenceProfile> reordered = runs;
+  ReferenceProfile& last = reordered[2];
+  last.species_names = {"coarse", "fine", "mid"};
+  last.species_f = {runs[2].species_f[2], runs[2].species_f[0], runs[2].species_f[1]};
+  last.species_f_se = {runs[2].species_f_se[2], runs[2].species_f_se[0], runs[2].species_f_se[1]};
+  const RunEnsemble by_name = combine_runs(reordered);
+  ASSERT_EQ(by_name.profile.species_f.size(), 3U);
+  for (std::size_t n = 0; n < 3; ++n) {
+    EXPECT_EQ(by_name.profile.species_f[n], e.profile.species_f[n]) << n;
+    EXPECT_EQ(by_name.profile.species_f_se[n], e.profile.species_f_se[n]) << n;
   }
   runs[2].species_names[1] = "other";
   const RunEnsemble apart = combine_runs(runs);

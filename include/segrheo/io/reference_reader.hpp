@@ -7,13 +7,23 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "segrheo/model/reference_profile.hpp"
 
 namespace segrheo {
 
-// Throws ConfigError naming the file, the column and the line. Shares lie in [0, 1]; up to
-// share_slack outside it (a solver's tolerance, reading a run's own profile.csv) is clipped.
-ReferenceProfile read_reference_csv(const std::string& path, double share_slack = 0.0);
+struct ReferenceCsvOptions {
+  // Shares lie in [0, 1]; up to this much outside (a solver's round-off) is clipped into it.
+  double share_slack = 1e-9;
+  // The species whose f_<name> columns to read (a run of a known case); empty: those of the
+  // header, three or more columns f_<word> that are not derived from another (f_L_se,
+  // f_<name>_se, _low, _high, _ref, _pred, _diff).
+  std::vector<std::string> species;
+};
+
+// Throws ConfigError naming the file, the column and the line.
+ReferenceProfile read_reference_csv(const std::string& path,
+                                    const ReferenceCsvOptions& options = {});
 
 }  // namespace segrheo
