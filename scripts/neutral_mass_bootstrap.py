@@ -9,13 +9,14 @@ gives m_N = -a / beta with Fieller's 95% interval: normal quantiles, or, when th
 exceeds 1, the covariance scaled by it and Student's t of n_masses - 2 degrees of freedom. Two
 things the fit takes on trust are checked here from the recorded trajectories:
 
-- that trajectories are independent: the nine intruders of a cycle share one flow, so their
-  slopes may be correlated; the intraclass correlation of the slopes' residuals (each slope less
-  its mass's mean) within cycles measures it (0: independent);
+- that trajectories are independent: the intruders of a cycle share one flow, so the slopes of
+  two of one mass in one cycle may be correlated; their correlation is measured (0: as the fit
+  takes them);
 - that the interval covers as stated: the bootstrap over whole cycles (cycles drawn with
   replacement, 4,000 times, every trajectory of a drawn cycle kept) needs neither independence
-  within a cycle nor the chi^2 rule, and its percentile interval is set beside Fieller's, and
-  beside Fieller's with normal quantiles and no scaling (the rule's other branch).
+  within a cycle nor the chi^2 rule (it does take the cycles as independent and alike), and its
+  percentile interval is set beside Fieller's, and beside Fieller's with normal quantiles and no
+  scaling (the rule's other branch).
 
 x = eta v_L with eta = tau / gammadot of the cycles' mean profile at each mass's mean height, as
 `segrheo calibrate` takes it (d_L is common to all intruders of a run and cancels from m_N); a
@@ -24,8 +25,8 @@ grains' mass).
 
     /usr/bin/python3 scripts/neutral_mass_bootstrap.py [RUN_DIR ...]    (numpy; seconds)
 
-With no argument it reads every validation_data/dem_intruders_*/run; writes
-docs/validation/neutral_mass_bootstrap.md.
+With no argument it reads every validation_data/dem_intruders_*/run and writes
+docs/validation/neutral_mass_bootstrap.md; runs named on the command line are only printed.
 """
 import glob
 import math
@@ -40,8 +41,9 @@ OUT = os.path.join(ROOT, "docs", "validation", "neutral_mass_bootstrap.md")
 DRAWS = 4000
 SEED = 2021
 Z975 = 1.959963984540054
-# Student's t, 97.5% quantile, for 1-10 degrees of freedom (as neutral_mass_fit.cpp's table).
-T975 = [12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281]
+# Student's t, 97.5% quantile, for 1-10 degrees of freedom (neutral_mass_fit.cpp's table).
+T975 = [12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004,
+        2.262157, 2.228139]
 
 
 def read_cycles(run):
@@ -49,7 +51,7 @@ def read_cycles(run):
     and shear stress tau = -sigma_xy (the cycle record's columns y phi u sigma_xy sigma_yy ...)."""
     cycles = []
     for path in sorted(glob.glob(os.path.join(run, "cycles", "cycle_*.txt"))):
-        t, rows, profile, in_profile = None, [], [], False
+        t, rows, profile, in_profile, diameters = None, [], [], False, set()
         with open(path) as f:
             for line in f:
                 words = line.split()
@@ -59,6 +61,7 @@ def read_cycles(run):
                     t = np.array([float(w) for w in words[1:]])
                 elif words[0] == "intruder":
                     mass = float(words[words.index("mass") + 1])
+                    diameters.add(float(words[words.index("diameter") + 1]))
                     y = np.array([float(w) for w in words[words.index("y") + 1:]])
                     rows.append((mass, y))
                 elif words[0] == "profile":
@@ -75,7 +78,7 @@ def read_cycles(run):
                         for m, y in rows]
         prof = np.array(profile)
         cycles.append({"traj": trajectories, "y": prof[:, 0], "u": prof[:, 2],
-                       "tau": -prof[:, 3]})
+                       "tau": -prof[:, 3], "diameters": diameters})
     return cycles
 
 
@@ -139,30 +142,41 @@ def fieller(masses, v, se, rule=True):
     return -a / b, lo, hi, chi2, dof
 
 
-def intraclass(cycles):
-    """One-way ANOVA intraclass correlation of the slopes' residuals (each slope less its mass's
-    mean slope), the cycles as the groups."""
+def same_mass_correlation(cycles):
+    """Correlation of the slopes of two intruders of one mass in one cycle (their residuals from
+    the mass's mean slope, in units of its spread), over every such pair, with its standard error
+    1 / sqrt(pairs); None where no cycle holds two intruders of one mass. The per-mass standard
+    errors of the fit take these trajectories as independent (0)."""
     by_mass = {}
     for c in cycles:
         for m, s, _ in c["traj"]:
             by_mass.setdefault(m, []).append(s)
-    mean_of = {m: np.mean(v) for m, v in by_mass.items()}
-    groups = [np.array([s - mean_of[m] for m, s, _ in c["traj"]]) for c in cycles
-              if len(c["traj"]) > 1]
-    k = np.mean([len(g) for g in groups])
-    grand = np.concatenate(groups).mean()
-    msb = sum(len(g) * (g.mean() - grand) ** 2 for g in groups) / (len(groups) - 1)
-    msw = sum(((g - g.mean()) ** 2).sum() for g in groups) / sum(len(g) - 1 for g in groups)
-    return (msb - msw) / (msb + (k - 1) * msw)
+    stats = {m: (np.mean(v), np.std(v, ddof=1)) for m, v in by_mass.items()}
+    products, squares = [], []
+    for c in cycles:
+        z = {}
+        for m, s, _ in c["traj"]:
+            z.setdefault(m, []).append((s - stats[m][0]) / stats[m][1])
+        for zs in z.values():
+            for i in range(len(zs)):
+                for j in range(i + 1, len(zs)):
+                    products.append(zs[i] * zs[j])
+                    squares.append(0.5 * (zs[i] ** 2 + zs[j] ** 2))
+    if not products:
+        return None
+    return float(np.sum(products) / np.sum(squares)), 1.0 / math.sqrt(len(products)), len(products)
 
 
-def calibration_value(run):
+def calibration_values(run):
+    """m_N and its 95% interval from the run's calibration.yaml (None without one)."""
     path = os.path.join(run, "calibration.yaml")
     if not os.path.exists(path):
         return None
     with open(path) as f:
-        m = re.search(r"^\s+neutral_mass: ([^\s#]+)", f.read(), re.M)
-    return float(m.group(1)) if m else None
+        text = f.read()
+    m = re.search(r"^\s+neutral_mass: ([^\s#]+)", text, re.M)
+    ci = re.search(r"^\s+neutral_mass_ci95: \[([^,]+), ([^\]]+)\]", text, re.M)
+    return float(m.group(1)), float(ci.group(1)), float(ci.group(2))
 
 
 def analyse(run):
@@ -175,8 +189,11 @@ def analyse(run):
     for _ in range(DRAWS):
         pick = rng.integers(0, len(cycles), len(cycles))
         mb, vb, sb = per_mass([cycles[i] for i in pick])
+        # A resample without some mass, or with one trajectory of it, is not the protocol's fit.
         if len(mb) == len(masses) and np.all(sb > 0):
             draws.append(fieller(mb, vb, sb)[0])
+    if len(draws) < 0.99 * DRAWS:
+        sys.exit("%s: %d of %d resamplings lack a mass" % (run, DRAWS - len(draws), DRAWS))
     draws = np.array(draws)
     return {
         "run": os.path.relpath(run, ROOT),
@@ -184,14 +201,15 @@ def analyse(run):
         "trajectories": sum(len(c["traj"]) for c in cycles),
         "masses": len(masses),
         "m_n": m_n,
-        "calibration": calibration_value(run),
+        "calibration": calibration_values(run),
+        "diameters": {d for c in cycles for d in c["diameters"]},
         "fieller": (lo, hi),
         "chi2": chi2,
         "dof": dof,
         "normal": (lo_n, hi_n),
         "boot": tuple(np.percentile(draws, [2.5, 97.5])),
         "boot_sd": float(draws.std(ddof=1)),
-        "icc": intraclass(cycles),
+        "pairs": same_mass_correlation(cycles),
     }
 
 
@@ -209,35 +227,46 @@ def main():
         "# m_N's 95% interval: Fieller's against a bootstrap over cycles",
         "",
         "Written by `/usr/bin/python3 scripts/neutral_mass_bootstrap.py` from the committed",
-        "trajectories (its docstring says what is computed). m_N in m_S; the half-widths in % of",
-        "m_N. *Fieller (calibrate)*: the interval `segrheo calibrate` reports (normal quantiles,",
-        "or the covariance scaled by chi^2/dof and Student's t of dof when chi^2/dof > 1);",
-        "*normal*: the same fit with normal quantiles, unscaled; *bootstrap*: percentiles of m_N",
-        "over %d resamplings of whole cycles (seed %d). ICC: the intraclass correlation of the" %
-        (DRAWS, SEED),
-        "trajectories' slopes within a cycle (0: the nine intruders of a cycle move independently).",
+        "trajectories (its docstring says what is computed). m_N in m_S; half-widths in % of m_N.",
+        "*Fieller (calibrate)*: the interval `segrheo calibrate` reports (normal quantiles, or the",
+        "covariance scaled by chi^2/dof and Student's t of dof when chi^2/dof > 1); *normal*: the",
+        "same fit with normal quantiles, never scaled (the two agree where chi^2/dof <= 1);",
+        "*bootstrap*: the 2.5 and 97.5 percentiles of m_N over %d resamplings of whole cycles" %
+        DRAWS,
+        "(seed %d), which keeps whatever correlation the intruders of a cycle have but takes the" %
+        SEED,
+        "cycles as independent and alike. *Same-mass rho*: the correlation of the slopes of two",
+        "intruders of one mass released in one cycle, +- its standard error (the fit's per-mass",
+        "errors take them as independent, 0; a cycle of the r = 2 runs holds one intruder a mass).",
         "",
-        "| run | cycles | trajectories | m_N | Fieller (calibrate) | chi2 / dof | normal | "
-        "bootstrap | ICC |",
+        "| run | cycles | trajectories | m_N | Fieller (calibrate) | chi^2, dof | normal | "
+        "bootstrap | same-mass rho |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
-        if r["calibration"] is not None and abs(r["calibration"] - r["m_n"]) > 1e-6 * r["m_n"]:
-            sys.exit("%s: m_N %.9g here but %.9g in its calibration.yaml" %
-                     (r["run"], r["m_n"], r["calibration"]))
+        if len(r["diameters"]) != 1:
+            sys.exit("%s: intruders of several diameters; d_L does not cancel" % r["run"])
+        cal = r["calibration"]
+        if cal is not None and not np.allclose(cal, (r["m_n"],) + tuple(r["fieller"]),
+                                               rtol=1e-6):
+            sys.exit("%s: m_N %.9g [%.9g, %.9g] here but %s in its calibration.yaml" %
+                     ((r["run"], r["m_n"]) + tuple(r["fieller"]) + (cal,)))
         f, n, b = r["fieller"], r["normal"], r["boot"]
+        pairs = ("%.2f +- %.2f (%d pairs)" % r["pairs"]) if r["pairs"] else "-"
         lines.append(
-            "| %s | %d | %d | %.3f | [%.2f, %.2f] (+-%.0f%%) | %.2f / %d | [%.2f, %.2f] (+-%.0f%%) "
-            "| [%.2f, %.2f] (+-%.0f%%) | %.3f |" %
+            "| %s | %d | %d | %.3f | [%.2f, %.2f] (+-%.0f%%) | %.2f, %d | [%.2f, %.2f] (+-%.0f%%) "
+            "| [%.2f, %.2f] (+-%.0f%%) | %s |" %
             (r["run"].replace("validation_data/", "").replace("/run", ""), r["cycles"],
              r["trajectories"], r["m_n"], f[0], f[1], half_width(f, r["m_n"]), r["chi2"], r["dof"],
-             n[0], n[1], half_width(n, r["m_n"]), b[0], b[1], half_width(b, r["m_n"]), r["icc"]))
+             n[0], n[1], half_width(n, r["m_n"]), b[0], b[1], half_width(b, r["m_n"]), pairs))
+    print("\n".join(lines))
+    if sys.argv[1:]:
+        return  # runs named on the command line: printed only, the committed table stays
     os.makedirs(os.path.dirname(OUT), exist_ok=True)
     tmp = OUT + ".tmp"
     with open(tmp, "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(tmp, OUT)
-    print("\n".join(lines))
 
 
 if __name__ == "__main__":
